@@ -1,0 +1,1 @@
+//! swgl: a CPU implementation of the OpenGL 1.x fixed-function pipeline.
