@@ -1,0 +1,1 @@
+//! The C ABI: the only place with `extern "C"` functions and raw pointers.

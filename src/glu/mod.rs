@@ -1,0 +1,1 @@
+//! GLU: utility library built on the safe context API.
