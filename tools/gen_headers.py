@@ -196,7 +196,7 @@ def c_ret(ret):
 
 def proto_line(p, api="GLAPIENTRY"):
     ret, name, params = p
-    return "GLAPI %s%s %s(%s);" % (c_ret(ret), api, name, ", ".join(params))
+    return "GLAPI %s %s %s(%s);" % (ret, api, name, ", ".join(params))
 
 
 def pfn_line(p):

@@ -1032,7 +1032,7 @@ GLAPI void GLAPIENTRY glGetPixelMapfv(GLenum map, GLfloat *values);
 GLAPI void GLAPIENTRY glGetPixelMapuiv(GLenum map, GLuint *values);
 GLAPI void GLAPIENTRY glGetPixelMapusv(GLenum map, GLushort *values);
 GLAPI void GLAPIENTRY glGetPolygonStipple(GLubyte *mask);
-GLAPI const GLubyte *GLAPIENTRY glGetString(GLenum name);
+GLAPI const GLubyte * GLAPIENTRY glGetString(GLenum name);
 GLAPI void GLAPIENTRY glGetTexEnvfv(GLenum target, GLenum pname, GLfloat *params);
 GLAPI void GLAPIENTRY glGetTexEnviv(GLenum target, GLenum pname, GLint *params);
 GLAPI void GLAPIENTRY glGetTexGendv(GLenum coord, GLenum pname, GLdouble *params);
@@ -1527,7 +1527,7 @@ GLAPI void GLAPIENTRY glGetQueryObjectuiv(GLuint id, GLenum pname, GLuint *param
 GLAPI void GLAPIENTRY glGetQueryiv(GLenum target, GLenum pname, GLint *params);
 GLAPI GLboolean GLAPIENTRY glIsBuffer(GLuint buffer);
 GLAPI GLboolean GLAPIENTRY glIsQuery(GLuint id);
-GLAPI void *GLAPIENTRY glMapBuffer(GLenum target, GLenum access);
+GLAPI void * GLAPIENTRY glMapBuffer(GLenum target, GLenum access);
 GLAPI GLboolean GLAPIENTRY glUnmapBuffer(GLenum target);
 #endif /* GL_GLEXT_PROTOTYPES */
 

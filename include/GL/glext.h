@@ -361,7 +361,7 @@ GLAPI void APIENTRY glGetBufferParameterivARB(GLenum target, GLenum pname, GLint
 GLAPI void APIENTRY glGetBufferPointervARB(GLenum target, GLenum pname, void **params);
 GLAPI void APIENTRY glGetBufferSubDataARB(GLenum target, GLintptrARB offset, GLsizeiptrARB size, void *data);
 GLAPI GLboolean APIENTRY glIsBufferARB(GLuint buffer);
-GLAPI void *APIENTRY glMapBufferARB(GLenum target, GLenum access);
+GLAPI void * APIENTRY glMapBufferARB(GLenum target, GLenum access);
 GLAPI GLboolean APIENTRY glUnmapBufferARB(GLenum target);
 #endif
 #endif /* GL_ARB_vertex_buffer_object */

@@ -199,10 +199,10 @@ GLAPI GLboolean GLAPIENTRY gluCheckExtension(const GLubyte *extName, const GLuby
 GLAPI void GLAPIENTRY gluCylinder(GLUquadric *quad, GLdouble base, GLdouble top, GLdouble height, GLint slices, GLint stacks);
 GLAPI void GLAPIENTRY gluDeleteQuadric(GLUquadric *quad);
 GLAPI void GLAPIENTRY gluDisk(GLUquadric *quad, GLdouble inner, GLdouble outer, GLint slices, GLint loops);
-GLAPI const GLubyte *GLAPIENTRY gluErrorString(GLenum error);
-GLAPI const GLubyte *GLAPIENTRY gluGetString(GLenum name);
+GLAPI const GLubyte * GLAPIENTRY gluErrorString(GLenum error);
+GLAPI const GLubyte * GLAPIENTRY gluGetString(GLenum name);
 GLAPI void GLAPIENTRY gluLookAt(GLdouble eyeX, GLdouble eyeY, GLdouble eyeZ, GLdouble centerX, GLdouble centerY, GLdouble centerZ, GLdouble upX, GLdouble upY, GLdouble upZ);
-GLAPI GLUquadric *GLAPIENTRY gluNewQuadric(void);
+GLAPI GLUquadric * GLAPIENTRY gluNewQuadric(void);
 GLAPI void GLAPIENTRY gluOrtho2D(GLdouble left, GLdouble right, GLdouble bottom, GLdouble top);
 GLAPI void GLAPIENTRY gluPartialDisk(GLUquadric *quad, GLdouble inner, GLdouble outer, GLint slices, GLint loops, GLdouble start, GLdouble sweep);
 GLAPI void GLAPIENTRY gluPerspective(GLdouble fovy, GLdouble aspect, GLdouble zNear, GLdouble zFar);
