@@ -2,6 +2,24 @@
 //!
 //! The safe Rust API is [`Context`]; the C ABI (`gl*`, `glu*`, `OSMesa*`) in
 //! [`capi`] is a thin layer over it.
+#![warn(missing_docs)]
+#![deny(unsafe_code)]
 
-pub mod glu;
 pub mod capi;
+pub mod clip;
+pub mod context;
+#[allow(missing_docs)]
+pub mod enums;
+pub mod error;
+pub mod framebuffer;
+pub mod get;
+pub mod glu;
+pub mod raster;
+#[allow(missing_docs)]
+pub mod state;
+pub mod types;
+mod vertex;
+
+pub use context::Context;
+pub use error::GlError;
+pub use types::*;

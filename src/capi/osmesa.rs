@@ -1,0 +1,506 @@
+//! The OSMesa API (Mesa's osmesa.h): contexts that render into a buffer the
+//! caller owns. swgl renders into the context's own planes and converts them
+//! into the caller's buffer, in its format, on glFinish, glFlush, glReadPixels
+//! and when the context stops being current; the buffer's contents are read
+//! in when it is bound.
+
+use super::{current_ptr, set_current_ptr};
+use crate::enums::*;
+use crate::Context;
+use libc::{c_char, c_int, c_void};
+use std::sync::atomic::{AtomicBool, Ordering};
+
+/// OSMesa colour-buffer formats (values of osmesa.h).
+pub const OSMESA_RGBA: u32 = GL_RGBA;
+/// BGRA bytes.
+pub const OSMESA_BGRA: u32 = 0x1;
+/// ARGB bytes.
+pub const OSMESA_ARGB: u32 = 0x2;
+/// RGB bytes.
+pub const OSMESA_RGB: u32 = GL_RGB;
+/// BGR bytes.
+pub const OSMESA_BGR: u32 = 0x4;
+/// 16-bit 5-6-5 pixels.
+pub const OSMESA_RGB_565: u32 = 0x5;
+const OSMESA_ROW_LENGTH: c_int = 0x10;
+const OSMESA_Y_UP: c_int = 0x11;
+const OSMESA_WIDTH: c_int = 0x20;
+const OSMESA_HEIGHT: c_int = 0x21;
+const OSMESA_FORMAT: c_int = 0x22;
+const OSMESA_TYPE: c_int = 0x23;
+const OSMESA_MAX_WIDTH: c_int = 0x24;
+const OSMESA_MAX_HEIGHT: c_int = 0x25;
+const OSMESA_DEPTH_BITS: c_int = 0x30;
+const OSMESA_STENCIL_BITS: c_int = 0x31;
+const OSMESA_ACCUM_BITS: c_int = 0x32;
+const OSMESA_PROFILE: c_int = 0x33;
+const OSMESA_CORE_PROFILE: c_int = 0x34;
+const OSMESA_CONTEXT_MAJOR_VERSION: c_int = 0x36;
+const OSMESA_CONTEXT_MINOR_VERSION: c_int = 0x37;
+
+/// Largest buffer side OSMesaMakeCurrent accepts.
+pub const MAX_SIZE: i32 = 16384;
+
+/// What an `OSMesaContext` handle points to.
+pub struct OsContext {
+    pub(crate) ctx: Context,
+    format: u32,
+    depth_bits: u32,
+    buffer: *mut u8,
+    ty: u32,
+    width: i32,
+    height: i32,
+    row_length: i32,
+    y_up: bool,
+    viewport_initialized: bool,
+    /// Set while the context is current on some thread.
+    bound: AtomicBool,
+}
+
+fn bytes_per_pixel(format: u32) -> usize {
+    match format {
+        OSMESA_RGB | OSMESA_BGR => 3,
+        OSMESA_RGB_565 => 2,
+        _ => 4,
+    }
+}
+
+impl OsContext {
+    /// Byte offset of window row `y` in the caller's buffer, and the row stride.
+    fn row_offset(&self, y: i32) -> usize {
+        let stride = self.row_length.max(self.width) as usize * bytes_per_pixel(self.format);
+        let row = if self.y_up { y } else { self.height - 1 - y };
+        row as usize * stride
+    }
+
+    fn buffer_len(&self) -> usize {
+        let stride = self.row_length.max(self.width) as usize * bytes_per_pixel(self.format);
+        stride * (self.height.max(1) as usize - 1) + self.width as usize * bytes_per_pixel(self.format)
+    }
+
+    /// Converts the context's colour plane into the caller's buffer.
+    pub(crate) fn write_out(&mut self) {
+        if self.buffer.is_null() {
+            return;
+        }
+        let len = self.buffer_len();
+        // SAFETY: OSMesaMakeCurrent's contract: the caller's buffer holds at least
+        // `height` rows of `row_length` (or width) pixels of the format.
+        let buf = unsafe { std::slice::from_raw_parts_mut(self.buffer, len) };
+        let fb = &self.ctx.fb;
+        let w = self.width.min(fb.width) as usize;
+        for y in 0..self.height.min(fb.height) {
+            let src = &fb.color[y as usize * fb.width as usize..][..w];
+            let off = self.row_offset(y);
+            let dst = &mut buf[off..off + w * bytes_per_pixel(self.format)];
+            match self.format {
+                OSMESA_RGBA => {
+                    for (d, s) in dst.chunks_exact_mut(4).zip(src) {
+                        d.copy_from_slice(&s.to_le_bytes());
+                    }
+                }
+                _ => {
+                    for (d, s) in dst.chunks_exact_mut(bytes_per_pixel(self.format)).zip(src) {
+                        let [r, g, b, a] = s.to_le_bytes();
+                        match self.format {
+                            OSMESA_BGRA => d.copy_from_slice(&[b, g, r, a]),
+                            OSMESA_ARGB => d.copy_from_slice(&[a, r, g, b]),
+                            OSMESA_RGB => d.copy_from_slice(&[r, g, b]),
+                            OSMESA_BGR => d.copy_from_slice(&[b, g, r]),
+                            _ => {
+                                let v = ((r as u16 >> 3) << 11) | ((g as u16 >> 2) << 5) | (b as u16 >> 3);
+                                d.copy_from_slice(&v.to_ne_bytes());
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    /// Reads the caller's buffer into the context's colour plane.
+    fn read_in(&mut self) {
+        if self.buffer.is_null() {
+            return;
+        }
+        let len = self.buffer_len();
+        // SAFETY: as in write_out; only read here.
+        let buf = unsafe { std::slice::from_raw_parts(self.buffer as *const u8, len) };
+        let bpp = bytes_per_pixel(self.format);
+        let w = self.width as usize;
+        for y in 0..self.height {
+            let off = self.row_offset(y);
+            let src = &buf[off..off + w * bpp];
+            let dst = &mut self.ctx.fb.color[y as usize * w..][..w];
+            for (d, s) in dst.iter_mut().zip(src.chunks_exact(bpp)) {
+                let rgba = match self.format {
+                    OSMESA_RGBA => [s[0], s[1], s[2], s[3]],
+                    OSMESA_BGRA => [s[2], s[1], s[0], s[3]],
+                    OSMESA_ARGB => [s[1], s[2], s[3], s[0]],
+                    OSMESA_RGB => [s[0], s[1], s[2], 255],
+                    OSMESA_BGR => [s[2], s[1], s[0], 255],
+                    _ => {
+                        let v = u16::from_ne_bytes([s[0], s[1]]);
+                        let r = ((v >> 11) & 31) as u8;
+                        let g = ((v >> 5) & 63) as u8;
+                        let b = (v & 31) as u8;
+                        [(r << 3) | (r >> 2), (g << 2) | (g >> 4), (b << 3) | (b >> 2), 255]
+                    }
+                };
+                *d = u32::from_le_bytes(rgba);
+            }
+        }
+    }
+}
+
+/// Writes the current context's image into its caller's buffer (glFinish, glFlush, glReadPixels).
+pub(crate) fn flush_current() {
+    let p = current_ptr();
+    if !p.is_null() {
+        // SAFETY: see `with_current`: the current context is live and used by this thread only.
+        unsafe { (*p).write_out() };
+    }
+}
+
+fn create(format: u32, depth: i32, stencil: i32, accum: i32) -> *mut OsContext {
+    if !matches!(format, OSMESA_RGBA | OSMESA_BGRA | OSMESA_ARGB | OSMESA_RGB | OSMESA_BGR | OSMESA_RGB_565) {
+        return std::ptr::null_mut();
+    }
+    let depth_bits = match depth {
+        d if d <= 0 => 0,
+        1..=16 => 16,
+        17..=24 => 24,
+        _ => 32,
+    };
+    let stencil_bits = if stencil > 0 { 8 } else { 0 };
+    let accum_bits = if accum > 0 { 16 } else { 0 };
+    let os = OsContext {
+        ctx: Context::with_buffers(0, 0, depth_bits, stencil_bits, accum_bits),
+        format,
+        depth_bits,
+        buffer: std::ptr::null_mut(),
+        ty: 0,
+        width: 0,
+        height: 0,
+        row_length: 0,
+        y_up: true,
+        viewport_initialized: false,
+        bound: AtomicBool::new(false),
+    };
+    Box::into_raw(Box::new(os))
+}
+
+/// Runs `f`, turning a panic into `default`.
+fn guard<R>(default: R, f: impl FnOnce() -> R) -> R {
+    std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)).unwrap_or(default)
+}
+
+/// OSMesaCreateContext: a context with 24 depth and 8 stencil bits.
+#[no_mangle]
+pub extern "C" fn OSMesaCreateContext(format: u32, _sharelist: *mut OsContext) -> *mut OsContext {
+    guard(std::ptr::null_mut(), || create(format, 24, 8, 0))
+}
+
+/// OSMesaCreateContextExt.
+#[no_mangle]
+pub extern "C" fn OSMesaCreateContextExt(
+    format: u32,
+    depth_bits: c_int,
+    stencil_bits: c_int,
+    accum_bits: c_int,
+    _sharelist: *mut OsContext,
+) -> *mut OsContext {
+    guard(std::ptr::null_mut(), || create(format, depth_bits, stencil_bits, accum_bits))
+}
+
+/// OSMesaCreateContextAttribs: a zero-terminated list of (attribute, value) pairs.
+#[no_mangle]
+pub unsafe extern "C" fn OSMesaCreateContextAttribs(attribs: *const c_int, _sharelist: *mut OsContext) -> *mut OsContext {
+    guard(std::ptr::null_mut(), || {
+        let (mut format, mut depth, mut stencil, mut accum) = (OSMESA_RGBA, 24, 8, 0);
+        let (mut major, mut profile) = (1, 0);
+        if !attribs.is_null() {
+            let mut i = 0usize;
+            loop {
+                // SAFETY: the list is zero-terminated by contract; we read pairs up to the 0.
+                let key = unsafe { *attribs.add(i) };
+                if key == 0 {
+                    break;
+                }
+                // SAFETY: every key is followed by its value.
+                let val = unsafe { *attribs.add(i + 1) };
+                match key {
+                    0x22 => format = val as u32,
+                    OSMESA_DEPTH_BITS => depth = val,
+                    OSMESA_STENCIL_BITS => stencil = val,
+                    OSMESA_ACCUM_BITS => accum = val,
+                    OSMESA_PROFILE => profile = val,
+                    OSMESA_CONTEXT_MAJOR_VERSION => major = val,
+                    OSMESA_CONTEXT_MINOR_VERSION => {}
+                    _ => return std::ptr::null_mut(),
+                }
+                i += 2;
+                if i > 1 << 16 {
+                    return std::ptr::null_mut();
+                }
+            }
+        }
+        // Only a compatibility profile of GL 1.x exists.
+        if profile == OSMESA_CORE_PROFILE || major > 1 {
+            return std::ptr::null_mut();
+        }
+        create(format, depth, stencil, accum)
+    })
+}
+
+/// OSMesaDestroyContext. A context current on this thread is released first;
+/// one still current on another thread is left alive (destroying it there would
+/// free memory in use).
+#[no_mangle]
+pub extern "C" fn OSMesaDestroyContext(ctx: *mut OsContext) {
+    guard((), || {
+        if ctx.is_null() {
+            return;
+        }
+        if current_ptr() == ctx {
+            // SAFETY: ctx is the live current context of this thread.
+            unsafe {
+                (*ctx).write_out();
+                (*ctx).bound.store(false, Ordering::Release);
+            }
+            set_current_ptr(std::ptr::null_mut());
+        }
+        // SAFETY: ctx came from Box::into_raw in `create` and is not current here.
+        let bound = unsafe { (*ctx).bound.load(Ordering::Acquire) };
+        if !bound {
+            // SAFETY: not bound on any thread; the handle is dead after this call.
+            drop(unsafe { Box::from_raw(ctx) });
+        }
+    })
+}
+
+/// OSMesaMakeCurrent: binds `ctx` to this thread and renders into `buffer`
+/// (`width` x `height` pixels of the context's format, `type`
+/// GL_UNSIGNED_BYTE, or GL_UNSIGNED_SHORT_5_6_5 for OSMESA_RGB_565).
+/// `OSMesaMakeCurrent(NULL, NULL, 0, 0, 0)` releases the current context.
+#[no_mangle]
+pub extern "C" fn OSMesaMakeCurrent(ctx: *mut OsContext, buffer: *mut c_void, ty: u32, width: c_int, height: c_int) -> u8 {
+    guard(GL_FALSE as u8, || {
+        let old = current_ptr();
+        if ctx.is_null() {
+            if buffer.is_null() {
+                release(old);
+                return GL_TRUE as u8;
+            }
+            return GL_FALSE as u8;
+        }
+        if buffer.is_null() || width < 1 || height < 1 || width > MAX_SIZE || height > MAX_SIZE {
+            return GL_FALSE as u8;
+        }
+        // SAFETY: ctx is a live handle from OSMesaCreateContext*.
+        let os = unsafe { &mut *ctx };
+        let type_ok = if os.format == OSMESA_RGB_565 { ty == GL_UNSIGNED_SHORT_5_6_5 } else { ty == GL_UNSIGNED_BYTE };
+        if !type_ok {
+            return GL_FALSE as u8;
+        }
+        if old != ctx {
+            if os.bound.swap(true, Ordering::AcqRel) {
+                // Current on another thread.
+                return GL_FALSE as u8;
+            }
+            release(old);
+        } else {
+            os.write_out();
+        }
+        os.buffer = buffer as *mut u8;
+        os.ty = ty;
+        os.width = width;
+        os.height = height;
+        os.ctx.resize(width, height);
+        if !os.viewport_initialized {
+            os.ctx.reset_viewport_to_window();
+            os.viewport_initialized = true;
+        }
+        os.ctx.dirty();
+        os.read_in();
+        set_current_ptr(ctx);
+        GL_TRUE as u8
+    })
+}
+
+fn release(old: *mut OsContext) {
+    if !old.is_null() {
+        // SAFETY: `old` is this thread's live current context.
+        unsafe {
+            (*old).write_out();
+            (*old).bound.store(false, Ordering::Release);
+        }
+    }
+    set_current_ptr(std::ptr::null_mut());
+}
+
+/// OSMesaGetCurrentContext.
+#[no_mangle]
+pub extern "C" fn OSMesaGetCurrentContext() -> *mut OsContext {
+    current_ptr()
+}
+
+/// OSMesaPixelStore: OSMESA_ROW_LENGTH (pixels, >= 0) and OSMESA_Y_UP.
+#[no_mangle]
+pub extern "C" fn OSMesaPixelStore(pname: c_int, value: c_int) {
+    guard((), || {
+        let p = current_ptr();
+        if p.is_null() {
+            return;
+        }
+        // SAFETY: the live current context of this thread.
+        let os = unsafe { &mut *p };
+        match pname {
+            OSMESA_ROW_LENGTH => {
+                if value < 0 {
+                    os.ctx.record_error(crate::GlError::InvalidValue);
+                } else {
+                    os.row_length = value;
+                }
+            }
+            OSMESA_Y_UP => os.y_up = value != 0,
+            _ => os.ctx.record_error(crate::GlError::InvalidEnum),
+        }
+    })
+}
+
+/// OSMesaGetIntegerv.
+#[no_mangle]
+pub unsafe extern "C" fn OSMesaGetIntegerv(pname: c_int, value: *mut c_int) {
+    guard((), || {
+        if value.is_null() {
+            return;
+        }
+        let v = match pname {
+            OSMESA_MAX_WIDTH | OSMESA_MAX_HEIGHT => MAX_SIZE,
+            _ => {
+                let p = current_ptr();
+                if p.is_null() {
+                    return;
+                }
+                // SAFETY: the live current context of this thread.
+                let os = unsafe { &mut *p };
+                match pname {
+                    OSMESA_WIDTH => os.width,
+                    OSMESA_HEIGHT => os.height,
+                    OSMESA_FORMAT => os.format as c_int,
+                    OSMESA_TYPE => os.ty as c_int,
+                    OSMESA_ROW_LENGTH => os.row_length,
+                    OSMESA_Y_UP => os.y_up as c_int,
+                    _ => {
+                        os.ctx.record_error(crate::GlError::InvalidEnum);
+                        return;
+                    }
+                }
+            }
+        };
+        // SAFETY: value is non-null and points to a GLint by contract.
+        unsafe { *value = v };
+    })
+}
+
+/// OSMesaGetDepthBuffer: the depth plane, 4 bytes per value (the depth in the
+/// low `depth_bits` bits). GL_FALSE when the context has no depth buffer.
+#[no_mangle]
+pub unsafe extern "C" fn OSMesaGetDepthBuffer(
+    c: *mut OsContext,
+    width: *mut c_int,
+    height: *mut c_int,
+    bytes_per_value: *mut c_int,
+    buffer: *mut *mut c_void,
+) -> u8 {
+    guard(GL_FALSE as u8, || {
+        let out = |w: c_int, h: c_int, b: c_int, p: *mut c_void| {
+            // SAFETY: each out-pointer is checked for NULL before the write.
+            unsafe {
+                if !width.is_null() {
+                    *width = w;
+                }
+                if !height.is_null() {
+                    *height = h;
+                }
+                if !bytes_per_value.is_null() {
+                    *bytes_per_value = b;
+                }
+                if !buffer.is_null() {
+                    *buffer = p;
+                }
+            }
+        };
+        if c.is_null() {
+            out(0, 0, 0, std::ptr::null_mut());
+            return GL_FALSE as u8;
+        }
+        // SAFETY: c is a live handle.
+        let os = unsafe { &mut *c };
+        if os.depth_bits == 0 || os.ctx.fb.depth.is_empty() {
+            out(0, 0, 0, std::ptr::null_mut());
+            return GL_FALSE as u8;
+        }
+        out(os.ctx.fb.width, os.ctx.fb.height, 4, os.ctx.fb.depth.as_mut_ptr() as *mut c_void);
+        GL_TRUE as u8
+    })
+}
+
+/// OSMesaGetColorBuffer: the caller's buffer, updated first.
+#[no_mangle]
+pub unsafe extern "C" fn OSMesaGetColorBuffer(
+    c: *mut OsContext,
+    width: *mut c_int,
+    height: *mut c_int,
+    format: *mut c_int,
+    buffer: *mut *mut c_void,
+) -> u8 {
+    guard(GL_FALSE as u8, || {
+        if c.is_null() {
+            return GL_FALSE as u8;
+        }
+        // SAFETY: c is a live handle.
+        let os = unsafe { &mut *c };
+        os.write_out();
+        // SAFETY: out-pointers checked for NULL.
+        unsafe {
+            if !width.is_null() {
+                *width = os.width;
+            }
+            if !height.is_null() {
+                *height = os.height;
+            }
+            if !format.is_null() {
+                *format = os.format as c_int;
+            }
+            if !buffer.is_null() {
+                *buffer = os.buffer as *mut c_void;
+            }
+        }
+        (!os.buffer.is_null()) as u8
+    })
+}
+
+/// OSMesaGetProcAddress: any exported gl*, glu* or OSMesa* function by name.
+#[no_mangle]
+pub unsafe extern "C" fn OSMesaGetProcAddress(name: *const c_char) -> *const c_void {
+    guard(std::ptr::null(), || {
+        if name.is_null() {
+            return std::ptr::null();
+        }
+        // SAFETY: name is a NUL-terminated C string by contract.
+        let name = unsafe { std::ffi::CStr::from_ptr(name) };
+        let Ok(name) = name.to_str() else { return std::ptr::null() };
+        super::procs::lookup(name)
+    })
+}
+
+/// OSMesaColorClamp: colours are always clamped by this implementation.
+#[no_mangle]
+pub extern "C" fn OSMesaColorClamp(_enable: u8) {}
+
+/// OSMesaPostprocess: no post-processing filters exist; does nothing.
+#[no_mangle]
+pub extern "C" fn OSMesaPostprocess(_osmesa: *mut OsContext, _filter: *const c_char, _enable_value: u32) {}
+

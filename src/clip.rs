@@ -1,0 +1,215 @@
+//! Clipping in homogeneous clip coordinates (OpenGL 1.5 §2.12): the six planes
+//! of the view volume `-w <= x, y, z <= w` and the user clip planes, which are
+//! tested against eye coordinates. Polygons are clipped plane by plane
+//! (Sutherland–Hodgman), lines parametrically; attributes are interpolated
+//! linearly in clip space, which perspective division makes correct.
+
+use glam::Vec4;
+
+/// A vertex after transformation, before clipping.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ClipVertex {
+    /// Clip coordinates.
+    pub clip: Vec4,
+    /// Eye coordinates (only used by user clip planes).
+    pub eye: Vec4,
+    /// Primary colour.
+    pub color: [f32; 4],
+    /// Edge flag of the edge that starts at this vertex.
+    pub edge: bool,
+}
+
+impl ClipVertex {
+    /// Linear interpolation `a + t (b - a)` of every attribute.
+    pub fn lerp(&self, b: &ClipVertex, t: f32) -> ClipVertex {
+        ClipVertex {
+            clip: self.clip + (b.clip - self.clip) * t,
+            eye: self.eye + (b.eye - self.eye) * t,
+            color: std::array::from_fn(|i| self.color[i] + (b.color[i] - self.color[i]) * t),
+            edge: self.edge,
+        }
+    }
+}
+
+/// The clip planes in force: view volume always, user planes where enabled.
+#[derive(Clone, Debug, Default)]
+pub struct Planes {
+    /// Enabled user planes in eye coordinates.
+    pub user: Vec<Vec4>,
+}
+
+/// Number of view-volume planes.
+const VIEW_PLANES: usize = 6;
+
+impl Planes {
+    /// Signed distance of `v` to plane `i` (inside when >= 0).
+    #[inline(always)]
+    pub fn distance(&self, v: &ClipVertex, i: usize) -> f32 {
+        let c = v.clip;
+        match i {
+            0 => c.w + c.x,
+            1 => c.w - c.x,
+            2 => c.w + c.y,
+            3 => c.w - c.y,
+            4 => c.w + c.z,
+            5 => c.w - c.z,
+            _ => self.user[i - VIEW_PLANES].dot(v.eye),
+        }
+    }
+
+    /// Total number of planes.
+    pub fn count(&self) -> usize {
+        VIEW_PLANES + self.user.len()
+    }
+
+    /// Bit i set: `v` is outside plane i. NaN coordinates count as outside.
+    #[inline(always)]
+    pub fn outcode(&self, v: &ClipVertex) -> u32 {
+        let mut code = 0;
+        for i in 0..self.count() {
+            let d = self.distance(v, i);
+            if !(d >= 0.0) {
+                code |= 1 << i;
+            }
+        }
+        code
+    }
+
+    /// Clips a convex polygon; `codes` is the union of the vertices' outcodes.
+    /// The result is left in `out` (empty when nothing remains).
+    pub fn clip_polygon(&self, input: &[ClipVertex], codes: u32, out: &mut Vec<ClipVertex>) {
+        out.clear();
+        out.extend_from_slice(input);
+        let mut tmp: Vec<ClipVertex> = Vec::with_capacity(input.len() + 8);
+        for plane in 0..self.count() {
+            if codes & (1 << plane) == 0 {
+                continue;
+            }
+            tmp.clear();
+            let n = out.len();
+            for k in 0..n {
+                let cur = &out[k];
+                let next = &out[(k + 1) % n];
+                let dc = self.distance(cur, plane);
+                let dn = self.distance(next, plane);
+                let cin = dc >= 0.0;
+                let nin = dn >= 0.0;
+                if cin {
+                    tmp.push(*cur);
+                }
+                if cin != nin {
+                    // Interpolate from the inside vertex towards the outside one, so
+                    // that both sides of a shared edge compute the same point.
+                    let mut p = if cin {
+                        cur.lerp(next, dc / (dc - dn))
+                    } else {
+                        next.lerp(cur, dn / (dn - dc))
+                    };
+                    // Leaving: the edge that follows lies on the clip plane and is new.
+                    // Entering: the rest of the original edge keeps its flag.
+                    p.edge = if cin { false } else { cur.edge };
+                    tmp.push(p);
+                }
+            }
+            std::mem::swap(out, &mut tmp);
+            if out.len() < 3 {
+                out.clear();
+                return;
+            }
+        }
+    }
+
+    /// Clips the segment `a`–`b`; `codes` is the union of their outcodes.
+    pub fn clip_line(&self, a: &ClipVertex, b: &ClipVertex, codes: u32) -> Option<(ClipVertex, ClipVertex)> {
+        let mut t0 = 0.0f32;
+        let mut t1 = 1.0f32;
+        for plane in 0..self.count() {
+            if codes & (1 << plane) == 0 {
+                continue;
+            }
+            let da = self.distance(a, plane);
+            let db = self.distance(b, plane);
+            if da < 0.0 && db < 0.0 {
+                return None;
+            }
+            if da < 0.0 {
+                t0 = t0.max(da / (da - db));
+            } else if db < 0.0 {
+                t1 = t1.min(da / (da - db));
+            }
+            if !(t0 <= t1) {
+                return None;
+            }
+        }
+        let na = if t0 > 0.0 { a.lerp(b, t0) } else { *a };
+        let nb = if t1 < 1.0 { a.lerp(b, t1) } else { *b };
+        Some((na, nb))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn v(x: f32, y: f32, z: f32, w: f32) -> ClipVertex {
+        ClipVertex { clip: Vec4::new(x, y, z, w), eye: Vec4::new(x, y, z, w), color: [x, y, z, 1.0], edge: true }
+    }
+
+    #[test]
+    fn triangle_clipped_by_each_view_plane_stays_inside() {
+        let planes = Planes::default();
+        for plane in 0..6 {
+            // A triangle that pokes out through plane `plane` only.
+            let axis = plane / 2;
+            let sign = if plane % 2 == 0 { -1.0 } else { 1.0 };
+            let mut p = [[0.0f32; 3]; 3];
+            p[0][axis] = 2.0 * sign;
+            p[1][(axis + 1) % 3] = 0.5;
+            p[2][(axis + 2) % 3] = 0.5;
+            let tri: Vec<ClipVertex> = p.iter().map(|q| v(q[0], q[1], q[2], 1.0)).collect();
+            let codes = tri.iter().fold(0, |c, x| c | planes.outcode(x));
+            assert_eq!(codes, 1 << plane, "plane {plane}");
+            let mut out = Vec::new();
+            planes.clip_polygon(&tri, codes, &mut out);
+            assert_eq!(out.len(), 4, "plane {plane}: one vertex cut off makes a quad");
+            for q in &out {
+                assert!(planes.distance(q, plane) >= -1e-6);
+                assert!((q.clip[axis] * sign - 1.0).abs() < 1e-6 || q.clip[axis].abs() < 1.0);
+                // colour follows position
+                assert!((q.color[axis] - q.clip[axis]).abs() < 1e-6);
+            }
+            // the new edge on the plane is not an original edge
+            assert_eq!(out.iter().filter(|q| !q.edge).count(), 1);
+        }
+    }
+
+    #[test]
+    fn user_plane_clips_in_eye_space() {
+        let planes = Planes { user: vec![Vec4::new(1.0, 0.0, 0.0, 0.0)] }; // keep x >= 0
+        let a = v(-0.5, 0.0, 0.0, 1.0);
+        let b = v(0.5, 0.0, 0.0, 1.0);
+        let codes = planes.outcode(&a) | planes.outcode(&b);
+        assert_eq!(codes, 1 << 6);
+        let (na, nb) = planes.clip_line(&a, &b, codes).unwrap();
+        assert!(na.clip.x.abs() < 1e-6);
+        assert_eq!(nb, b);
+        assert!(planes.clip_line(&a, &v(-0.1, 0.0, 0.0, 1.0), codes).is_none());
+    }
+
+    #[test]
+    fn line_clipped_against_near_and_far_with_w() {
+        let planes = Planes::default();
+        let a = v(0.0, 0.0, -3.0, 2.0);
+        let b = v(0.0, 0.0, 3.0, 2.0);
+        let codes = planes.outcode(&a) | planes.outcode(&b);
+        let (na, nb) = planes.clip_line(&a, &b, codes).unwrap();
+        assert!((na.clip.z + 2.0).abs() < 1e-5);
+        assert!((nb.clip.z - 2.0).abs() < 1e-5);
+    }
+
+    #[test]
+    fn nan_vertex_is_outside() {
+        let planes = Planes::default();
+        assert_ne!(planes.outcode(&v(f32::NAN, 0.0, 0.0, 1.0)), 0);
+    }
+}

@@ -1,0 +1,75 @@
+//! The framebuffer: colour, depth and stencil planes owned by the context
+//! (OpenGL 1.5 §4). Rows are bottom-up (row 0 is window y = 0), like GL.
+//! Colour is RGBA8 packed as `u32` little-endian bytes R, G, B, A.
+
+/// Packs RGBA bytes into the colour plane's pixel format.
+#[inline(always)]
+pub fn pack_rgba(r: u8, g: u8, b: u8, a: u8) -> u32 {
+    u32::from_le_bytes([r, g, b, a])
+}
+
+/// Converts a colour component in [0, 1] to an 8-bit value (clamped, rounded).
+#[inline(always)]
+pub fn unorm8(c: f32) -> u8 {
+    // Float-to-int casts saturate and map NaN to 0.
+    (c * 255.0 + 0.5) as u8
+}
+
+/// The planes of a window-system framebuffer.
+#[derive(Clone, Debug)]
+pub struct Framebuffer {
+    /// Width in pixels.
+    pub width: i32,
+    /// Height in pixels.
+    pub height: i32,
+    /// Colour plane, `width * height` pixels.
+    pub color: Vec<u32>,
+    /// Depth plane (empty when there is no depth buffer); values in 0..=depth_max.
+    pub depth: Vec<u32>,
+    /// Bits of the depth buffer (0, 16, 24 or 32).
+    pub depth_bits: u32,
+    /// Largest depth value, `2^depth_bits - 1`.
+    pub depth_max: u32,
+    /// Stencil plane (empty when there is no stencil buffer).
+    pub stencil: Vec<u8>,
+    /// Bits of the stencil buffer (0 or 8).
+    pub stencil_bits: u32,
+    /// Accumulation buffer bits per component (0 or 16); the plane comes with its issue.
+    pub accum_bits: u32,
+}
+
+impl Framebuffer {
+    /// A framebuffer of `width` x `height` with the given depth and stencil bits.
+    pub fn new(width: i32, height: i32, depth_bits: u32, stencil_bits: u32, accum_bits: u32) -> Framebuffer {
+        let n = (width.max(0) as usize) * (height.max(0) as usize);
+        let depth_max = match depth_bits {
+            0 => 0,
+            32 => u32::MAX,
+            b => (1u32 << b) - 1,
+        };
+        Framebuffer {
+            width,
+            height,
+            color: vec![0; n],
+            depth: if depth_bits > 0 { vec![depth_max; n] } else { Vec::new() },
+            depth_bits,
+            depth_max,
+            stencil: if stencil_bits > 0 { vec![0; n] } else { Vec::new() },
+            stencil_bits,
+            accum_bits,
+        }
+    }
+
+    /// Resizes the planes, keeping nothing of the old contents.
+    pub fn resize(&mut self, width: i32, height: i32) {
+        if width != self.width || height != self.height {
+            *self = Framebuffer::new(width, height, self.depth_bits, self.stencil_bits, self.accum_bits);
+        }
+    }
+
+    /// Converts a window depth in [0, 1] to a depth-buffer value.
+    #[inline(always)]
+    pub fn depth_value(&self, z: f64) -> u32 {
+        (z.clamp(0.0, 1.0) * self.depth_max as f64 + 0.5) as u32
+    }
+}

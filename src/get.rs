@@ -1,0 +1,232 @@
+//! State queries: glGet{Boolean,Integer,Float,Double}v, glGetString,
+//! glGetClipPlane (OpenGL 1.5 §6.1). One table maps each name to its values
+//! and their kind; the kind decides the conversions of §6.1.2.
+
+use crate::context::Context;
+use crate::enums::*;
+use crate::error::GlError;
+use crate::raster::{line::MAX_LINE_WIDTH, point::MAX_POINT_SIZE};
+use crate::state::*;
+use crate::types::MatrixMode;
+
+/// How a queried value converts between the four glGet types.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    /// An integer or enum.
+    Int,
+    /// A float that converts to integer by rounding.
+    Float,
+    /// A normalized value (colours, depth range, normals): maps [-1, 1] onto the integer range.
+    Normalized,
+    /// A boolean.
+    Bool,
+}
+
+/// The answer to one glGet query: up to 16 values.
+#[derive(Clone, Copy, Debug)]
+pub struct Values {
+    /// How to convert.
+    pub kind: Kind,
+    /// The values, as doubles.
+    pub vals: [f64; 16],
+    /// How many are valid.
+    pub len: usize,
+}
+
+impl Values {
+    fn new(kind: Kind, v: &[f64]) -> Values {
+        let mut vals = [0.0; 16];
+        vals[..v.len()].copy_from_slice(v);
+        Values { kind, vals, len: v.len() }
+    }
+    fn int(v: &[i64]) -> Values {
+        let f: Vec<f64> = v.iter().map(|&x| x as f64).collect();
+        Values::new(Kind::Int, &f)
+    }
+    fn float(v: &[f32]) -> Values {
+        let f: Vec<f64> = v.iter().map(|&x| x as f64).collect();
+        Values::new(Kind::Float, &f)
+    }
+    fn bool(v: &[bool]) -> Values {
+        let f: Vec<f64> = v.iter().map(|&x| x as u8 as f64).collect();
+        Values::new(Kind::Bool, &f)
+    }
+    fn norm(v: &[f64]) -> Values {
+        Values::new(Kind::Normalized, v)
+    }
+
+    /// The values as GLint (§6.1.2).
+    pub fn as_int(&self) -> impl Iterator<Item = i32> + '_ {
+        self.vals[..self.len].iter().map(move |&v| match self.kind {
+            Kind::Normalized => {
+                // [-1, 1] → [-2^31, 2^31 - 1], 0 → 0.
+                let v = v.clamp(-1.0, 1.0);
+                if v >= 0.0 {
+                    (v * 2147483647.0).round() as i32
+                } else {
+                    (v * 2147483648.0).round() as i32
+                }
+            }
+            _ => v.round() as i32,
+        })
+    }
+
+    /// The values as GLboolean.
+    pub fn as_bool(&self) -> impl Iterator<Item = bool> + '_ {
+        self.vals[..self.len].iter().map(|&v| v != 0.0)
+    }
+
+    /// The values as GLdouble.
+    pub fn as_f64(&self) -> &[f64] {
+        &self.vals[..self.len]
+    }
+}
+
+/// GL_EXTENSIONS: only what is implemented (none yet), NUL-terminated for C.
+const EXTENSIONS: &str = "\0";
+
+impl Context {
+    /// Looks up state `pname`; `None` (and GL_INVALID_ENUM) for unknown names.
+    pub fn get(&mut self, pname: u32) -> Option<Values> {
+        if !self.outside() {
+            return None;
+        }
+        let v = self.get_inner(pname);
+        if v.is_none() {
+            self.record_error(GlError::InvalidEnum);
+        }
+        v
+    }
+
+    fn get_inner(&self, pname: u32) -> Option<Values> {
+        let st = &self.st;
+        let t = &st.transform;
+        let r = &st.raster;
+        let mat = |m: &glam::Mat4, transpose: bool| {
+            let m = if transpose { m.transpose() } else { *m };
+            Values::float(&m.to_cols_array())
+        };
+        let e = |v: u32| Values::int(&[v as i64]);
+        Some(match pname {
+            GL_CURRENT_COLOR => Values::norm(&st.current.color.map(|c| c as f64)),
+            GL_CURRENT_NORMAL => Values::norm(&st.current.normal.map(|c| c as f64)),
+            GL_CURRENT_TEXTURE_COORDS => Values::float(&st.current.tex_coord),
+            GL_MATRIX_MODE => e(t.matrix_mode.to_gl()),
+            GL_MODELVIEW_MATRIX => mat(t.modelview.top(), false),
+            GL_PROJECTION_MATRIX => mat(t.projection.top(), false),
+            GL_TEXTURE_MATRIX => mat(t.texture.top(), false),
+            GL_TRANSPOSE_MODELVIEW_MATRIX => mat(t.modelview.top(), true),
+            GL_TRANSPOSE_PROJECTION_MATRIX => mat(t.projection.top(), true),
+            GL_TRANSPOSE_TEXTURE_MATRIX => mat(t.texture.top(), true),
+            GL_MODELVIEW_STACK_DEPTH => Values::int(&[t.modelview.stack.len() as i64]),
+            GL_PROJECTION_STACK_DEPTH => Values::int(&[t.projection.stack.len() as i64]),
+            GL_TEXTURE_STACK_DEPTH => Values::int(&[t.texture.stack.len() as i64]),
+            GL_MAX_MODELVIEW_STACK_DEPTH => Values::int(&[MAX_MODELVIEW_DEPTH as i64]),
+            GL_MAX_PROJECTION_STACK_DEPTH => Values::int(&[MAX_PROJECTION_DEPTH as i64]),
+            GL_MAX_TEXTURE_STACK_DEPTH => Values::int(&[MAX_TEXTURE_DEPTH as i64]),
+            GL_VIEWPORT => {
+                let v = &st.viewport;
+                Values::int(&[v.x as i64, v.y as i64, v.width as i64, v.height as i64])
+            }
+            GL_DEPTH_RANGE => Values::norm(&[st.viewport.near, st.viewport.far]),
+            GL_MAX_VIEWPORT_DIMS => Values::int(&[MAX_VIEWPORT as i64, MAX_VIEWPORT as i64]),
+            GL_MAX_CLIP_PLANES => Values::int(&[MAX_CLIP_PLANES as i64]),
+            GL_NORMALIZE => Values::bool(&[t.normalize]),
+            GL_RESCALE_NORMAL => Values::bool(&[t.rescale_normal]),
+            GL_POINT_SIZE => Values::float(&[r.point_size]),
+            GL_POINT_SIZE_RANGE | GL_ALIASED_POINT_SIZE_RANGE => Values::float(&[1.0, MAX_POINT_SIZE]),
+            GL_POINT_SIZE_GRANULARITY | GL_LINE_WIDTH_GRANULARITY => Values::float(&[1.0]),
+            GL_LINE_WIDTH => Values::float(&[r.line_width]),
+            GL_LINE_WIDTH_RANGE | GL_ALIASED_LINE_WIDTH_RANGE => Values::float(&[1.0, MAX_LINE_WIDTH]),
+            GL_POINT_SMOOTH => Values::bool(&[r.point_smooth]),
+            GL_LINE_SMOOTH => Values::bool(&[r.line_smooth]),
+            GL_POLYGON_SMOOTH => Values::bool(&[r.polygon_smooth]),
+            GL_POLYGON_MODE => Values::int(&[r.polygon_mode_front.to_gl() as i64, r.polygon_mode_back.to_gl() as i64]),
+            GL_CULL_FACE => Values::bool(&[r.cull_enabled]),
+            GL_CULL_FACE_MODE => e(r.cull_face.to_gl()),
+            GL_FRONT_FACE => e(r.front_face.to_gl()),
+            GL_SHADE_MODEL => e(r.shade_model.to_gl()),
+            GL_DEPTH_TEST => Values::bool(&[st.depth.test]),
+            GL_DEPTH_FUNC => e(st.depth.func.to_gl()),
+            GL_DEPTH_WRITEMASK => Values::bool(&[st.depth.mask]),
+            GL_DEPTH_CLEAR_VALUE => Values::norm(&[st.depth.clear]),
+            GL_COLOR_CLEAR_VALUE => Values::norm(&st.color.clear.map(|c| c as f64)),
+            GL_COLOR_WRITEMASK => Values::bool(&st.color.mask),
+            GL_DITHER => Values::bool(&[st.color.dither]),
+            GL_SCISSOR_TEST => Values::bool(&[st.scissor.enabled]),
+            GL_SCISSOR_BOX => {
+                let s = &st.scissor;
+                Values::int(&[s.x as i64, s.y as i64, s.width as i64, s.height as i64])
+            }
+            GL_STENCIL_CLEAR_VALUE => Values::int(&[st.stencil.clear as i64]),
+            GL_PERSPECTIVE_CORRECTION_HINT => e(st.hints.perspective_correction.to_gl()),
+            GL_POINT_SMOOTH_HINT => e(st.hints.point_smooth.to_gl()),
+            GL_LINE_SMOOTH_HINT => e(st.hints.line_smooth.to_gl()),
+            GL_POLYGON_SMOOTH_HINT => e(st.hints.polygon_smooth.to_gl()),
+            GL_FOG_HINT => e(st.hints.fog.to_gl()),
+            GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => Values::int(&[8]),
+            GL_DEPTH_BITS => Values::int(&[self.fb.depth_bits as i64]),
+            GL_STENCIL_BITS => Values::int(&[self.fb.stencil_bits as i64]),
+            GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS | GL_ACCUM_ALPHA_BITS => {
+                Values::int(&[self.fb.accum_bits as i64])
+            }
+            GL_INDEX_BITS => Values::int(&[0]),
+            GL_RGBA_MODE => Values::bool(&[true]),
+            GL_INDEX_MODE | GL_DOUBLEBUFFER | GL_STEREO => Values::bool(&[false]),
+            GL_AUX_BUFFERS => Values::int(&[0]),
+            GL_SUBPIXEL_BITS => Values::int(&[crate::raster::triangle::SUBPIXEL_BITS as i64]),
+            c if (GL_CLIP_PLANE0..GL_CLIP_PLANE0 + MAX_CLIP_PLANES as u32).contains(&c) => {
+                Values::bool(&[t.clip_enabled & (1 << (c - GL_CLIP_PLANE0)) != 0])
+            }
+            _ => return None,
+        })
+    }
+
+    /// glGetClipPlane: the plane's equation in eye coordinates.
+    pub fn get_clip_plane(&mut self, plane: u32) -> Option<[f64; 4]> {
+        if !self.outside() {
+            return None;
+        }
+        let i = plane.wrapping_sub(GL_CLIP_PLANE0) as usize;
+        if i >= MAX_CLIP_PLANES {
+            self.record_error(GlError::InvalidEnum);
+            return None;
+        }
+        Some(self.st.transform.clip_planes[i])
+    }
+
+    /// glGetString: GL_VENDOR, GL_RENDERER, GL_VERSION, GL_EXTENSIONS.
+    pub fn get_string(&mut self, name: u32) -> Option<&'static str> {
+        if !self.outside() {
+            return None;
+        }
+        Some(match name {
+            GL_VENDOR => "swgl\0",
+            GL_RENDERER => "swgl software rasterizer\0",
+            GL_VERSION => concat!("1.5 swgl ", env!("CARGO_PKG_VERSION"), "\0"),
+            GL_EXTENSIONS => EXTENSIONS,
+            _ => {
+                self.record_error(GlError::InvalidEnum);
+                return None;
+            }
+        })
+    }
+
+    /// The current matrix mode.
+    pub fn current_matrix_mode(&self) -> MatrixMode {
+        self.st.transform.matrix_mode
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn normalized_to_int_maps_ends() {
+        let v = Values::norm(&[1.0, -1.0, 0.0]);
+        let i: Vec<i32> = v.as_int().collect();
+        assert_eq!(i, vec![i32::MAX, i32::MIN, 0]);
+        assert!(EXTENSIONS.ends_with('\0'));
+    }
+}

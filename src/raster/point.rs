@@ -1,0 +1,39 @@
+//! Point rasterization (OpenGL 1.5 §3.3): a non-antialiased point of integer
+//! size `s` covers the `s` x `s` pixels whose centres lie in the square of side
+//! `s` centred on the point (the centre snapped as the spec describes).
+
+use super::{FragmentOps, WinVertex};
+use crate::framebuffer::Framebuffer;
+
+/// The first covered pixel index along one axis for a point at `c` of size `size`.
+fn first_pixel(c: f32, size: i32) -> i64 {
+    if size % 2 == 1 {
+        c.floor() as i64 - (size as i64 - 1) / 2
+    } else {
+        (c + 0.5).floor() as i64 - size as i64 / 2
+    }
+}
+
+/// Rasterizes one point of (unrounded) `size`.
+pub fn draw(fb: &mut Framebuffer, ops: &FragmentOps, v: &WinVertex, size: f32) {
+    if ops.is_empty() || !(v.x.is_finite() && v.y.is_finite()) {
+        return;
+    }
+    let s = (size.round() as i32).clamp(1, MAX_POINT_SIZE as i32);
+    let x0 = first_pixel(v.x.clamp(-1e7, 1e7), s);
+    let y0 = first_pixel(v.y.clamp(-1e7, 1e7), s);
+    let b = ops.bounds;
+    let xa = x0.max(b[0] as i64);
+    let xb = (x0 + s as i64).min(b[2] as i64);
+    let ya = y0.max(b[1] as i64);
+    let yb = (y0 + s as i64).min(b[3] as i64);
+    let z = v.z as f64;
+    for y in ya..yb {
+        for x in xa..xb {
+            ops.fragment(fb, x as i32, y as i32, z, &v.color);
+        }
+    }
+}
+
+/// The largest point size (GL_POINT_SIZE_RANGE's upper end).
+pub const MAX_POINT_SIZE: f32 = 64.0;

@@ -1,0 +1,220 @@
+//! Polygon rasterization (OpenGL 1.5 §3.5.1): point sampling at pixel centres
+//! with edge functions in 8-bit sub-pixel fixed point. A centre exactly on an
+//! edge belongs to the triangle only for left edges and top edges, so
+//! triangles that share an edge cover each pixel once. Colours are
+//! interpolated perspective-correctly, depth linearly in window space.
+
+use super::{rgba8, FragmentOps, WinVertex};
+use crate::framebuffer::Framebuffer;
+
+/// Sub-pixel bits of the fixed-point vertex positions.
+pub const SUBPIXEL_BITS: u32 = 8;
+const ONE: i64 = 1 << SUBPIXEL_BITS;
+const HALF: i64 = ONE / 2;
+
+/// An attribute plane `a(x, y) = a0 + dx * (x - x0) + dy * (y - y0)`.
+#[derive(Clone, Copy, Debug)]
+struct Plane {
+    a0: f32,
+    dx: f32,
+    dy: f32,
+}
+
+impl Plane {
+    #[inline(always)]
+    fn new(a: [f32; 3], e1: (f32, f32), e2: (f32, f32), inv_area: f32) -> Plane {
+        let d1 = a[1] - a[0];
+        let d2 = a[2] - a[0];
+        Plane { a0: a[0], dx: (d1 * e2.1 - d2 * e1.1) * inv_area, dy: (d2 * e1.0 - d1 * e2.0) * inv_area }
+    }
+    #[inline(always)]
+    fn at(&self, x: f32, y: f32) -> f32 {
+        self.a0 + self.dx * x + self.dy * y
+    }
+}
+
+/// Converts a window coordinate to fixed point (NaN and huge values saturate).
+#[inline(always)]
+fn fixed(v: f32) -> i64 {
+    // Clamp to +-2^20 pixels so edge products stay far from i64 overflow.
+    ((v as f64).clamp(-1048576.0, 1048576.0) * ONE as f64).round() as i64
+}
+
+/// One edge function `E(px) = e_row + px * step_x` along a row, with the tie bias applied.
+#[derive(Clone, Copy, Debug)]
+struct Edge {
+    /// Coefficient of y (per fixed-point unit).
+    a: i64,
+    /// Coefficient of x.
+    b: i64,
+    /// Constant term, including the tie bias.
+    c: i64,
+}
+
+impl Edge {
+    fn new(x0: i64, y0: i64, x1: i64, y1: i64) -> Edge {
+        // E(x, y) = (x1 - x0) * (y - y0) - (y1 - y0) * (x - x0); interior > 0 for CCW.
+        let dx = x1 - x0;
+        let dy = y1 - y0;
+        // Left edges (going down) and top edges (horizontal, going left) own their centres.
+        let owns = dy < 0 || (dy == 0 && dx < 0);
+        let bias = if owns { 0 } else { -1 };
+        Edge { a: dx, b: -dy, c: -dx * y0 + dy * x0 + bias }
+    }
+    #[inline(always)]
+    fn eval(&self, x: i64, y: i64) -> i64 {
+        self.a * y + self.b * x + self.c
+    }
+}
+
+/// Rasterizes a triangle with smooth (per-vertex) or flat colour.
+pub fn draw(fb: &mut Framebuffer, ops: &FragmentOps, v: [&WinVertex; 3], flat: Option<[f32; 4]>) {
+    if ops.is_empty() {
+        return;
+    }
+    let mut p = [(0i64, 0i64); 3];
+    for i in 0..3 {
+        if !(v[i].x.is_finite() && v[i].y.is_finite()) {
+            return;
+        }
+        p[i] = (fixed(v[i].x), fixed(v[i].y));
+    }
+    let area = (p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[2].0 - p[0].0) * (p[1].1 - p[0].1);
+    if area == 0 {
+        return;
+    }
+    let (v, p) = if area < 0 { ([v[0], v[2], v[1]], [p[0], p[2], p[1]]) } else { (v, p) };
+    let area = area.abs();
+
+    // Bounding box of pixel centres, clipped to the fragment bounds.
+    let minx = p.iter().map(|q| q.0).min().unwrap_or(0);
+    let maxx = p.iter().map(|q| q.0).max().unwrap_or(0);
+    let miny = p.iter().map(|q| q.1).min().unwrap_or(0);
+    let maxy = p.iter().map(|q| q.1).max().unwrap_or(0);
+    let b = ops.bounds;
+    let x0 = ((minx - HALF) >> SUBPIXEL_BITS).max(b[0] as i64);
+    let x1 = (((maxx - HALF) >> SUBPIXEL_BITS) + 1).min(b[2] as i64);
+    let y0 = ((miny - HALF) >> SUBPIXEL_BITS).max(b[1] as i64);
+    let y1 = (((maxy - HALF) >> SUBPIXEL_BITS) + 1).min(b[3] as i64);
+    if x0 >= x1 || y0 >= y1 {
+        return;
+    }
+
+    let edges = [
+        Edge::new(p[1].0, p[1].1, p[2].0, p[2].1),
+        Edge::new(p[2].0, p[2].1, p[0].0, p[0].1),
+        Edge::new(p[0].0, p[0].1, p[1].0, p[1].1),
+    ];
+
+    // Attribute planes relative to vertex 0 in pixel units.
+    let ox = p[0].0 as f32 / ONE as f32;
+    let oy = p[0].1 as f32 / ONE as f32;
+    let e1 = ((p[1].0 - p[0].0) as f32 / ONE as f32, (p[1].1 - p[0].1) as f32 / ONE as f32);
+    let e2 = ((p[2].0 - p[0].0) as f32 / ONE as f32, (p[2].1 - p[0].1) as f32 / ONE as f32);
+    let inv_area = (ONE * ONE) as f32 / area as f32;
+    let zplane = {
+        // Depth in f64: 24 and 32 bit buffers need more than f32's mantissa.
+        let (z0, z1, z2) = (v[0].z as f64, v[1].z as f64, v[2].z as f64);
+        let ia = (ONE * ONE) as f64 / area as f64;
+        let (e1x, e1y, e2x, e2y) = (e1.0 as f64, e1.1 as f64, e2.0 as f64, e2.1 as f64);
+        let dzdx = ((z1 - z0) * e2y - (z2 - z0) * e1y) * ia;
+        let dzdy = ((z2 - z0) * e1x - (z1 - z0) * e2x) * ia;
+        (z0, dzdx, dzdy)
+    };
+    let w = [v[0].inv_w, v[1].inv_w, v[2].inv_w];
+    let affine = w[0] == w[1] && w[1] == w[2];
+    let wplane = Plane::new(w, e1, e2, inv_area);
+    let cplanes: Option<[Plane; 4]> = match flat {
+        Some(_) => None,
+        None => Some(std::array::from_fn(|c| {
+            let a = if affine {
+                [v[0].color[c], v[1].color[c], v[2].color[c]]
+            } else {
+                [v[0].color[c] * w[0], v[1].color[c] * w[1], v[2].color[c] * w[2]]
+            };
+            Plane::new(a, e1, e2, inv_area)
+        })),
+    };
+    let flat_rgba = flat.map(|c| rgba8(&c)).unwrap_or(0);
+
+    let width = fb.width as usize;
+    for py in y0..y1 {
+        let cy = py * ONE + HALF;
+        // Find the covered span [lo, hi) of this row.
+        let mut lo = x0;
+        let mut hi = x1;
+        for e in &edges {
+            let e_at_x0 = e.eval(x0 * ONE + HALF, cy);
+            let step = e.b * ONE;
+            if step == 0 {
+                if e_at_x0 < 0 {
+                    hi = lo;
+                }
+            } else if step > 0 {
+                if e_at_x0 < 0 {
+                    // first px with e_at_x0 + k*step >= 0
+                    let k = (-e_at_x0 + step - 1) / step;
+                    lo = lo.max(x0 + k);
+                }
+            } else {
+                let s = -step;
+                if e_at_x0 < 0 {
+                    hi = lo;
+                } else {
+                    let k = e_at_x0 / s; // last k with e - k*s >= 0
+                    hi = hi.min(x0 + k + 1);
+                }
+            }
+        }
+        if lo >= hi {
+            continue;
+        }
+        let fy = (py as f32 + 0.5) - oy;
+        let fx0 = (lo as f32 + 0.5) - ox;
+        let row = py as usize * width;
+        let mut z = zplane.0 + zplane.1 * fx0 as f64 + zplane.2 * fy as f64;
+        let dz = zplane.1;
+        let mut iw = wplane.at(fx0, fy);
+        let diw = wplane.dx;
+        let mut col = [0f32; 4];
+        let mut dcol = [0f32; 4];
+        if let Some(cp) = &cplanes {
+            for c in 0..4 {
+                col[c] = cp[c].at(fx0, fy);
+                dcol[c] = cp[c].dx;
+            }
+        }
+        for px in lo..hi {
+            let idx = row + px as usize;
+            let pass = match ops.depth_func {
+                None => true,
+                Some(func) => {
+                    let zv = fb.depth_value(z);
+                    let ok = func.test(zv, fb.depth[idx]);
+                    if ok && ops.depth_write {
+                        fb.depth[idx] = zv;
+                    }
+                    ok
+                }
+            };
+            if pass {
+                let rgba = if cplanes.is_some() {
+                    if affine {
+                        rgba8(&col)
+                    } else {
+                        let ww = 1.0 / iw;
+                        rgba8(&[col[0] * ww, col[1] * ww, col[2] * ww, col[3] * ww])
+                    }
+                } else {
+                    flat_rgba
+                };
+                ops.write_color(fb, idx, rgba);
+            }
+            z += dz;
+            iw += diw;
+            for c in 0..4 {
+                col[c] += dcol[c];
+            }
+        }
+    }
+}

@@ -1,0 +1,281 @@
+//! Vertex processing and primitive assembly (OpenGL 1.5 §2.6, §2.10–2.14):
+//! glBegin/glVertex/glEnd, the transform to clip coordinates, the split of
+//! each primitive type into points, lines and polygons, flat-shading's
+//! provoking vertex, clipping, the viewport transform, facing, culling and
+//! polygon mode; then the rasterizers.
+
+use crate::clip::ClipVertex;
+use crate::context::{Context, Derived, Immediate};
+use crate::error::GlError;
+use crate::framebuffer::Framebuffer;
+use crate::raster::{line, point, triangle, WinVertex};
+use crate::types::*;
+use glam::Vec4;
+
+impl Context {
+    /// glBegin.
+    pub fn begin(&mut self, mode: PrimitiveMode) {
+        if self.imm.is_some() {
+            self.record_error(GlError::InvalidOperation);
+            return;
+        }
+        self.derive();
+        self.imm = Some(Immediate { mode, verts: Vec::with_capacity(8), count: 0, first: None });
+    }
+
+    /// glEnd: finishes the primitive (closes line loops, draws polygons).
+    pub fn end(&mut self) {
+        let Some(mut imm) = self.imm.take() else {
+            self.record_error(GlError::InvalidOperation);
+            return;
+        };
+        match imm.mode {
+            PrimitiveMode::LineLoop => {
+                if let (Some(first), Some(last)) = (imm.first, imm.verts.last().copied()) {
+                    if imm.count >= 2 {
+                        self.line_prim(&last, &first);
+                    }
+                }
+            }
+            PrimitiveMode::Polygon => {
+                if imm.verts.len() >= 3 {
+                    let verts = std::mem::take(&mut imm.verts);
+                    self.polygon_prim(&verts, 0);
+                }
+            }
+            _ => {}
+        }
+    }
+
+    /// glVertex4f: transforms the vertex and assembles primitives. Outside
+    /// Begin/End it does nothing (the result is undefined by the spec).
+    pub fn vertex4f(&mut self, x: f32, y: f32, z: f32, w: f32) {
+        let Some(imm) = self.imm.as_mut() else { return };
+        let Some(d) = self.derived.as_ref() else { return };
+        let obj = Vec4::new(x, y, z, w);
+        let (eye, clip) = if d.need_eye {
+            let eye = d.modelview * obj;
+            (eye, self.st.transform.projection.top().mul_vec4(eye))
+        } else {
+            (Vec4::ZERO, d.mvp * obj)
+        };
+        let v = ClipVertex { clip, eye, color: self.st.current.color, edge: true };
+        imm.count += 1;
+        let n = imm.count;
+        match imm.mode {
+            PrimitiveMode::Points => self.point_prim(&v),
+            PrimitiveMode::Lines => {
+                if n % 2 == 0 {
+                    let a = imm.verts[0];
+                    imm.verts.clear();
+                    self.line_prim(&a, &v);
+                } else {
+                    imm.verts.clear();
+                    imm.verts.push(v);
+                }
+            }
+            PrimitiveMode::LineStrip | PrimitiveMode::LineLoop => {
+                if n == 1 {
+                    imm.first = Some(v);
+                    imm.verts.push(v);
+                } else {
+                    let a = imm.verts[0];
+                    imm.verts[0] = v;
+                    self.line_prim(&a, &v);
+                }
+            }
+            PrimitiveMode::Triangles => {
+                imm.verts.push(v);
+                if imm.verts.len() == 3 {
+                    let t = [imm.verts[0], imm.verts[1], imm.verts[2]];
+                    imm.verts.clear();
+                    self.polygon_prim(&t, 2);
+                }
+            }
+            PrimitiveMode::TriangleStrip => {
+                imm.verts.push(v);
+                if imm.verts.len() == 3 {
+                    let (a, b) = (imm.verts[0], imm.verts[1]);
+                    imm.verts.remove(0);
+                    // Odd triangles swap their first two vertices to keep the winding.
+                    let t = if n % 2 == 1 { [a, b, v] } else { [b, a, v] };
+                    self.polygon_prim(&t, 2);
+                }
+            }
+            PrimitiveMode::TriangleFan => {
+                if n == 1 {
+                    imm.first = Some(v);
+                } else if n == 2 {
+                    imm.verts.push(v);
+                } else {
+                    let f = imm.first.unwrap_or(v);
+                    let b = imm.verts[0];
+                    imm.verts[0] = v;
+                    self.polygon_prim(&[f, b, v], 2);
+                }
+            }
+            PrimitiveMode::Quads => {
+                imm.verts.push(v);
+                if imm.verts.len() == 4 {
+                    let q = [imm.verts[0], imm.verts[1], imm.verts[2], imm.verts[3]];
+                    imm.verts.clear();
+                    self.polygon_prim(&q, 3);
+                }
+            }
+            PrimitiveMode::QuadStrip => {
+                imm.verts.push(v);
+                if imm.verts.len() == 4 {
+                    let q = [imm.verts[0], imm.verts[1], imm.verts[3], imm.verts[2]];
+                    imm.verts.drain(0..2);
+                    self.polygon_prim(&q, 2);
+                }
+            }
+            PrimitiveMode::Polygon => imm.verts.push(v),
+        }
+    }
+
+    /// glVertex3f.
+    pub fn vertex3f(&mut self, x: f32, y: f32, z: f32) {
+        self.vertex4f(x, y, z, 1.0);
+    }
+
+    /// glVertex2f.
+    pub fn vertex2f(&mut self, x: f32, y: f32) {
+        self.vertex4f(x, y, 0.0, 1.0);
+    }
+
+    /// glRectf: a polygon (x1,y1) (x2,y1) (x2,y2) (x1,y2) at z = 0.
+    pub fn rect(&mut self, x1: f32, y1: f32, x2: f32, y2: f32) {
+        if !self.outside() {
+            return;
+        }
+        self.begin(PrimitiveMode::Polygon);
+        self.vertex2f(x1, y1);
+        self.vertex2f(x2, y1);
+        self.vertex2f(x2, y2);
+        self.vertex2f(x1, y2);
+        self.end();
+    }
+
+    fn flat(&self) -> bool {
+        self.st.raster.shade_model == ShadeModel::Flat
+    }
+
+    fn point_prim(&mut self, v: &ClipVertex) {
+        let Some(d) = self.derived.as_ref() else { return };
+        if d.planes.outcode(v) != 0 {
+            return;
+        }
+        let w = to_window(d, v);
+        point::draw(&mut self.fb, &d.ops, &w, self.st.raster.point_size);
+    }
+
+    fn line_prim(&mut self, a: &ClipVertex, b: &ClipVertex) {
+        let Some(d) = self.derived.as_ref() else { return };
+        let codes = (d.planes.outcode(a), d.planes.outcode(b));
+        if codes.0 & codes.1 != 0 {
+            return;
+        }
+        let flat = self.flat().then_some(b.color);
+        let (ca, cb) = if codes.0 | codes.1 == 0 {
+            (*a, *b)
+        } else {
+            match d.planes.clip_line(a, b, codes.0 | codes.1) {
+                Some(p) => p,
+                None => return,
+            }
+        };
+        let (wa, wb) = (to_window(d, &ca), to_window(d, &cb));
+        line::draw(&mut self.fb, &d.ops, &wa, &wb, self.st.raster.line_width, flat);
+    }
+
+    /// Clips, culls and rasterizes a polygon given by `verts` (a triangle, a quad or
+    /// a GL_POLYGON); `provoking` is the vertex whose colour flat shading uses.
+    fn polygon_prim(&mut self, verts: &[ClipVertex], provoking: usize) {
+        let Some(d) = self.derived.as_ref() else { return };
+        let flat = self.flat().then(|| verts[provoking].color);
+        let mut and = u32::MAX;
+        let mut or = 0;
+        for v in verts {
+            let c = d.planes.outcode(v);
+            and &= c;
+            or |= c;
+        }
+        if and != 0 {
+            return;
+        }
+        let clipped: &[ClipVertex] = if or == 0 {
+            verts
+        } else {
+            d.planes.clip_polygon(verts, or, &mut self.scratch);
+            if self.scratch.is_empty() {
+                return;
+            }
+            &self.scratch
+        };
+        let win: Vec<WinVertex> = clipped.iter().map(|v| to_window(d, v)).collect();
+        let edges: Vec<bool> = clipped.iter().map(|v| v.edge).collect();
+
+        // Facing from the signed area in window coordinates (§2.14.1).
+        let mut area = 0.0f64;
+        for i in 0..win.len() {
+            let (p, q) = (&win[i], &win[(i + 1) % win.len()]);
+            area += p.x as f64 * q.y as f64 - q.x as f64 * p.y as f64;
+        }
+        let r = &self.st.raster;
+        let ccw_front = r.front_face == FrontFace::Ccw;
+        let front = (area > 0.0) == ccw_front;
+        if r.cull_enabled {
+            let culled = match r.cull_face {
+                Face::Front => front,
+                Face::Back => !front,
+                Face::FrontAndBack => true,
+            };
+            if culled {
+                return;
+            }
+        }
+        let mode = if front { r.polygon_mode_front } else { r.polygon_mode_back };
+        let fb: &mut Framebuffer = &mut self.fb;
+        match mode {
+            PolygonMode::Fill => {
+                for i in 1..win.len() - 1 {
+                    triangle::draw(fb, &d.ops, [&win[0], &win[i], &win[i + 1]], flat);
+                }
+            }
+            PolygonMode::Line => {
+                let wl = r.line_width;
+                for i in 0..win.len() {
+                    if edges[i] {
+                        line::draw(fb, &d.ops, &win[i], &win[(i + 1) % win.len()], wl, flat);
+                    }
+                }
+            }
+            PolygonMode::Point => {
+                let ps = r.point_size;
+                for (i, w) in win.iter().enumerate() {
+                    if edges[i] {
+                        let mut p = *w;
+                        if let Some(c) = flat {
+                            p.color = c;
+                        }
+                        point::draw(fb, &d.ops, &p, ps);
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// Perspective division and the viewport transform (§2.11.1).
+#[inline]
+fn to_window(d: &Derived, v: &ClipVertex) -> WinVertex {
+    let inv_w = 1.0 / v.clip.w;
+    WinVertex {
+        x: v.clip.x * inv_w * d.vp_scale[0] + d.vp_offset[0],
+        y: v.clip.y * inv_w * d.vp_scale[1] + d.vp_offset[1],
+        z: v.clip.z * inv_w * d.vp_scale[2] + d.vp_offset[2],
+        inv_w,
+        color: v.color,
+    }
+}
