@@ -21,8 +21,10 @@ enum Call {
     Vertex([f32; 3]),
     Normal([f32; 3]),
     TexCoord([f32; 2]),
-    /// glMultMatrixd, or glMultMatrixf widened to double.
+    /// glMultMatrixd.
     Matrix([f64; 16]),
+    /// glMultMatrixf.
+    MatrixF([f32; 16]),
     Ortho([f64; 6]),
     Translate([f64; 3]),
     /// The quadric error callback.
@@ -37,7 +39,8 @@ impl fmt::Display for Call {
             Call::Vertex(v) => write!(f, "Vertex3f {:e} {:e} {:e}", v[0], v[1], v[2]),
             Call::Normal(v) => write!(f, "Normal3f {:e} {:e} {:e}", v[0], v[1], v[2]),
             Call::TexCoord(v) => write!(f, "TexCoord2f {:e} {:e}", v[0], v[1]),
-            Call::Matrix(m) => write!(f, "MultMatrix {m:?}"),
+            Call::Matrix(m) => write!(f, "MultMatrixd {m:?}"),
+            Call::MatrixF(m) => write!(f, "MultMatrixf {m:?}"),
             Call::Ortho(m) => write!(f, "Ortho {m:?}"),
             Call::Translate(m) => write!(f, "Translated {m:?}"),
             Call::Error(e) => write!(f, "error {e}"),
@@ -68,6 +71,9 @@ impl GlSink for Recorder {
     }
     fn mult_matrixd(&mut self, m: &[f64; 16]) {
         self.0.borrow_mut().push(Call::Matrix(*m));
+    }
+    fn mult_matrixf(&mut self, m: &[f32; 16]) {
+        self.0.borrow_mut().push(Call::MatrixF(*m));
     }
     fn ortho(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) {
         self.0.borrow_mut().push(Call::Ortho([l, r, b, t, n, f]));
@@ -100,10 +106,7 @@ fn parse_call(line: &str) -> Call {
         "Normal3f" => Call::Normal(f32s().try_into().unwrap()),
         "TexCoord2f" => Call::TexCoord(f32s().try_into().unwrap()),
         "MultMatrixd" => Call::Matrix(f64s().try_into().unwrap()),
-        "MultMatrixf" => {
-            let v: Vec<f64> = f32s().into_iter().map(f64::from).collect();
-            Call::Matrix(v.try_into().unwrap())
-        }
+        "MultMatrixf" => Call::MatrixF(f32s().try_into().unwrap()),
         "Ortho" => Call::Ortho(f64s().try_into().unwrap()),
         "Translated" => Call::Translate(f64s().try_into().unwrap()),
         "error" => Call::Error(args[0].parse().unwrap()),
@@ -148,6 +151,7 @@ fn calls_match(a: &Call, b: &Call) -> bool {
         (Vertex(x), Vertex(y)) | (Normal(x), Normal(y)) => close(&wide(x), &wide(y)),
         (TexCoord(x), TexCoord(y)) => close(&wide(x), &wide(y)),
         (Matrix(x), Matrix(y)) => close(x, y),
+        (MatrixF(x), MatrixF(y)) => close(&wide(x), &wide(y)),
         (Ortho(x), Ortho(y)) => close(x, y),
         (Translate(x), Translate(y)) => close(x, y),
         _ => a == b,

@@ -89,8 +89,8 @@ impl Quadric {
             }
             DrawStyle::Point => {
                 o.begin(GL_POINTS);
-                for i in 0..ns {
-                    o.normal(smooth_n[i].0, smooth_n[i].1, z_normal);
+                for (i, n) in smooth_n.iter().take(ns).enumerate() {
+                    o.normal(n.0, n.1, z_normal);
                     for j in 0..=nt {
                         o.tex(tex_s(i), tex_t(j));
                         vertex(&mut o, i, j);
@@ -106,8 +106,8 @@ impl Quadric {
                 }
                 ring(&mut o, 0);
                 ring(&mut o, nt);
-                for i in 0..ns {
-                    o.normal(smooth_n[i].0, smooth_n[i].1, 0.0);
+                for (i, n) in smooth_n.iter().take(ns).enumerate() {
+                    o.normal(n.0, n.1, 0.0);
                     o.begin(GL_LINE_STRIP);
                     for j in 0..=nt {
                         o.tex(tex_s(i), tex_t(j));

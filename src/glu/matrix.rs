@@ -5,7 +5,7 @@
 //! The arithmetic follows what Mesa's GLU is measured to produce:
 //! `gluPerspective` works in double precision and skips the multiply for a
 //! degenerate frustum; `gluLookAt` works in single precision and issues a
-//! `glMultMatrixf`-equivalent rotation followed by `glTranslated(-eye)`.
+//! `glMultMatrixf` rotation followed by `glTranslated(-eye)`.
 
 use super::{GlSink, GL_FALSE, GL_TRUE};
 
@@ -109,7 +109,7 @@ pub fn look_at_rotation(eye: [f64; 3], center: [f64; 3], up: [f64; 3]) -> [f32; 
 /// `gluLookAt`: a rotation, then `translated(-eye)`.
 pub fn look_at<S: GlSink + ?Sized>(gl: &mut S, eye: [f64; 3], center: [f64; 3], up: [f64; 3]) {
     let r = look_at_rotation(eye, center, up);
-    gl.mult_matrixd(&r.map(f64::from));
+    gl.mult_matrixf(&r);
     gl.translated(-eye[0], -eye[1], -eye[2]);
 }
 
@@ -156,13 +156,12 @@ pub fn invert(m: &[f64; 16]) -> Option<[f64; 16]> {
         for v in a[col].iter_mut() {
             *v /= p;
         }
-        for r in 0..4 {
-            if r != col {
-                let f = a[r][col];
-                if f != 0.0 {
-                    for c in 0..8 {
-                        a[r][c] -= f * a[col][c];
-                    }
+        let pivot_row = a[col];
+        for (r, row) in a.iter_mut().enumerate() {
+            let f = row[col];
+            if r != col && f != 0.0 {
+                for (v, p) in row.iter_mut().zip(pivot_row) {
+                    *v -= f * p;
                 }
             }
         }

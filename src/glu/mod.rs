@@ -39,6 +39,11 @@ pub trait GlSink {
     fn tex_coord2f(&mut self, s: f32, t: f32);
     /// `glMultMatrixd`: `m` is column-major.
     fn mult_matrixd(&mut self, m: &[f64; 16]);
+    /// `glMultMatrixf` (`gluLookAt` uses it, as Mesa's GLU does). The
+    /// default widens to double and calls [`GlSink::mult_matrixd`].
+    fn mult_matrixf(&mut self, m: &[f32; 16]) {
+        self.mult_matrixd(&m.map(f64::from));
+    }
     /// `glOrtho`. The default multiplies by the matrix the GL spec gives;
     /// a context with its own `glOrtho` should forward to it.
     fn ortho(&mut self, left: f64, right: f64, bottom: f64, top: f64, near: f64, far: f64) {
