@@ -272,6 +272,12 @@ fn partial_disk_matches_mesa() {
     quadric_family("partialdisk");
 }
 
+/// Slices and stacks above Mesa's cap of 239; loops are not capped.
+#[test]
+fn division_caps_match_mesa() {
+    quadric_family("clamp");
+}
+
 #[test]
 fn matrices_match_mesa() {
     let mut stats = Stats::default();

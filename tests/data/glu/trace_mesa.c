@@ -3,8 +3,8 @@
  * Links against Mesa's libGLU and defines every gl* function libGLU imports,
  * so that the executable's definitions interpose and each call GLU makes is
  * logged to stdout (no GL context is needed). Run with one argument naming a
- * family of cases: sphere, cylinder, disk, partialdisk, matrix, project,
- * errors, strings. See regen.sh.
+ * family of cases: sphere, cylinder, disk, partialdisk, clamp, matrix,
+ * project, errors, strings. See regen.sh.
  *
  * Line format: a "case ..." header naming the call and its parameters, then
  * one line per GL call (name followed by its arguments), and "error N" for
@@ -170,6 +170,31 @@ static void pdisk_cases(void) {
     for (size_t i = 0; i < sizeof edge / sizeof *edge; i++) run_states("partialdisk", edge[i], 6, draw_pdisk, 0);
 }
 
+/* Slice/stack caps: Mesa limits slices and stacks (not loops) to 239.
+ * POINT style without normals keeps these traces short. */
+static void run_points(const char *name, const double *p, int np, draw_fn draw) {
+    GLUquadric *q = gluNewQuadric();
+    gluQuadricCallback(q, GLU_ERROR, (void (GLAPIENTRY *)(void))on_error);
+    gluQuadricDrawStyle(q, GLU_POINT);
+    gluQuadricNormals(q, GLU_NONE);
+    printf("case %s %u %u %u %d", name, GLU_POINT, GLU_NONE, GLU_OUTSIDE, 0);
+    for (int i = 0; i < np; i++) printf(" " D, p[i]);
+    printf("\n");
+    draw(q, p);
+    gluDeleteQuadric(q);
+}
+
+static void clamp_cases(void) {
+    static const double sph[][3] = { {1, 300, 1}, {1, 2, 300}, {1, 239, 1}, {1, 240, 1} };
+    static const double cyl[][5] = { {1, 0.5, 2, 300, 1}, {1, 1, 1, 2, 300} };
+    static const double dsk[][4] = { {0, 1, 300, 1}, {0.5, 1, 3, 300} };
+    static const double pd[][6] = { {0, 1, 300, 1, 10, 100} };
+    for (size_t i = 0; i < sizeof sph / sizeof *sph; i++) run_points("sphere", sph[i], 3, draw_sphere);
+    for (size_t i = 0; i < sizeof cyl / sizeof *cyl; i++) run_points("cylinder", cyl[i], 5, draw_cylinder);
+    for (size_t i = 0; i < sizeof dsk / sizeof *dsk; i++) run_points("disk", dsk[i], 4, draw_disk);
+    for (size_t i = 0; i < sizeof pd / sizeof *pd; i++) run_points("partialdisk", pd[i], 6, draw_pdisk);
+}
+
 /* ---- matrix helpers ---- */
 static void matrix_cases(void) {
     static const double persp[][4] = { {45, 1, 0.1, 100}, {60, 1.333, 1, 10}, {90, 0.5, 2, 3},
@@ -309,6 +334,7 @@ int main(int argc, char **argv) {
     else if (!strcmp(f, "cylinder")) cylinder_cases();
     else if (!strcmp(f, "disk")) disk_cases();
     else if (!strcmp(f, "partialdisk")) pdisk_cases();
+    else if (!strcmp(f, "clamp")) clamp_cases();
     else if (!strcmp(f, "matrix")) matrix_cases();
     else if (!strcmp(f, "project")) project_cases();
     else if (!strcmp(f, "errors")) error_cases();
