@@ -63,6 +63,7 @@ pub struct Context {
     pub(crate) derived: Option<Derived>,
     /// Scratch space for clipping.
     pub(crate) scratch: Vec<ClipVertex>,
+    pub(crate) pixel_store: crate::pixels::PixelStore,
 }
 
 impl Context {
@@ -81,6 +82,7 @@ impl Context {
             imm: None,
             derived: None,
             scratch: Vec::new(),
+            pixel_store: Default::default(),
         }
     }
 

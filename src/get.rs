@@ -178,7 +178,7 @@ impl Context {
             c if (GL_CLIP_PLANE0..GL_CLIP_PLANE0 + MAX_CLIP_PLANES as u32).contains(&c) => {
                 Values::bool(&[t.clip_enabled & (1 << (c - GL_CLIP_PLANE0)) != 0])
             }
-            _ => return None,
+            p => return self.pixel_store_value(p).map(|v| Values::int(&[v as i64])),
         })
     }
 

@@ -14,6 +14,8 @@ pub mod error;
 pub mod framebuffer;
 pub mod get;
 pub mod glu;
+#[allow(missing_docs)]
+pub mod pixels;
 pub mod raster;
 #[allow(missing_docs)]
 pub mod state;

@@ -479,3 +479,29 @@ pub extern "C" fn glGetString(name: GLenum) -> *const u8 {
     }
 }
 
+
+/// glPixelStorei.
+#[no_mangle]
+pub extern "C" fn glPixelStorei(pname: GLenum, param: GLint) {
+    gl(|c| c.pixel_store(pname, param));
+}
+/// glPixelStoref.
+#[no_mangle]
+pub extern "C" fn glPixelStoref(pname: GLenum, param: GLfloat) {
+    gl(|c| c.pixel_store(pname, param.round() as i32));
+}
+
+/// glReadPixels: the caller's OSMesa buffer is updated too.
+#[no_mangle]
+pub unsafe extern "C" fn glReadPixels(x: GLint, y: GLint, w: GLsizei, h: GLsizei, format: GLenum, ty: GLenum, data: *mut libc::c_void) {
+    let Some(Some(l)) = with_current(|c| c.read_pixels_layout(w, h, format, ty)) else { return };
+    super::osmesa::flush_current();
+    if data.is_null() || l.span == 0 {
+        return;
+    }
+    let len = l.start + l.span;
+    // SAFETY: the caller provides a buffer large enough for the requested image
+    // under the current pack modes, which is exactly `len` bytes.
+    let out = unsafe { std::slice::from_raw_parts_mut(data as *mut u8, len) };
+    gl(|c| c.read_pixels(x, y, w, h, format, ty, out));
+}
