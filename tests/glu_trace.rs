@@ -436,3 +436,112 @@ fn strings_match_mesa() {
     }
     assert!(checked > 40);
 }
+
+/// The C entry points, called directly: NULL safety, error callback
+/// delivery without a context, string pointers, and a sphere drawn on an
+/// OSMesa context.
+mod c_abi {
+    #![allow(unsafe_code)]
+    use std::ffi::{c_uint, CStr};
+    use std::sync::Mutex;
+    use swgl::capi::glu::*;
+    use swgl::glu;
+
+    /// Errors seen by `record`, in order (the callback is a plain C fn).
+    static SEEN: Mutex<Vec<u32>> = Mutex::new(Vec::new());
+
+    extern "C" fn record(e: c_uint) {
+        SEEN.lock().unwrap().push(e);
+    }
+
+    fn as_glu_fn(f: extern "C" fn(c_uint)) -> GLUfuncptr {
+        // SAFETY: C passes GLU callbacks cast to `void (*)(void)`; this is that
+        // cast, undone by gluQuadricCallback before the call.
+        Some(unsafe { std::mem::transmute::<extern "C" fn(c_uint), unsafe extern "C" fn()>(f) })
+    }
+
+    #[test]
+    fn quadric_errors_reach_the_c_callback() {
+        SEEN.lock().unwrap().clear();
+        let q = gluNewQuadric();
+        assert!(!q.is_null());
+        // SAFETY: `q` is a live quadric from gluNewQuadric; NULL is allowed.
+        unsafe {
+            gluQuadricCallback(q, glu::GLU_ERROR, as_glu_fn(record));
+            gluQuadricDrawStyle(q, 12345);
+            gluQuadricNormals(q, glu::GLU_FLAT);
+            gluQuadricOrientation(q, 0);
+            gluQuadricCallback(q, 7, None);
+            gluSphere(q, -1.0, 8, 4);
+            gluCylinder(q, 1.0, 1.0, 1.0, 1, 1);
+            gluDisk(q, 2.0, 1.0, 8, 1);
+            gluPartialDisk(q, 0.0, 1.0, 8, 0, 0.0, 90.0);
+            gluSphere(q, 1.0, 8, 4);
+            gluQuadricCallback(q, glu::GLU_ERROR, None);
+            gluSphere(q, -1.0, 8, 4);
+            gluDeleteQuadric(q);
+            // NULL handles are ignored.
+            gluSphere(std::ptr::null_mut(), 1.0, 8, 4);
+            gluQuadricDrawStyle(std::ptr::null_mut(), glu::GLU_LINE);
+            gluQuadricCallback(std::ptr::null_mut(), glu::GLU_ERROR, as_glu_fn(record));
+            gluDeleteQuadric(std::ptr::null_mut());
+        }
+        let e = (glu::GLU_INVALID_ENUM, glu::GLU_INVALID_VALUE);
+        assert_eq!(*SEEN.lock().unwrap(), vec![e.0, e.0, e.0, e.1, e.1, e.1, e.1]);
+    }
+
+    #[test]
+    fn strings_and_projection() {
+        let s = gluErrorString(0x0501);
+        assert!(!s.is_null());
+        // SAFETY: gluErrorString returned a static NUL-terminated string.
+        assert_eq!(unsafe { CStr::from_ptr(s.cast()) }.to_bytes(), b"invalid value");
+        assert!(gluErrorString(42).is_null());
+        assert!(gluGetString(0).is_null());
+        // SAFETY: static NUL-terminated string.
+        assert_eq!(unsafe { CStr::from_ptr(gluGetString(glu::GLU_VERSION).cast()) }.to_bytes(), b"1.3");
+        // SAFETY: NUL-terminated literals, or NULL.
+        unsafe {
+            assert_eq!(gluCheckExtension(c"GL_B".as_ptr().cast(), c"GL_A GL_B".as_ptr().cast()), 1);
+            assert_eq!(gluCheckExtension(std::ptr::null(), c"GL_A".as_ptr().cast()), 0);
+            assert_eq!(gluCheckExtension(c"GL_A".as_ptr().cast(), std::ptr::null()), 0);
+        }
+        let m = glu::matrix::IDENTITY;
+        let vp = [0, 0, 100, 50];
+        let (mut x, mut y, mut z) = (0.0, 0.0, 0.0);
+        // SAFETY: valid arrays and outputs, or NULL.
+        unsafe {
+            assert_eq!(gluProject(0.5, 0.0, 0.0, m.as_ptr(), m.as_ptr(), vp.as_ptr(), &mut x, &mut y, &mut z), 1);
+            assert_eq!((x, y, z), (75.0, 25.0, 0.5));
+            assert_eq!(gluUnProject(75.0, 25.0, 0.5, m.as_ptr(), m.as_ptr(), vp.as_ptr(), &mut x, &mut y, &mut z), 1);
+            assert_eq!((x, y, z), (0.5, 0.0, 0.0));
+            let null = std::ptr::null_mut();
+            assert_eq!(gluProject(0.0, 0.0, 0.0, std::ptr::null(), m.as_ptr(), vp.as_ptr(), &mut x, &mut y, &mut z), 0);
+            assert_eq!(gluUnProject(0.0, 0.0, 0.0, m.as_ptr(), m.as_ptr(), vp.as_ptr(), null, &mut y, &mut z), 0);
+        }
+    }
+
+    #[test]
+    fn sphere_draws_on_a_context() {
+        use swgl::capi::osmesa::*;
+        const OSMESA_RGBA: u32 = 0x1908;
+        const GL_UNSIGNED_BYTE: u32 = 0x1401;
+        let (w, h) = (32usize, 32usize);
+        let mut buf = vec![0u8; w * h * 4];
+        let ctx = OSMesaCreateContext(OSMESA_RGBA, std::ptr::null_mut());
+        assert!(!ctx.is_null());
+        assert_eq!(OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, w as i32, h as i32), 1);
+        let q = gluNewQuadric();
+        // SAFETY: `q` is a live quadric.
+        unsafe {
+            gluSphere(q, 0.5, 12, 6);
+            gluDeleteQuadric(q);
+        }
+        swgl::capi::gl::glFinish();
+        assert_eq!(OSMesaMakeCurrent(std::ptr::null_mut(), std::ptr::null_mut(), 0, 0, 0), 1);
+        OSMesaDestroyContext(ctx);
+        let at = |x: usize, y: usize| &buf[(y * w + x) * 4..(y * w + x) * 4 + 4];
+        assert_eq!(at(16, 16), [255, 255, 255, 255], "centre covered by the sphere");
+        assert_eq!(at(1, 1), [0, 0, 0, 0], "corner outside it");
+    }
+}
