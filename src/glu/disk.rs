@@ -33,7 +33,7 @@ impl Quadric {
             return self.error(GLU_INVALID_VALUE);
         }
         let (mut start, mut sweep) = (start, sweep);
-        if !(-360.0..=360.0).contains(&sweep) {
+        if sweep < -360.0 || sweep > 360.0 {
             sweep = 360.0;
         }
         if sweep < 0.0 {

@@ -227,6 +227,29 @@ pub fn unproject(
 mod tests {
     use super::*;
 
+    /// Values printed by Mesa's GLU through an interposed glMultMatrix*.
+    #[test]
+    fn matrices_equal_mesa_values() {
+        let m = perspective_matrix(45.0, 1.0, 0.1, 100.0).unwrap();
+        assert_eq!(m[0], 2.4142135623730949);
+        assert_eq!(m[5], 2.4142135623730949);
+        assert_eq!(m[10], -1.002002002002002);
+        assert_eq!(m[11], -1.0);
+        assert_eq!(m[14], -0.20020020020020018);
+        assert_eq!(m[15], 0.0);
+        assert!(perspective_matrix(45.0, 1.0, 1.0, 1.0).is_none());
+        assert!(perspective_matrix(0.0, 1.0, 1.0, 2.0).is_none());
+        assert!(perspective_matrix(45.0, 0.0, 1.0, 2.0).is_none());
+        let r = look_at_rotation([1.0, 2.0, 3.0], [4.0, 5.0, 6.0], [0.0, 0.0, 1.0]);
+        let mesa: [f32; 16] = [
+            0.707106769, -0.408248305, -0.577350318, 0.0, -0.707106769, -0.408248305, -0.577350318,
+            0.0, 0.0, 0.816496611, -0.577350318, 0.0, 0.0, 0.0, 0.0, 1.0,
+        ];
+        assert_eq!(r, mesa);
+        let o = ortho_matrix(0.0, 640.0, 0.0, 480.0, -1.0, 1.0).unwrap();
+        assert_eq!((o[0], o[5], o[10], o[12], o[13], o[14]), (2.0 / 640.0, 2.0 / 480.0, -1.0, -1.0, -1.0, 0.0));
+    }
+
     #[test]
     fn invert_round_trip() {
         let m = [
