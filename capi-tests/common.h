@@ -201,8 +201,11 @@ static void finish_frame(void)
 /* End the test: destroy the context, close the log. Returns the exit code. */
 static int test_finish(void)
 {
-    if (g_ctx)
+    /* Mesa 22's OSMesaDestroyContext crashes with unflushed rendering. */
+    if (g_ctx) {
+        glFinish();
         OSMesaDestroyContext(g_ctx);
+    }
     g_ctx = NULL;
     free(g_buf);
     g_buf = NULL;
