@@ -119,7 +119,7 @@ impl Context {
                 if imm.verts.len() == 4 {
                     let q = [imm.verts[0], imm.verts[1], imm.verts[2], imm.verts[3]];
                     imm.verts.clear();
-                    self.polygon_prim(&q, 3);
+                    self.quad_prim(&q, 3);
                 }
             }
             PrimitiveMode::QuadStrip => {
@@ -127,7 +127,7 @@ impl Context {
                 if imm.verts.len() == 4 {
                     let q = [imm.verts[0], imm.verts[1], imm.verts[3], imm.verts[2]];
                     imm.verts.drain(0..2);
-                    self.polygon_prim(&q, 2);
+                    self.quad_prim(&q, 2);
                 }
             }
             PrimitiveMode::Polygon => imm.verts.push(v),
@@ -189,11 +189,34 @@ impl Context {
         line::draw(&mut self.fb, &d.ops, &wa, &wb, self.st.raster.line_width, flat);
     }
 
-    /// Clips, culls and rasterizes a polygon given by `verts` (a triangle, a quad or
-    /// a GL_POLYGON); `provoking` is the vertex whose colour flat shading uses.
+    /// Edge flags of a triangle cut from a larger polygon: `ea`, `eb`, `ec` say
+    /// whether the edges starting at a, b, c lie on the polygon's outline, so
+    /// polygon mode GL_LINE draws only the outline.
+    fn sub_triangle(a: &ClipVertex, b: &ClipVertex, c: &ClipVertex, ea: bool, eb: bool, ec: bool) -> [ClipVertex; 3] {
+        [ClipVertex { edge: a.edge && ea, ..*a }, ClipVertex { edge: b.edge && eb, ..*b }, ClipVertex { edge: c.edge && ec, ..*c }]
+    }
+
+    /// A quad, split before clipping as Mesa does: (0, 1, 3) and (1, 2, 3).
+    fn quad_prim(&mut self, v: &[ClipVertex; 4], provoking: usize) {
+        let flat = self.flat().then(|| v[provoking].color);
+        self.triangle_prim(&Self::sub_triangle(&v[0], &v[1], &v[3], true, false, true), flat);
+        self.triangle_prim(&Self::sub_triangle(&v[1], &v[2], &v[3], true, true, false), flat);
+    }
+
+    /// A triangle or a GL_POLYGON, split before clipping into a fan around
+    /// vertex 0. `provoking` is the vertex whose colour flat shading uses.
     fn polygon_prim(&mut self, verts: &[ClipVertex], provoking: usize) {
-        let Some(d) = self.derived.as_ref() else { return };
         let flat = self.flat().then(|| verts[provoking].color);
+        let n = verts.len();
+        for i in 1..n - 1 {
+            let t = Self::sub_triangle(&verts[0], &verts[i], &verts[i + 1], i == 1, true, i + 1 == n - 1);
+            self.triangle_prim(&t, flat);
+        }
+    }
+
+    /// Clips, culls and rasterizes one triangle; `flat` is the flat-shading colour.
+    fn triangle_prim(&mut self, verts: &[ClipVertex; 3], flat: Option<[f32; 4]>) {
+        let Some(d) = self.derived.as_ref() else { return };
         let mut and = u32::MAX;
         let mut or = 0;
         for v in verts {
@@ -205,7 +228,7 @@ impl Context {
             return;
         }
         let clipped: &[ClipVertex] = if or == 0 {
-            verts
+            verts.as_slice()
         } else {
             d.planes.clip_polygon(verts, or, &mut self.scratch);
             if self.scratch.is_empty() {

@@ -55,8 +55,8 @@ pub fn draw(fb: &mut Framebuffer, ops: &FragmentOps, a: &WinVertex, b: &WinVerte
             let cm = i as f32 + 0.5;
             let t = (cm - am) / dm;
             let n = an + (cm - am) * slope;
-            let row = n.floor() as i64;
-            let n0 = row - (w - 1) / 2;
+            // The w fragments whose centres lie within w/2 of the line on the minor axis.
+            let n0 = (n - w as f32 * 0.5 - 0.5).ceil() as i64;
             // Perspective-correct parameter for attributes.
             let iw = a.inv_w + (b.inv_w - a.inv_w) * t;
             let tp = if iw != 0.0 { t * b.inv_w / iw } else { t };
