@@ -171,6 +171,13 @@ impl Context {
                 Values::int(&[self.fb.accum_bits as i64])
             }
             GL_INDEX_BITS => Values::int(&[0]),
+            // Limits of stacks and tables that later features fill; programs size their data by them.
+            GL_MAX_ATTRIB_STACK_DEPTH | GL_MAX_CLIENT_ATTRIB_STACK_DEPTH => Values::int(&[16]),
+            GL_MAX_NAME_STACK_DEPTH | GL_MAX_LIST_NESTING => Values::int(&[64]),
+            GL_MAX_LIGHTS => Values::int(&[8]),
+            GL_MAX_TEXTURE_SIZE => Values::int(&[2048]),
+            GL_MAX_EVAL_ORDER => Values::int(&[30]),
+            GL_MAX_PIXEL_MAP_TABLE => Values::int(&[256]),
             GL_RGBA_MODE => Values::bool(&[true]),
             GL_INDEX_MODE | GL_DOUBLEBUFFER | GL_STEREO => Values::bool(&[false]),
             GL_AUX_BUFFERS => Values::int(&[0]),

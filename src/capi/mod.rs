@@ -8,6 +8,7 @@
 pub mod gl;
 pub mod glu;
 pub mod osmesa;
+pub mod pending;
 
 use crate::Context;
 use std::cell::Cell;
