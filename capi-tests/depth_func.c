@@ -26,11 +26,11 @@ int main(int argc, char **argv)
         quad_z(x, y, x + 21.4f, y + 21.4f, 0.5f);
         glDepthFunc(funcs[i]);
         glColor3f(1, 0, 0);
-        quad_z(x + 0.2f, y + 3.3f, x + 7.1f, y + 18.2f, 0.25f);
+        quad_z(x + 0.4f, y + 3.3f, x + 7.1f, y + 18.1f, 0.25f);
         glColor3f(0, 1, 0);
-        quad_z(x + 7.1f, y + 3.3f, x + 14.3f, y + 18.2f, 0.5f);
+        quad_z(x + 7.1f, y + 3.3f, x + 14.3f, y + 18.1f, 0.5f);
         glColor3f(1, 1, 0);
-        quad_z(x + 14.3f, y + 3.3f, x + 21.2f, y + 18.2f, 0.75f);
+        quad_z(x + 14.3f, y + 3.3f, x + 21.1f, y + 18.1f, 0.75f);
     }
     {
         GLint f = 0;

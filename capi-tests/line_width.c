@@ -3,15 +3,16 @@
  * wide line strip. Invalid widths are GL_INVALID_VALUE. */
 #include "common.h"
 
+/* One colour per line: how a colour gradient spreads across the width
+ * of a wide line is left open by the spec (and differs within Mesa). */
 static void fan(float cx, float cy)
 {
     int i;
     glBegin(GL_LINES);
     for (i = 0; i < 8; i++) {
         float a = 0.19f + i * 0.785f;
-        glColor3f(1.0f, 0.2f + 0.1f * i, 0.0f);
+        glColor3f((i & 1) ? 1.0f : 0.2f, (i & 2) ? 1.0f : 0.2f, (i & 4) ? 1.0f : 0.2f);
         glVertex2f(cx + 3.1f * cosf(a), cy + 3.1f * sinf(a));
-        glColor3f(0.0f, 0.2f + 0.1f * i, 1.0f);
         glVertex2f(cx + 13.3f * cosf(a), cy + 13.3f * sinf(a));
     }
     glEnd();

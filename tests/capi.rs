@@ -7,6 +7,8 @@
 //!   against the system Mesa (`-lOSMesa -lGLU`, system headers) and runs them
 //!   with that `GALLIUM_DRIVER`: this calibrates the comparison metric.
 //! * `SWGL_CAPI_ONLY=name1,name2` runs only these tests.
+//! * `SWGL_CAPI_VERBOSE=1` prints the image statistics of every test (use
+//!   with `-- --nocapture`).
 //!
 //! Every test is run, every failure is reported, then the test fails. For a
 //! failing image, `expected`, `actual` and `diff` PNGs are written under
@@ -212,6 +214,14 @@ fn log_lines_match(e: &str, a: &str) -> bool {
         })
 }
 
+/// Tests a Mesa driver itself gets wrong, so they cannot calibrate the
+/// metric: (driver, test, reason). Skipped in that mode only.
+const KNOWN_MESA_BUGS: &[(&str, &str, &str)] = &[(
+    "llvmpipe",
+    "osmesa_formats_rgb",
+    "Mesa 22.3 llvmpipe renders garbage into 3-byte-per-pixel OSMESA_RGB buffers",
+)];
+
 /// Which implementation the programs are built against.
 #[derive(Clone, Debug)]
 enum Against {
@@ -333,8 +343,19 @@ fn run_with_timeout(mut cmd: Command, limit: Duration) -> Result<String, String>
     }
 }
 
-/// Compiles, runs and checks one test; returns the failure messages.
-fn run_one(name: &str, against: &Against, out_root: &Path) -> Vec<String> {
+fn verbose() -> bool {
+    std::env::var("SWGL_CAPI_VERBOSE").is_ok_and(|v| !v.is_empty() && v != "0")
+}
+
+/// Compiles, runs and checks one test; returns the failure messages and,
+/// if an image was compared, a line of statistics.
+fn run_one(name: &str, against: &Against, out_root: &Path) -> (Vec<String>, Option<String>) {
+    let mut stats = None;
+    let failures = run_one_inner(name, against, out_root, &mut stats);
+    (failures, stats)
+}
+
+fn run_one_inner(name: &str, against: &Against, out_root: &Path, stats: &mut Option<String>) -> Vec<String> {
     let root = manifest_dir();
     let work = out_root.join("build").join(name);
     let _ = std::fs::remove_dir_all(&work);
@@ -397,13 +418,20 @@ fn run_one(name: &str, against: &Against, out_root: &Path) -> Vec<String> {
                     ));
                 } else {
                     let cmp = compare_images(&expected, &actual);
-                    if !cmp.passes() {
+                    *stats = Some(format!(
+                        "{name}: {} bad, {} off, max diff {}, {}x{}",
+                        cmp.bad, cmp.off, cmp.max_diff, expected.width, expected.height
+                    ));
+                    if !cmp.passes() || (cmp.bad > 0 && verbose()) {
                         let e = out_root.join(format!("{name}.expected.png"));
                         let a = out_root.join(format!("{name}.actual.png"));
                         let d = out_root.join(format!("{name}.diff.png"));
                         expected.save_png(&e);
                         actual.save_png(&a);
                         cmp.diff_image.save_png(&d);
+                        if cmp.passes() {
+                            eprintln!("{name}: passes with {} bad pixels; see {}", cmp.bad, d.display());
+                        } else {
                         failures.push(format!(
                             "image differs: {} bad pixels (limit {MAX_BAD_PIXELS}), {} off by more \
                              than {TOLERANCE}, max channel diff {}\n    expected: {}\n    actual:   {}\n    diff:     {}",
@@ -414,6 +442,7 @@ fn run_one(name: &str, against: &Against, out_root: &Path) -> Vec<String> {
                             a.display(),
                             d.display()
                         ));
+                        }
                     }
                 }
             }
@@ -448,6 +477,19 @@ fn capi_tests_match_mesa_references() {
         .join(against.name());
     std::fs::create_dir_all(&out_root).expect("create target/capi-out");
 
+    let mut names = names;
+    if let Against::Mesa { driver } = &against {
+        names.retain(|n| {
+            match KNOWN_MESA_BUGS.iter().find(|(d, t, _)| d == driver && t == n) {
+                Some((_, _, why)) => {
+                    eprintln!("SKIP {n} against {driver}: {why}");
+                    false
+                }
+                None => true,
+            }
+        });
+    }
+    let verbose = verbose();
     let next = AtomicUsize::new(0);
     let results: Mutex<Vec<(String, Vec<String>)>> = Mutex::new(Vec::new());
     std::thread::scope(|s| {
@@ -455,7 +497,10 @@ fn capi_tests_match_mesa_references() {
             s.spawn(|| loop {
                 let i = next.fetch_add(1, Ordering::SeqCst);
                 let Some(name) = names.get(i) else { break };
-                let failures = run_one(name, &against, &out_root);
+                let (failures, stats) = run_one(name, &against, &out_root);
+                if let (true, Some(line)) = (verbose, stats) {
+                    eprintln!("{line}");
+                }
                 if let Ok(mut r) = results.lock() {
                     r.push((name.clone(), failures));
                 }
