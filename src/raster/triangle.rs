@@ -5,6 +5,7 @@
 //! interpolated perspective-correctly, depth linearly in window space.
 
 use super::{rgba8, FragmentOps, WinVertex};
+use crate::types::CompareFunc;
 use crate::framebuffer::Framebuffer;
 
 /// Sub-pixel bits of the fixed-point vertex positions.
@@ -138,6 +139,8 @@ pub fn draw(fb: &mut Framebuffer, ops: &FragmentOps, v: [&WinVertex; 3], flat: O
     let flat_rgba = flat.map(|c| rgba8(&c)).unwrap_or(0);
 
     let width = fb.width as usize;
+    let fb_max = fb.depth_max;
+    let zscale = fb_max as f64;
     for py in y0..y1 {
         let cy = py * ONE + HALF;
         // Find the covered span [lo, hi) of this row.
@@ -172,49 +175,95 @@ pub fn draw(fb: &mut Framebuffer, ops: &FragmentOps, v: [&WinVertex; 3], flat: O
         let fy = (py as f32 + 0.5) - oy;
         let fx0 = (lo as f32 + 0.5) - ox;
         let row = py as usize * width;
-        let mut z = zplane.0 + zplane.1 * fx0 as f64 + zplane.2 * fy as f64;
-        let dz = zplane.1;
-        let mut iw = wplane.at(fx0, fy);
-        let diw = wplane.dx;
-        let mut col = [0f32; 4];
-        let mut dcol = [0f32; 4];
+        let range = row + lo as usize..row + hi as usize;
+        let z = (zplane.0 + zplane.1 * fx0 as f64 + zplane.2 * fy as f64) * zscale;
+        let mut s = Span {
+            z,
+            dz: zplane.1 * zscale,
+            iw: wplane.at(fx0, fy),
+            diw: wplane.dx,
+            col: [0.0; 4],
+            dcol: [0.0; 4],
+            flat: flat_rgba,
+        };
         if let Some(cp) = &cplanes {
             for c in 0..4 {
-                col[c] = cp[c].at(fx0, fy);
-                dcol[c] = cp[c].dx;
+                s.col[c] = cp[c].at(fx0, fy) * 255.0;
+                s.dcol[c] = cp[c].dx * 255.0;
             }
         }
-        for px in lo..hi {
-            let idx = row + px as usize;
-            let pass = match ops.depth_func {
-                None => true,
-                Some(func) => {
-                    let zv = fb.depth_value(z);
-                    let ok = func.test(zv, fb.depth[idx]);
-                    if ok && ops.depth_write {
-                        fb.depth[idx] = zv;
-                    }
-                    ok
-                }
+        let color = &mut fb.color[range.clone()];
+        let depth: &mut [u32] = if ops.depth_func.is_some() { &mut fb.depth[range] } else { &mut [] };
+        match (ops.depth_func, cplanes.is_some(), affine) {
+            (None, false, _) => span::<false, false, false>(color, depth, ops, fb_max, s),
+            (None, true, true) => span::<false, true, false>(color, depth, ops, fb_max, s),
+            (None, true, false) => span::<false, true, true>(color, depth, ops, fb_max, s),
+            (Some(_), false, _) => span::<true, false, false>(color, depth, ops, fb_max, s),
+            (Some(_), true, true) => span::<true, true, false>(color, depth, ops, fb_max, s),
+            (Some(_), true, false) => span::<true, true, true>(color, depth, ops, fb_max, s),
+        }
+    }
+}
+
+/// Interpolants at the start of a span and their steps along x.
+#[derive(Clone, Copy)]
+struct Span {
+    /// Depth in depth-buffer units.
+    z: f64,
+    dz: f64,
+    /// 1/w.
+    iw: f32,
+    diw: f32,
+    /// Colour scaled to [0, 255] (divided by w when perspective-correct).
+    col: [f32; 4],
+    dcol: [f32; 4],
+    /// The packed colour of flat shading.
+    flat: u32,
+}
+
+/// Shades one span: depth test, colour, masked write. `DEPTH`: a depth test
+/// runs; `SMOOTH`: colours are interpolated; `PERSP`: divided by interpolated 1/w.
+#[inline(always)]
+fn span<const DEPTH: bool, const SMOOTH: bool, const PERSP: bool>(
+    color: &mut [u32],
+    depth: &mut [u32],
+    ops: &FragmentOps,
+    zmax: u32,
+    mut s: Span,
+) {
+    let func = ops.depth_func.unwrap_or(CompareFunc::Always);
+    let mask = ops.color_mask;
+    for i in 0..color.len() {
+        let pass = if DEPTH {
+            let zv = ((s.z + 0.5) as u32).min(zmax);
+            let d = &mut depth[i];
+            let ok = func.test(zv, *d);
+            if ok && ops.depth_write {
+                *d = zv;
+            }
+            s.z += s.dz;
+            ok
+        } else {
+            true
+        };
+        let rgba = if SMOOTH {
+            let c = if PERSP {
+                let w = 1.0 / s.iw;
+                [s.col[0] * w, s.col[1] * w, s.col[2] * w, s.col[3] * w]
+            } else {
+                s.col
             };
-            if pass {
-                let rgba = if cplanes.is_some() {
-                    if affine {
-                        rgba8(&col)
-                    } else {
-                        let ww = 1.0 / iw;
-                        rgba8(&[col[0] * ww, col[1] * ww, col[2] * ww, col[3] * ww])
-                    }
-                } else {
-                    flat_rgba
-                };
-                ops.write_color(fb, idx, rgba);
+            s.iw += s.diw;
+            for k in 0..4 {
+                s.col[k] += s.dcol[k];
             }
-            z += dz;
-            iw += diw;
-            for c in 0..4 {
-                col[c] += dcol[c];
-            }
+            u32::from_le_bytes([(c[0] + 0.5) as u8, (c[1] + 0.5) as u8, (c[2] + 0.5) as u8, (c[3] + 0.5) as u8])
+        } else {
+            s.flat
+        };
+        if pass {
+            let dst = &mut color[i];
+            *dst = (*dst & !mask) | (rgba & mask);
         }
     }
 }
