@@ -191,6 +191,12 @@ impl Context {
         self.st.current.normal = [x, y, z];
     }
 
+    /// glEdgeFlag: whether the edges that start at the following vertices are
+    /// boundary edges (drawn in polygon modes GL_LINE and GL_POINT).
+    pub fn edge_flag(&mut self, flag: bool) {
+        self.st.current.edge_flag = flag;
+    }
+
     /// glTexCoord4f.
     pub fn tex_coord4f(&mut self, s: f32, t: f32, r: f32, q: f32) {
         self.st.current.tex_coord = [s, t, r, q];
@@ -448,10 +454,13 @@ impl Context {
                     st.transform.clip_enabled &= !bit;
                 }
             }
-            _ => {
-                self.record_error(GlError::InvalidEnum);
-                return;
-            }
+            c => match st.pending_caps.get_mut(&c) {
+                Some(v) => *v = on,
+                None => {
+                    self.record_error(GlError::InvalidEnum);
+                    return;
+                }
+            },
         }
         self.dirty();
     }
@@ -475,10 +484,13 @@ impl Context {
             c if (GL_CLIP_PLANE0..GL_CLIP_PLANE0 + MAX_CLIP_PLANES as u32).contains(&c) => {
                 st.transform.clip_enabled & (1 << (c - GL_CLIP_PLANE0)) != 0
             }
-            _ => {
-                self.record_error(GlError::InvalidEnum);
-                false
-            }
+            c => match st.pending_caps.get(&c) {
+                Some(&v) => v,
+                None => {
+                    self.record_error(GlError::InvalidEnum);
+                    false
+                }
+            },
         }
     }
 

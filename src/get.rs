@@ -185,6 +185,8 @@ impl Context {
             c if (GL_CLIP_PLANE0..GL_CLIP_PLANE0 + MAX_CLIP_PLANES as u32).contains(&c) => {
                 Values::bool(&[t.clip_enabled & (1 << (c - GL_CLIP_PLANE0)) != 0])
             }
+            GL_EDGE_FLAG => Values::bool(&[st.current.edge_flag]),
+            c if st.pending_caps.contains_key(&c) => Values::bool(&[st.pending_caps[&c]]),
             p => return self.pixel_store_value(p).map(|v| Values::int(&[v as i64])),
         })
     }

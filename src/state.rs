@@ -22,6 +22,7 @@ pub struct Current {
     pub color: [f32; 4],
     pub normal: [f32; 3],
     pub tex_coord: [f32; 4],
+    pub edge_flag: bool,
 }
 
 /// A matrix stack; the top is the last element, never empty.
@@ -142,13 +143,16 @@ pub struct State {
     pub scissor: Scissor,
     pub stencil: Stencil,
     pub hints: Hints,
+    /// Capabilities that glEnable accepts and glIsEnabled reports but whose
+    /// features are not implemented yet (lighting, texturing, fog, blending, ...).
+    pub pending_caps: std::collections::BTreeMap<u32, bool>,
 }
 
 impl State {
     /// The initial state of a context whose window is `width` x `height`.
     pub fn new(width: i32, height: i32) -> State {
         State {
-            current: Current { color: [1.0; 4], normal: [0.0, 0.0, 1.0], tex_coord: [0.0, 0.0, 0.0, 1.0] },
+            current: Current { color: [1.0; 4], normal: [0.0, 0.0, 1.0], tex_coord: [0.0, 0.0, 0.0, 1.0], edge_flag: true },
             transform: Transform {
                 matrix_mode: MatrixMode::Modelview,
                 modelview: MatrixStack::new(MAX_MODELVIEW_DEPTH),
@@ -184,6 +188,7 @@ impl State {
                 polygon_smooth: HintMode::DontCare,
                 fog: HintMode::DontCare,
             },
+            pending_caps: PENDING_CAPS.iter().map(|&c| (c, c == GL_MULTISAMPLE)).collect(),
         }
     }
 
@@ -197,18 +202,19 @@ impl State {
     }
 }
 
-/// The capabilities glEnable/glDisable/glIsEnabled know so far.
-pub fn is_known_capability(cap: u32) -> bool {
-    matches!(
-        cap,
-        GL_DEPTH_TEST
-            | GL_SCISSOR_TEST
-            | GL_CULL_FACE
-            | GL_DITHER
-            | GL_NORMALIZE
-            | GL_RESCALE_NORMAL
-            | GL_POINT_SMOOTH
-            | GL_LINE_SMOOTH
-            | GL_POLYGON_SMOOTH
-    ) || (GL_CLIP_PLANE0..GL_CLIP_PLANE0 + MAX_CLIP_PLANES as u32).contains(&cap)
-}
+/// GL 1.5 capabilities whose features come in later issues: their enable bit
+/// is state (glEnable, glIsEnabled, glGet) but has no effect on drawing yet.
+pub const PENDING_CAPS: &[u32] = &[
+    GL_ALPHA_TEST, GL_AUTO_NORMAL, GL_BLEND, GL_COLOR_LOGIC_OP, GL_COLOR_MATERIAL, GL_COLOR_SUM,
+    GL_COLOR_TABLE, GL_CONVOLUTION_1D, GL_CONVOLUTION_2D, GL_FOG, GL_HISTOGRAM, GL_INDEX_LOGIC_OP,
+    GL_LIGHTING, GL_LIGHT0, GL_LIGHT1, GL_LIGHT2, GL_LIGHT3, GL_LIGHT4, GL_LIGHT5, GL_LIGHT6, GL_LIGHT7,
+    GL_LINE_STIPPLE, GL_MAP1_COLOR_4, GL_MAP1_INDEX, GL_MAP1_NORMAL, GL_MAP1_TEXTURE_COORD_1,
+    GL_MAP1_TEXTURE_COORD_2, GL_MAP1_TEXTURE_COORD_3, GL_MAP1_TEXTURE_COORD_4, GL_MAP1_VERTEX_3,
+    GL_MAP1_VERTEX_4, GL_MAP2_COLOR_4, GL_MAP2_INDEX, GL_MAP2_NORMAL, GL_MAP2_TEXTURE_COORD_1,
+    GL_MAP2_TEXTURE_COORD_2, GL_MAP2_TEXTURE_COORD_3, GL_MAP2_TEXTURE_COORD_4, GL_MAP2_VERTEX_3,
+    GL_MAP2_VERTEX_4, GL_MINMAX, GL_MULTISAMPLE, GL_POLYGON_OFFSET_FILL, GL_POLYGON_OFFSET_LINE,
+    GL_POLYGON_OFFSET_POINT, GL_POLYGON_STIPPLE, GL_POST_COLOR_MATRIX_COLOR_TABLE,
+    GL_POST_CONVOLUTION_COLOR_TABLE, GL_SAMPLE_ALPHA_TO_COVERAGE, GL_SAMPLE_ALPHA_TO_ONE,
+    GL_SAMPLE_COVERAGE, GL_SEPARABLE_2D, GL_STENCIL_TEST, GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D,
+    GL_TEXTURE_CUBE_MAP, GL_TEXTURE_GEN_Q, GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T,
+];

@@ -59,7 +59,7 @@ impl Context {
         } else {
             (Vec4::ZERO, d.mvp * obj)
         };
-        let v = ClipVertex { clip, eye, color: self.st.current.color, edge: true };
+        let v = ClipVertex { clip, eye, color: self.st.current.color, edge: self.st.current.edge_flag };
         imm.count += 1;
         let n = imm.count;
         match imm.mode {

@@ -162,6 +162,20 @@ rect_family!(i32, glRecti, glRectiv);
 rect_family!(f32, glRectf, glRectfv);
 rect_family!(f64, glRectd, glRectdv);
 
+/// glEdgeFlag.
+#[no_mangle]
+pub extern "C" fn glEdgeFlag(flag: GLboolean) {
+    gl(|c| c.edge_flag(flag != 0));
+}
+/// glEdgeFlagv.
+#[no_mangle]
+pub unsafe extern "C" fn glEdgeFlagv(flag: *const GLboolean) {
+    // SAFETY: a non-null pointer to one GLboolean, by contract.
+    if let Some([f]) = unsafe { read_array::<u8, 1>(flag) } {
+        gl(|c| c.edge_flag(f != 0));
+    }
+}
+
 // ----- begin/end ---------------------------------------------------------
 
 /// glBegin.

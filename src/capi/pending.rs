@@ -44,12 +44,6 @@ pub extern "C" fn glDrawBuffer(_a0: u32) {}
 /// `glDrawPixels`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glDrawPixels(_a0: i32, _a1: i32, _a2: u32, _a3: u32, _a4: *const c_void) {}
-/// `glEdgeFlag`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glEdgeFlag(_a0: u8) {}
-/// `glEdgeFlagv`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glEdgeFlagv(_a0: *const c_void) {}
 /// `glEndList`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glEndList() {}
