@@ -681,7 +681,7 @@ impl Context {
 
     pub(crate) fn color_mask_bits(&self) -> u32 {
         let m = self.st.color.mask;
-        u32::from_le_bytes([m[0] as u8 * 0xff, m[1] as u8 * 0xff, m[2] as u8 * 0xff, m[3] as u8 * 0xff])
+        u32::from_le_bytes([m[0] as u8 * 0xff, m[1] as u8 * 0xff, m[2] as u8 * 0xff, m[3] as u8 * 0xff]) & self.fb.format_mask()
     }
 
     // ----- derived state -------------------------------------------------

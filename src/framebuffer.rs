@@ -36,6 +36,9 @@ pub struct Framebuffer {
     pub stencil_bits: u32,
     /// Accumulation buffer bits per component (0 or 16); the plane comes with its issue.
     pub accum_bits: u32,
+    /// Bits of red, green, blue and alpha of the window's format. The plane
+    /// always stores 8 bits; without alpha bits, alpha reads as 1.
+    pub color_bits: [u32; 4],
 }
 
 impl Framebuffer {
@@ -57,13 +60,34 @@ impl Framebuffer {
             stencil: if stencil_bits > 0 { vec![0; n] } else { Vec::new() },
             stencil_bits,
             accum_bits,
+            color_bits: [8; 4],
+        }
+    }
+
+    /// Sets the bits of the window's colour format; a format without alpha
+    /// keeps alpha at 1.
+    pub fn set_color_bits(&mut self, bits: [u32; 4]) {
+        self.color_bits = bits;
+        if bits[3] == 0 {
+            self.color.iter_mut().for_each(|p| *p |= 0xff00_0000);
+        }
+    }
+
+    /// The bytes of a colour pixel the window's format stores.
+    pub fn format_mask(&self) -> u32 {
+        if self.color_bits[3] == 0 {
+            0x00ff_ffff
+        } else {
+            u32::MAX
         }
     }
 
     /// Resizes the planes, keeping nothing of the old contents.
     pub fn resize(&mut self, width: i32, height: i32) {
         if width != self.width || height != self.height {
+            let bits = self.color_bits;
             *self = Framebuffer::new(width, height, self.depth_bits, self.stencil_bits, self.accum_bits);
+            self.set_color_bits(bits);
         }
     }
 

@@ -164,7 +164,10 @@ impl Context {
             GL_LINE_SMOOTH_HINT => e(st.hints.line_smooth.to_gl()),
             GL_POLYGON_SMOOTH_HINT => e(st.hints.polygon_smooth.to_gl()),
             GL_FOG_HINT => e(st.hints.fog.to_gl()),
-            GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => Values::int(&[8]),
+            GL_RED_BITS => Values::int(&[self.fb.color_bits[0] as i64]),
+            GL_GREEN_BITS => Values::int(&[self.fb.color_bits[1] as i64]),
+            GL_BLUE_BITS => Values::int(&[self.fb.color_bits[2] as i64]),
+            GL_ALPHA_BITS => Values::int(&[self.fb.color_bits[3] as i64]),
             GL_DEPTH_BITS => Values::int(&[self.fb.depth_bits as i64]),
             GL_STENCIL_BITS => Values::int(&[self.fb.stencil_bits as i64]),
             GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS | GL_ACCUM_ALPHA_BITS => {

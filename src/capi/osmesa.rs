@@ -174,8 +174,14 @@ fn create(format: u32, depth: i32, stencil: i32, accum: i32) -> *mut OsContext {
     };
     let stencil_bits = if stencil > 0 { 8 } else { 0 };
     let accum_bits = if accum > 0 { 16 } else { 0 };
+    let mut ctx = Context::with_buffers(0, 0, depth_bits, stencil_bits, accum_bits);
+    ctx.fb.set_color_bits(match format {
+        OSMESA_RGB | OSMESA_BGR => [8, 8, 8, 0],
+        OSMESA_RGB_565 => [5, 6, 5, 0],
+        _ => [8; 4],
+    });
     let os = OsContext {
-        ctx: Context::with_buffers(0, 0, depth_bits, stencil_bits, accum_bits),
+        ctx,
         format,
         depth_bits,
         buffer: std::ptr::null_mut(),
