@@ -131,6 +131,8 @@ struct Comparison {
     off: usize,
     /// Largest channel difference anywhere.
     max_diff: u8,
+    /// Largest channel difference among the pixels that are not off.
+    max_within: u8,
     /// Red: bad; yellow: off but matched by a neighbour; grey: the reference.
     diff_image: Image,
 }
@@ -150,7 +152,7 @@ impl Comparison {
 /// pixels are bad. Sizes must be equal (callers check).
 fn compare_images(expected: &Image, actual: &Image) -> Comparison {
     let mut diff_image = expected.clone();
-    let (mut bad, mut off, mut max_diff) = (0, 0, 0);
+    let (mut bad, mut off, mut max_diff, mut max_within) = (0, 0, 0, 0);
     for y in 0..expected.height {
         for x in 0..expected.width {
             let e = expected.px(x, y);
@@ -159,7 +161,9 @@ fn compare_images(expected: &Image, actual: &Image) -> Comparison {
             max_diff = max_diff.max(d);
             let grey = ((e[0] as u32 * 3 + e[1] as u32 * 6 + e[2] as u32) / 10 / 3) as u8;
             let mut out = [grey, grey, grey, 255];
-            if d > TOLERANCE {
+            if d <= TOLERANCE {
+                max_within = max_within.max(d);
+            } else {
                 off += 1;
                 let explained = neighbour_matches(actual, x, y, e, TOLERANCE)
                     && neighbour_matches(expected, x, y, a, TOLERANCE);
@@ -173,7 +177,7 @@ fn compare_images(expected: &Image, actual: &Image) -> Comparison {
             diff_image.set(x, y, out);
         }
     }
-    Comparison { bad, off, max_diff, diff_image }
+    Comparison { bad, off, max_diff, max_within, diff_image }
 }
 
 /// Compares two logs line by line; numeric tokens with a tolerance.
@@ -419,8 +423,13 @@ fn run_one_inner(name: &str, against: &Against, out_root: &Path, stats: &mut Opt
                 } else {
                     let cmp = compare_images(&expected, &actual);
                     *stats = Some(format!(
-                        "{name}: {} bad, {} off, max diff {}, {}x{}",
-                        cmp.bad, cmp.off, cmp.max_diff, expected.width, expected.height
+                        "{name}: {} bad, {} off, max diff {} (elsewhere {}), {}x{}",
+                        cmp.bad,
+                        cmp.off,
+                        cmp.max_diff,
+                        cmp.max_within,
+                        expected.width,
+                        expected.height
                     ));
                     if !cmp.passes() || (cmp.bad > 0 && verbose()) {
                         let e = out_root.join(format!("{name}.expected.png"));
@@ -630,6 +639,7 @@ mod metric {
 
     fn assert_fails(name: &str, what: &str, expected: &Image, broken: &Image) {
         let cmp = compare_images(expected, broken);
+        eprintln!("{name}: {what}: {} bad pixels", cmp.bad);
         assert!(!cmp.passes(), "{name}: {what} passed the metric ({} bad pixels)", cmp.bad);
     }
 
@@ -640,8 +650,10 @@ mod metric {
         for (name, img) in &s {
             assert!(compare_images(img, img).bad == 0);
             let cmp = compare_images(img, &noise(img, 2));
+            eprintln!("{name}: +-2 noise: {} bad, {} off", cmp.bad, cmp.off);
             assert!(cmp.passes() && cmp.off == 0, "{name}: +-2 noise fails ({} bad)", cmp.bad);
             let cmp = compare_images(img, &shift(img, 1, 0));
+            eprintln!("{name}: shift by 1: {} bad, {} off", cmp.bad, cmp.off);
             assert!(cmp.passes(), "{name}: shift by 1 pixel should be tolerated ({} bad)", cmp.bad);
         }
     }
