@@ -45,7 +45,12 @@ struct Image {
 impl Image {
     fn px(&self, x: usize, y: usize) -> [u8; 4] {
         let i = (y * self.width + x) * 4;
-        [self.data[i], self.data[i + 1], self.data[i + 2], self.data[i + 3]]
+        [
+            self.data[i],
+            self.data[i + 1],
+            self.data[i + 2],
+            self.data[i + 3],
+        ]
     }
 
     fn set(&mut self, x: usize, y: usize, p: [u8; 4]) {
@@ -92,7 +97,11 @@ impl Image {
         if depth != 4 || maxval != 255 || bytes.len() < end + len {
             return Err(format!("{}: unsupported or truncated PAM", path.display()));
         }
-        Ok(Image { width, height, data: bytes[end..end + len].to_vec() })
+        Ok(Image {
+            width,
+            height,
+            data: bytes[end..end + len].to_vec(),
+        })
     }
 
     fn save_png(&self, path: &Path) {
@@ -177,7 +186,13 @@ fn compare_images(expected: &Image, actual: &Image) -> Comparison {
             diff_image.set(x, y, out);
         }
     }
-    Comparison { bad, off, max_diff, max_within, diff_image }
+    Comparison {
+        bad,
+        off,
+        max_diff,
+        max_within,
+        diff_image,
+    }
 }
 
 /// Compares two logs line by line; numeric tokens with a tolerance.
@@ -189,7 +204,10 @@ fn compare_logs(expected: &str, actual: &str) -> Result<(), String> {
         let e = el.get(i).copied().unwrap_or("<missing line>");
         let a = al.get(i).copied().unwrap_or("<missing line>");
         if !log_lines_match(e, a) {
-            msgs.push(format!("  line {}:\n    expected: {e}\n    actual:   {a}", i + 1));
+            msgs.push(format!(
+                "  line {}:\n    expected: {e}\n    actual:   {a}",
+                i + 1
+            ));
             if msgs.len() >= 10 {
                 msgs.push("  ...".to_string());
                 break;
@@ -268,7 +286,10 @@ fn swgl_lib_dir() -> Result<PathBuf, String> {
             return Ok(dir);
         }
     }
-    Err(format!("libswgl.so not found in {} (nor in its deps/)", profile.display()))
+    Err(format!(
+        "libswgl.so not found in {} (nor in its deps/)",
+        profile.display()
+    ))
 }
 
 fn against() -> Against {
@@ -277,7 +298,9 @@ fn against() -> Against {
             Ok(lib_dir) => Against::Swgl { lib_dir },
             Err(e) => panic!("{e}"),
         },
-        Some(driver @ ("llvmpipe" | "softpipe")) => Against::Mesa { driver: driver.to_string() },
+        Some(driver @ ("llvmpipe" | "softpipe")) => Against::Mesa {
+            driver: driver.to_string(),
+        },
         Some(other) => panic!("SWGL_CAPI_AGAINST={other}: expected swgl, llvmpipe or softpipe"),
     }
 }
@@ -287,7 +310,11 @@ fn test_names() -> Vec<String> {
     let only: Option<Vec<String>> = std::env::var("SWGL_CAPI_ONLY")
         .ok()
         .filter(|s| !s.is_empty())
-        .map(|s| s.split(',').map(|t| t.trim().trim_end_matches(".c").to_string()).collect());
+        .map(|s| {
+            s.split(',')
+                .map(|t| t.trim().trim_end_matches(".c").to_string())
+                .collect()
+        });
     let mut names: Vec<String> = std::fs::read_dir(&dir)
         .expect("capi-tests/ exists")
         .filter_map(|e| e.ok())
@@ -339,7 +366,11 @@ fn run_with_timeout(mut cmd: Command, limit: Duration) -> Result<String, String>
             Err(e) => break Err(format!("wait failed: {e}")),
         }
     };
-    let text = format!("{}{}", t_out.join().unwrap_or_default(), t_err.join().unwrap_or_default());
+    let text = format!(
+        "{}{}",
+        t_out.join().unwrap_or_default(),
+        t_err.join().unwrap_or_default()
+    );
     match status {
         Ok(s) if s.success() => Ok(text),
         Ok(s) => Err(format!("{s}\n{text}")),
@@ -359,7 +390,12 @@ fn run_one(name: &str, against: &Against, out_root: &Path) -> (Vec<String>, Opti
     (failures, stats)
 }
 
-fn run_one_inner(name: &str, against: &Against, out_root: &Path, stats: &mut Option<String>) -> Vec<String> {
+fn run_one_inner(
+    name: &str,
+    against: &Against,
+    out_root: &Path,
+    stats: &mut Option<String>,
+) -> Vec<String> {
     let root = manifest_dir();
     let work = out_root.join("build").join(name);
     let _ = std::fs::remove_dir_all(&work);
@@ -382,7 +418,10 @@ fn run_one_inner(name: &str, against: &Against, out_root: &Path, stats: &mut Opt
                 .arg("-lm");
         }
         Against::Mesa { .. } => {
-            cc.arg(&src).arg("-o").arg(&exe).args(["-lOSMesa", "-lGLU", "-lm"]);
+            cc.arg(&src)
+                .arg("-o")
+                .arg(&exe)
+                .args(["-lOSMesa", "-lGLU", "-lm"]);
         }
     }
     if let Err(e) = run_with_timeout(cc, RUN_TIMEOUT) {
@@ -410,8 +449,10 @@ fn run_one_inner(name: &str, against: &Against, out_root: &Path, stats: &mut Opt
 
     match (ref_png.is_file(), out_pam.is_file()) {
         (false, false) => {}
-        (false, true) => failures
-            .push(format!("no reference image {} (run capi-tests/gen-refs.sh {name})", ref_png.display())),
+        (false, true) => failures.push(format!(
+            "no reference image {} (run capi-tests/gen-refs.sh {name})",
+            ref_png.display()
+        )),
         (true, false) => failures.push("the program wrote no image".to_string()),
         (true, true) => match (Image::load_png(&ref_png), Image::load_pam(&out_pam)) {
             (Ok(expected), Ok(actual)) => {
@@ -439,9 +480,13 @@ fn run_one_inner(name: &str, against: &Against, out_root: &Path, stats: &mut Opt
                         actual.save_png(&a);
                         cmp.diff_image.save_png(&d);
                         if cmp.passes() {
-                            eprintln!("{name}: passes with {} bad pixels; see {}", cmp.bad, d.display());
+                            eprintln!(
+                                "{name}: passes with {} bad pixels; see {}",
+                                cmp.bad,
+                                d.display()
+                            );
                         } else {
-                        failures.push(format!(
+                            failures.push(format!(
                             "image differs: {} bad pixels (limit {MAX_BAD_PIXELS}), {} off by more \
                              than {TOLERANCE}, max channel diff {}\n    expected: {}\n    actual:   {}\n    diff:     {}",
                             cmp.bad,
@@ -459,10 +504,15 @@ fn run_one_inner(name: &str, against: &Against, out_root: &Path, stats: &mut Opt
         },
     }
 
-    match (std::fs::read_to_string(&ref_txt), std::fs::read_to_string(&out_txt)) {
+    match (
+        std::fs::read_to_string(&ref_txt),
+        std::fs::read_to_string(&out_txt),
+    ) {
         (Err(_), Err(_)) => {}
-        (Err(_), Ok(_)) => failures
-            .push(format!("no reference log {} (run capi-tests/gen-refs.sh {name})", ref_txt.display())),
+        (Err(_), Ok(_)) => failures.push(format!(
+            "no reference log {} (run capi-tests/gen-refs.sh {name})",
+            ref_txt.display()
+        )),
         (Ok(_), Err(_)) => failures.push("the program wrote no log".to_string()),
         (Ok(e), Ok(a)) => {
             if let Err(msg) = compare_logs(&e, &a) {
@@ -489,7 +539,10 @@ fn capi_tests_match_mesa_references() {
     let mut names = names;
     if let Against::Mesa { driver } = &against {
         names.retain(|n| {
-            match KNOWN_MESA_BUGS.iter().find(|(d, t, _)| d == driver && t == n) {
+            match KNOWN_MESA_BUGS
+                .iter()
+                .find(|(d, t, _)| d == driver && t == n)
+            {
                 Some((_, _, why)) => {
                     eprintln!("SKIP {n} against {driver}: {why}");
                     false
@@ -518,7 +571,8 @@ fn capi_tests_match_mesa_references() {
     });
     let mut results = results.into_inner().unwrap_or_default();
     results.sort();
-    let failed: Vec<&(String, Vec<String>)> = results.iter().filter(|(_, f)| !f.is_empty()).collect();
+    let failed: Vec<&(String, Vec<String>)> =
+        results.iter().filter(|(_, f)| !f.is_empty()).collect();
     for (name, failures) in &failed {
         eprintln!("FAIL {name} (against {}):", against.name());
         for f in failures.iter() {
@@ -543,17 +597,30 @@ mod metric {
     use super::*;
 
     fn reference(name: &str) -> Image {
-        let path = manifest_dir().join("capi-tests/ref").join(format!("{name}.png"));
+        let path = manifest_dir()
+            .join("capi-tests/ref")
+            .join(format!("{name}.png"));
         Image::load_png(&path).unwrap_or_else(|e| panic!("{e}"))
     }
 
     /// References with plenty of geometry near the centre.
-    const SAMPLES: &[&str] = &["prim_polygon", "prim_triangle_fan", "prim_quads", "cube_lookat", "glu_quadrics"];
+    const SAMPLES: &[&str] = &[
+        "prim_polygon",
+        "prim_triangle_fan",
+        "prim_quads",
+        "cube_lookat",
+        "glu_quadrics",
+    ];
 
     fn samples() -> Vec<(&'static str, Image)> {
         SAMPLES
             .iter()
-            .filter(|n| manifest_dir().join("capi-tests/ref").join(format!("{n}.png")).is_file())
+            .filter(|n| {
+                manifest_dir()
+                    .join("capi-tests/ref")
+                    .join(format!("{n}.png"))
+                    .is_file()
+            })
             .map(|n| (*n, reference(n)))
             .collect()
     }
@@ -616,7 +683,11 @@ mod metric {
                 let mut p = img.px(x, y);
                 for c in p.iter_mut().take(3) {
                     let v = *c as i32;
-                    *c = if v + delta > 255 { v - delta } else { v + delta } as u8;
+                    *c = if v + delta > 255 {
+                        v - delta
+                    } else {
+                        v + delta
+                    } as u8;
                 }
                 out.set(x, y, p);
             }
@@ -640,7 +711,11 @@ mod metric {
     fn assert_fails(name: &str, what: &str, expected: &Image, broken: &Image) {
         let cmp = compare_images(expected, broken);
         eprintln!("{name}: {what}: {} bad pixels", cmp.bad);
-        assert!(!cmp.passes(), "{name}: {what} passed the metric ({} bad pixels)", cmp.bad);
+        assert!(
+            !cmp.passes(),
+            "{name}: {what} passed the metric ({} bad pixels)",
+            cmp.bad
+        );
     }
 
     #[test]
@@ -651,10 +726,18 @@ mod metric {
             assert!(compare_images(img, img).bad == 0);
             let cmp = compare_images(img, &noise(img, 2));
             eprintln!("{name}: +-2 noise: {} bad, {} off", cmp.bad, cmp.off);
-            assert!(cmp.passes() && cmp.off == 0, "{name}: +-2 noise fails ({} bad)", cmp.bad);
+            assert!(
+                cmp.passes() && cmp.off == 0,
+                "{name}: +-2 noise fails ({} bad)",
+                cmp.bad
+            );
             let cmp = compare_images(img, &shift(img, 1, 0));
             eprintln!("{name}: shift by 1: {} bad, {} off", cmp.bad, cmp.off);
-            assert!(cmp.passes(), "{name}: shift by 1 pixel should be tolerated ({} bad)", cmp.bad);
+            assert!(
+                cmp.passes(),
+                "{name}: shift by 1 pixel should be tolerated ({} bad)",
+                cmp.bad
+            );
         }
     }
 
@@ -667,11 +750,26 @@ mod metric {
             assert_fails(name, "shift up by 2", img, &shift(img, 0, -2));
             assert_fails(name, "shift diagonally by 2", img, &shift(img, 2, 2));
             let (cx, cy) = busiest_spot(img, 5);
-            assert_fails(name, "recolour 5x5 by 40", img, &recolour(img, cx, cy, 5, 40));
+            assert_fails(
+                name,
+                "recolour 5x5 by 40",
+                img,
+                &recolour(img, cx, cy, 5, 40),
+            );
             let (cx, cy) = busiest_spot(img, 3);
-            assert_fails(name, "recolour 3x3 by 64", img, &recolour(img, cx, cy, 3, 64));
+            assert_fails(
+                name,
+                "recolour 3x3 by 64",
+                img,
+                &recolour(img, cx, cy, 3, 64),
+            );
             let (cx, cy) = busiest_spot(img, 10);
-            assert_fails(name, "drop a triangle", img, &drop_triangle(img, cx, cy, 10));
+            assert_fails(
+                name,
+                "drop a triangle",
+                img,
+                &drop_triangle(img, cx, cy, 10),
+            );
         }
     }
 
