@@ -7,7 +7,9 @@
 #                                     system Mesa (-lOSMesa -lGLU, softpipe)
 #                                     into out/examples/mesa/NAME.png and, if
 #                                     python3 exists, print how many pixels
-#                                     differ (examples-c/compare.py)
+#                                     differ (examples-c/compare.py);
+#                                     MESA_DRIVER=llvmpipe picks another
+#                                     Gallium driver (default softpipe)
 #
 # Needs only a C compiler (cc, or $CC) and cargo. Works from any directory.
 # The programs are linked with an rpath to the freshly built library, so they
@@ -67,7 +69,7 @@ for arg in "$@"; do
     if [ $mesa -eq 1 ]; then
         # -lOSMesa before -lGLU so that GLU's gl* calls bind to OSMesa's GL.
         if "$cc" -std=c99 -O2 -Wall -I"$here" "$src" -o "$bin/mesa/$name" -lOSMesa -lGLU -lm &&
-                GALLIUM_DRIVER=softpipe "$bin/mesa/$name" "$out/mesa/$name.png"; then
+                GALLIUM_DRIVER=${MESA_DRIVER:-softpipe} "$bin/mesa/$name" "$out/mesa/$name.png"; then
             echo "$out/mesa/$name.png"
             if command -v python3 >/dev/null 2>&1; then
                 python3 "$here/compare.py" "$out/$name.png" "$out/mesa/$name.png" "$out/mesa/$name.diff.png" || status=1
