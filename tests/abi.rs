@@ -22,14 +22,18 @@ fn read(rel: &str) -> String {
     std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("cannot read {}: {e}", p.display()))
 }
 
-/// `<target>/<profile>/libswgl.so`, from this test's path `<target>/<profile>/deps/abi-…`.
+/// The libswgl.so cargo built for this test: `<target>/<profile>/libswgl.so`, or
+/// `<target>/<profile>/deps/libswgl.so` (where a clean `cargo test` leaves it).
 fn library_path() -> PathBuf {
     let exe = std::env::current_exe().expect("current_exe");
-    let profile_dir = exe
-        .parent()
-        .and_then(Path::parent)
-        .expect("test executable is not in <target>/<profile>/deps");
-    profile_dir.join("libswgl.so")
+    let deps = exe.parent().expect("test executable is in <target>/<profile>/deps");
+    let profile_dir = deps.parent().expect("test executable is not in <target>/<profile>/deps");
+    let uplifted = profile_dir.join("libswgl.so");
+    if uplifted.exists() {
+        uplifted
+    } else {
+        deps.join("libswgl.so")
+    }
 }
 
 /// Every function name the headers promise.
