@@ -31,13 +31,49 @@ pub fn draw(fb: &mut Framebuffer, ops: &FragmentOps, a: &WinVertex, b: &WinVerte
     }
     // Columns i whose centre i + 0.5 lies in [am, bm) going forward or (bm, am] going backward.
     let bm = am + dm;
-    let (first, last, step): (i64, i64, i64) = if dm > 0.0 {
+    let bn = an + dn;
+    let (first, mut last, step): (i64, i64, i64) = if dm > 0.0 {
         ((am - 0.5).ceil() as i64, (bm - 0.5).ceil() as i64 - 1, 1)
     } else {
         ((am - 0.5).floor() as i64, (bm - 0.5).floor() as i64 + 1, -1)
     };
+    // The diamond-exit rule at the end points: a segment starting inside a
+    // pixel's diamond produces that pixel even when the pixel's centre lies
+    // behind the start; one ending inside a diamond does not produce that pixel.
+    let in_diamond = |m: f32, n: f32| (m - m.floor() - 0.5).abs() + (n - n.floor() - 0.5).abs() < 0.5;
+    let behind = |c: f32, p: f32| if step > 0 { c < p } else { c > p };
+    let start_pixel = (in_diamond(am, an) && behind(am.floor() + 0.5, am)).then(|| (am.floor() as i64, an.floor() as i64));
+    if in_diamond(bm, bn) && behind(bm.floor() + 0.5, bm) && bm.floor() as i64 == last {
+        last -= step;
+    }
+    let w = (width.round() as i64).clamp(1, MAX_LINE_WIDTH as i64);
     let b_ = ops.bounds;
     let (mlo, mhi, nlo, nhi) = if x_major { (b_[0], b_[2], b_[1], b_[3]) } else { (b_[1], b_[3], b_[0], b_[2]) };
+    let slope = dn / dm;
+    // Emits the fragments of major-axis column `i`, centred on minor coordinate `n`.
+    let column = |fb: &mut Framebuffer, i: i64, n: f32| {
+        if i < mlo as i64 || i >= mhi as i64 {
+            return;
+        }
+        let t = ((i as f32 + 0.5 - am) / dm).clamp(0.0, 1.0);
+        // The w fragments whose centres lie within w/2 of the line on the minor axis.
+        let n0 = (n - w as f32 * 0.5 - 0.5).ceil() as i64;
+        // Perspective-correct parameter for attributes.
+        let iw = a.inv_w + (b.inv_w - a.inv_w) * t;
+        let tp = if iw != 0.0 { t * b.inv_w / iw } else { t };
+        let z = a.z as f64 + (b.z as f64 - a.z as f64) * t as f64;
+        let color = match flat {
+            Some(c) => c,
+            None => std::array::from_fn(|c| a.color[c] + (b.color[c] - a.color[c]) * tp),
+        };
+        for k in n0.max(nlo as i64)..(n0 + w).min(nhi as i64) {
+            let (x, y) = if x_major { (i, k) } else { (k, i) };
+            ops.fragment(fb, x as i32, y as i32, z, &color);
+        }
+    };
+    if let Some((pm, pn)) = start_pixel {
+        column(fb, pm, pn as f32 + 0.5);
+    }
     // Skip columns outside the bounds.
     let (first, last) = if step > 0 {
         (first.max(mlo as i64), last.min(mhi as i64 - 1))
@@ -47,29 +83,10 @@ pub fn draw(fb: &mut Framebuffer, ops: &FragmentOps, a: &WinVertex, b: &WinVerte
     if (last - first) * step < 0 {
         return;
     }
-    let w = (width.round() as i64).clamp(1, MAX_LINE_WIDTH as i64);
-    let slope = dn / dm;
     let mut i = first;
     loop {
-        {
-            let cm = i as f32 + 0.5;
-            let t = (cm - am) / dm;
-            let n = an + (cm - am) * slope;
-            // The w fragments whose centres lie within w/2 of the line on the minor axis.
-            let n0 = (n - w as f32 * 0.5 - 0.5).ceil() as i64;
-            // Perspective-correct parameter for attributes.
-            let iw = a.inv_w + (b.inv_w - a.inv_w) * t;
-            let tp = if iw != 0.0 { t * b.inv_w / iw } else { t };
-            let z = a.z as f64 + (b.z as f64 - a.z as f64) * t as f64;
-            let color = match flat {
-                Some(c) => c,
-                None => std::array::from_fn(|c| a.color[c] + (b.color[c] - a.color[c]) * tp),
-            };
-            for k in n0.max(nlo as i64)..(n0 + w).min(nhi as i64) {
-                let (x, y) = if x_major { (i, k) } else { (k, i) };
-                ops.fragment(fb, x as i32, y as i32, z, &color);
-            }
-        }
+        let cm = i as f32 + 0.5;
+        column(fb, i, an + (cm - am) * slope);
         if i == last {
             break;
         }
