@@ -3,8 +3,9 @@
 
     python3 examples-c/compare.py a.png b.png [diff.png]
 
-Prints how many pixels differ, by how much at most, and the bounding box of
-the differences; with a third argument also writes a difference image
+Prints how many pixels differ, how many of them by more than 2 levels in
+some channel (a ±1 difference is colour rounding, invisible), by how much
+at most, and the bounding box of the differences; with a third argument also writes a difference image
 (differing pixels white, equal pixels a dimmed copy of a.png). Standard
 library only; checks each chunk's CRC-32 and the zlib Adler-32 while reading.
 """
@@ -76,7 +77,7 @@ def main():
     wb, hb, b = read_png(sys.argv[2])
     if (wa, ha) != (wb, hb):
         sys.exit(f"sizes differ: {wa}x{ha} vs {wb}x{hb}")
-    ndiff, maxd, box = 0, 0, None
+    ndiff, nbig, maxd, box = 0, 0, 0, None
     out = []
     for y in range(ha):
         row = []
@@ -84,13 +85,14 @@ def main():
             d = max(abs(p - q) for p, q in zip(a[y][x], b[y][x]))
             if d:
                 ndiff += 1
+                nbig += d > 2
                 maxd = max(maxd, d)
                 box = (x, y, x, y) if box is None else (min(box[0], x), min(box[1], y), max(box[2], x), max(box[3], y))
                 row.append((255, 255, 255))
             else:
                 row.append(tuple(c // 4 for c in a[y][x]))
         out.append(row)
-    print(f"{sys.argv[1]}: {ndiff} of {wa * ha} pixels differ ({100.0 * ndiff / (wa * ha):.2f}%), "
+    print(f"{sys.argv[1]}: {ndiff} of {wa * ha} pixels differ ({100.0 * ndiff / (wa * ha):.2f}%), {nbig} by more than 2, "
           f"max channel difference {maxd}" + (f", in x {box[0]}..{box[2]}, y {box[1]}..{box[3]} (top-down)" if box else ""))
     if len(sys.argv) == 4:
         write_png(sys.argv[3], wa, ha, out)
