@@ -1,0 +1,616 @@
+#!/usr/bin/env python3
+"""Differential testing of swgl against Mesa (softpipe and llvmpipe).
+
+Scenes are text lists of GL calls (see interp.c), generated at random,
+run by one interpreter compiled against swgl and one against Mesa, and
+compared with the metric of tests/capi.rs (a pixel is off when a channel
+differs by more than 12, bad when off and no pixel of the other image in
+its 3x3 neighbourhood matches, in both directions; an image fails when
+more than 8 pixels are bad).
+
+  difftest.py build                 compile interp against swgl and Mesa
+  difftest.py gen N [SEED]          write N random scenes to WORK/scenes
+  difftest.py run [SCENE...]        run scenes, classify, write WORK/results.txt
+  difftest.py one SCENE             run one scene, print the comparison
+  difftest.py min SCENE OUT         minimise a candidate scene (swgl differs
+                                    from both Mesa drivers, which agree)
+  difftest.py toc SCENE OUT.c       turn a scene into a standalone C program
+
+WORK is $DIFFTEST_WORK or /tmp/dt. The swgl library is copied to WORK first
+(`build`), so a rebuild by someone else does not change it mid-run.
+"""
+import os
+import random
+import shutil
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+WORK = os.environ.get("DIFFTEST_WORK", "/tmp/dt")
+TOL = 12
+MAX_BAD = 8
+
+
+# ---------------------------------------------------------------- running
+
+def build():
+    os.makedirs(WORK, exist_ok=True)
+    shutil.copy(os.path.join(ROOT, "target/release/libswgl.so"), os.path.join(WORK, "libswgl.so"))
+    src = os.path.join(HERE, "interp.c")
+    subprocess.check_call(["cc", "-O1", "-Wall", "-I" + os.path.join(ROOT, "include"), src, "-o",
+                           os.path.join(WORK, "interp_swgl"), "-L" + WORK, "-lswgl",
+                           "-Wl,-rpath," + WORK, "-lm"])
+    subprocess.check_call(["cc", "-O1", "-Wall", src, "-o", os.path.join(WORK, "interp_mesa"),
+                           "-lOSMesa", "-lGLU", "-lm"])
+
+
+IMPLS = {
+    "swgl": ("interp_swgl", {}),
+    "softpipe": ("interp_mesa", {"GALLIUM_DRIVER": "softpipe"}),
+    "llvmpipe": ("interp_mesa", {"GALLIUM_DRIVER": "llvmpipe", "LP_NUM_THREADS": "1"}),
+}
+
+
+def run_impl(impl, scene_path, tag):
+    exe, env = IMPLS[impl]
+    out = "%s.%s.%s.rgba" % (scene_path, tag, impl)
+    e = dict(os.environ)
+    e.update(env)
+    try:
+        p = subprocess.run([os.path.join(WORK, exe), scene_path, out], env=e, capture_output=True,
+                           timeout=60)
+    except subprocess.TimeoutExpired:
+        return None, "timeout"
+    if p.returncode != 0:
+        return None, "exit %d: %s" % (p.returncode, p.stderr.decode(errors="replace")[-300:])
+    with open(out, "rb") as f:
+        data = f.read()
+    os.unlink(out)
+    nl = data.index(b"\n")
+    w, h = map(int, data[:nl].split())
+    return (w, h, data[nl + 1:]), p.stdout.decode(errors="replace")
+
+
+def px(img, x, y):
+    w, h, d = img
+    i = (y * w + x) * 4
+    return d[i:i + 4]
+
+
+def diff(a, b):
+    return max(abs(a[0] - b[0]), abs(a[1] - b[1]), abs(a[2] - b[2]), abs(a[3] - b[3]))
+
+
+def neighbour_matches(img, x, y, p):
+    w, h, _ = img
+    for ny in range(max(0, y - 1), min(h - 1, y + 1) + 1):
+        for nx in range(max(0, x - 1), min(w - 1, x + 1) + 1):
+            if diff(px(img, nx, ny), p) <= TOL:
+                return True
+    return False
+
+
+def compare(e, a):
+    """Returns (bad, off, list of bad (x, y)) — y counted from the bottom."""
+    if e[2] == a[2]:
+        return 0, 0, []
+    w, h, ed = e
+    ad = a[2]
+    bad, off, where = 0, 0, []
+    for i in range(w * h):
+        j = i * 4
+        ep, ap = ed[j:j + 4], ad[j:j + 4]
+        if ep == ap or diff(ep, ap) <= TOL:
+            continue
+        off += 1
+        x, y = i % w, i // w
+        if not (neighbour_matches(a, x, y, ep) and neighbour_matches(e, x, y, ap)):
+            bad += 1
+            where.append((x, y))
+    return bad, off, where
+
+
+def evaluate(scene_path, tag="r"):
+    res = {}
+    logs = {}
+    for impl in IMPLS:
+        img, log = run_impl(impl, scene_path, tag)
+        res[impl] = img
+        logs[impl] = log
+    if res["softpipe"] is None or res["llvmpipe"] is None:
+        return {"class": "mesa-error", "logs": logs}
+    if res["swgl"] is None:
+        return {"class": "swgl-crash", "logs": logs}
+    sl = compare(res["softpipe"], res["llvmpipe"])
+    ss = compare(res["softpipe"], res["swgl"])
+    ls = compare(res["llvmpipe"], res["swgl"])
+    mesa_agree = sl[0] <= MAX_BAD
+    cls = "match"
+    if not mesa_agree:
+        cls = "mesa-disagree"
+    elif ss[0] > MAX_BAD and ls[0] > MAX_BAD:
+        cls = "CANDIDATE"
+    elif ss[0] > MAX_BAD or ls[0] > MAX_BAD:
+        cls = "one-driver"
+    # error logs: compare the non-image lines of swgl and softpipe
+    if logs["swgl"] != logs["softpipe"] and cls in ("match",):
+        cls = "log-differs"
+    return {"class": cls, "sl": sl, "ss": ss, "ls": ls, "imgs": res, "logs": logs}
+
+
+# ---------------------------------------------------------------- generator
+
+PALETTE = [(1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 0), (1, 0, 1), (0, 1, 1), (1, 1, 1),
+           (1, 0.5, 0), (0.5, 0, 1), (0, 0.5, 0.25)]
+PRIMS = ["GL_POINTS", "GL_LINES", "GL_LINE_LOOP", "GL_LINE_STRIP", "GL_TRIANGLES",
+         "GL_TRIANGLE_STRIP", "GL_TRIANGLE_FAN", "GL_QUADS", "GL_QUAD_STRIP", "GL_POLYGON"]
+FUNCS = ["GL_NEVER", "GL_LESS", "GL_EQUAL", "GL_LEQUAL", "GL_GREATER", "GL_NOTEQUAL",
+         "GL_GEQUAL", "GL_ALWAYS"]
+
+
+def fmt(v):
+    if isinstance(v, str):
+        return v
+    if isinstance(v, int):
+        return str(v)
+    s = "%.6g" % v
+    return s
+
+
+class Gen:
+    def __init__(self, rnd):
+        self.r = rnd
+        self.lines = []
+
+    def c(self, *args):
+        self.lines.append(" ".join(fmt(a) for a in args))
+
+    def colour(self):
+        r = self.r
+        if r.random() < 0.7:
+            return r.choice(PALETTE)
+        return (round(r.random(), 3), round(r.random(), 3), round(r.random(), 3))
+
+    def scene(self):
+        r = self.r
+        W = r.choice([64, 64, 80, 96, 128])
+        H = r.choice([48, 64, 64, 96])
+        self.W, self.H = W, H
+        self.c("size", W, H)
+        # clear
+        # The initial colour buffer is undefined (Mesa renders into its own
+        # buffer, swgl into the caller's): always clear everything first.
+        self.c("glClearColor", *[round(r.random(), 2) for _ in range(3)], 1)
+        self.c("glClear", "GL_COLOR_BUFFER_BIT|GL_DEPTH_BUFFER_BIT")
+        if r.random() < 0.3:
+            self.c("glClearColor", *[round(r.random(), 2) for _ in range(3)], 1)
+        if r.random() < 0.3:
+            self.c("glClearDepth", r.choice([0, 0.5, 1, 0.25, 0.75, -1, 2, 0.9999]))
+        if r.random() < 0.15:
+            self.scissor()
+        if r.random() < 0.1:
+            self.c("glColorMask", *[r.choice([0, 1, 1]) for _ in range(3)], 1)
+        self.c("glClear", r.choice(["GL_COLOR_BUFFER_BIT|GL_DEPTH_BUFFER_BIT"] * 4 +
+                                   ["GL_COLOR_BUFFER_BIT", "GL_DEPTH_BUFFER_BIT",
+                                    "GL_COLOR_BUFFER_BIT|GL_DEPTH_BUFFER_BIT|GL_STENCIL_BUFFER_BIT"]))
+        self.c("glDisable", "GL_SCISSOR_TEST")
+        self.c("glColorMask", 1, 1, 1, 1)
+        self.c("glDisable", "GL_DITHER")
+        # projection
+        self.c("glMatrixMode", "GL_PROJECTION")
+        self.c("glLoadIdentity")
+        kind = r.choice(["ndc", "ndc4", "ortho", "pixels", "frustum", "persp", "persp"])
+        self.kind = kind
+        if kind == "ortho":
+            self.c("glOrtho", -r.uniform(1, 3), r.uniform(1, 3), -r.uniform(1, 3), r.uniform(1, 3),
+                   r.choice([-1, -5, 0.5, -10]), r.choice([1, 5, 10, 2]))
+        elif kind == "pixels":
+            self.c("gluOrtho2D", 0, W, 0, H)
+        elif kind == "frustum":
+            n = r.choice([0.1, 0.5, 1, 1, 2])
+            self.c("glFrustum", -n * r.uniform(0.5, 1.5), n * r.uniform(0.5, 1.5), -n * r.uniform(0.5, 1.5),
+                   n * r.uniform(0.5, 1.5), n, r.choice([3, 5, 10, 100]))
+        elif kind == "persp":
+            self.c("gluPerspective", r.choice([30, 45, 60, 90, 120]), W / H * r.choice([1, 1, 0.5, 2]),
+                   r.choice([0.1, 0.5, 1, 1]), r.choice([3, 5, 10, 100]))
+        self.c("glMatrixMode", "GL_MODELVIEW")
+        self.c("glLoadIdentity")
+        if kind in ("frustum", "persp") and r.random() < 0.3:
+            self.c("gluLookAt", r.uniform(-1, 1), r.uniform(-1, 1), r.uniform(0, 2), 0, 0, -3, 0, 1, 0)
+        elif r.random() < 0.2:
+            if kind == "pixels":
+                self.c("glTranslatef", W / 2, H / 2, 0)
+                self.c("glRotatef", r.uniform(-180, 180), 0, 0, 1)
+                self.c("glTranslatef", -W / 2, -H / 2, 0)
+            else:
+                self.c("glRotatef", r.uniform(-180, 180), r.uniform(-1, 1), r.uniform(-1, 1), r.uniform(-1, 1))
+        # viewport / depth range
+        if r.random() < 0.3:
+            self.viewport()
+        if r.random() < 0.3:
+            self.c("glDepthRange", r.choice([0, 0.25, 0.5, 1, -0.5]), r.choice([1, 0.75, 0.5, 0, 1.5]))
+        for _ in range(r.randint(1, 5)):
+            self.state_changes()
+            self.prim()
+        if r.random() < 0.3:
+            self.c("geterror")
+
+    def scissor(self):
+        r = self.r
+        self.c("glEnable", "GL_SCISSOR_TEST")
+        self.c("glScissor", r.randint(-10, self.W), r.randint(-10, self.H), r.randint(0, self.W),
+               r.randint(0, self.H))
+
+    def viewport(self):
+        r = self.r
+        W, H = self.W, self.H
+        v = r.choice(["partial", "off", "tiny", "big"])
+        if v == "partial":
+            x, y = r.randint(0, W // 2), r.randint(0, H // 2)
+            self.c("glViewport", x, y, r.randint(8, W - x), r.randint(8, H - y))
+        elif v == "off":
+            self.c("glViewport", r.randint(-W, W), r.randint(-H, H), r.randint(W // 2, W * 2), r.randint(H // 2, H * 2))
+        elif v == "tiny":
+            self.c("glViewport", r.randint(0, W - 4), r.randint(0, H - 4), r.randint(1, 4), r.randint(1, 4))
+        else:
+            self.c("glViewport", -r.randint(0, W), -r.randint(0, H), W * 3, H * 3)
+
+    def state_changes(self):
+        r = self.r
+        if r.random() < 0.5:
+            self.c("glEnable" if r.random() < 0.7 else "glDisable", "GL_DEPTH_TEST")
+            self.c("glDepthFunc", r.choice(FUNCS + ["GL_LESS"] * 4 + ["GL_LEQUAL"] * 2))
+        if r.random() < 0.2:
+            self.c("glDepthMask", r.choice([0, 1]))
+        if r.random() < 0.3:
+            self.c("glEnable" if r.random() < 0.7 else "glDisable", "GL_CULL_FACE")
+            self.c("glCullFace", r.choice(["GL_BACK", "GL_FRONT", "GL_FRONT_AND_BACK"]))
+        if r.random() < 0.2:
+            self.c("glFrontFace", r.choice(["GL_CW", "GL_CCW"]))
+        if r.random() < 0.3:
+            self.c("glPolygonMode", r.choice(["GL_FRONT", "GL_BACK", "GL_FRONT_AND_BACK"]),
+                   r.choice(["GL_POINT", "GL_LINE", "GL_FILL"]))
+        if r.random() < 0.4:
+            self.c("glShadeModel", r.choice(["GL_FLAT", "GL_SMOOTH"]))
+        if r.random() < 0.3:
+            self.c("glPointSize", r.choice([1, 1, 2, 3, 4, 5, 7.5, 0.5, 1.5, 10]))
+        if r.random() < 0.3:
+            self.c("glLineWidth", r.choice([1, 1, 2, 3, 4, 5, 0.5, 1.5, 2.5]))
+        if r.random() < 0.15:
+            p = r.randint(0, 5)
+            self.c("glClipPlane", "GL_CLIP_PLANE%d" % p, r.uniform(-1, 1), r.uniform(-1, 1),
+                   r.uniform(-1, 1), r.uniform(-0.5, 0.5))
+            self.c("glEnable", "GL_CLIP_PLANE%d" % p)
+        if r.random() < 0.1:
+            self.scissor()
+        if r.random() < 0.1:
+            self.c("glColorMask", *[r.choice([0, 1, 1]) for _ in range(3)], 1)
+        if r.random() < 0.05:
+            self.viewport()
+        if r.random() < 0.05:
+            self.c("glClear", r.choice(["GL_COLOR_BUFFER_BIT", "GL_DEPTH_BUFFER_BIT"]))
+
+    def vertex(self):
+        r = self.r
+        k = self.kind
+        W, H = self.W, self.H
+        special = r.random()
+        if k == "pixels":
+            x, y = r.uniform(-W * 0.3, W * 1.3), r.uniform(-H * 0.3, H * 1.3)
+            if special < 0.05:
+                x *= r.choice([1e3, 1e6])
+            if r.random() < 0.3:
+                x, y = round(x) + r.choice([0, 0.5]), round(y) + r.choice([0, 0.5])
+            return ["glVertex3f", x, y, r.uniform(-1.2, 1.2)]
+        if k in ("ndc", "ortho"):
+            s = 1.3 if k == "ndc" else 3
+            x, y, z = r.uniform(-s, s), r.uniform(-s, s), r.uniform(-1.3, 1.3)
+            if special < 0.05:
+                x *= r.choice([1e4, 1e8, 1e-6])
+            return ["glVertex3f", x, y, z]
+        if k == "ndc4":
+            w = r.choice([1, 1, 2, 0.5, -1, -0.5, 0.01, r.uniform(-2, 2)])
+            x, y, z = r.uniform(-1.3, 1.3), r.uniform(-1.3, 1.3), r.uniform(-1.2, 1.2)
+            return ["glVertex4f", x * w, y * w, z * w, w]
+        # perspective: eye z mostly in front, sometimes behind the eye
+        z = -r.uniform(0.05, 12)
+        if special < 0.1:
+            z = r.uniform(-1, 2)
+        if special > 0.97:
+            z = -r.choice([1e3, 1e5])
+        x, y = r.uniform(-1, 1) * abs(z), r.uniform(-1, 1) * abs(z)
+        return ["glVertex3f", x, y, z]
+
+    def prim(self):
+        r = self.r
+        if r.random() < 0.08:
+            if self.kind == "pixels":
+                v = [r.uniform(-10, self.W + 10), r.uniform(-10, self.H + 10),
+                     r.uniform(-10, self.W + 10), r.uniform(-10, self.H + 10)]
+            else:
+                v = [r.uniform(-1.5, 1.5) for _ in range(4)]
+            self.c("glColor3f", *self.colour())
+            self.c("glRectf", *v)
+            return
+        if r.random() < 0.04 and self.kind in ("persp", "frustum"):
+            self.c("glPushMatrix")
+            self.c("glTranslatef", r.uniform(-1, 1), r.uniform(-1, 1), -r.uniform(2, 6))
+            self.c("glColor3f", *self.colour())
+            self.c("gluQuadricDrawStyle", r.choice(["GLU_FILL", "GLU_LINE", "GLU_POINT", "GLU_SILHOUETTE"]))
+            q = r.choice(["sphere", "cyl", "disk", "pdisk"])
+            if q == "sphere":
+                self.c("gluSphere", r.uniform(0.3, 1.5), r.randint(3, 16), r.randint(2, 12))
+            elif q == "cyl":
+                self.c("gluCylinder", r.uniform(0, 1), r.uniform(0, 1), r.uniform(0.2, 2), r.randint(3, 16), r.randint(1, 5))
+            elif q == "disk":
+                self.c("gluDisk", r.uniform(0, 0.5), r.uniform(0.5, 1.5), r.randint(3, 16), r.randint(1, 4))
+            else:
+                self.c("gluPartialDisk", r.uniform(0, 0.5), r.uniform(0.5, 1.5), r.randint(3, 16), r.randint(1, 4),
+                       r.uniform(-180, 360), r.uniform(-360, 360))
+            self.c("glPopMatrix")
+            return
+        prim = r.choice(PRIMS)
+        n = {"GL_POINTS": r.randint(1, 12), "GL_LINES": r.randint(2, 8),
+             "GL_LINE_LOOP": r.randint(2, 6), "GL_LINE_STRIP": r.randint(2, 6),
+             "GL_TRIANGLES": r.choice([3, 3, 6, 9, 4, 2]), "GL_TRIANGLE_STRIP": r.randint(3, 7),
+             "GL_TRIANGLE_FAN": r.randint(3, 7), "GL_QUADS": r.choice([4, 4, 8, 5, 3]),
+             "GL_QUAD_STRIP": r.choice([4, 6, 8, 5]), "GL_POLYGON": r.randint(3, 7)}[prim]
+        self.c("glBegin", prim)
+        verts = []
+        for i in range(n):
+            if r.random() < 0.6 or i == 0:
+                self.c("glColor3f", *self.colour())
+            if r.random() < 0.05:
+                self.c("glEdgeFlag", r.choice([0, 1]))
+            if verts and r.random() < 0.05:
+                v = r.choice(verts)  # degenerate: repeated vertex
+            else:
+                v = self.vertex()
+            verts.append(v)
+            self.c(*v)
+        self.c("glEnd")
+        self.c("glEdgeFlag", 1)
+
+
+def gen(n, seed=1):
+    d = os.path.join(WORK, "scenes")
+    os.makedirs(d, exist_ok=True)
+    paths = []
+    for i in range(n):
+        g = Gen(random.Random(seed * 100003 + i))
+        g.scene()
+        p = os.path.join(d, "s%d_%05d.txt" % (seed, i))
+        with open(p, "w") as f:
+            f.write("\n".join(g.lines) + "\n")
+        paths.append(p)
+    return paths
+
+
+# ---------------------------------------------------------------- minimiser
+
+def read_scene(p):
+    with open(p) as f:
+        return [l.rstrip("\n") for l in f if l.strip()]
+
+
+def write_scene(p, lines):
+    with open(p, "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
+def is_candidate(lines, tmp, mode):
+    write_scene(tmp, lines)
+    r = evaluate(tmp, "m")
+    if mode == "image":
+        return r["class"] == "CANDIDATE"
+    return r["class"] == mode
+
+
+def units(lines):
+    """Removable units: Begin..End blocks as one, then single lines."""
+    out = []
+    i = 0
+    while i < len(lines):
+        if lines[i].startswith("glBegin"):
+            j = i
+            while j < len(lines) and not lines[j].startswith("glEnd"):
+                j += 1
+            out.append((i, j + 1))
+            i = j + 1
+        else:
+            out.append((i, i + 1))
+            i += 1
+    return out
+
+
+def minimise(path, out, mode="image"):
+    lines = read_scene(path)
+    tmp = out + ".tmp"
+    if not is_candidate(lines, tmp, mode):
+        print("not a candidate:", path)
+        return False
+    # keep "size" and the first full clear (the initial buffer is undefined)
+    keep = next(i for i, l in enumerate(lines) if l.startswith("glClear "))
+    changed = True
+    while changed:
+        changed = False
+        # remove whole units (from the end, so indices stay valid), then lines inside blocks
+        for level in ("units", "lines"):
+            i = len(lines) - 1
+            while i >= 1:
+                if level == "units":
+                    us = [u for u in units(lines) if u[0] <= i < u[1]]
+                    a, b = us[0]
+                else:
+                    a, b = i, i + 1
+                    if lines[i].startswith("glBegin") or lines[i].startswith("glEnd"):
+                        i -= 1
+                        continue
+                if a <= keep:
+                    break
+                trial = lines[:a] + lines[b:]
+                if is_candidate(trial, tmp, mode):
+                    lines = trial
+                    changed = True
+                i = a - 1
+        # simplify numbers
+        for i, l in enumerate(lines):
+            toks = l.split()
+            for k in range(1, len(toks)):
+                t = toks[k]
+                try:
+                    v = float(t)
+                except ValueError:
+                    continue
+                for cand in (str(round(v)), "%.1f" % v, "%.2f" % v):
+                    if cand == t or float(cand) == v:
+                        continue
+                    if cand.endswith(".0"):
+                        cand = cand[:-2]
+                    if toks[0] == "glVertex4f" and k == 4 and float(cand) == 0:
+                        continue  # w = 0: division by zero, undefined
+                    nt = toks[:k] + [cand] + toks[k + 1:]
+                    trial = lines[:i] + [" ".join(nt)] + lines[i + 1:]
+                    if is_candidate(trial, tmp, mode):
+                        lines = trial
+                        toks = nt
+                        changed = True
+                        break
+    write_scene(out, lines)
+    try:
+        os.unlink(tmp)
+    except OSError:
+        pass
+    return True
+
+
+# ---------------------------------------------------------------- C output
+
+C_HEAD = r'''#include <GL/gl.h>
+#include <GL/glu.h>
+#include <GL/osmesa.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Build: cc -Iinclude X.c -Ltarget/release -lswgl -Wl,-rpath,$PWD/target/release -lm
+ *    or: cc X.c -lOSMesa -lGLU -lm   (GALLIUM_DRIVER=softpipe or llvmpipe)
+ * Run:   ./X [OUT.pam]  prints the pixels listed in probe[] (x, y from the
+ *        bottom-left, as glReadPixels counts) and the GL error. */
+static void write_pam(const char *path, const unsigned char *px, int w, int h)
+{
+    FILE *f = fopen(path, "wb");
+    int y;
+    if (!f) return;
+    fprintf(f, "P7\nWIDTH %d\nHEIGHT %d\nDEPTH 4\nMAXVAL 255\nTUPLTYPE RGB_ALPHA\nENDHDR\n", w, h);
+    for (y = h - 1; y >= 0; y--) fwrite(px + (size_t)y * w * 4, 4, (size_t)w, f);
+    fclose(f);
+}
+'''
+
+
+def to_c(lines, probes=(), comment=""):
+    W, H = 64, 64
+    body = []
+    for l in lines:
+        t = l.split()
+        name, a = t[0], t[1:]
+        if name == "size":
+            W, H = int(a[0]), int(a[1])
+            continue
+        if name == "glClipPlane":
+            body.append("    { GLdouble eq[4] = { %s }; glClipPlane(%s, eq); }" % (", ".join(a[1:]), a[0]))
+        elif name in ("glLoadMatrixf", "glMultMatrixf"):
+            body.append("    { GLfloat m[16] = { %s }; %s(m); }" % (", ".join(a), name))
+        elif name.startswith("gluQuadric") or name in ("gluSphere", "gluCylinder", "gluDisk", "gluPartialDisk"):
+            body.append("    %s(q, %s);" % (name, ", ".join(a)))
+        elif name == "geterror":
+            body.append('    printf("glGetError: 0x%04x\\n", glGetError());')
+        elif name in ("get", "geti", "getb", "getd", "isenabled"):
+            body.append("    /* %s */" % l)
+        else:
+            body.append("    %s(%s);" % (name, ", ".join(a)))
+    probe_txt = ", ".join("{ %d, %d }" % p for p in probes) or "{ 0, 0 }"
+    s = "/*\n" + "\n".join((" * " + c).rstrip() for c in comment.strip().splitlines()) + "\n */\n"
+    s += C_HEAD
+    s += "\nint main(int argc, char **argv)\n{\n"
+    s += "    static const int probe[][2] = { %s };\n" % probe_txt
+    s += "    const int w = %d, h = %d;\n" % (W, H)
+    s += "    unsigned char *buf = malloc((size_t)w * h * 4), *px = malloc((size_t)w * h * 4);\n"
+    s += "    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);\n"
+    s += "    GLUquadric *q;\n    unsigned i;\n"
+    s += "    if (!ctx || !buf || !px || !OSMesaMakeCurrent(ctx, buf, GL_UNSIGNED_BYTE, w, h)) return 2;\n"
+    s += "    q = gluNewQuadric();\n    (void)q;\n    glViewport(0, 0, w, h);\n"
+    s += "\n".join(body) + "\n"
+    s += "    glFinish();\n    glPixelStorei(GL_PACK_ALIGNMENT, 1);\n"
+    s += "    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px);\n"
+    s += "    for (i = 0; i < sizeof probe / sizeof probe[0]; i++) {\n"
+    s += "        const unsigned char *p = px + ((size_t)probe[i][1] * w + probe[i][0]) * 4;\n"
+    s += '        printf("pixel (%d, %d): %d %d %d %d\\n", probe[i][0], probe[i][1], p[0], p[1], p[2], p[3]);\n'
+    s += "    }\n"
+    s += '    printf("glGetError: 0x%04x\\n", glGetError());\n'
+    s += "    if (argc > 1) write_pam(argv[1], px, w, h);\n"
+    s += "    gluDeleteQuadric(q);\n    OSMesaDestroyContext(ctx);\n    free(px);\n    free(buf);\n    return 0;\n}\n"
+    return s
+
+
+# ---------------------------------------------------------------- main
+
+def summary_line(p, r):
+    if "ss" in r:
+        return "%s %s sp-lp=%d sp-sw=%d lp-sw=%d" % (os.path.basename(p), r["class"], r["sl"][0], r["ss"][0], r["ls"][0])
+    return "%s %s %s" % (os.path.basename(p), r["class"], r["logs"])
+
+
+def main():
+    cmd = sys.argv[1]
+    if cmd == "build":
+        build()
+    elif cmd == "gen":
+        n = int(sys.argv[2])
+        seed = int(sys.argv[3]) if len(sys.argv) > 3 else 1
+        for p in gen(n, seed):
+            print(p)
+    elif cmd == "run":
+        paths = sys.argv[2:] or sorted(
+            os.path.join(WORK, "scenes", f) for f in os.listdir(os.path.join(WORK, "scenes")) if f.endswith(".txt"))
+        counts = {}
+        with ThreadPoolExecutor(max_workers=int(os.environ.get("JOBS", "2"))) as ex:
+            results = list(ex.map(lambda p: (p, evaluate(p)), paths))
+        with open(os.path.join(WORK, "results.txt"), "a") as f:
+            for p, r in results:
+                counts[r["class"]] = counts.get(r["class"], 0) + 1
+                line = summary_line(p, r)
+                f.write(line + "\n")
+                if r["class"] != "match":
+                    print(line)
+        print("total", len(paths), counts)
+    elif cmd == "one":
+        r = evaluate(sys.argv[2])
+        print(summary_line(sys.argv[2], r))
+        for k in ("ss", "ls"):
+            if k in r:
+                print(k, "bad pixels (first 20):", r[k][2][:20])
+        if "ss" in r and r["ss"][2]:
+            for (x, y) in r["ss"][2][:8]:
+                print("  (%d,%d) softpipe %s llvmpipe %s swgl %s" % (
+                    x, y, tuple(px(r["imgs"]["softpipe"], x, y)), tuple(px(r["imgs"]["llvmpipe"], x, y)),
+                    tuple(px(r["imgs"]["swgl"], x, y))))
+        for k, v in r["logs"].items():
+            print(k, "log:", v.strip().replace("\n", " | "))
+    elif cmd == "min":
+        mode = sys.argv[4] if len(sys.argv) > 4 else "image"
+        minimise(sys.argv[2], sys.argv[3], mode)
+        print(open(sys.argv[3]).read())
+    elif cmd == "toc":
+        lines = read_scene(sys.argv[2])
+        with open(sys.argv[3], "w") as f:
+            f.write(to_c(lines))
+    else:
+        print(__doc__)
+
+
+if __name__ == "__main__":
+    main()
