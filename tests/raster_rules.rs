@@ -769,7 +769,7 @@ struct CV {
 /// into viewport `vp`: for pixel (x, y), Some(colour, window z) if it must be
 /// drawn, Some(None) if it must not, None if too close to an edge to judge.
 /// Needs all w > 0 (then the screen image is a plain triangle).
-fn oracle(t: &[CV; 3], vp: [i32; 4], x: i32, y: i32) -> Option<Option<([f64; 3], f64)>> {
+fn oracle(t: &[CV; 3], vp: [i32; 4], range: (f64, f64), x: i32, y: i32) -> Option<Option<([f64; 3], f64)>> {
     let win = |v: &CV| {
         let (x, y, z, w) = (v.clip[0], v.clip[1], v.clip[2], v.clip[3]);
         (vp[0] as f64 + (x / w + 1.0) * 0.5 * vp[2] as f64, vp[1] as f64 + (y / w + 1.0) * 0.5 * vp[3] as f64, z / w)
@@ -804,13 +804,18 @@ fn oracle(t: &[CV; 3], vp: [i32; 4], x: i32, y: i32) -> Option<Option<([f64; 3],
     let ws: Vec<f64> = (0..3).map(|i| bary[i] / t[i].clip[3]).collect();
     let sum: f64 = ws.iter().sum();
     let col = std::array::from_fn(|c| (0..3).map(|i| ws[i] * t[i].color[c]).sum::<f64>() / sum);
-    Some(Some((col, zn * 0.5 + 0.5)))
+    Some(Some((col, range.0 + (zn * 0.5 + 0.5) * (range.1 - range.0))))
 }
 
 fn check_clipped_triangle(name: &str, t: &[CV; 3]) {
+    check_clipped_triangle_in(name, t, (0.0, 1.0));
+}
+
+fn check_clipped_triangle_in(name: &str, t: &[CV; 3], range: (f64, f64)) {
     let vp = [8, 12, 40, 36];
     let mut c = Context::new(W, H);
     c.viewport(vp[0], vp[1], vp[2], vp[3]);
+    c.depth_range(range.0, range.1);
     c.clear_color(0.0, 0.0, 0.0, 0.0);
     c.clear_depth(1.0);
     c.clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -831,7 +836,7 @@ fn check_clipped_triangle(name: &str, t: &[CV; 3]) {
         for x in 0..W {
             let px = fb.color[idx(x, y)];
             let rgba = px.to_le_bytes();
-            match oracle(t, vp, x, y) {
+            match oracle(t, vp, range, x, y) {
                 None => {}
                 Some(None) => {
                     if px != 0 {
@@ -905,6 +910,54 @@ fn triangle_crossing_several_planes_at_once() {
         CV { clip: [0.3, 4.0, -2.0, 2.0], color: [0.0, 0.0, 1.0] },
     ];
     check_clipped_triangle("three planes", &t);
+}
+
+#[test]
+fn clipped_depth_follows_the_depth_range() {
+    // Crossing the near and far planes with glDepthRange(0.2, 0.6) and (0.9, 0.1).
+    let t = [
+        CV { clip: [-0.7, -0.7, -1.8, 1.0], color: [1.0, 0.0, 0.0] },
+        CV { clip: [1.4, -1.2, 3.0, 2.0], color: [0.0, 1.0, 0.0] },
+        CV { clip: [0.0, 0.35, 0.1, 0.5], color: [0.0, 0.0, 1.0] },
+    ];
+    check_clipped_triangle_in("depth range 0.2..0.6", &t, (0.2, 0.6));
+    check_clipped_triangle_in("depth range 0.9..0.1", &t, (0.9, 0.1));
+}
+
+#[test]
+fn lines_are_clipped_to_the_viewport_and_interpolate_perspective_correctly() {
+    // From NDC (-0.5, 0.05) with w = 1 to NDC (3, 0.05) with w = 2: clipped at
+    // NDC x = 1. Window: x from 18 to 88 (cut at 48), row 30.
+    let vp = [8, 12, 40, 36];
+    let mut c = Context::new(W, H);
+    c.viewport(vp[0], vp[1], vp[2], vp[3]);
+    let cov = coverage(&mut c, |c| {
+        c.begin(PrimitiveMode::Lines);
+        c.color4f(0.0, 0.0, 1.0, 1.0);
+        c.vertex4f(-0.5, 0.05, 0.0, 1.0);
+        c.color4f(1.0, 0.0, 1.0, 1.0);
+        c.vertex4f(6.0, 0.1, 0.0, 2.0);
+        c.end();
+    });
+    let d = drawn(&cov);
+    let want: Vec<(i32, i32)> = (18..48).map(|x| (x, 30)).collect();
+    assert_eq!(d, want, "clipped line pixels");
+    let fb = c.framebuffer();
+    for x in 18..48 {
+        let s = (x as f64 + 0.5 - 18.0) / 70.0; // screen-space parameter along the unclipped line
+        let t = (s / 2.0) / ((1.0 - s) / 1.0 + s / 2.0);
+        let red = fb.color[idx(x, 30)].to_le_bytes()[0] as f64;
+        assert!((red - t * 255.0).abs() <= 3.0, "pixel ({x},30): red {red}, want {:.1}", t * 255.0);
+    }
+    // A point outside the near or far plane is not drawn, inside it is.
+    let cov = coverage(&mut c, |c| {
+        c.begin(PrimitiveMode::Points);
+        c.vertex4f(0.0, 0.0, -1.5, 1.0);
+        c.vertex4f(0.5, 0.0, 2.2, 2.0);
+        c.vertex4f(0.0, 0.5, 0.9, 1.0);
+        c.end();
+    });
+    assert_eq!(drawn(&cov), vec![(28, 39)], "only the point inside the depth range");
 }
 
 #[test]
