@@ -357,6 +357,9 @@ class Gen:
              "GL_TRIANGLES": r.choice([3, 3, 6, 9, 4, 2]), "GL_TRIANGLE_STRIP": r.randint(3, 7),
              "GL_TRIANGLE_FAN": r.randint(3, 7), "GL_QUADS": r.choice([4, 4, 8, 5, 3]),
              "GL_QUAD_STRIP": r.choice([4, 6, 8, 5]), "GL_POLYGON": r.randint(3, 7)}[prim]
+        if prim in ("GL_QUADS", "GL_QUAD_STRIP", "GL_POLYGON") and r.random() < 0.9:
+            self.convex_prim(prim, n)
+            return
         self.c("glBegin", prim)
         verts = []
         for i in range(n):
@@ -372,6 +375,68 @@ class Gen:
             self.c(*v)
         self.c("glEnd")
         self.c("glEdgeFlag", 1)
+
+
+    def plane_frame(self):
+        """A point and two axes of a random plane, in object coordinates."""
+        r = self.r
+        k = self.kind
+        W, H = self.W, self.H
+        if k == "pixels":
+            c = [r.uniform(-W * 0.2, W * 1.2), r.uniform(-H * 0.2, H * 1.2), r.uniform(-1, 1)]
+            s = r.uniform(3, W)
+        elif k in ("ndc", "ndc4", "ortho"):
+            c = [r.uniform(-1, 1), r.uniform(-1, 1), r.uniform(-1, 1)]
+            s = r.uniform(0.1, 2)
+        else:
+            z = -r.uniform(0.5, 10) if r.random() < 0.9 else r.uniform(-1, 1)
+            c = [r.uniform(-0.7, 0.7) * abs(z), r.uniform(-0.7, 0.7) * abs(z), z]
+            s = r.uniform(0.2, 1) * max(1, abs(z))
+        u = [r.uniform(-1, 1), r.uniform(-1, 1), r.uniform(-0.5, 0.5)]
+        v = [-u[1] + r.uniform(-0.3, 0.3), u[0] + r.uniform(-0.3, 0.3), r.uniform(-0.5, 0.5)]
+        if k in ("pixels", "ndc", "ndc4", "ortho"):
+            v[2] = r.uniform(-0.3, 0.3)
+        return c, [x * s for x in u], [x * s for x in v]
+
+    def emit_planar(self, c, u, v, a, b):
+        p = [c[i] + a * u[i] + b * v[i] for i in range(3)]
+        if self.kind == "ndc4":
+            self.c("glVertex4f", p[0], p[1], p[2], 1)
+        else:
+            self.c("glVertex3f", *p)
+
+    def convex_prim(self, prim, n):
+        """Convex planar quads / quad strips / polygons (non-convex ones are
+        undefined in the spec, so they are not generated)."""
+        import math
+        r = self.r
+        self.c("glBegin", prim)
+        groups = n // 4 if prim == "GL_QUADS" else 1
+        for _ in range(max(1, groups)):
+            c, u, v = self.plane_frame()
+            if prim == "GL_QUAD_STRIP":
+                k = r.uniform(0.5, 1.5)
+                s = 0.0
+                for i in range(max(2, n // 2)):
+                    for (a, b) in ((s - 0.5, -0.5), (k * s - 0.5, 0.5)):
+                        # Known class (repro_01): swgl splits each quad of a
+                        # strip along the other diagonal than Mesa, visible
+                        # with smooth colours; DT_QSTRIP_COLOURS=1 tests it.
+                        if i == 0 or (r.random() < 0.6 and os.environ.get("DT_QSTRIP_COLOURS")):
+                            self.c("glColor3f", *self.colour())
+                        self.emit_planar(c, u, v, a, b)
+                    s += r.uniform(0.2, 1)
+            else:
+                m = 4 if prim == "GL_QUADS" else n
+                ang = sorted(r.uniform(0, 2 * math.pi) for _ in range(m))
+                if r.random() < 0.5:
+                    ang = ang[::-1]
+                e = r.uniform(0.3, 1)
+                for t in ang:
+                    if r.random() < 0.6 or t == ang[0]:
+                        self.c("glColor3f", *self.colour())
+                    self.emit_planar(c, u, v, math.cos(t), e * math.sin(t))
+        self.c("glEnd")
 
 
 def gen(n, seed=1):
@@ -425,6 +490,23 @@ def units(lines):
     return out
 
 
+def block_prim(lines, i):
+    for j in range(i, -1, -1):
+        if lines[j].startswith("glEnd"):
+            return None
+        if lines[j].startswith("glBegin"):
+            return lines[j].split()[1]
+    return None
+
+
+def in_quads(lines, i):
+    return block_prim(lines, i) in ("GL_QUADS", "GL_QUAD_STRIP")
+
+
+def in_poly(lines, i):
+    return block_prim(lines, i) in ("GL_QUADS", "GL_QUAD_STRIP", "GL_POLYGON")
+
+
 def minimise(path, out, mode="image"):
     lines = read_scene(path)
     tmp = out + ".tmp"
@@ -445,7 +527,8 @@ def minimise(path, out, mode="image"):
                     a, b = us[0]
                 else:
                     a, b = i, i + 1
-                    if lines[i].startswith("glBegin") or lines[i].startswith("glEnd"):
+                    if lines[i].startswith("glBegin") or lines[i].startswith("glEnd") or \
+                            (lines[i].startswith("glVertex") and in_quads(lines, i)):
                         i -= 1
                         continue
                 if a <= keep:
@@ -457,6 +540,8 @@ def minimise(path, out, mode="image"):
                 i = a - 1
         # simplify numbers
         for i, l in enumerate(lines):
+            if l.startswith("glVertex") and in_poly(lines, i):
+                continue  # rounding could make a quad or polygon non-convex
             toks = l.split()
             for k in range(1, len(toks)):
                 t = toks[k]
