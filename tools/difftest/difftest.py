@@ -357,7 +357,8 @@ class Gen:
              "GL_TRIANGLES": r.choice([3, 3, 6, 9, 4, 2]), "GL_TRIANGLE_STRIP": r.randint(3, 7),
              "GL_TRIANGLE_FAN": r.randint(3, 7), "GL_QUADS": r.choice([4, 4, 8, 5, 3]),
              "GL_QUAD_STRIP": r.choice([4, 6, 8, 5]), "GL_POLYGON": r.randint(3, 7)}[prim]
-        if prim in ("GL_QUADS", "GL_QUAD_STRIP", "GL_POLYGON") and r.random() < 0.9:
+        if prim in ("GL_QUADS", "GL_QUAD_STRIP", "GL_POLYGON") and (
+                r.random() < 0.9 or not os.environ.get("DT_NONCONVEX")):
             self.convex_prim(prim, n)
             return
         self.c("glBegin", prim)
@@ -507,6 +508,26 @@ def in_poly(lines, i):
     return block_prim(lines, i) in ("GL_QUADS", "GL_QUAD_STRIP", "GL_POLYGON")
 
 
+TRANSFORMS = ("glMatrixMode", "glLoadIdentity", "glFrustum", "glOrtho", "gluPerspective", "gluLookAt",
+              "gluOrtho2D", "glRotatef", "glTranslatef", "glScalef", "glPushMatrix", "glPopMatrix",
+              "glLoadMatrixf", "glMultMatrixf")
+
+
+def removable(lines, a, b):
+    """Removing lines[a:b] must not make a convex quad or polygon non-convex
+    (transforms matter under perspective) nor give a quad strip smooth
+    colours (a known class, repro_01)."""
+    has_poly = any(l.split()[0] == "glBegin" and l.split()[1] in ("GL_QUADS", "GL_QUAD_STRIP", "GL_POLYGON")
+                   for l in lines)
+    for k in range(a, b):
+        name = lines[k].split()[0]
+        if has_poly and name in TRANSFORMS:
+            return False
+        if name.startswith("glColor") and block_prim(lines, k) == "GL_QUAD_STRIP":
+            return False
+    return True
+
+
 def minimise(path, out, mode="image"):
     lines = read_scene(path)
     tmp = out + ".tmp"
@@ -533,6 +554,9 @@ def minimise(path, out, mode="image"):
                         continue
                 if a <= keep:
                     break
+                if not removable(lines, a, b):
+                    i = a - 1
+                    continue
                 trial = lines[:a] + lines[b:]
                 if is_candidate(trial, tmp, mode):
                     lines = trial
