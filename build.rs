@@ -17,6 +17,15 @@ fn main() {
         let text = std::fs::read_to_string(&path).expect("readable source");
         for line in text.lines() {
             let l = line.trim_start();
+            // Entry points defined through a macro: `family!(T, glName, glNamev, ...)`.
+            let is_invocation = l.split_once("!(").is_some_and(|(m, _)| !m.is_empty() && m.chars().all(|c| c.is_alphanumeric() || c == '_'));
+            if is_invocation && !l.starts_with("macro_rules") {
+                for word in l.split(|c: char| !(c.is_alphanumeric() || c == '_')) {
+                    if word.starts_with("gl") && word[2..].starts_with(|c: char| c.is_ascii_uppercase()) {
+                        entries.push((word.to_owned(), module.clone()));
+                    }
+                }
+            }
             for prefix in ["pub extern \"C\" fn ", "pub unsafe extern \"C\" fn "] {
                 if let Some(rest) = l.strip_prefix(prefix) {
                     let name: String = rest.chars().take_while(|c| c.is_alphanumeric() || *c == '_').collect();

@@ -8,11 +8,21 @@ pub fn pack_rgba(r: u8, g: u8, b: u8, a: u8) -> u32 {
     u32::from_le_bytes([r, g, b, a])
 }
 
-/// Converts a colour component in [0, 1] to an 8-bit value (clamped, rounded).
+/// Converts a colour component in [0, 1] to an 8-bit value: clamped, then
+/// rounded to nearest with ties to even, as Mesa's drivers do.
 #[inline(always)]
 pub fn unorm8(c: f32) -> u8 {
-    // Float-to-int casts saturate and map NaN to 0.
-    (c * 255.0 + 0.5) as u8
+    round255(c * 255.0)
+}
+
+/// Rounds a value in [0, 255] scale to the nearest integer, ties to even
+/// (adding and removing 2^23 leaves the rounded value in the mantissa);
+/// clamps to [0, 255], NaN becomes 0.
+#[inline(always)]
+pub fn round255(v: f32) -> u8 {
+    const MAGIC: f32 = 8_388_608.0;
+    let v = if v > 0.0 { v.min(255.0) } else { 0.0 };
+    ((v + MAGIC) - MAGIC) as u8
 }
 
 /// The planes of a window-system framebuffer.

@@ -429,24 +429,21 @@ fn every_format_lays_out_its_bytes() {
 }
 
 #[test]
-fn binding_reads_the_buffers_contents_in() {
-    // swgl's documented contract (the classic OSMesa behaviour, where the
-    // caller's buffer is the colour buffer): what the buffer holds when it is
-    // bound is the initial image. Mesa's gallium OSMesa does not do this.
+fn the_image_replaces_what_the_buffer_held() {
+    // As with Mesa's gallium OSMesa, the context renders into its own colour
+    // buffer and writes the whole image into the caller's buffer: what the
+    // buffer held when it was bound is not read.
     let c = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, null_mut());
     let mut buf = vec![0u8; 4 * 4 * 4];
     buf[0..4].copy_from_slice(&[10, 20, 30, 40]);
     buf[(2 * 4 + 1) * 4..][..4].copy_from_slice(&[50, 60, 70, 80]);
     assert_eq!(OSMesaMakeCurrent(c, buf.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, 4, 4), TRUE);
-    let mut px = [0u8; 16 * 4];
-    // SAFETY: room for 4x4 RGBA pixels.
-    unsafe { glReadPixels(0, 0, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE, px.as_mut_ptr().cast()) };
-    assert_eq!(&px[0..4], &[10, 20, 30, 40]);
-    assert_eq!(&px[(2 * 4 + 1) * 4..][..4], &[50, 60, 70, 80]);
-    // Drawing over part of it keeps the rest.
+    glClearColor(0.0, 0.0, 1.0, 1.0);
+    glClear(GL_COLOR_BUFFER_BIT);
     set_pixel(3, 3, [1.0, 1.0, 1.0, 1.0]);
     glFinish();
-    assert_eq!(&buf[0..4], &[10, 20, 30, 40]);
+    assert_eq!(&buf[0..4], &[0, 0, 255, 255]);
+    assert_eq!(&buf[(2 * 4 + 1) * 4..][..4], &[0, 0, 255, 255]);
     assert_eq!(&buf[(3 * 4 + 3) * 4..][..4], &[255, 255, 255, 255]);
     release();
     OSMesaDestroyContext(c);

@@ -1,8 +1,8 @@
 //! The OSMesa API (Mesa's osmesa.h): contexts that render into a buffer the
 //! caller owns. swgl renders into the context's own planes and converts them
 //! into the caller's buffer, in its format, on glFinish, glFlush, glReadPixels
-//! and when the context stops being current; the buffer's contents are read
-//! in when it is bound.
+//! and when the context stops being current. Like Mesa's, the image is
+//! written over the whole buffer: what the caller left in it is not read.
 
 use super::{current_ptr, set_current_ptr};
 use crate::enums::*;
@@ -114,40 +114,6 @@ impl OsContext {
                         }
                     }
                 }
-            }
-        }
-    }
-
-    /// Reads the caller's buffer into the context's colour plane.
-    fn read_in(&mut self) {
-        if self.buffer.is_null() {
-            return;
-        }
-        let len = self.buffer_len();
-        // SAFETY: as in write_out; only read here.
-        let buf = unsafe { std::slice::from_raw_parts(self.buffer as *const u8, len) };
-        let bpp = bytes_per_pixel(self.format);
-        let w = self.width as usize;
-        for y in 0..self.height {
-            let off = self.row_offset(y);
-            let src = &buf[off..off + w * bpp];
-            let dst = &mut self.ctx.fb.color[y as usize * w..][..w];
-            for (d, s) in dst.iter_mut().zip(src.chunks_exact(bpp)) {
-                let rgba = match self.format {
-                    OSMESA_RGBA => [s[0], s[1], s[2], s[3]],
-                    OSMESA_BGRA => [s[2], s[1], s[0], s[3]],
-                    OSMESA_ARGB => [s[1], s[2], s[3], s[0]],
-                    OSMESA_RGB => [s[0], s[1], s[2], 255],
-                    OSMESA_BGR => [s[2], s[1], s[0], 255],
-                    _ => {
-                        let v = u16::from_ne_bytes([s[0], s[1]]);
-                        let r = ((v >> 11) & 31) as u8;
-                        let g = ((v >> 5) & 63) as u8;
-                        let b = (v & 31) as u8;
-                        [(r << 3) | (r >> 2), (g << 2) | (g >> 4), (b << 3) | (b >> 2), 255]
-                    }
-                };
-                *d = u32::from_le_bytes(rgba);
             }
         }
     }
@@ -328,7 +294,6 @@ pub extern "C" fn OSMesaMakeCurrent(ctx: *mut OsContext, buffer: *mut c_void, ty
             os.viewport_initialized = true;
         }
         os.ctx.dirty();
-        os.read_in();
         set_current_ptr(ctx);
         GL_TRUE as u8
     })

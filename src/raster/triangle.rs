@@ -6,7 +6,7 @@
 
 use super::{rgba8, FragmentOps, WinVertex};
 use crate::types::CompareFunc;
-use crate::framebuffer::Framebuffer;
+use crate::framebuffer::{round255, Framebuffer};
 
 /// Sub-pixel bits of the fixed-point vertex positions.
 pub const SUBPIXEL_BITS: u32 = 8;
@@ -257,7 +257,7 @@ fn span<const DEPTH: bool, const SMOOTH: bool, const PERSP: bool>(
             for k in 0..4 {
                 s.col[k] += s.dcol[k];
             }
-            u32::from_le_bytes([(c[0] + 0.5) as u8, (c[1] + 0.5) as u8, (c[2] + 0.5) as u8, (c[3] + 0.5) as u8])
+            u32::from_le_bytes([round255(c[0]), round255(c[1]), round255(c[2]), round255(c[3])])
         } else {
             s.flat
         };
