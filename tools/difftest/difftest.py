@@ -142,6 +142,10 @@ def evaluate(scene_path, tag="r"):
 
 # ---------------------------------------------------------------- generator
 
+# Avoid generating the discrepancy classes already reported (repro_01..03),
+# so that new classes stand out; DT_AVOID_KNOWN=0 turns this off.
+AVOID_KNOWN = os.environ.get("DT_AVOID_KNOWN", "1") != "0"
+
 PALETTE = [(1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 0), (1, 0, 1), (0, 1, 1), (1, 1, 1),
            (1, 0.5, 0), (0.5, 0, 1), (0, 0.5, 0.25)]
 PRIMS = ["GL_POINTS", "GL_LINES", "GL_LINE_LOOP", "GL_LINE_STRIP", "GL_TRIANGLES",
@@ -163,6 +167,9 @@ class Gen:
     def __init__(self, rnd):
         self.r = rnd
         self.lines = []
+        self.cw = False
+        self.clip_on = False
+        self.unfilled = False
 
     def c(self, *args):
         self.lines.append(" ".join(fmt(a) for a in args))
@@ -268,17 +275,22 @@ class Gen:
             self.c("glEnable" if r.random() < 0.7 else "glDisable", "GL_CULL_FACE")
             self.c("glCullFace", r.choice(["GL_BACK", "GL_FRONT", "GL_FRONT_AND_BACK"]))
         if r.random() < 0.2:
-            self.c("glFrontFace", r.choice(["GL_CW", "GL_CCW"]))
+            self.cw = r.random() < 0.5
+            self.c("glFrontFace", "GL_CW" if self.cw else "GL_CCW")
         if r.random() < 0.3:
-            self.c("glPolygonMode", r.choice(["GL_FRONT", "GL_BACK", "GL_FRONT_AND_BACK"]),
-                   r.choice(["GL_POINT", "GL_LINE", "GL_FILL"]))
+            mode = r.choice(["GL_POINT", "GL_LINE", "GL_FILL"])
+            if AVOID_KNOWN and self.clip_on:
+                mode = "GL_FILL"  # repro_03
+            self.unfilled = self.unfilled or mode != "GL_FILL"
+            self.c("glPolygonMode", r.choice(["GL_FRONT", "GL_BACK", "GL_FRONT_AND_BACK"]), mode)
         if r.random() < 0.4:
             self.c("glShadeModel", r.choice(["GL_FLAT", "GL_SMOOTH"]))
         if r.random() < 0.3:
             self.c("glPointSize", r.choice([1, 1, 2, 3, 4, 5, 7.5, 0.5, 1.5, 10]))
         if r.random() < 0.3:
             self.c("glLineWidth", r.choice([1, 1, 2, 3, 4, 5, 0.5, 1.5, 2.5]))
-        if r.random() < 0.15:
+        if r.random() < 0.15 and not (AVOID_KNOWN and self.unfilled):
+            self.clip_on = True
             p = r.randint(0, 5)
             self.c("glClipPlane", "GL_CLIP_PLANE%d" % p, r.uniform(-1, 1), r.uniform(-1, 1),
                    r.uniform(-1, 1), r.uniform(-0.5, 0.5))
@@ -368,7 +380,7 @@ class Gen:
                 self.c("glColor3f", *self.colour())
             if r.random() < 0.05:
                 self.c("glEdgeFlag", r.choice([0, 1]))
-            if verts and r.random() < 0.05:
+            if verts and r.random() < 0.05 and not (AVOID_KNOWN and self.cw):  # repro_02
                 v = r.choice(verts)  # degenerate: repeated vertex
             else:
                 v = self.vertex()
@@ -423,7 +435,7 @@ class Gen:
                         # Known class (repro_01): swgl splits each quad of a
                         # strip along the other diagonal than Mesa, visible
                         # with smooth colours; DT_QSTRIP_COLOURS=1 tests it.
-                        if i == 0 or (r.random() < 0.6 and os.environ.get("DT_QSTRIP_COLOURS")):
+                        if (i == 0 and b < 0) or (r.random() < 0.6 and os.environ.get("DT_QSTRIP_COLOURS")):
                             self.c("glColor3f", *self.colour())
                         self.emit_planar(c, u, v, a, b)
                     s += r.uniform(0.2, 1)
