@@ -232,7 +232,7 @@ impl Context {
     /// glMultMatrixf: `m` is column-major.
     pub fn mult_matrix(&mut self, m: &[f32; 16]) {
         let m = Mat4::from_cols_array(m);
-        self.with_matrix(|t| *t = *t * m);
+        self.with_matrix(|t| *t *= m);
     }
 
     /// glLoadMatrixd (computed in double, stored in single precision).
@@ -256,7 +256,7 @@ impl Context {
     /// glMultTransposeMatrixf: `m` is row-major.
     pub fn mult_transpose_matrix(&mut self, m: &[f32; 16]) {
         let m = Mat4::from_cols_array(m).transpose();
-        self.with_matrix(|t| *t = *t * m);
+        self.with_matrix(|t| *t *= m);
     }
 
     /// glLoadTransposeMatrixd.

@@ -1,5 +1,5 @@
 //! GL enum values (the Khronos registry's numbers), as Rust constants.
-#![allow(missing_docs, dead_code)]
+#![allow(dead_code)]
 
 pub const GL_FALSE: u32 = 0;
 pub const GL_TRUE: u32 = 1;

@@ -4,6 +4,8 @@
 //! [`capi`] is a thin layer over it.
 #![warn(missing_docs)]
 #![deny(unsafe_code)]
+// `!(x > 0.0)` is the NaN-rejecting test the GL rules need; keep it.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod capi;
 pub mod clip;

@@ -9,9 +9,12 @@
 //! Run with `cargo test --release --test errors`.
 #![allow(clippy::missing_safety_doc)]
 
+#[path = "support/osmesa.rs"]
+mod osmesa_shim;
 use std::ptr::{null, null_mut};
 use swgl::capi::gl::*;
 use swgl::capi::osmesa::*;
+use osmesa_shim::{OSMesaDestroyContext, OSMesaMakeCurrent};
 use swgl::enums::*;
 
 const W: i32 = 16;

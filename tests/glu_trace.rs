@@ -7,6 +7,8 @@
 //! swgl's GLU with a recording [`GlSink`] and compares call by call, floats
 //! within 1e-5 relative (1e-6 absolute near zero).
 
+#[path = "support/osmesa.rs"]
+mod osmesa_shim;
 use std::cell::RefCell;
 use std::fmt;
 use std::path::PathBuf;
@@ -524,6 +526,7 @@ mod c_abi {
     #[test]
     fn sphere_draws_on_a_context() {
         use swgl::capi::osmesa::*;
+        use crate::osmesa_shim::{OSMesaDestroyContext, OSMesaMakeCurrent};
         const OSMESA_RGBA: u32 = 0x1908;
         const GL_UNSIGNED_BYTE: u32 = 0x1401;
         let (w, h) = (32usize, 32usize);

@@ -5,6 +5,8 @@
 //!
 //! Run with `cargo test --release --test matrices`.
 
+#[path = "support/osmesa.rs"]
+mod osmesa_shim;
 use glam::{DMat4, DVec3, DVec4};
 use swgl::enums::*;
 use swgl::{Context, GlError, MatrixMode};
@@ -362,6 +364,7 @@ mod capi {
     use super::*;
     use swgl::capi::gl::*;
     use swgl::capi::osmesa::*;
+    use crate::osmesa_shim::{OSMesaDestroyContext, OSMesaMakeCurrent};
 
     /// A current OSMesa context on this thread (tests run on separate threads).
     struct Current {

@@ -10,11 +10,14 @@
 //!
 //! Run with `cargo test --release --test osmesa_api`.
 
+#[path = "support/osmesa.rs"]
+mod osmesa_shim;
 use libc::{c_char, c_int, c_void};
 use std::ffi::CString;
 use std::ptr::{null, null_mut};
 use swgl::capi::gl::*;
 use swgl::capi::osmesa::*;
+use osmesa_shim::{OSMesaDestroyContext, OSMesaMakeCurrent};
 use swgl::enums::*;
 
 const OSMESA_COLOR_INDEX: u32 = GL_COLOR_INDEX;

@@ -57,7 +57,7 @@ for line in open(root / "tools/gl-entry-points.txt"):
         body = "{\n    std::ptr::null()\n}"
     else:
         sig += f" -> {r}"
-        body = "{\n    0 as " + r + "\n}"
+        body = "{\n    0\n}"
     out.append(f"/// `{name}`: not implemented yet; does nothing.")
     out.append("#[no_mangle]")
     out.append(f"{sig} {body}")

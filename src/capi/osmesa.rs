@@ -229,7 +229,7 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(attribs: *const c_int, _shar
 /// one still current on another thread is left alive (destroying it there would
 /// free memory in use).
 #[no_mangle]
-pub extern "C" fn OSMesaDestroyContext(ctx: *mut OsContext) {
+pub unsafe extern "C" fn OSMesaDestroyContext(ctx: *mut OsContext) {
     guard((), || {
         if ctx.is_null() {
             return;
@@ -256,7 +256,7 @@ pub extern "C" fn OSMesaDestroyContext(ctx: *mut OsContext) {
 /// GL_UNSIGNED_BYTE, or GL_UNSIGNED_SHORT_5_6_5 for OSMESA_RGB_565).
 /// `OSMesaMakeCurrent(NULL, NULL, 0, 0, 0)` releases the current context.
 #[no_mangle]
-pub extern "C" fn OSMesaMakeCurrent(ctx: *mut OsContext, buffer: *mut c_void, ty: u32, width: c_int, height: c_int) -> u8 {
+pub unsafe extern "C" fn OSMesaMakeCurrent(ctx: *mut OsContext, buffer: *mut c_void, ty: u32, width: c_int, height: c_int) -> u8 {
     guard(GL_FALSE as u8, || {
         let old = current_ptr();
         if ctx.is_null() {

@@ -101,7 +101,7 @@ pub extern "C" fn glFogiv(_a0: u32, _a1: *const c_void) {}
 /// `glGenLists`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glGenLists(_a0: i32) -> u32 {
-    0 as u32
+    0
 }
 /// `glGetLightfv`: not implemented yet; does nothing.
 #[no_mangle]
@@ -199,7 +199,7 @@ pub extern "C" fn glInitNames() {}
 /// `glIsList`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glIsList(_a0: u32) -> u8 {
-    0 as u8
+    0
 }
 /// `glLightModelf`: not implemented yet; does nothing.
 #[no_mangle]
@@ -390,7 +390,7 @@ pub extern "C" fn glReadBuffer(_a0: u32) {}
 /// `glRenderMode`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glRenderMode(_a0: u32) -> i32 {
-    0 as i32
+    0
 }
 /// `glSelectBuffer`: not implemented yet; does nothing.
 #[no_mangle]
@@ -455,7 +455,7 @@ pub extern "C" fn glTexParameteriv(_a0: u32, _a1: u32, _a2: *const c_void) {}
 /// `glAreTexturesResident`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glAreTexturesResident(_a0: i32, _a1: *const c_void, _a2: *const c_void) -> u8 {
-    0 as u8
+    0
 }
 /// `glArrayElement`: not implemented yet; does nothing.
 #[no_mangle]
@@ -517,7 +517,7 @@ pub extern "C" fn glInterleavedArrays(_a0: u32, _a1: i32, _a2: *const c_void) {}
 /// `glIsTexture`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glIsTexture(_a0: u32) -> u8 {
-    0 as u8
+    0
 }
 /// `glNormalPointer`: not implemented yet; does nothing.
 #[no_mangle]
@@ -969,12 +969,12 @@ pub extern "C" fn glGetQueryiv(_a0: u32, _a1: u32, _a2: *const c_void) {}
 /// `glIsBuffer`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glIsBuffer(_a0: u32) -> u8 {
-    0 as u8
+    0
 }
 /// `glIsQuery`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glIsQuery(_a0: u32) -> u8 {
-    0 as u8
+    0
 }
 /// `glMapBuffer`: not implemented yet; does nothing.
 #[no_mangle]
@@ -984,7 +984,7 @@ pub extern "C" fn glMapBuffer(_a0: u32, _a1: u32) -> *const c_void {
 /// `glUnmapBuffer`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glUnmapBuffer(_a0: u32) -> u8 {
-    0 as u8
+    0
 }
 /// `glActiveTextureARB`: not implemented yet; does nothing.
 #[no_mangle]

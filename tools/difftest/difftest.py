@@ -208,7 +208,7 @@ class Gen:
         # projection
         self.c("glMatrixMode", "GL_PROJECTION")
         self.c("glLoadIdentity")
-        kind = r.choice(["ndc", "ndc4", "ortho", "pixels", "frustum", "persp", "persp"])
+        kind = r.choice(["ndc", "ndc4", "ortho", "pixels", "pixels", "frustum", "persp", "persp"])
         self.kind = kind
         if kind == "ortho":
             self.c("glOrtho", -r.uniform(1, 3), r.uniform(1, 3), -r.uniform(1, 3), r.uniform(1, 3),
@@ -240,7 +240,16 @@ class Gen:
             self.c("glDepthRange", r.choice([0, 0.25, 0.5, 1, -0.5]), r.choice([1, 0.75, 0.5, 0, 1.5]))
         for _ in range(r.randint(1, 5)):
             self.state_changes()
+            start = len(self.lines)
             self.prim()
+            if r.random() < 0.12:
+                # invariance: the same primitive again, other colour, depth
+                # test EQUAL or LEQUAL must pass wherever it was drawn
+                block = [l for l in self.lines[start:] if not l.startswith("glColor")]
+                self.c("glEnable", "GL_DEPTH_TEST")
+                self.c("glDepthFunc", r.choice(["GL_EQUAL", "GL_LEQUAL"]))
+                self.c("glColor3f", *self.colour())
+                self.lines += block
         if r.random() < 0.3:
             self.c("geterror")
 
@@ -313,8 +322,9 @@ class Gen:
             x, y = r.uniform(-W * 0.3, W * 1.3), r.uniform(-H * 0.3, H * 1.3)
             if special < 0.05:
                 x *= r.choice([1e3, 1e6])
-            if r.random() < 0.3:
-                x, y = round(x) + r.choice([0, 0.5]), round(y) + r.choice([0, 0.5])
+            if r.random() < 0.5:
+                q = r.choice([1, 2, 4])
+                x, y = round(x * q) / q, round(y * q) / q
             return ["glVertex3f", x, y, r.uniform(-1.2, 1.2)]
         if k in ("ndc", "ortho"):
             s = 1.3 if k == "ndc" else 3
