@@ -6,7 +6,8 @@
 
 use super::{rgba8, FragmentOps, WinVertex};
 use crate::types::CompareFunc;
-use crate::framebuffer::{round255, Framebuffer};
+use glam::Vec4;
+use crate::framebuffer::Framebuffer;
 
 /// Sub-pixel bits of the fixed-point vertex positions.
 pub const SUBPIXEL_BITS: u32 = 8;
@@ -125,6 +126,8 @@ pub fn draw(fb: &mut Framebuffer, ops: &FragmentOps, v: [&WinVertex; 3], flat: O
     let w = [v[0].inv_w, v[1].inv_w, v[2].inv_w];
     let affine = w[0] == w[1] && w[1] == w[2];
     let wplane = Plane::new(w, e1, e2, inv_area);
+    // A triangle of one colour is shaded flat: exact, and cheaper.
+    let flat = flat.or_else(|| (v[0].color == v[1].color && v[1].color == v[2].color).then_some(v[0].color));
     let cplanes: Option<[Plane; 4]> = match flat {
         Some(_) => None,
         None => Some(std::array::from_fn(|c| {
@@ -182,15 +185,14 @@ pub fn draw(fb: &mut Framebuffer, ops: &FragmentOps, v: [&WinVertex; 3], flat: O
             dz: zplane.1 * zscale,
             iw: wplane.at(fx0, fy),
             diw: wplane.dx,
-            col: [0.0; 4],
-            dcol: [0.0; 4],
+            col: Vec4::ZERO,
+            dcol: Vec4::ZERO,
             flat: flat_rgba,
+            depth_pass: ops.depth_func.map_or(0b111, depth_pass_bits),
         };
         if let Some(cp) = &cplanes {
-            for c in 0..4 {
-                s.col[c] = cp[c].at(fx0, fy) * 255.0;
-                s.dcol[c] = cp[c].dx * 255.0;
-            }
+            s.col = Vec4::from_array(std::array::from_fn(|c| cp[c].at(fx0, fy))) * 255.0;
+            s.dcol = Vec4::from_array(std::array::from_fn(|c| cp[c].dx)) * 255.0;
         }
         let color = &mut fb.color[range.clone()];
         let depth: &mut [u32] = if ops.depth_func.is_some() { &mut fb.depth[range] } else { &mut [] };
@@ -215,10 +217,51 @@ struct Span {
     iw: f32,
     diw: f32,
     /// Colour scaled to [0, 255] (divided by w when perspective-correct).
-    col: [f32; 4],
-    dcol: [f32; 4],
+    col: Vec4,
+    dcol: Vec4,
     /// The packed colour of flat shading.
     flat: u32,
+    /// The depth function as a pass bit for less (bit 0), equal (1), greater (2).
+    depth_pass: u32,
+}
+
+/// The pass bits of a depth function (see `Span::depth_pass`).
+fn depth_pass_bits(f: CompareFunc) -> u32 {
+    match f {
+        CompareFunc::Never => 0b000,
+        CompareFunc::Less => 0b001,
+        CompareFunc::Equal => 0b010,
+        CompareFunc::Lequal => 0b011,
+        CompareFunc::Greater => 0b100,
+        CompareFunc::Notequal => 0b101,
+        CompareFunc::Gequal => 0b110,
+        CompareFunc::Always => 0b111,
+    }
+}
+
+/// Packs a colour in [0, 255] scale to RGBA8: clamped, rounded to nearest
+/// with ties to even (as Mesa's drivers convert).
+#[inline(always)]
+#[allow(unsafe_code)]
+fn pack_color(c: Vec4) -> u32 {
+    #[cfg(target_arch = "x86_64")]
+    {
+        use std::arch::x86_64::*;
+        // SAFETY: SSE2 is part of the x86_64 baseline, so these intrinsics are
+        // always available; they only operate on registers.
+        unsafe {
+            let v: __m128 = c.into();
+            let v = _mm_min_ps(_mm_max_ps(v, _mm_setzero_ps()), _mm_set1_ps(255.0));
+            let i = _mm_cvtps_epi32(v);
+            let p = _mm_packs_epi32(i, i);
+            _mm_cvtsi128_si32(_mm_packus_epi16(p, p)) as u32
+        }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        use crate::framebuffer::round255;
+        u32::from_le_bytes([round255(c.x), round255(c.y), round255(c.z), round255(c.w)])
+    }
 }
 
 /// Shades one span: depth test, colour, masked write. `DEPTH`: a depth test
@@ -231,13 +274,12 @@ fn span<const DEPTH: bool, const SMOOTH: bool, const PERSP: bool>(
     zmax: u32,
     mut s: Span,
 ) {
-    let func = ops.depth_func.unwrap_or(CompareFunc::Always);
     let mask = ops.color_mask;
     for i in 0..color.len() {
         let pass = if DEPTH {
             let zv = ((s.z + 0.5) as u32).min(zmax);
             let d = &mut depth[i];
-            let ok = func.test(zv, *d);
+            let ok = (s.depth_pass >> ((zv >= *d) as u32 + (zv > *d) as u32)) & 1 != 0;
             if ok && ops.depth_write {
                 *d = zv;
             }
@@ -247,17 +289,10 @@ fn span<const DEPTH: bool, const SMOOTH: bool, const PERSP: bool>(
             true
         };
         let rgba = if SMOOTH {
-            let c = if PERSP {
-                let w = 1.0 / s.iw;
-                [s.col[0] * w, s.col[1] * w, s.col[2] * w, s.col[3] * w]
-            } else {
-                s.col
-            };
+            let c = if PERSP { s.col * (1.0 / s.iw) } else { s.col };
             s.iw += s.diw;
-            for k in 0..4 {
-                s.col[k] += s.dcol[k];
-            }
-            u32::from_le_bytes([round255(c[0]), round255(c[1]), round255(c[2]), round255(c[3])])
+            s.col += s.dcol;
+            pack_color(c)
         } else {
             s.flat
         };
