@@ -330,7 +330,7 @@ class Gen:
             s = 1.3 if k == "ndc" else 3
             x, y, z = r.uniform(-s, s), r.uniform(-s, s), r.uniform(-1.3, 1.3)
             if special < 0.05:
-                x *= r.choice([1e4, 1e8, 1e-6])
+                x *= r.choice([1e4, 1e8, 1e-6] if not AVOID_KNOWN else [1e4, 1e6, 1e-6])  # huge: note in README
             return ["glVertex3f", x, y, z]
         if k == "ndc4":
             w = r.choice([1, 1, 2, 0.5, -1, -0.5, 0.01, r.uniform(-2, 2)])
@@ -645,8 +645,8 @@ static void write_pam(const char *path, const unsigned char *px, int w, int h)
 def to_c(lines, probes=(), comment=""):
     W, H = 64, 64
     body = []
-    for l in lines:
-        t = l.split()
+    for lineno, l in enumerate(lines, 1):
+        t = ["0x" + x[5:] if x.startswith("GL_0x") else x for x in l.split()]
         name, a = t[0], t[1:]
         if name == "size":
             W, H = int(a[0]), int(a[1])
@@ -658,9 +658,19 @@ def to_c(lines, probes=(), comment=""):
         elif name.startswith("gluQuadric") or name in ("gluSphere", "gluCylinder", "gluDisk", "gluPartialDisk"):
             body.append("    %s(q, %s);" % (name, ", ".join(a)))
         elif name == "geterror":
-            body.append('    printf("glGetError: 0x%04x\\n", glGetError());')
-        elif name in ("get", "geti", "getb", "getd", "isenabled"):
-            body.append("    /* %s */" % l)
+            prev = lines[lineno - 2].replace('"', "'") if lineno >= 2 else ""
+            body.append('    printf("glGetError after %-40s 0x%%04x\\n", glGetError());' % (prev + ":"))
+        elif name in ("get", "geti", "getb", "getd"):
+            ty, fn, pf = {"get": ("GLfloat", "glGetFloatv", "%g"), "geti": ("GLint", "glGetIntegerv", "%d"),
+                          "getb": ("GLboolean", "glGetBooleanv", "%d"),
+                          "getd": ("GLdouble", "glGetDoublev", "%.9g")}[name]
+            n = int(a[1])
+            cast = "(double)" if name in ("get", "getd") else "(int)"
+            body.append('    { %s v[32]; int k; for (k = 0; k < 32; k++) v[k] = (%s)-12345; %s(%s, v);'
+                        ' printf("%s %s:"); for (k = 0; k < %d; k++) printf(" %s", %sv[k]); printf("\\n"); }'
+                        % (ty, ty, fn, a[0], name, a[0], n, pf, cast))
+        elif name == "isenabled":
+            body.append('    printf("isenabled %s: %%d\\n", glIsEnabled(%s));' % (a[0], a[0]))
         else:
             body.append("    %s(%s);" % (name, ", ".join(a)))
     probe_txt = ", ".join("{ %d, %d }" % p for p in probes) or "{ 0, 0 }"
