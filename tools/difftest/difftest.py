@@ -146,6 +146,9 @@ def evaluate(scene_path, tag="r"):
 # so that new classes stand out; DT_AVOID_KNOWN=0 turns this off.
 AVOID_KNOWN = os.environ.get("DT_AVOID_KNOWN", "1") != "0"
 
+# probability that a primitive of a perspective scene is a GLU quadric
+QUADRIC_P = float(os.environ.get("DT_QUADRIC_P", "0.12"))
+
 PALETTE = [(1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 0), (1, 0, 1), (0, 1, 1), (1, 1, 1),
            (1, 0.5, 0), (0.5, 0, 1), (0, 0.5, 0.25)]
 PRIMS = ["GL_POINTS", "GL_LINES", "GL_LINE_LOOP", "GL_LINE_STRIP", "GL_TRIANGLES",
@@ -226,6 +229,14 @@ class Gen:
         self.c("glLoadIdentity")
         if kind in ("frustum", "persp") and r.random() < 0.3:
             self.c("gluLookAt", r.uniform(-1, 1), r.uniform(-1, 1), r.uniform(0, 2), 0, 0, -3, 0, 1, 0)
+        elif r.random() < 0.1 and kind not in ("pixels",):
+            self.c("glScalef", r.choice([-1, 1]) * r.uniform(0.5, 1.5), r.choice([-1, 1]) * r.uniform(0.5, 1.5),
+                   r.choice([-1, 1]) * r.uniform(0.5, 1.5))
+        elif r.random() < 0.05 and kind in ("ndc", "ndc4"):
+            m = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]
+            for i in range(16):
+                m[i] += round(r.uniform(-0.4, 0.4), 3)
+            self.c("glLoadMatrixf", *m)
         elif r.random() < 0.2:
             if kind == "pixels":
                 self.c("glTranslatef", W / 2, H / 2, 0)
@@ -304,6 +315,13 @@ class Gen:
             self.c("glClipPlane", "GL_CLIP_PLANE%d" % p, r.uniform(-1, 1), r.uniform(-1, 1),
                    r.uniform(-1, 1), r.uniform(-0.5, 0.5))
             self.c("glEnable", "GL_CLIP_PLANE%d" % p)
+            if r.random() < 0.3:
+                # the plane was fixed in eye space when specified
+                self.c("glMatrixMode", "GL_MODELVIEW")
+                if self.kind == "pixels":
+                    self.c("glTranslatef", r.uniform(-10, 10), r.uniform(-10, 10), 0)
+                else:
+                    self.c("glRotatef", r.uniform(-60, 60), r.uniform(-1, 1), r.uniform(-1, 1), r.uniform(-1, 1))
         if r.random() < 0.1:
             self.scissor()
         if r.random() < 0.1:
@@ -356,11 +374,13 @@ class Gen:
             self.c("glColor3f", *self.colour())
             self.c("glRectf", *v)
             return
-        if r.random() < 0.04 and self.kind in ("persp", "frustum"):
+        if r.random() < QUADRIC_P and self.kind in ("persp", "frustum"):
             self.c("glPushMatrix")
             self.c("glTranslatef", r.uniform(-1, 1), r.uniform(-1, 1), -r.uniform(2, 6))
             self.c("glColor3f", *self.colour())
             self.c("gluQuadricDrawStyle", r.choice(["GLU_FILL", "GLU_LINE", "GLU_POINT", "GLU_SILHOUETTE"]))
+            if r.random() < 0.3:
+                self.c("gluQuadricOrientation", r.choice(["GLU_INSIDE", "GLU_OUTSIDE"]))
             q = r.choice(["sphere", "cyl", "disk", "pdisk"])
             if q == "sphere":
                 self.c("gluSphere", r.uniform(0.3, 1.5), r.randint(3, 16), r.randint(2, 12))
@@ -455,11 +475,15 @@ class Gen:
                 if r.random() < 0.5:
                     ang = ang[::-1]
                 e = r.uniform(0.3, 1)
+                flags = r.random() < 0.15
                 for t in ang:
                     if r.random() < 0.6 or t == ang[0]:
                         self.c("glColor3f", *self.colour())
+                    if flags:
+                        self.c("glEdgeFlag", r.choice([0, 1]))
                     self.emit_planar(c, u, v, math.cos(t), e * math.sin(t))
         self.c("glEnd")
+        self.c("glEdgeFlag", 1)
 
 
 def gen(n, seed=1):
