@@ -6,6 +6,7 @@ use crate::clip::{ClipVertex, Planes};
 use crate::enums::*;
 use crate::error::GlError;
 use crate::framebuffer::Framebuffer;
+use crate::raster::queue::{Command, Prim, Queue};
 use crate::raster::FragmentOps;
 use crate::state::*;
 use crate::types::*;
@@ -64,6 +65,8 @@ pub struct Context {
     /// Scratch space for clipping.
     pub(crate) scratch: Vec<ClipVertex>,
     pub(crate) pixel_store: crate::pixels::PixelStore,
+    /// Primitives waiting to be rasterized (see [`crate::raster::queue`]).
+    pub(crate) queue: Queue,
 }
 
 impl Context {
@@ -83,12 +86,16 @@ impl Context {
             derived: None,
             scratch: Vec::new(),
             pixel_store: Default::default(),
+            queue: Queue::new(),
         }
     }
 
     /// Resizes the window (the OSMesa buffer); contents are lost.
     /// The first time a context is bound, viewport and scissor take the window size.
     pub fn resize(&mut self, width: i32, height: i32) {
+        if width != self.fb.width || height != self.fb.height {
+            self.queue.discard();
+        }
         self.fb.resize(width.max(0), height.max(0));
     }
 
@@ -102,8 +109,14 @@ impl Context {
         self.st.scissor = Scissor { enabled: self.st.scissor.enabled, x: 0, y: 0, width: w, height: h };
     }
 
-    /// The framebuffer.
-    pub fn framebuffer(&self) -> &Framebuffer {
+    /// Rasterizes every primitive drawn so far (glFinish without the OSMesa buffer update).
+    pub fn flush(&mut self) {
+        self.queue.flush(&mut self.fb);
+    }
+
+    /// The framebuffer, with every primitive drawn so far rasterized.
+    pub fn framebuffer(&mut self) -> &Framebuffer {
+        self.flush();
         &self.fb
     }
 
@@ -118,7 +131,8 @@ impl Context {
     }
 
     /// The colour buffer as RGBA bytes, bottom row first.
-    pub fn read_rgba8(&self) -> Vec<u8> {
+    pub fn read_rgba8(&mut self) -> Vec<u8> {
+        self.flush();
         self.fb.color.iter().flat_map(|p| p.to_le_bytes()).collect()
     }
 
@@ -658,25 +672,13 @@ impl Context {
             self.record_error(GlError::InvalidValue);
             return;
         }
-        let b = self.draw_bounds();
-        if b[0] >= b[2] || b[1] >= b[3] {
-            return;
-        }
-        let width = self.fb.width as usize;
-        let full_rows = b[0] == 0 && b[2] == self.fb.width;
-        if mask & GL_COLOR_BUFFER_BIT != 0 {
-            let cm = self.color_mask_bits();
-            let c = crate::raster::rgba8(&self.st.color.clear);
-            fill_rect(&mut self.fb.color, width, b, full_rows, |d| *d = (*d & !cm) | (c & cm), cm == u32::MAX, c);
-        }
-        if mask & GL_DEPTH_BUFFER_BIT != 0 && self.st.depth.mask && !self.fb.depth.is_empty() {
-            let z = self.fb.depth_value(self.st.depth.clear);
-            fill_rect(&mut self.fb.depth, width, b, full_rows, |d| *d = z, true, z);
-        }
-        if mask & GL_STENCIL_BUFFER_BIT != 0 && !self.fb.stencil.is_empty() {
-            let s = (self.st.stencil.clear & 0xff) as u8;
-            fill_rect(&mut self.fb.stencil, width, b, full_rows, |d| *d = s, true, s);
-        }
+        let fb = &self.fb;
+        let color = (mask & GL_COLOR_BUFFER_BIT != 0).then(|| crate::raster::rgba8(&self.st.color.clear) | !fb.format_mask());
+        let depth = (mask & GL_DEPTH_BUFFER_BIT != 0 && self.st.depth.mask && !fb.depth.is_empty())
+            .then(|| fb.depth_value(self.st.depth.clear));
+        let stencil = (mask & GL_STENCIL_BUFFER_BIT != 0 && !fb.stencil.is_empty()).then_some((self.st.stencil.clear & 0xff) as u8);
+        let ops = FragmentOps { depth_func: None, depth_write: false, color_mask: self.color_mask_bits(), bounds: self.draw_bounds() };
+        self.queue.push(&mut self.fb, Command { prim: Prim::Clear { color, depth, stencil }, ops });
     }
 
     pub(crate) fn color_mask_bits(&self) -> u32 {
@@ -719,22 +721,5 @@ impl Context {
             });
         }
         self.derived.as_ref().expect("derived state was just computed")
-    }
-}
-
-/// Fills the rectangle `b` of a plane: whole rows at once when possible.
-fn fill_rect<T: Copy>(plane: &mut [T], width: usize, b: [i32; 4], full_rows: bool, f: impl Fn(&mut T), plain: bool, v: T) {
-    let (x0, y0, x1, y1) = (b[0] as usize, b[1] as usize, b[2] as usize, b[3] as usize);
-    if full_rows && plain {
-        plane[y0 * width..y1 * width].fill(v);
-        return;
-    }
-    for y in y0..y1 {
-        let row = &mut plane[y * width + x0..y * width + x1];
-        if plain {
-            row.fill(v);
-        } else {
-            row.iter_mut().for_each(&f);
-        }
     }
 }

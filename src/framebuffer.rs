@@ -2,19 +2,6 @@
 //! (OpenGL 1.5 §4). Rows are bottom-up (row 0 is window y = 0), like GL.
 //! Colour is RGBA8 packed as `u32` little-endian bytes R, G, B, A.
 
-/// Packs RGBA bytes into the colour plane's pixel format.
-#[inline(always)]
-pub fn pack_rgba(r: u8, g: u8, b: u8, a: u8) -> u32 {
-    u32::from_le_bytes([r, g, b, a])
-}
-
-/// Converts a colour component in [0, 1] to an 8-bit value: clamped, then
-/// rounded to nearest with ties to even, as Mesa's drivers do.
-#[inline(always)]
-pub fn unorm8(c: f32) -> u8 {
-    round255(c * 255.0)
-}
-
 /// Rounds a value in [0, 255] scale to the nearest integer, ties to even
 /// (adding and removing 2^23 leaves the rounded value in the mantissa);
 /// clamps to [0, 255], NaN becomes 0.

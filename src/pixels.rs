@@ -245,6 +245,7 @@ impl Context {
             self.record_error(GlError::InvalidOperation);
             return;
         }
+        self.flush();
         let comps = format_components(format).unwrap_or(&[]);
         let swap = self.pixel_store.pack.swap_bytes;
         let fb = &self.fb;

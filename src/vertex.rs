@@ -7,8 +7,8 @@
 use crate::clip::ClipVertex;
 use crate::context::{Context, Derived, Immediate};
 use crate::error::GlError;
-use crate::framebuffer::Framebuffer;
-use crate::raster::{line, point, triangle, WinVertex};
+use crate::raster::queue::{Command, Prim};
+use crate::raster::WinVertex;
 use crate::types::*;
 use glam::Vec4;
 
@@ -167,7 +167,8 @@ impl Context {
             return;
         }
         let w = to_window(d, v);
-        point::draw(&mut self.fb, &d.ops, &w, self.st.raster.point_size);
+        let cmd = Command { prim: Prim::Point { v: w, size: self.st.raster.point_size }, ops: d.ops };
+        self.queue.push(&mut self.fb, cmd);
     }
 
     fn line_prim(&mut self, a: &ClipVertex, b: &ClipVertex) {
@@ -186,7 +187,8 @@ impl Context {
             }
         };
         let (wa, wb) = (to_window(d, &ca), to_window(d, &cb));
-        line::draw(&mut self.fb, &d.ops, &wa, &wb, self.st.raster.line_width, flat);
+        let cmd = Command { prim: Prim::Line { a: wa, b: wb, width: self.st.raster.line_width, flat }, ops: d.ops };
+        self.queue.push(&mut self.fb, cmd);
     }
 
     /// Edge flags of a triangle cut from a larger polygon: `ea`, `eb`, `ec` say
@@ -259,18 +261,19 @@ impl Context {
             }
         }
         let mode = if front { r.polygon_mode_front } else { r.polygon_mode_back };
-        let fb: &mut Framebuffer = &mut self.fb;
+        let (fb, queue, ops) = (&mut self.fb, &mut self.queue, d.ops);
         match mode {
             PolygonMode::Fill => {
                 for i in 1..win.len() - 1 {
-                    triangle::draw(fb, &d.ops, [&win[0], &win[i], &win[i + 1]], flat);
+                    queue.push(fb, Command { prim: Prim::Triangle { v: [win[0], win[i], win[i + 1]], flat }, ops });
                 }
             }
             PolygonMode::Line => {
                 let wl = r.line_width;
                 for i in 0..win.len() {
                     if edges[i] {
-                        line::draw(fb, &d.ops, &win[i], &win[(i + 1) % win.len()], wl, flat);
+                        let (a, b) = (win[i], win[(i + 1) % win.len()]);
+                        queue.push(fb, Command { prim: Prim::Line { a, b, width: wl, flat }, ops });
                     }
                 }
             }
@@ -282,7 +285,7 @@ impl Context {
                         if let Some(c) = flat {
                             p.color = c;
                         }
-                        point::draw(fb, &d.ops, &p, ps);
+                        queue.push(fb, Command { prim: Prim::Point { v: p, size: ps }, ops });
                     }
                 }
             }

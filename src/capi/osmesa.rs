@@ -83,6 +83,7 @@ impl OsContext {
         if self.buffer.is_null() {
             return;
         }
+        self.ctx.flush();
         let len = self.buffer_len();
         // SAFETY: OSMesaMakeCurrent's contract: the caller's buffer holds at least
         // `height` rows of `row_length` (or width) pixels of the format.
@@ -409,6 +410,7 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
         }
         // SAFETY: c is a live handle.
         let os = unsafe { &mut *c };
+        os.ctx.flush();
         if os.depth_bits == 0 || os.ctx.fb.depth.is_empty() {
             out(0, 0, 0, std::ptr::null_mut());
             return GL_FALSE as u8;

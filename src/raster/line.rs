@@ -5,14 +5,14 @@
 //! fragment across the minor axis. Attributes are interpolated
 //! perspective-correctly.
 
-use super::{FragmentOps, WinVertex};
-use crate::framebuffer::Framebuffer;
+use super::{iceil, ifloor, FragmentOps, Target, WinVertex};
 
 /// The largest line width (GL_LINE_WIDTH_RANGE's upper end).
 pub const MAX_LINE_WIDTH: f32 = 64.0;
 
 /// Rasterizes a line from `a` to `b` of (unrounded) `width`; `flat` gives the colour of flat shading.
-pub fn draw(fb: &mut Framebuffer, ops: &FragmentOps, a: &WinVertex, b: &WinVertex, width: f32, flat: Option<[f32; 4]>) {
+pub fn draw(fb: &mut Target, ops: &FragmentOps, a: &WinVertex, b: &WinVertex, width: f32, flat: Option<[f32; 4]>) {
+    let ops = &fb.clip(ops);
     if ops.is_empty() {
         return;
     }
@@ -33,17 +33,17 @@ pub fn draw(fb: &mut Framebuffer, ops: &FragmentOps, a: &WinVertex, b: &WinVerte
     let bm = am + dm;
     let bn = an + dn;
     let (first, mut last, step): (i64, i64, i64) = if dm > 0.0 {
-        ((am - 0.5).ceil() as i64, (bm - 0.5).ceil() as i64 - 1, 1)
+        (iceil(am - 0.5), iceil(bm - 0.5) - 1, 1)
     } else {
-        ((am - 0.5).floor() as i64, (bm - 0.5).floor() as i64 + 1, -1)
+        (ifloor(am - 0.5), ifloor(bm - 0.5) + 1, -1)
     };
     // The diamond-exit rule at the end points: a segment starting inside a
     // pixel's diamond produces that pixel even when the pixel's centre lies
     // behind the start; one ending inside a diamond does not produce that pixel.
-    let in_diamond = |m: f32, n: f32| (m - m.floor() - 0.5).abs() + (n - n.floor() - 0.5).abs() < 0.5;
+    let in_diamond = |m: f32, n: f32| (m - ifloor(m) as f32 - 0.5).abs() + (n - ifloor(n) as f32 - 0.5).abs() < 0.5;
     let behind = |c: f32, p: f32| if step > 0 { c < p } else { c > p };
-    let start_pixel = (in_diamond(am, an) && behind(am.floor() + 0.5, am)).then(|| (am.floor() as i64, an.floor() as i64));
-    if in_diamond(bm, bn) && behind(bm.floor() + 0.5, bm) && bm.floor() as i64 == last {
+    let start_pixel = (in_diamond(am, an) && behind(ifloor(am) as f32 + 0.5, am)).then(|| (ifloor(am), ifloor(an)));
+    if in_diamond(bm, bn) && behind(ifloor(bm) as f32 + 0.5, bm) && ifloor(bm) == last {
         last -= step;
     }
     let w = (width.round() as i64).clamp(1, MAX_LINE_WIDTH as i64);
@@ -51,13 +51,17 @@ pub fn draw(fb: &mut Framebuffer, ops: &FragmentOps, a: &WinVertex, b: &WinVerte
     let (mlo, mhi, nlo, nhi) = if x_major { (b_[0], b_[2], b_[1], b_[3]) } else { (b_[1], b_[3], b_[0], b_[2]) };
     let slope = dn / dm;
     // Emits the fragments of major-axis column `i`, centred on minor coordinate `n`.
-    let column = |fb: &mut Framebuffer, i: i64, n: f32| {
+    let column = |fb: &mut Target, i: i64, n: f32| {
         if i < mlo as i64 || i >= mhi as i64 {
             return;
         }
-        let t = ((i as f32 + 0.5 - am) / dm).clamp(0.0, 1.0);
         // The w fragments whose centres lie within w/2 of the line on the minor axis.
-        let n0 = (n - w as f32 * 0.5 - 0.5).ceil() as i64;
+        let n0 = iceil(n - w as f32 * 0.5 - 0.5);
+        let (k0, k1) = (n0.max(nlo as i64), (n0 + w).min(nhi as i64));
+        if k0 >= k1 {
+            return;
+        }
+        let t = ((i as f32 + 0.5 - am) / dm).clamp(0.0, 1.0);
         // Perspective-correct parameter for attributes.
         let iw = a.inv_w + (b.inv_w - a.inv_w) * t;
         let tp = if iw != 0.0 { t * b.inv_w / iw } else { t };
@@ -66,7 +70,7 @@ pub fn draw(fb: &mut Framebuffer, ops: &FragmentOps, a: &WinVertex, b: &WinVerte
             Some(c) => c,
             None => std::array::from_fn(|c| a.color[c] + (b.color[c] - a.color[c]) * tp),
         };
-        for k in n0.max(nlo as i64)..(n0 + w).min(nhi as i64) {
+        for k in k0..k1 {
             let (x, y) = if x_major { (i, k) } else { (k, i) };
             ops.fragment(fb, x as i32, y as i32, z, &color);
         }

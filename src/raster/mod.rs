@@ -7,9 +7,65 @@
 
 pub mod line;
 pub mod point;
+pub mod queue;
 pub mod triangle;
 
-use crate::framebuffer::{pack_rgba, unorm8, Framebuffer};
+use crate::framebuffer::Framebuffer;
+use glam::Vec4;
+
+/// A band of framebuffer rows `[y0, y1)` that one rasterizer call may write:
+/// the whole window, or one band of the binned renderer (see [`queue`]).
+pub struct Target<'a> {
+    /// Colour pixels of the band's rows.
+    pub color: &'a mut [u32],
+    /// Depth values of the band's rows (empty without a depth buffer).
+    pub depth: &'a mut [u32],
+    /// Stencil values of the band's rows (empty without a stencil buffer).
+    pub stencil: &'a mut [u8],
+    /// First window row of the band.
+    pub y0: i32,
+    /// One past the last window row.
+    pub y1: i32,
+    /// Window width in pixels.
+    pub width: usize,
+    /// Largest depth value.
+    pub depth_max: u32,
+}
+
+impl<'a> Target<'a> {
+    /// The whole framebuffer as one band.
+    pub fn whole(fb: &'a mut Framebuffer) -> Target<'a> {
+        Target {
+            y0: 0,
+            y1: fb.height,
+            width: fb.width as usize,
+            depth_max: fb.depth_max,
+            color: &mut fb.color,
+            depth: &mut fb.depth,
+            stencil: &mut fb.stencil,
+        }
+    }
+
+    /// Index of window pixel (x, y), which must lie in the band.
+    #[inline(always)]
+    pub fn index(&self, x: i32, y: i32) -> usize {
+        (y - self.y0) as usize * self.width + x as usize
+    }
+
+    /// Converts a window depth in [0, 1] to a depth-buffer value.
+    #[inline(always)]
+    pub fn depth_value(&self, z: f64) -> u32 {
+        (z.clamp(0.0, 1.0) * self.depth_max as f64 + 0.5) as u32
+    }
+
+    /// `ops` with its bounds limited to this band.
+    pub fn clip(&self, ops: &FragmentOps) -> FragmentOps {
+        let mut o = *ops;
+        o.bounds[1] = o.bounds[1].max(self.y0);
+        o.bounds[3] = o.bounds[3].min(self.y1);
+        o
+    }
+}
 use crate::types::CompareFunc;
 
 /// A vertex in window coordinates, ready for rasterization.
@@ -53,8 +109,8 @@ impl FragmentOps {
 
     /// Processes one fragment at window pixel (x, y), which must lie inside `bounds`.
     #[inline(always)]
-    pub fn fragment(&self, fb: &mut Framebuffer, x: i32, y: i32, z: f64, color: &[f32; 4]) {
-        let idx = y as usize * fb.width as usize + x as usize;
+    pub fn fragment(&self, fb: &mut Target, x: i32, y: i32, z: f64, color: &[f32; 4]) {
+        let idx = fb.index(x, y);
         if let Some(func) = self.depth_func {
             let zv = fb.depth_value(z);
             if !func.test(zv, fb.depth[idx]) {
@@ -69,15 +125,71 @@ impl FragmentOps {
 
     /// Writes a colour through the colour mask.
     #[inline(always)]
-    pub fn write_color(&self, fb: &mut Framebuffer, idx: usize, c: u32) {
+    pub fn write_color(&self, fb: &mut Target, idx: usize, c: u32) {
         let m = self.color_mask;
         let dst = &mut fb.color[idx];
         *dst = (*dst & !m) | (c & m);
     }
 }
 
+/// `floor` as an integer without a libm call (x86_64's baseline has no
+/// rounding instruction). Values beyond ±2^62 saturate; NaN gives 0.
+#[inline(always)]
+pub fn ifloor(v: f32) -> i64 {
+    let i = v as i64;
+    i - ((i as f32) > v) as i64
+}
+
+/// `ceil` as an integer without a libm call; see [`ifloor`].
+#[inline(always)]
+pub fn iceil(v: f32) -> i64 {
+    let i = v as i64;
+    i + ((i as f32) < v) as i64
+}
+
 /// Converts a float colour to the packed 8-bit pixel.
 #[inline(always)]
 pub fn rgba8(c: &[f32; 4]) -> u32 {
-    pack_rgba(unorm8(c[0]), unorm8(c[1]), unorm8(c[2]), unorm8(c[3]))
+    pack_color(Vec4::from_array(*c) * 255.0)
+}
+
+/// Packs a colour in [0, 255] scale to RGBA8: clamped, rounded to nearest
+/// with ties to even (as Mesa's drivers convert).
+#[inline(always)]
+#[allow(unsafe_code)]
+pub fn pack_color(c: Vec4) -> u32 {
+    #[cfg(target_arch = "x86_64")]
+    {
+        use std::arch::x86_64::*;
+        // SAFETY: SSE2 is part of the x86_64 baseline, so these intrinsics are
+        // always available; they only operate on registers.
+        unsafe {
+            let v: __m128 = c.into();
+            let v = _mm_min_ps(_mm_max_ps(v, _mm_setzero_ps()), _mm_set1_ps(255.0));
+            let i = _mm_cvtps_epi32(v);
+            let p = _mm_packs_epi32(i, i);
+            _mm_cvtsi128_si32(_mm_packus_epi16(p, p)) as u32
+        }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        use crate::framebuffer::round255;
+        u32::from_le_bytes([round255(c.x), round255(c.y), round255(c.z), round255(c.w)])
+    }
+}
+
+
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn integer_floor_and_ceil_match_std() {
+        for v in [-2.5f32, -2.0, -1.5, -0.5, -0.0, 0.0, 0.25, 0.5, 1.0, 1.5, 3.999, 1e7 + 0.5, -1e7 - 0.5, 3e9, -3e9] {
+            assert_eq!(ifloor(v), v.floor() as i64, "floor {v}");
+            assert_eq!(iceil(v), v.ceil() as i64, "ceil {v}");
+        }
+        assert_eq!(ifloor(f32::NAN), 0);
+    }
 }

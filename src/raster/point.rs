@@ -2,20 +2,20 @@
 //! size `s` covers the `s` x `s` pixels whose centres lie in the square of side
 //! `s` centred on the point (the centre snapped as the spec describes).
 
-use super::{FragmentOps, WinVertex};
-use crate::framebuffer::Framebuffer;
+use super::{ifloor, FragmentOps, Target, WinVertex};
 
 /// The first covered pixel index along one axis for a point at `c` of size `size`.
 fn first_pixel(c: f32, size: i32) -> i64 {
     if size % 2 == 1 {
-        c.floor() as i64 - (size as i64 - 1) / 2
+        ifloor(c) - (size as i64 - 1) / 2
     } else {
-        (c + 0.5).floor() as i64 - size as i64 / 2
+        ifloor(c + 0.5) - size as i64 / 2
     }
 }
 
 /// Rasterizes one point of (unrounded) `size`.
-pub fn draw(fb: &mut Framebuffer, ops: &FragmentOps, v: &WinVertex, size: f32) {
+pub fn draw(fb: &mut Target, ops: &FragmentOps, v: &WinVertex, size: f32) {
+    let ops = &fb.clip(ops);
     if ops.is_empty() || !(v.x.is_finite() && v.y.is_finite()) {
         return;
     }

@@ -4,10 +4,9 @@
 //! triangles that share an edge cover each pixel once. Colours are
 //! interpolated perspective-correctly, depth linearly in window space.
 
-use super::{rgba8, FragmentOps, WinVertex};
+use super::{pack_color, rgba8, FragmentOps, Target, WinVertex};
 use crate::types::CompareFunc;
 use glam::Vec4;
-use crate::framebuffer::Framebuffer;
 
 /// Sub-pixel bits of the fixed-point vertex positions.
 pub const SUBPIXEL_BITS: u32 = 8;
@@ -70,7 +69,8 @@ impl Edge {
 }
 
 /// Rasterizes a triangle with smooth (per-vertex) or flat colour.
-pub fn draw(fb: &mut Framebuffer, ops: &FragmentOps, v: [&WinVertex; 3], flat: Option<[f32; 4]>) {
+pub fn draw(fb: &mut Target, ops: &FragmentOps, v: [&WinVertex; 3], flat: Option<[f32; 4]>) {
+    let ops = &fb.clip(ops);
     if ops.is_empty() {
         return;
     }
@@ -141,7 +141,7 @@ pub fn draw(fb: &mut Framebuffer, ops: &FragmentOps, v: [&WinVertex; 3], flat: O
     };
     let flat_rgba = flat.map(|c| rgba8(&c)).unwrap_or(0);
 
-    let width = fb.width as usize;
+    let width = fb.width;
     let fb_max = fb.depth_max;
     let zscale = fb_max as f64;
     for py in y0..y1 {
@@ -177,7 +177,7 @@ pub fn draw(fb: &mut Framebuffer, ops: &FragmentOps, v: [&WinVertex; 3], flat: O
         }
         let fy = (py as f32 + 0.5) - oy;
         let fx0 = (lo as f32 + 0.5) - ox;
-        let row = py as usize * width;
+        let row = (py as i32 - fb.y0) as usize * width;
         let range = row + lo as usize..row + hi as usize;
         let z = (zplane.0 + zplane.1 * fx0 as f64 + zplane.2 * fy as f64) * zscale;
         let mut s = Span {
@@ -236,31 +236,6 @@ fn depth_pass_bits(f: CompareFunc) -> u32 {
         CompareFunc::Notequal => 0b101,
         CompareFunc::Gequal => 0b110,
         CompareFunc::Always => 0b111,
-    }
-}
-
-/// Packs a colour in [0, 255] scale to RGBA8: clamped, rounded to nearest
-/// with ties to even (as Mesa's drivers convert).
-#[inline(always)]
-#[allow(unsafe_code)]
-fn pack_color(c: Vec4) -> u32 {
-    #[cfg(target_arch = "x86_64")]
-    {
-        use std::arch::x86_64::*;
-        // SAFETY: SSE2 is part of the x86_64 baseline, so these intrinsics are
-        // always available; they only operate on registers.
-        unsafe {
-            let v: __m128 = c.into();
-            let v = _mm_min_ps(_mm_max_ps(v, _mm_setzero_ps()), _mm_set1_ps(255.0));
-            let i = _mm_cvtps_epi32(v);
-            let p = _mm_packs_epi32(i, i);
-            _mm_cvtsi128_si32(_mm_packus_epi16(p, p)) as u32
-        }
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
-        use crate::framebuffer::round255;
-        u32::from_le_bytes([round255(c.x), round255(c.y), round255(c.z), round255(c.w)])
     }
 }
 
