@@ -238,8 +238,15 @@ impl Context {
             }
             &self.scratch
         };
-        let win: Vec<WinVertex> = clipped.iter().map(|v| to_window(d, v)).collect();
-        let edges: Vec<bool> = clipped.iter().map(|v| v.edge).collect();
+        // A triangle clipped by at most 12 planes has at most 15 vertices.
+        let n = clipped.len().min(MAX_CLIPPED);
+        let mut win = [WinVertex::default(); MAX_CLIPPED];
+        let mut edges = [false; MAX_CLIPPED];
+        for (i, v) in clipped[..n].iter().enumerate() {
+            win[i] = to_window(d, v);
+            edges[i] = v.edge;
+        }
+        let win = &win[..n];
 
         // Facing from the signed area in window coordinates (§2.14.1).
         let mut area = 0.0f64;
@@ -292,6 +299,9 @@ impl Context {
         }
     }
 }
+
+/// Most vertices a clipped triangle can have (3 plus one per clip plane).
+const MAX_CLIPPED: usize = 3 + 12;
 
 /// Perspective division and the viewport transform (§2.11.1).
 #[inline]
