@@ -14,6 +14,8 @@ more than 8 pixels are bad).
   difftest.py one SCENE             run one scene, print the comparison
   difftest.py min SCENE OUT         minimise a candidate scene (swgl differs
                                     from both Mesa drivers, which agree)
+  difftest.py triage SCENE...       say which known class (repro_NN) explains
+                                    each candidate, or UNEXPLAINED
   difftest.py toc SCENE OUT.c       turn a scene into a standalone C program
 
 WORK is $DIFFTEST_WORK or /tmp/dt. The swgl library is copied to WORK first
@@ -22,6 +24,7 @@ WORK is $DIFFTEST_WORK or /tmp/dt. The swgl library is copied to WORK first
 import os
 import random
 import shutil
+import struct
 import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
@@ -70,7 +73,55 @@ def run_impl(impl, scene_path, tag):
     os.unlink(out)
     nl = data.index(b"\n")
     w, h = map(int, data[:nl].split())
-    return (w, h, data[nl + 1:]), p.stdout.decode(errors="replace")
+    rgba = data[nl + 1:nl + 1 + w * h * 4]
+    depth = struct.unpack("%df" % (w * h), data[nl + 1 + w * h * 4:nl + 1 + w * h * 8]) \
+        if len(data) >= nl + 1 + w * h * 8 else None
+    return DImage(w, h, rgba, depth), p.stdout.decode(errors="replace")
+
+
+class DImage(tuple):
+    """(w, h, rgba bytes) plus .depth (floats, rows bottom to top)."""
+    def __new__(cls, w, h, rgba, depth):
+        t = tuple.__new__(cls, (w, h, rgba))
+        t.depth = depth
+        return t
+
+
+DEPTH_TOL = float(os.environ.get("DT_DEPTH_TOL", "0.0005"))
+
+
+def compare_depth(e, a):
+    """Depth pixels differing by more than DEPTH_TOL with no match in the
+    3x3 neighbourhood (both directions), like the colour metric."""
+    if e.depth is None or a.depth is None or e.depth == a.depth:
+        return 0, []
+    w, h = e[0], e[1]
+    ed, ad = e.depth, a.depth
+    def near(img, x, y, v):
+        for ny in range(max(0, y - 1), min(h - 1, y + 1) + 1):
+            for nx in range(max(0, x - 1), min(w - 1, x + 1) + 1):
+                if abs(img[ny * w + nx] - v) <= DEPTH_TOL:
+                    return True
+        return False
+    def slope(img, x, y):
+        v = img[y * w + x]
+        m = 0.0
+        for ny in range(max(0, y - 1), min(h - 1, y + 1) + 1):
+            for nx in range(max(0, x - 1), min(w - 1, x + 1) + 1):
+                m = max(m, abs(img[ny * w + nx] - v))
+        return m
+    bad = []
+    for i in range(w * h):
+        dd = abs(ed[i] - ad[i])
+        if dd > DEPTH_TOL:
+            x, y = i % w, i // w
+            # a sub-pixel shift of a steep depth plane (different vertex
+            # snapping) is not a bug: allow 1/8 of the local depth step
+            if dd <= 0.125 * slope(ed, x, y) + DEPTH_TOL:
+                continue
+            if not (near(ad, x, y, ed[i]) and near(ed, x, y, ad[i])):
+                bad.append((x, y))
+    return len(bad), bad
 
 
 def px(img, x, y):
@@ -134,10 +185,16 @@ def evaluate(scene_path, tag="r"):
         cls = "CANDIDATE"
     elif ss[0] > MAX_BAD or ls[0] > MAX_BAD:
         cls = "one-driver"
+    dsl = compare_depth(res["softpipe"], res["llvmpipe"])
+    dss = compare_depth(res["softpipe"], res["swgl"])
+    dls = compare_depth(res["llvmpipe"], res["swgl"])
+    if cls == "match" and dsl[0] <= MAX_BAD and dss[0] > MAX_BAD and dls[0] > MAX_BAD:
+        cls = "DEPTH-CANDIDATE"
     # error logs: compare the non-image lines of swgl and softpipe
     if logs["swgl"] != logs["softpipe"] and cls in ("match",):
         cls = "log-differs"
-    return {"class": cls, "sl": sl, "ss": ss, "ls": ls, "imgs": res, "logs": logs}
+    return {"class": cls, "sl": sl, "ss": ss, "ls": ls, "imgs": res, "logs": logs,
+            "dsl": dsl, "dss": dss, "dls": dls}
 
 
 # ---------------------------------------------------------------- generator
@@ -641,6 +698,87 @@ def minimise(path, out, mode="image"):
     return True
 
 
+# ---------------------------------------------------------------- triage
+
+def qstrip_as_mesa(lines):
+    """GL_QUAD_STRIP blocks rewritten as GL_TRIANGLES split the way Mesa
+    splits them (repro_01), keeping the provoking vertex and hiding the
+    diagonal with edge flags."""
+    out = []
+    i = 0
+    while i < len(lines):
+        l = lines[i]
+        if l == "glBegin GL_QUAD_STRIP":
+            j = i + 1
+            verts = []  # (state lines before it, vertex line)
+            pend = []
+            while not lines[j].startswith("glEnd"):
+                if lines[j].startswith("glVertex"):
+                    verts.append((pend, lines[j]))
+                    pend = []
+                else:
+                    pend.append(lines[j])
+                j += 1
+            out.append("glBegin GL_TRIANGLES")
+            # current colour per vertex: replay state lines cumulatively
+            state = []
+            vs = []
+            for p, v in verts:
+                state = state + [x for x in p if x.startswith("glColor")]
+                vs.append((state[-1:] if state else [], v))
+            for q in range(0, len(vs) - 3, 2):
+                a, b, c, d = vs[q], vs[q + 1], vs[q + 2], vs[q + 3]
+                for (cv, v), flag in ((a, 1), (b, 1), (d, 0), (c, 1), (a, 0), (d, 1)):
+                    out += cv + ["glEdgeFlag %d" % flag, v]
+            out.append("glEnd")
+            out.append("glEdgeFlag 1")
+            out += pend
+            i = j + 1
+            continue
+        out.append(l)
+        i += 1
+    return out
+
+
+def clip_unfilled_as_fill(lines):
+    if not any(l.startswith("glEnable GL_CLIP_PLANE") for l in lines):
+        return lines
+    return [l.replace("GL_LINE", "GL_FILL").replace("GL_POINT", "GL_FILL") if l.startswith("glPolygonMode") else l
+            for l in lines]
+
+
+def no_huge(lines):
+    out = []
+    for l in lines:
+        t = l.split()
+        if t[0].startswith("glVertex") and any(abs(float(x)) >= 1e7 for x in t[1:]):
+            t = t[:1] + [x if abs(float(x)) < 1e7 else ("1" if float(x) > 0 else "-1") for x in t[1:]]
+            l = " ".join(t)
+        out.append(l)
+    return out
+
+
+def triage(path):
+    """Which known class explains a candidate (None: unexplained)."""
+    lines = read_scene(path)
+    tmp = path + ".tri"
+    # repro_01: swgl given Mesa's quad-strip split must match Mesa
+    if any(l == "glBegin GL_QUAD_STRIP" for l in lines):
+        write_scene(tmp, qstrip_as_mesa(lines))
+        sw, _ = run_impl("swgl", tmp, "t")
+        sp, _ = run_impl("softpipe", path, "t")
+        if sw and sp and compare(sp, sw)[0] <= MAX_BAD:
+            return "repro_01 quad-strip split"
+    for name, fn in (("repro_03 user-clip edges unfilled", clip_unfilled_as_fill),
+                     ("repro_05 huge coordinates", no_huge)):
+        new = fn(lines)
+        if new != lines:
+            write_scene(tmp, new)
+            if evaluate(tmp, "t")["class"] != "CANDIDATE":
+                return name
+    return None
+
+
 # ---------------------------------------------------------------- C output
 
 C_HEAD = r'''#include <GL/gl.h>
@@ -725,7 +863,9 @@ def to_c(lines, probes=(), comment=""):
 
 def summary_line(p, r):
     if "ss" in r:
-        return "%s %s sp-lp=%d sp-sw=%d lp-sw=%d" % (os.path.basename(p), r["class"], r["sl"][0], r["ss"][0], r["ls"][0])
+        return "%s %s sp-lp=%d sp-sw=%d lp-sw=%d depth: sp-lp=%d sp-sw=%d lp-sw=%d" % (
+            os.path.basename(p), r["class"], r["sl"][0], r["ss"][0], r["ls"][0], r["dsl"][0], r["dss"][0],
+            r["dls"][0])
     return "%s %s %s" % (os.path.basename(p), r["class"], r["logs"])
 
 
@@ -763,12 +903,21 @@ def main():
                 print("  (%d,%d) softpipe %s llvmpipe %s swgl %s" % (
                     x, y, tuple(px(r["imgs"]["softpipe"], x, y)), tuple(px(r["imgs"]["llvmpipe"], x, y)),
                     tuple(px(r["imgs"]["swgl"], x, y))))
+        if "dss" in r and r["dss"][1]:
+            for (x, y) in r["dss"][1][:8]:
+                i = y * r["imgs"]["swgl"][0] + x
+                print("  depth (%d,%d) softpipe %.7f llvmpipe %.7f swgl %.7f" % (
+                    x, y, r["imgs"]["softpipe"].depth[i], r["imgs"]["llvmpipe"].depth[i], r["imgs"]["swgl"].depth[i]))
         for k, v in r["logs"].items():
             print(k, "log:", v.strip().replace("\n", " | "))
     elif cmd == "min":
         mode = sys.argv[4] if len(sys.argv) > 4 else "image"
         minimise(sys.argv[2], sys.argv[3], mode)
         print(open(sys.argv[3]).read())
+    elif cmd == "triage":
+        paths = sys.argv[2:]
+        for p in paths:
+            print(os.path.basename(p), triage(p) or "UNEXPLAINED")
     elif cmd == "toc":
         lines = read_scene(sys.argv[2])
         with open(sys.argv[3], "w") as f:

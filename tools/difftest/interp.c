@@ -227,10 +227,17 @@ int main(int argc, char **argv)
     printf("final error: 0x%04x\n", glGetError());
     {
         FILE *o = fopen(argv[2], "wb");
-        if (!o) return 2;
+        GLfloat *dz = malloc((size_t)w * h * sizeof *dz);
+        if (!o || !dz) return 2;
         fprintf(o, "%d %d\n", w, h);
         fwrite(px, 4, (size_t)w * h, o);
+        /* then the depth buffer as floats (glReadPixels DEPTH_COMPONENT) */
+        memset(dz, 0, (size_t)w * h * sizeof *dz);
+        glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, dz);
+        fwrite(dz, sizeof *dz, (size_t)w * h, o);
+        printf("depth readback error: 0x%04x\n", glGetError());
         fclose(o);
+        free(dz);
     }
     gluDeleteQuadric(q);
     OSMesaDestroyContext(ctx);
