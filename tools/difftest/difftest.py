@@ -758,6 +758,12 @@ def no_huge(lines):
     return out
 
 
+def colour3_as_4(lines):
+    if not any(l.startswith("glColor4f") for l in lines):
+        return lines
+    return [l + " 1" if l.startswith("glColor3f") else l for l in lines]
+
+
 def triage(path):
     """Which known class explains a candidate (None: unexplained)."""
     lines = read_scene(path)
@@ -770,7 +776,8 @@ def triage(path):
         if sw and sp and compare(sp, sw)[0] <= MAX_BAD:
             return "repro_01 quad-strip split"
     for name, fn in (("repro_03 user-clip edges unfilled", clip_unfilled_as_fill),
-                     ("repro_05 huge coordinates", no_huge)):
+                     ("repro_05 huge coordinates", no_huge),
+                     ("repro_08 Mesa bug: glColor3f alpha", colour3_as_4)):
         new = fn(lines)
         if new != lines:
             write_scene(tmp, new)
