@@ -240,6 +240,17 @@ class Gen:
             return r.choice(PALETTE)
         return (round(r.random(), 3), round(r.random(), 3), round(r.random(), 3))
 
+    def colour_call(self):
+        """glColor3f, or glColor4f with some alpha (alpha is stored, not blended)."""
+        c = self.colour()
+        if self.r.random() < 0.2:
+            self.alpha_used = True
+            self.c("glColor4f", *c, self.r.choice([0, 0.25, 0.5, 1, round(self.r.random(), 3)]))
+        elif AVOID_KNOWN and getattr(self, "alpha_used", False):
+            self.c("glColor4f", *c, 1)  # glColor3f after glColor4f: Mesa bug, repro_08
+        else:
+            self.c("glColor3f", *c)
+
     def scene(self):
         r = self.r
         W = r.choice([64, 64, 80, 96, 128])
@@ -249,7 +260,7 @@ class Gen:
         # clear
         # The initial colour buffer is undefined (Mesa renders into its own
         # buffer, swgl into the caller's): always clear everything first.
-        self.c("glClearColor", *[round(r.random(), 2) for _ in range(3)], 1)
+        self.c("glClearColor", *[round(r.random(), 2) for _ in range(3)], r.choice([1, 1, 0, 0.5]))
         self.c("glClear", "GL_COLOR_BUFFER_BIT|GL_DEPTH_BUFFER_BIT")
         if r.random() < 0.3:
             self.c("glClearColor", *[round(r.random(), 2) for _ in range(3)], 1)
@@ -316,7 +327,7 @@ class Gen:
                 block = [l for l in self.lines[start:] if not l.startswith("glColor")]
                 self.c("glEnable", "GL_DEPTH_TEST")
                 self.c("glDepthFunc", r.choice(["GL_EQUAL", "GL_LEQUAL"]))
-                self.c("glColor3f", *self.colour())
+                self.colour_call()
                 self.lines += block
         if r.random() < 0.3:
             self.c("geterror")
@@ -382,7 +393,7 @@ class Gen:
         if r.random() < 0.1:
             self.scissor()
         if r.random() < 0.1:
-            self.c("glColorMask", *[r.choice([0, 1, 1]) for _ in range(3)], 1)
+            self.c("glColorMask", *[r.choice([0, 1, 1]) for _ in range(4)])
         if r.random() < 0.05:
             self.viewport()
         if r.random() < 0.05:
@@ -428,13 +439,13 @@ class Gen:
                      r.uniform(-10, self.W + 10), r.uniform(-10, self.H + 10)]
             else:
                 v = [r.uniform(-1.5, 1.5) for _ in range(4)]
-            self.c("glColor3f", *self.colour())
+            self.colour_call()
             self.c("glRectf", *v)
             return
         if r.random() < QUADRIC_P and self.kind in ("persp", "frustum"):
             self.c("glPushMatrix")
             self.c("glTranslatef", r.uniform(-1, 1), r.uniform(-1, 1), -r.uniform(2, 6))
-            self.c("glColor3f", *self.colour())
+            self.colour_call()
             self.c("gluQuadricDrawStyle", r.choice(["GLU_FILL", "GLU_LINE", "GLU_POINT", "GLU_SILHOUETTE"]))
             if r.random() < 0.3:
                 self.c("gluQuadricOrientation", r.choice(["GLU_INSIDE", "GLU_OUTSIDE"]))
@@ -464,7 +475,7 @@ class Gen:
         verts = []
         for i in range(n):
             if r.random() < 0.6 or i == 0:
-                self.c("glColor3f", *self.colour())
+                self.colour_call()
             if r.random() < 0.05:
                 self.c("glEdgeFlag", r.choice([0, 1]))
             if verts and r.random() < 0.05 and not (AVOID_KNOWN and self.cw):  # repro_02
@@ -523,7 +534,7 @@ class Gen:
                         # strip along the other diagonal than Mesa, visible
                         # with smooth colours; DT_QSTRIP_COLOURS=1 tests it.
                         if (i == 0 and b < 0) or (r.random() < 0.6 and os.environ.get("DT_QSTRIP_COLOURS")):
-                            self.c("glColor3f", *self.colour())
+                            self.colour_call()
                         self.emit_planar(c, u, v, a, b)
                     s += r.uniform(0.2, 1)
             else:
@@ -535,7 +546,7 @@ class Gen:
                 flags = r.random() < 0.15
                 for t in ang:
                     if r.random() < 0.6 or t == ang[0]:
-                        self.c("glColor3f", *self.colour())
+                        self.colour_call()
                     if flags:
                         self.c("glEdgeFlag", r.choice([0, 1]))
                     self.emit_planar(c, u, v, math.cos(t), e * math.sin(t))
@@ -761,7 +772,7 @@ def no_huge(lines):
 def colour3_as_4(lines):
     if not any(l.startswith("glColor4f") for l in lines):
         return lines
-    return [l + " 1" if l.startswith("glColor3f") else l for l in lines]
+    return ["glColor4f" + l[len("glColor3f"):] + " 1" if l.startswith("glColor3f") else l for l in lines]
 
 
 def triage(path):
