@@ -105,9 +105,10 @@ impl Planes {
                     } else {
                         next.lerp(cur, dn / (dn - dc))
                     };
-                    // Leaving: the edge that follows lies on the clip plane and is new.
+                    // Leaving: the edge that follows lies on the clip plane and is new;
+                    // like Mesa, it is a boundary edge for user planes only.
                     // Entering: the rest of the original edge keeps its flag.
-                    p.edge = if cin { false } else { cur.edge };
+                    p.edge = if cin { plane >= VIEW_PLANES } else { cur.edge };
                     tmp.push(p);
                 }
             }

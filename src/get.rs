@@ -59,13 +59,9 @@ impl Values {
     pub fn as_int(&self) -> impl Iterator<Item = i32> + '_ {
         self.vals[..self.len].iter().map(move |&v| match self.kind {
             Kind::Normalized => {
-                // [-1, 1] → [-2^31, 2^31 - 1], 0 → 0.
+                // §6.1.2: the inverse of table 2.9, c = (2i + 1) / (2^32 - 1).
                 let v = v.clamp(-1.0, 1.0);
-                if v >= 0.0 {
-                    (v * 2147483647.0).round() as i32
-                } else {
-                    (v * 2147483648.0).round() as i32
-                }
+                ((4294967295.0 * v - 1.0) / 2.0).round_ties_even() as i32
             }
             _ => v.round() as i32,
         })
@@ -174,6 +170,8 @@ impl Context {
                 Values::int(&[self.fb.accum_bits as i64])
             }
             GL_INDEX_BITS => Values::int(&[0]),
+            // Selection and feedback come later; rendering is the only mode so far.
+            GL_RENDER_MODE => e(GL_RENDER),
             // Limits of stacks and tables that later features fill; programs size their data by them.
             GL_MAX_ATTRIB_STACK_DEPTH | GL_MAX_CLIENT_ATTRIB_STACK_DEPTH => Values::int(&[16]),
             GL_MAX_NAME_STACK_DEPTH | GL_MAX_LIST_NESTING => Values::int(&[64]),

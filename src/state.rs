@@ -6,13 +6,13 @@ use crate::types::*;
 use glam::Mat4;
 
 /// Number of user clip planes (GL_MAX_CLIP_PLANES).
-pub const MAX_CLIP_PLANES: usize = 6;
+pub const MAX_CLIP_PLANES: usize = 8;
 /// Depth of the modelview stack (GL_MAX_MODELVIEW_STACK_DEPTH).
 pub const MAX_MODELVIEW_DEPTH: usize = 32;
 /// Depth of the projection stack.
-pub const MAX_PROJECTION_DEPTH: usize = 4;
+pub const MAX_PROJECTION_DEPTH: usize = 32;
 /// Depth of the texture matrix stack.
-pub const MAX_TEXTURE_DEPTH: usize = 10;
+pub const MAX_TEXTURE_DEPTH: usize = 32;
 /// Largest viewport (GL_MAX_VIEWPORT_DIMS).
 pub const MAX_VIEWPORT: i32 = 16384;
 

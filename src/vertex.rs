@@ -119,7 +119,7 @@ impl Context {
                 if imm.verts.len() == 4 {
                     let q = [imm.verts[0], imm.verts[1], imm.verts[2], imm.verts[3]];
                     imm.verts.clear();
-                    self.quad_prim(&q, 3);
+                    self.quad_prim(&q, 3, false);
                 }
             }
             PrimitiveMode::QuadStrip => {
@@ -127,7 +127,7 @@ impl Context {
                 if imm.verts.len() == 4 {
                     let q = [imm.verts[0], imm.verts[1], imm.verts[3], imm.verts[2]];
                     imm.verts.drain(0..2);
-                    self.quad_prim(&q, 2);
+                    self.quad_prim(&q, 2, true);
                 }
             }
             PrimitiveMode::Polygon => imm.verts.push(v),
@@ -198,11 +198,19 @@ impl Context {
         [ClipVertex { edge: a.edge && ea, ..*a }, ClipVertex { edge: b.edge && eb, ..*b }, ClipVertex { edge: c.edge && ec, ..*c }]
     }
 
-    /// A quad, split before clipping as Mesa does: (0, 1, 3) and (1, 2, 3).
-    fn quad_prim(&mut self, v: &[ClipVertex; 4], provoking: usize) {
+    /// A quad `v` (in boundary order), split before clipping as Mesa does:
+    /// GL_QUADS along the diagonal v1–v3, (0, 1, 3) and (1, 2, 3); a quad of a
+    /// GL_QUAD_STRIP along v0–v2 (the strip's vertices 2i and 2i+3), (0, 1, 2)
+    /// and (0, 2, 3). `provoking` is the vertex whose colour flat shading uses.
+    fn quad_prim(&mut self, v: &[ClipVertex; 4], provoking: usize, strip: bool) {
         let flat = self.flat().then(|| v[provoking].color);
-        self.triangle_prim(&Self::sub_triangle(&v[0], &v[1], &v[3], true, false, true), flat);
-        self.triangle_prim(&Self::sub_triangle(&v[1], &v[2], &v[3], true, true, false), flat);
+        if strip {
+            self.triangle_prim(&Self::sub_triangle(&v[0], &v[1], &v[2], true, true, false), flat);
+            self.triangle_prim(&Self::sub_triangle(&v[0], &v[2], &v[3], false, true, true), flat);
+        } else {
+            self.triangle_prim(&Self::sub_triangle(&v[0], &v[1], &v[3], true, false, true), flat);
+            self.triangle_prim(&Self::sub_triangle(&v[1], &v[2], &v[3], true, true, false), flat);
+        }
     }
 
     /// A triangle or a GL_POLYGON, split before clipping into a fan around
@@ -238,7 +246,6 @@ impl Context {
             }
             &self.scratch
         };
-        // A triangle clipped by at most 12 planes has at most 15 vertices.
         let n = clipped.len().min(MAX_CLIPPED);
         let mut win = [WinVertex::default(); MAX_CLIPPED];
         let mut edges = [false; MAX_CLIPPED];
@@ -256,7 +263,8 @@ impl Context {
         }
         let r = &self.st.raster;
         let ccw_front = r.front_face == FrontFace::Ccw;
-        let front = (area > 0.0) == ccw_front;
+        // Zero area is back-facing for either winding.
+        let front = if ccw_front { area > 0.0 } else { area < 0.0 };
         if r.cull_enabled {
             let culled = match r.cull_face {
                 Face::Front => front,
@@ -276,12 +284,25 @@ impl Context {
                 }
             }
             PolygonMode::Line => {
+                // Edges in Mesa's order, which shows where edges of degenerate
+                // polygons overlap: each fan triangle (0, i, i+1) draws its
+                // closing edge, then its first, then i → i+1.
                 let wl = r.line_width;
-                for i in 0..win.len() {
-                    if edges[i] {
-                        let (a, b) = (win[i], win[(i + 1) % win.len()]);
+                let n = win.len();
+                let mut edge = |k: usize| {
+                    if edges[k] {
+                        let (a, b) = (win[k], win[(k + 1) % n]);
                         queue.push(fb, Command { prim: Prim::Line { a, b, width: wl, flat }, ops });
                     }
+                };
+                for i in 1..n - 1 {
+                    if i == n - 2 {
+                        edge(n - 1);
+                    }
+                    if i == 1 {
+                        edge(0);
+                    }
+                    edge(i);
                 }
             }
             PolygonMode::Point => {
@@ -301,7 +322,7 @@ impl Context {
 }
 
 /// Most vertices a clipped triangle can have (3 plus one per clip plane).
-const MAX_CLIPPED: usize = 3 + 12;
+const MAX_CLIPPED: usize = 3 + 6 + crate::state::MAX_CLIP_PLANES;
 
 /// Perspective division and the viewport transform (§2.11.1).
 #[inline]

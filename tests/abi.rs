@@ -22,17 +22,17 @@ fn read(rel: &str) -> String {
     std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("cannot read {}: {e}", p.display()))
 }
 
-/// The libswgl.so cargo built for this test: `<target>/<profile>/libswgl.so`, or
-/// `<target>/<profile>/deps/libswgl.so` (where a clean `cargo test` leaves it).
+/// The libswgl.so cargo built for this test: `<target>/<profile>/deps/libswgl.so`
+/// (`cargo test` builds it there; `<target>/<profile>/libswgl.so` is only
+/// refreshed by `cargo build` and may be older), else the latter.
 fn library_path() -> PathBuf {
     let exe = std::env::current_exe().expect("current_exe");
     let deps = exe.parent().expect("test executable is in <target>/<profile>/deps");
-    let profile_dir = deps.parent().expect("test executable is not in <target>/<profile>/deps");
-    let uplifted = profile_dir.join("libswgl.so");
-    if uplifted.exists() {
-        uplifted
+    let built = deps.join("libswgl.so");
+    if built.exists() {
+        built
     } else {
-        deps.join("libswgl.so")
+        deps.parent().expect("test executable is not in <target>/<profile>/deps").join("libswgl.so")
     }
 }
 

@@ -277,11 +277,12 @@ fn profile_dir() -> PathBuf {
 }
 
 /// The directory holding `libswgl.so`. Cargo builds the library with all its
-/// crate types (cdylib included) before an integration test, into
-/// `target/<profile>/deps/` and (hard-linked) into `target/<profile>/`.
+/// crate types (cdylib included) before an integration test into
+/// `target/<profile>/deps/`; only `cargo build` also links it into
+/// `target/<profile>/`, where it may be older, so `deps/` comes first.
 fn swgl_lib_dir() -> Result<PathBuf, String> {
     let profile = profile_dir();
-    for dir in [profile.clone(), profile.join("deps")] {
+    for dir in [profile.join("deps"), profile.clone()] {
         if dir.join("libswgl.so").is_file() {
             return Ok(dir);
         }

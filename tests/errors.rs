@@ -128,13 +128,13 @@ fn invalid_enums() {
     expect(GL_INVALID_ENUM, "glEnable(0x1234)", || glEnable(0x1234));
     expect(GL_INVALID_ENUM, "glDisable(0x1234)", || glDisable(0x1234));
     expect(GL_INVALID_ENUM, "glIsEnabled(0x1234)", || assert_eq!(glIsEnabled(0x1234), 0));
-    expect(GL_INVALID_ENUM, "glEnable(GL_CLIP_PLANE0 + 6)", || glEnable(GL_CLIP_PLANE0 + 6));
+    expect(GL_INVALID_ENUM, "glEnable(GL_CLIP_PLANE0 + 8)", || glEnable(GL_CLIP_PLANE0 + 8));
     expect(GL_INVALID_ENUM, "glEnable(GL_VIEWPORT)", || glEnable(GL_VIEWPORT));
 
-    expect(GL_INVALID_ENUM, "glClipPlane(GL_CLIP_PLANE0 + 6)", || {
+    expect(GL_INVALID_ENUM, "glClipPlane(GL_CLIP_PLANE0 + 8)", || {
         let eq = [1.0f64, 0.0, 0.0, 0.0];
         // SAFETY: four doubles.
-        unsafe { glClipPlane(GL_CLIP_PLANE0 + 6, eq.as_ptr()) }
+        unsafe { glClipPlane(GL_CLIP_PLANE0 + 8, eq.as_ptr()) }
     });
     expect(GL_INVALID_ENUM, "glGetClipPlane(GL_CLIP_PLANE0 - 1)", || {
         let mut eq = [7.0f64; 4];

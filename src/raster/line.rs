@@ -8,7 +8,7 @@
 use super::{iceil, ifloor, FragmentOps, Target, WinVertex};
 
 /// The largest line width (GL_LINE_WIDTH_RANGE's upper end).
-pub const MAX_LINE_WIDTH: f32 = 64.0;
+pub const MAX_LINE_WIDTH: f32 = 255.0;
 
 /// Rasterizes a line from `a` to `b` of (unrounded) `width`; `flat` gives the colour of flat shading.
 pub fn draw(fb: &mut Target, ops: &FragmentOps, a: &WinVertex, b: &WinVertex, width: f32, flat: Option<[f32; 4]>) {

@@ -36,4 +36,4 @@ pub fn draw(fb: &mut Target, ops: &FragmentOps, v: &WinVertex, size: f32) {
 }
 
 /// The largest point size (GL_POINT_SIZE_RANGE's upper end).
-pub const MAX_POINT_SIZE: f32 = 64.0;
+pub const MAX_POINT_SIZE: f32 = 255.0;
