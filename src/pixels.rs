@@ -204,7 +204,9 @@ impl Context {
             return None;
         }
         let Some(comps) = format_components(format) else {
-            self.record_error(GlError::InvalidEnum);
+            // Colour indices are a valid format, but not of an RGBA framebuffer.
+            let e = if format == GL_COLOR_INDEX { GlError::InvalidOperation } else { GlError::InvalidEnum };
+            self.record_error(e);
             return None;
         };
         let (pixel, component) = if let Some(s) = type_size(ty) {

@@ -2,7 +2,7 @@
 //! size `s` covers the `s` x `s` pixels whose centres lie in the square of side
 //! `s` centred on the point (the centre snapped as the spec describes).
 
-use super::{ifloor, FragmentOps, Target, WinVertex};
+use super::{iceil, ifloor, FragmentOps, Target, WinVertex};
 
 /// The first covered pixel index along one axis for a point at `c` of size `size`.
 fn first_pixel(c: f32, size: i32) -> i64 {
@@ -19,7 +19,8 @@ pub fn draw(fb: &mut Target, ops: &FragmentOps, v: &WinVertex, size: f32) {
     if ops.is_empty() || !(v.x.is_finite() && v.y.is_finite()) {
         return;
     }
-    let s = (size.round() as i32).clamp(1, MAX_POINT_SIZE as i32);
+    // Nearest integer, n + 0.5 rounding down as both Mesa drivers do.
+    let s = (iceil(size - 0.5) as i32).clamp(1, MAX_POINT_SIZE as i32);
     let x0 = first_pixel(v.x.clamp(-1e7, 1e7), s);
     let y0 = first_pixel(v.y.clamp(-1e7, 1e7), s);
     let b = ops.bounds;
