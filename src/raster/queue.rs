@@ -13,6 +13,8 @@ use crate::framebuffer::Framebuffer;
 pub const BAND_ROWS: i32 = 32;
 /// A queue this long is flushed before it takes more commands.
 const MAX_QUEUED: usize = 1 << 16;
+/// Flushes with fewer (command, band) pairs than this run on the calling thread.
+const MIN_PARALLEL_ENTRIES: usize = 64;
 
 /// What a command draws.
 #[derive(Clone, Debug)]
@@ -178,9 +180,13 @@ impl Queue {
         let band_len = BAND_ROWS as usize * width;
         let (height, depth_max) = (fb.height, fb.depth_max);
         let bands = self.bins.len();
+        // Starting threads costs tens of microseconds: small flushes (a program
+        // calling glFlush after every primitive) stay on this thread.
+        let entries: usize = self.bins.iter().map(Vec::len).sum();
+        let threads = if entries < MIN_PARALLEL_ENTRIES { 1 } else { self.threads };
         let mut depth = fb.depth.chunks_mut(band_len.max(1));
         let mut stencil = fb.stencil.chunks_mut(band_len.max(1));
-        let mut work: Vec<Vec<(Target, &[u32])>> = (0..self.threads).map(|_| Vec::new()).collect();
+        let mut work: Vec<Vec<(Target, &[u32])>> = (0..threads).map(|_| Vec::new()).collect();
         for (i, color) in fb.color.chunks_mut(band_len.max(1)).enumerate().take(bands) {
             let bin = self.bins[i].as_slice();
             let y0 = i as i32 * BAND_ROWS;
@@ -194,7 +200,7 @@ impl Queue {
                 depth_max,
             };
             if !bin.is_empty() {
-                work[i % self.threads].push((t, bin));
+                work[i % threads].push((t, bin));
             }
         }
         let cmds = self.cmds.as_slice();
