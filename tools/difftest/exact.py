@@ -4,7 +4,7 @@ both Mesa drivers (the capi metric tolerates one-pixel edge differences;
 this does not). Reports configurations where softpipe and llvmpipe agree
 exactly and swgl does not.
 
-  exact.py points|lines|tris [N]
+  exact.py points|lines|tris|bigtris [N]
 """
 import os
 import random
@@ -41,6 +41,16 @@ def cases(kind, n, rnd):
             yield "glLineWidth %g; line (%g, %g)-(%g, %g)" % (wdt, *p), [
                 "glLineWidth %g" % wdt, "glBegin GL_LINES", "glVertex2f %g %g" % (p[0], p[1]),
                 "glVertex2f %g %g" % (p[2], p[3]), "glEnd"]
+        elif kind == "bigtris":
+            # vertices far outside the window (clipped by swgl, guard band in Mesa)
+            p = []
+            for _ in range(3):
+                if rnd.random() < 0.6:
+                    p += [round(rnd.uniform(-3000, 3000), 2), round(rnd.uniform(-3000, 3000), 2)]
+                else:
+                    p += [round(rnd.uniform(0, 32), 2), round(rnd.uniform(0, 32), 2)]
+            yield "triangle (%g, %g) (%g, %g) (%g, %g)" % tuple(p), [
+                "glBegin GL_TRIANGLES"] + ["glVertex2f %g %g" % (p[2 * i], p[2 * i + 1]) for i in range(3)] + ["glEnd"]
         else:
             q = rnd.choice([1, 2, 4, 8])
             p = [round(rnd.uniform(2, 30) * q) / q for _ in range(6)]
