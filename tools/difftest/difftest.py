@@ -203,6 +203,9 @@ def evaluate(scene_path, tag="r"):
 # so that new classes stand out; DT_AVOID_KNOWN=0 turns this off.
 AVOID_KNOWN = os.environ.get("DT_AVOID_KNOWN", "1") != "0"
 
+# DT_MANY=1: 6..16 primitives with twice the state changes (dirty-state bugs)
+MANY = os.environ.get("DT_MANY") == "1"
+
 # probability that a primitive of a perspective scene is a GLU quadric
 QUADRIC_P = float(os.environ.get("DT_QUADRIC_P", "0.12"))
 
@@ -317,8 +320,10 @@ class Gen:
             self.viewport()
         if r.random() < 0.3:
             self.c("glDepthRange", r.choice([0, 0.25, 0.5, 1, -0.5]), r.choice([1, 0.75, 0.5, 0, 1.5]))
-        for _ in range(r.randint(1, 5)):
+        for _ in range(r.randint(1, 5) if not MANY else r.randint(6, 16)):
             self.state_changes()
+            if MANY:
+                self.state_changes()
             start = len(self.lines)
             self.prim()
             if r.random() < 0.12:
