@@ -4,7 +4,7 @@ both Mesa drivers (the capi metric tolerates one-pixel edge differences;
 this does not). Reports configurations where softpipe and llvmpipe agree
 exactly and swgl does not.
 
-  exact.py points|lines|tris|bigtris [N]
+  exact.py points|lines|tris|bigtris|neartie [N]
 """
 import os
 import random
@@ -41,6 +41,27 @@ def cases(kind, n, rnd):
             yield "glLineWidth %g; line (%g, %g)-(%g, %g)" % (wdt, *p), [
                 "glLineWidth %g" % wdt, "glBegin GL_LINES", "glVertex2f %g %g" % (p[0], p[1]),
                 "glVertex2f %g %g" % (p[2], p[3]), "glEnd"]
+        elif kind == "neartie":
+            # coordinates within 1/512 of pixel centres / pixel edges (snapping + tie rules)
+            def c():
+                return rnd.randint(4, 27) + rnd.choice([0, 0.5]) + rnd.choice([-1, 1]) * rnd.choice([0.0005, 0.001, 0.0015, 0])
+            what = rnd.choice(["rect", "tri", "point", "line"])
+            if what == "rect":
+                p = (c(), c(), c(), c())
+                yield "glRectf %g %g %g %g" % p, ["glRectf %g %g %g %g" % p]
+            elif what == "tri":
+                p = [c() for _ in range(6)]
+                yield "triangle (%g, %g) (%g, %g) (%g, %g)" % tuple(p), [
+                    "glBegin GL_TRIANGLES"] + ["glVertex2f %g %g" % (p[2 * i], p[2 * i + 1]) for i in range(3)] + ["glEnd"]
+            elif what == "point":
+                s = rnd.choice([1, 2, 3, 4])
+                p = (c(), c())
+                yield "glPointSize %d; point (%g, %g)" % (s, *p), ["glPointSize %d" % s, "glBegin GL_POINTS",
+                                                                 "glVertex2f %g %g" % p, "glEnd"]
+            else:
+                p = (c(), c(), c(), c())
+                yield "line (%g, %g)-(%g, %g)" % p, ["glBegin GL_LINES", "glVertex2f %g %g" % p[:2],
+                                                     "glVertex2f %g %g" % p[2:], "glEnd"]
         elif kind == "bigtris":
             # vertices far outside the window (clipped by swgl, guard band in Mesa)
             p = []
