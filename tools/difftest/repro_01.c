@@ -1,5 +1,6 @@
 /*
  * repro_01: GL_QUAD_STRIP is split into triangles along the other diagonal.
+ * Status: swgl matches both Mesa drivers since commit d006318 (verify.sh).
  *
  * One smooth-shaded quad strip quad (convex square), strip vertices
  * v0 (8,8) red, v1 (56,8) green, v2 (8,56) blue, v3 (56,56) black; as a quad

@@ -1,5 +1,6 @@
 /*
  * repro_02: a zero-area polygon is front-facing in swgl when glFrontFace(GL_CW).
+ * Status: swgl matches both Mesa drivers since commit d006318 (verify.sh).
  *
  * A degenerate triangle (two equal vertices, signed area a = 0) in polygon
  * mode GL_LINE, culling on, glCullFace(GL_BACK), glFrontFace(GL_CW).

@@ -1,5 +1,6 @@
 /*
  * repro_03: edges introduced by a user clip plane are not drawn in polygon
+ * Status: swgl matches both Mesa drivers since commit d006318 (verify.sh).
  * mode GL_LINE (and their start vertex is not drawn in GL_POINT mode).
  *
  * A triangle (8,8) (56,8) (32,56) in window coordinates, polygon mode

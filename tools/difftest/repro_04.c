@@ -1,5 +1,6 @@
 /*
  * repro_04: order of the edges of a polygon drawn in GL_LINE mode (visible
+ * Status: swgl matches both Mesa drivers since commit d006318 (verify.sh).
  * only where edges overlap, i.e. for degenerate/collinear polygons).
  *
  * A collinear (zero-area) smooth-shaded triangle in GL_LINE mode:

@@ -1,5 +1,6 @@
 /*
  * repro_07: glReadPixels(format GL_COLOR_INDEX) on an RGBA context gives
+ * Status: swgl matches both Mesa drivers since commit b158d68 (verify.sh).
  * GL_INVALID_ENUM in swgl; Mesa (softpipe and llvmpipe) gives
  * GL_INVALID_OPERATION.
  *

@@ -1,5 +1,6 @@
 /*
  * repro_10: a point size of exactly n + 0.5 is rounded up by swgl, down by
+ * Status: swgl matches both Mesa drivers since commit b158d68 (verify.sh).
  * Mesa (softpipe and llvmpipe agree).
  *
  * glPointSize(2.5) point at (10.3, 10.6) and glPointSize(4.5) point at
