@@ -228,7 +228,12 @@ fn release_and_get_current_context() {
     glClear(GL_COLOR_BUFFER_BIT);
     release();
     assert!(OSMesaGetCurrentContext().is_null());
-    assert_eq!(&buf[..4], &[0, 255, 0, 255], "the image reaches the buffer when the context is released");
+    // Like Mesa, releasing does not write the buffer (the caller may have freed it).
+    assert_eq!(&buf[..4], &[0, 0, 0, 0], "releasing the context wrote its buffer");
+    assert_eq!(OSMesaMakeCurrent(c, buf.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, 4, 4), TRUE);
+    glFinish();
+    assert_eq!(&buf[..4], &[0, 255, 0, 255], "glFinish after binding again writes the image");
+    release();
     // Current on this thread only.
     let seen = std::thread::spawn(|| OSMesaGetCurrentContext() as usize).join().unwrap();
     assert_eq!(seen, 0);

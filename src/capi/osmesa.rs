@@ -53,6 +53,10 @@ pub struct OsContext {
     row_length: i32,
     y_up: bool,
     viewport_initialized: bool,
+    /// The caller's buffer does not hold the latest image yet.
+    stale: bool,
+    /// What OSMesaGetDepthBuffer hands out: the depth buffer in Mesa's layout.
+    depth_copy: Vec<u8>,
     /// Set while the context is current on some thread.
     bound: AtomicBool,
 }
@@ -78,12 +82,15 @@ impl OsContext {
         stride * (self.height.max(1) as usize - 1) + self.width as usize * bytes_per_pixel(self.format)
     }
 
-    /// Converts the context's colour plane into the caller's buffer.
+    /// Converts the context's colour plane into the caller's buffer, if
+    /// anything changed since the last time.
     pub(crate) fn write_out(&mut self) {
-        if self.buffer.is_null() {
+        self.ctx.flush();
+        self.stale |= self.ctx.queue.take_changed();
+        if self.buffer.is_null() || !self.stale {
             return;
         }
-        self.ctx.flush();
+        self.stale = false;
         let len = self.buffer_len();
         // SAFETY: OSMesaMakeCurrent's contract: the caller's buffer holds at least
         // `height` rows of `row_length` (or width) pixels of the format.
@@ -122,22 +129,30 @@ impl OsContext {
 
 /// Writes the current context's image into its caller's buffer (glFinish, glFlush, glReadPixels).
 pub(crate) fn flush_current() {
-    let p = current_ptr();
-    if !p.is_null() {
-        // SAFETY: see `with_current`: the current context is live and used by this thread only.
-        unsafe { (*p).write_out() };
-    }
+    guard((), || {
+        let p = current_ptr();
+        if !p.is_null() {
+            // SAFETY: see `with_current`: the current context is live and used by this thread only.
+            unsafe { (*p).write_out() };
+        }
+    })
+}
+
+/// Whether `c` is current on another thread (then this thread must not touch it).
+fn bound_elsewhere(c: *mut OsContext) -> bool {
+    // SAFETY: c is a live handle; `bound` is atomic.
+    c != current_ptr() && unsafe { (*c).bound.load(Ordering::Acquire) }
 }
 
 fn create(format: u32, depth: i32, stencil: i32, accum: i32) -> *mut OsContext {
     if !matches!(format, OSMESA_RGBA | OSMESA_BGRA | OSMESA_ARGB | OSMESA_RGB | OSMESA_BGR | OSMESA_RGB_565) {
         return std::ptr::null_mut();
     }
+    // Like Mesa: 16 or 24 bits (a request for more gets 24).
     let depth_bits = match depth {
         d if d <= 0 => 0,
         1..=16 => 16,
-        17..=24 => 24,
-        _ => 32,
+        _ => 24,
     };
     let stencil_bits = if stencil > 0 { 8 } else { 0 };
     let accum_bits = if accum > 0 { 16 } else { 0 };
@@ -158,6 +173,8 @@ fn create(format: u32, depth: i32, stencil: i32, accum: i32) -> *mut OsContext {
         row_length: 0,
         y_up: true,
         viewport_initialized: false,
+        stale: true,
+        depth_copy: Vec::new(),
         bound: AtomicBool::new(false),
     };
     Box::into_raw(Box::new(os))
@@ -226,9 +243,11 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(attribs: *const c_int, _shar
     })
 }
 
-/// OSMesaDestroyContext. A context current on this thread is released first;
-/// one still current on another thread is left alive (destroying it there would
-/// free memory in use).
+/// OSMesaDestroyContext. A context current on this thread is released first
+/// (its buffer is not written: like Mesa, the image reaches the buffer at
+/// glFlush/glFinish, and callers often free the buffer before destroying);
+/// one still current on another thread is left alive (destroying it there
+/// would free memory in use).
 #[no_mangle]
 pub unsafe extern "C" fn OSMesaDestroyContext(ctx: *mut OsContext) {
     guard((), || {
@@ -237,10 +256,7 @@ pub unsafe extern "C" fn OSMesaDestroyContext(ctx: *mut OsContext) {
         }
         if current_ptr() == ctx {
             // SAFETY: ctx is the live current context of this thread.
-            unsafe {
-                (*ctx).write_out();
-                (*ctx).bound.store(false, Ordering::Release);
-            }
+            unsafe { (*ctx).bound.store(false, Ordering::Release) };
             set_current_ptr(std::ptr::null_mut());
         }
         // SAFETY: ctx came from Box::into_raw in `create` and is not current here.
@@ -282,8 +298,9 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(ctx: *mut OsContext, buffer: *mut c_v
                 return GL_FALSE as u8;
             }
             release(old);
-        } else {
-            os.write_out();
+        }
+        if os.buffer != buffer as *mut u8 {
+            os.stale = true;
         }
         os.buffer = buffer as *mut u8;
         os.ty = ty;
@@ -300,13 +317,12 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(ctx: *mut OsContext, buffer: *mut c_v
     })
 }
 
+/// Unbinds this thread's current context. Its buffer is not written: the
+/// caller may have freed it already (the image reached it at glFinish).
 fn release(old: *mut OsContext) {
     if !old.is_null() {
         // SAFETY: `old` is this thread's live current context.
-        unsafe {
-            (*old).write_out();
-            (*old).bound.store(false, Ordering::Release);
-        }
+        unsafe { (*old).bound.store(false, Ordering::Release) };
     }
     set_current_ptr(std::ptr::null_mut());
 }
@@ -376,8 +392,9 @@ pub unsafe extern "C" fn OSMesaGetIntegerv(pname: c_int, value: *mut c_int) {
     })
 }
 
-/// OSMesaGetDepthBuffer: the depth plane, 4 bytes per value (the depth in the
-/// low `depth_bits` bits). GL_FALSE when the context has no depth buffer.
+/// OSMesaGetDepthBuffer: a copy of the depth buffer in Mesa's layout (2 bytes
+/// per value for 16 bits; 4 for 24 bits, with the stencil value in the top
+/// byte). GL_FALSE when the context has no depth buffer.
 #[no_mangle]
 pub unsafe extern "C" fn OSMesaGetDepthBuffer(
     c: *mut OsContext,
@@ -404,18 +421,30 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
                 }
             }
         };
-        if c.is_null() {
+        if c.is_null() || bound_elsewhere(c) {
             out(0, 0, 0, std::ptr::null_mut());
             return GL_FALSE as u8;
         }
-        // SAFETY: c is a live handle.
+        // SAFETY: c is a live handle, not in use on another thread.
         let os = unsafe { &mut *c };
         os.ctx.flush();
         if os.depth_bits == 0 || os.ctx.fb.depth.is_empty() {
             out(0, 0, 0, std::ptr::null_mut());
             return GL_FALSE as u8;
         }
-        out(os.ctx.fb.width, os.ctx.fb.height, 4, os.ctx.fb.depth.as_mut_ptr() as *mut c_void);
+        // Mesa's layouts: 16-bit values, or 24-bit depth with the stencil value
+        // in the top byte. The copy stays valid until the next call.
+        let fb = &os.ctx.fb;
+        os.depth_copy.clear();
+        let bytes = if os.depth_bits == 16 {
+            os.depth_copy.extend(fb.depth.iter().flat_map(|&d| (d as u16).to_ne_bytes()));
+            2
+        } else {
+            let stencil = |i: usize| fb.stencil.get(i).copied().unwrap_or(0) as u32;
+            os.depth_copy.extend(fb.depth.iter().enumerate().flat_map(|(i, &d)| (d | stencil(i) << 24).to_ne_bytes()));
+            4
+        };
+        out(fb.width, fb.height, bytes, os.depth_copy.as_mut_ptr() as *mut c_void);
         GL_TRUE as u8
     })
 }
@@ -430,10 +459,10 @@ pub unsafe extern "C" fn OSMesaGetColorBuffer(
     buffer: *mut *mut c_void,
 ) -> u8 {
     guard(GL_FALSE as u8, || {
-        if c.is_null() {
+        if c.is_null() || bound_elsewhere(c) {
             return GL_FALSE as u8;
         }
-        // SAFETY: c is a live handle.
+        // SAFETY: c is a live handle, not in use on another thread.
         let os = unsafe { &mut *c };
         os.write_out();
         // SAFETY: out-pointers checked for NULL.

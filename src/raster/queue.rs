@@ -114,6 +114,8 @@ pub struct Queue {
     cmds: Vec<Command>,
     bins: Vec<Vec<u32>>,
     threads: usize,
+    /// Set by every push: the image may have changed since `take_changed`.
+    changed: bool,
 }
 
 impl Default for Queue {
@@ -134,7 +136,7 @@ fn thread_count() -> usize {
 impl Queue {
     /// An empty queue.
     pub fn new() -> Queue {
-        Queue { cmds: Vec::new(), bins: Vec::new(), threads: thread_count() }
+        Queue { cmds: Vec::new(), bins: Vec::new(), threads: thread_count(), changed: false }
     }
 
     /// Whether no command is waiting.
@@ -142,8 +144,14 @@ impl Queue {
         self.cmds.is_empty()
     }
 
+    /// Whether anything was drawn since the last call (and resets the flag).
+    pub fn take_changed(&mut self) -> bool {
+        std::mem::take(&mut self.changed)
+    }
+
     /// Records a command for `fb`, flushing first when the queue is full.
     pub fn push(&mut self, fb: &mut Framebuffer, cmd: Command) {
+        self.changed = true;
         let bands = (fb.height.max(0) as u32).div_ceil(BAND_ROWS as u32) as usize;
         if self.bins.len() != bands {
             self.flush(fb);
