@@ -76,11 +76,11 @@ impl Planes {
     }
 
     /// Clips a convex polygon; `codes` is the union of the vertices' outcodes.
-    /// The result is left in `out` (empty when nothing remains).
-    pub fn clip_polygon(&self, input: &[ClipVertex], codes: u32, out: &mut Vec<ClipVertex>) {
+    /// The result is left in `out` (empty when nothing remains); `tmp` is
+    /// scratch space, passed in so that clipping does not allocate.
+    pub fn clip_polygon(&self, input: &[ClipVertex], codes: u32, out: &mut Vec<ClipVertex>, tmp: &mut Vec<ClipVertex>) {
         out.clear();
         out.extend_from_slice(input);
-        let mut tmp: Vec<ClipVertex> = Vec::with_capacity(input.len() + 8);
         for plane in 0..self.count() {
             if codes & (1 << plane) == 0 {
                 continue;
@@ -112,7 +112,7 @@ impl Planes {
                     tmp.push(p);
                 }
             }
-            std::mem::swap(out, &mut tmp);
+            std::mem::swap(out, tmp);
             if out.len() < 3 {
                 out.clear();
                 return;
@@ -171,7 +171,7 @@ mod tests {
             let codes = tri.iter().fold(0, |c, x| c | planes.outcode(x));
             assert_eq!(codes, 1 << plane, "plane {plane}");
             let mut out = Vec::new();
-            planes.clip_polygon(&tri, codes, &mut out);
+            planes.clip_polygon(&tri, codes, &mut out, &mut Vec::new());
             assert_eq!(out.len(), 4, "plane {plane}: one vertex cut off makes a quad");
             for q in &out {
                 assert!(planes.distance(q, plane) >= -1e-6);

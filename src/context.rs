@@ -64,6 +64,7 @@ pub struct Context {
     pub(crate) derived: Option<Derived>,
     /// Scratch space for clipping.
     pub(crate) scratch: Vec<ClipVertex>,
+    pub(crate) scratch_tmp: Vec<ClipVertex>,
     pub(crate) pixel_store: crate::pixels::PixelStore,
     /// Primitives waiting to be rasterized (see [`crate::raster::queue`]).
     pub(crate) queue: Queue,
@@ -85,6 +86,7 @@ impl Context {
             imm: None,
             derived: None,
             scratch: Vec::new(),
+            scratch_tmp: Vec::new(),
             pixel_store: Default::default(),
             queue: Queue::new(),
         }
@@ -97,6 +99,7 @@ impl Context {
             self.queue.discard();
         }
         self.fb.resize(width.max(0), height.max(0));
+        self.dirty();
     }
 
     /// Sets viewport and scissor to the whole window (what a first MakeCurrent does).
@@ -107,6 +110,7 @@ impl Context {
         self.st.viewport.width = w;
         self.st.viewport.height = h;
         self.st.scissor = Scissor { enabled: self.st.scissor.enabled, x: 0, y: 0, width: w, height: h };
+        self.dirty();
     }
 
     /// Rasterizes every primitive drawn so far (glFinish without the OSMesa buffer update).

@@ -105,17 +105,27 @@ pub struct Layout {
 }
 
 /// Computes where a `width` x `height` image of `pixel` bytes per pixel and
-/// `component` bytes per component lives.
-pub fn layout(m: &StoreModes, width: usize, height: usize, pixel: usize, component: usize) -> Layout {
+/// `component` bytes per component lives; `None` when it would not fit in
+/// the address space (absurd row lengths or skips).
+pub fn layout(m: &StoreModes, width: usize, height: usize, pixel: usize, component: usize) -> Option<Layout> {
     let row_pixels = if m.row_length > 0 { m.row_length as usize } else { width };
     let a = m.alignment.max(1) as usize;
-    let mut stride = row_pixels * pixel;
+    let mut stride = row_pixels.checked_mul(pixel)?;
     if component < a {
-        stride = stride.div_ceil(a) * a;
+        stride = stride.div_ceil(a).checked_mul(a)?;
     }
-    let start = m.skip_rows.max(0) as usize * stride + m.skip_pixels.max(0) as usize * pixel;
-    let span = if height == 0 || width == 0 { 0 } else { (height - 1) * stride + width * pixel };
-    Layout { pixel, stride, start, span }
+    let start = (m.skip_rows.max(0) as usize)
+        .checked_mul(stride)?
+        .checked_add((m.skip_pixels.max(0) as usize).checked_mul(pixel)?)?;
+    let span = if height == 0 || width == 0 {
+        0
+    } else {
+        (height - 1).checked_mul(stride)?.checked_add(width.checked_mul(pixel)?)?
+    };
+    if start.checked_add(span)? > isize::MAX as usize {
+        return None;
+    }
+    Some(Layout { pixel, stride, start, span })
 }
 
 impl Context {
@@ -236,7 +246,11 @@ impl Context {
             self.record_error(GlError::InvalidOperation);
             return None;
         }
-        Some(layout(&self.pixel_store.pack, w as usize, h as usize, pixel, component))
+        let l = layout(&self.pixel_store.pack, w as usize, h as usize, pixel, component);
+        if l.is_none() {
+            self.record_error(GlError::InvalidValue);
+        }
+        l
     }
 
     /// glReadPixels into `out`, which must hold `layout.start + layout.span` bytes
@@ -308,11 +322,11 @@ impl Context {
                     let stencil = c == 6;
                     let mut bytes: Vec<u8> = match ty {
                         GL_UNSIGNED_BYTE => vec![if stencil { v as u8 } else { (v * 255.0).round() as u8 }],
-                        GL_BYTE => vec![if stencil { v as i8 as u8 } else { ((v * 255.0 - 1.0) / 2.0).round() as i8 as u8 }],
+                        GL_BYTE => vec![if stencil { v as i8 as u8 } else { ((v * 255.0 - 1.0) / 2.0).round().max(0.0) as i8 as u8 }],
                         GL_UNSIGNED_SHORT => (if stencil { v as u16 } else { (v * 65535.0).round() as u16 }).to_ne_bytes().to_vec(),
-                        GL_SHORT => (if stencil { v as i16 } else { ((v * 65535.0 - 1.0) / 2.0).round() as i16 }).to_ne_bytes().to_vec(),
+                        GL_SHORT => (if stencil { v as i16 } else { ((v * 65535.0 - 1.0) / 2.0).round().max(0.0) as i16 }).to_ne_bytes().to_vec(),
                         GL_UNSIGNED_INT => (if stencil { v as u32 } else { (v * 4294967295.0).round() as u32 }).to_ne_bytes().to_vec(),
-                        GL_INT => (if stencil { v as i32 } else { ((v * 4294967295.0 - 1.0) / 2.0).round() as i32 }).to_ne_bytes().to_vec(),
+                        GL_INT => (if stencil { v as i32 } else { ((v * 4294967295.0 - 1.0) / 2.0).round().max(0.0) as i32 }).to_ne_bytes().to_vec(),
                         _ => (v as f32).to_ne_bytes().to_vec(),
                     };
                     if swap {

@@ -59,7 +59,9 @@ impl Context {
         } else {
             (Vec4::ZERO, d.mvp * obj)
         };
-        let v = ClipVertex { clip, eye, color: self.st.current.color, edge: self.st.current.edge_flag };
+        // Colours are clamped to [0, 1] before clipping and interpolation (§2.14.6).
+        let color = self.st.current.color.map(|c| if c > 0.0 { c.min(1.0) } else { 0.0 });
+        let v = ClipVertex { clip, eye, color, edge: self.st.current.edge_flag };
         imm.count += 1;
         let n = imm.count;
         match imm.mode {
@@ -240,7 +242,7 @@ impl Context {
         let clipped: &[ClipVertex] = if or == 0 {
             verts.as_slice()
         } else {
-            d.planes.clip_polygon(verts, or, &mut self.scratch);
+            d.planes.clip_polygon(verts, or, &mut self.scratch, &mut self.scratch_tmp);
             if self.scratch.is_empty() {
                 return;
             }

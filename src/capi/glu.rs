@@ -36,13 +36,19 @@ impl GLUquadric {
         GLUquadric { quadric, pending, callback: None }
     }
 
-    /// Delivers queued errors to the C callback (or drops them if none).
-    fn flush_errors(&mut self) {
-        let errors: Vec<u32> = std::mem::take(&mut *self.pending.borrow_mut());
-        if let Some(cb) = self.callback {
-            for e in errors {
-                cb(e);
-            }
+    /// Takes the queued errors and the callback to deliver them to; call
+    /// [`deliver`] with the result once no reference to the quadric is live
+    /// (the callback may delete it).
+    fn take_errors(&mut self) -> (Vec<u32>, Option<extern "C" fn(c_uint)>) {
+        (std::mem::take(&mut *self.pending.borrow_mut()), self.callback)
+    }
+}
+
+/// Calls the C error callback for each error (drops them without one).
+fn deliver((errors, callback): (Vec<u32>, Option<extern "C" fn(c_uint)>)) {
+    if let Some(cb) = callback {
+        for e in errors {
+            cb(e);
         }
     }
 }
@@ -130,7 +136,7 @@ unsafe fn draw(q: *mut GLUquadric, f: impl Fn(&mut Quadric, &mut dyn GlSink)) {
     } else {
         let _ = with_current(|ctx| f(quad, &mut ContextSink(ctx)));
     }
-    q.flush_errors();
+    deliver(q.take_errors());
 }
 
 // ----- quadric objects ---------------------------------------------------
@@ -157,7 +163,7 @@ pub unsafe extern "C" fn gluQuadricDrawStyle(q: *mut GLUquadric, style: c_uint) 
     // SAFETY: `q` is NULL or a live quadric (C API contract).
     if let Some(q) = unsafe { quadric(q) } {
         q.quadric.set_draw_style(style);
-        q.flush_errors();
+        deliver(q.take_errors());
     }
 }
 
@@ -167,7 +173,7 @@ pub unsafe extern "C" fn gluQuadricNormals(q: *mut GLUquadric, normals: c_uint) 
     // SAFETY: `q` is NULL or a live quadric (C API contract).
     if let Some(q) = unsafe { quadric(q) } {
         q.quadric.set_normals(normals);
-        q.flush_errors();
+        deliver(q.take_errors());
     }
 }
 
@@ -177,7 +183,7 @@ pub unsafe extern "C" fn gluQuadricOrientation(q: *mut GLUquadric, orientation: 
     // SAFETY: `q` is NULL or a live quadric (C API contract).
     if let Some(q) = unsafe { quadric(q) } {
         q.quadric.set_orientation(orientation);
-        q.flush_errors();
+        deliver(q.take_errors());
     }
 }
 
@@ -206,7 +212,7 @@ pub unsafe extern "C" fn gluQuadricCallback(q: *mut GLUquadric, which: c_uint, f
             std::mem::transmute::<unsafe extern "C" fn(), extern "C" fn(c_uint)>(f)
         });
     }
-    q.flush_errors();
+    deliver(q.take_errors());
 }
 
 /// gluSphere.

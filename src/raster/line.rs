@@ -46,7 +46,7 @@ pub fn draw(fb: &mut Target, ops: &FragmentOps, a: &WinVertex, b: &WinVertex, wi
     if in_diamond(bm, bn) && behind(ifloor(bm) as f32 + 0.5, bm) && ifloor(bm) == last {
         last -= step;
     }
-    let w = (width.round() as i64).clamp(1, MAX_LINE_WIDTH as i64);
+    let w = (width.clamp(1.0, MAX_LINE_WIDTH).round() as i64).max(1);
     let b_ = ops.bounds;
     let (mlo, mhi, nlo, nhi) = if x_major { (b_[0], b_[2], b_[1], b_[3]) } else { (b_[1], b_[3], b_[0], b_[2]) };
     let slope = dn / dm;

@@ -61,7 +61,9 @@ impl<'a> Target<'a> {
     /// `ops` with its bounds limited to this band.
     pub fn clip(&self, ops: &FragmentOps) -> FragmentOps {
         let mut o = *ops;
+        o.bounds[0] = o.bounds[0].max(0);
         o.bounds[1] = o.bounds[1].max(self.y0);
+        o.bounds[2] = o.bounds[2].min(self.width as i32);
         o.bounds[3] = o.bounds[3].min(self.y1);
         o
     }
@@ -136,14 +138,14 @@ impl FragmentOps {
 /// rounding instruction). Values beyond ±2^62 saturate; NaN gives 0.
 #[inline(always)]
 pub fn ifloor(v: f32) -> i64 {
-    let i = v as i64;
+    let i = v.clamp(-4.0e18, 4.0e18) as i64;
     i - ((i as f32) > v) as i64
 }
 
 /// `ceil` as an integer without a libm call; see [`ifloor`].
 #[inline(always)]
 pub fn iceil(v: f32) -> i64 {
-    let i = v as i64;
+    let i = v.clamp(-4.0e18, 4.0e18) as i64;
     i + ((i as f32) < v) as i64
 }
 

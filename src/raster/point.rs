@@ -20,7 +20,7 @@ pub fn draw(fb: &mut Target, ops: &FragmentOps, v: &WinVertex, size: f32) {
         return;
     }
     // Nearest integer, n + 0.5 rounding down as both Mesa drivers do.
-    let s = (iceil(size - 0.5) as i32).clamp(1, MAX_POINT_SIZE as i32);
+    let s = iceil(size.clamp(1.0, MAX_POINT_SIZE) - 0.5).max(1) as i32;
     let x0 = first_pixel(v.x.clamp(-1e7, 1e7), s);
     let y0 = first_pixel(v.y.clamp(-1e7, 1e7), s);
     let b = ops.bounds;

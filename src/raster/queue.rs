@@ -61,9 +61,9 @@ impl Command {
             }
             Prim::Line { a, b, width, .. } => {
                 let (lo, hi) = minmax(&[a.y, b.y]);
-                span(lo, hi, width * 0.5 + 1.0)
+                span(lo, hi, width.clamp(1.0, line::MAX_LINE_WIDTH) * 0.5 + 1.0)
             }
-            Prim::Point { v, size } => span(v.y, v.y, size * 0.5 + 1.0),
+            Prim::Point { v, size } => span(v.y, v.y, size.clamp(1.0, point::MAX_POINT_SIZE) * 0.5 + 1.0),
             Prim::Clear { .. } => (b[1], b[3]),
         }
     }
@@ -184,6 +184,19 @@ impl Queue {
         if self.cmds.is_empty() {
             return;
         }
+        // The queue is emptied however the replay ends, a panic included.
+        struct Discard<'q>(&'q mut Queue);
+        impl Drop for Discard<'_> {
+            fn drop(&mut self) {
+                self.0.discard();
+            }
+        }
+        let q = Discard(self);
+        q.0.replay(fb);
+    }
+
+    /// Executes every waiting command on `fb`, band by band, on the queue's threads.
+    fn replay(&self, fb: &mut Framebuffer) {
         let width = fb.width as usize;
         let band_len = BAND_ROWS as usize * width;
         let (height, depth_max) = (fb.height, fb.depth_max);
@@ -222,13 +235,25 @@ impl Queue {
         let mut work = work.into_iter().filter(|w| !w.is_empty());
         let first = work.next();
         std::thread::scope(|s| {
+            let mut here = Vec::new();
             for w in work {
-                s.spawn(move || run(w));
+                // A thread the system refuses is run here instead.
+                let (tx, rx) = std::sync::mpsc::channel();
+                let spawned = std::thread::Builder::new().spawn_scoped(s, move || {
+                    if let Ok(w) = rx.recv() {
+                        run(w);
+                    }
+                });
+                match spawned {
+                    Ok(_) => {
+                        let _ = tx.send(w);
+                    }
+                    Err(_) => here.push(w),
+                }
             }
-            if let Some(w) = first {
+            for w in first.into_iter().chain(here) {
                 run(w);
             }
         });
-        self.discard();
     }
 }
