@@ -128,6 +128,15 @@ pub fn layout(m: &StoreModes, width: usize, height: usize, pixel: usize, compone
     Some(Layout { pixel, stride, start, span })
 }
 
+/// Writes `bytes` at the start of `dst`, reversed when the pack mode swaps bytes.
+#[inline(always)]
+fn put<const N: usize>(dst: &mut [u8], mut bytes: [u8; N], swap: bool) {
+    if swap {
+        bytes.reverse();
+    }
+    dst[..N].copy_from_slice(&bytes);
+}
+
 impl Context {
     /// glPixelStore{i,f}.
     pub fn pixel_store(&mut self, pname: u32, value: i32) {
@@ -304,35 +313,27 @@ impl Context {
                         let max = ((1u64 << bits) - 1) as f64;
                         word |= ((value(c) * max).round() as u32) << shift;
                     }
-                    let bytes = word.to_ne_bytes();
-                    let mut v = match size {
-                        1 => vec![bytes[0]],
-                        2 => (word as u16).to_ne_bytes().to_vec(),
-                        _ => bytes.to_vec(),
-                    };
-                    if swap {
-                        v.reverse();
+                    match size {
+                        1 => dst[0] = word as u8,
+                        2 => put(dst, (word as u16).to_ne_bytes(), swap),
+                        _ => put(dst, word.to_ne_bytes(), swap),
                     }
-                    dst.copy_from_slice(&v);
                     continue;
                 }
                 let cs = l.pixel / comps.len();
                 for (i, &c) in comps.iter().enumerate() {
                     let v = value(c);
                     let stencil = c == 6;
-                    let mut bytes: Vec<u8> = match ty {
-                        GL_UNSIGNED_BYTE => vec![if stencil { v as u8 } else { (v * 255.0).round() as u8 }],
-                        GL_BYTE => vec![if stencil { v as i8 as u8 } else { ((v * 255.0 - 1.0) / 2.0).round().max(0.0) as i8 as u8 }],
-                        GL_UNSIGNED_SHORT => (if stencil { v as u16 } else { (v * 65535.0).round() as u16 }).to_ne_bytes().to_vec(),
-                        GL_SHORT => (if stencil { v as i16 } else { ((v * 65535.0 - 1.0) / 2.0).round().max(0.0) as i16 }).to_ne_bytes().to_vec(),
-                        GL_UNSIGNED_INT => (if stencil { v as u32 } else { (v * 4294967295.0).round() as u32 }).to_ne_bytes().to_vec(),
-                        GL_INT => (if stencil { v as i32 } else { ((v * 4294967295.0 - 1.0) / 2.0).round().max(0.0) as i32 }).to_ne_bytes().to_vec(),
-                        _ => (v as f32).to_ne_bytes().to_vec(),
-                    };
-                    if swap {
-                        bytes.reverse();
+                    let d = &mut dst[i * cs..(i + 1) * cs];
+                    match ty {
+                        GL_UNSIGNED_BYTE => d[0] = if stencil { v as u8 } else { (v * 255.0).round() as u8 },
+                        GL_BYTE => d[0] = if stencil { v as i8 as u8 } else { ((v * 255.0 - 1.0) / 2.0).round().max(0.0) as i8 as u8 },
+                        GL_UNSIGNED_SHORT => put(d, (if stencil { v as u16 } else { (v * 65535.0).round() as u16 }).to_ne_bytes(), swap),
+                        GL_SHORT => put(d, (if stencil { v as i16 } else { ((v * 65535.0 - 1.0) / 2.0).round().max(0.0) as i16 }).to_ne_bytes(), swap),
+                        GL_UNSIGNED_INT => put(d, (if stencil { v as u32 } else { (v * 4294967295.0).round() as u32 }).to_ne_bytes(), swap),
+                        GL_INT => put(d, (if stencil { v as i32 } else { ((v * 4294967295.0 - 1.0) / 2.0).round().max(0.0) as i32 }).to_ne_bytes(), swap),
+                        _ => put(d, (v as f32).to_ne_bytes(), swap),
                     }
-                    dst[i * cs..(i + 1) * cs].copy_from_slice(&bytes);
                 }
             }
         }
