@@ -21,8 +21,10 @@ pub fn draw(fb: &mut Target, ops: &FragmentOps, v: &WinVertex, size: f32) {
     }
     // Nearest integer, n + 0.5 rounding down as both Mesa drivers do.
     let s = iceil(size.clamp(1.0, MAX_POINT_SIZE) - 0.5).max(1) as i32;
-    let x0 = first_pixel(v.x.clamp(-1e7, 1e7), s);
-    let y0 = first_pixel(v.y.clamp(-1e7, 1e7), s);
+    // Window coordinates snapped to the 1/256 sub-pixel grid first, as Mesa does.
+    let snap = |c: f32| (c.clamp(-1e7, 1e7) * 256.0).round() / 256.0;
+    let x0 = first_pixel(snap(v.x), s);
+    let y0 = first_pixel(snap(v.y), s);
     let b = ops.bounds;
     let xa = x0.max(b[0] as i64);
     let xb = (x0 + s as i64).min(b[2] as i64);

@@ -1,6 +1,6 @@
 //! Polygon rasterization (OpenGL 1.5 §3.5.1): point sampling at pixel centres
 //! with edge functions in 8-bit sub-pixel fixed point. A centre exactly on an
-//! edge belongs to the triangle only for left edges and top edges, so
+//! edge belongs to the triangle only for left edges and bottom edges, so
 //! triangles that share an edge cover each pixel once. Colours are
 //! interpolated perspective-correctly, depth linearly in window space.
 
@@ -57,8 +57,10 @@ impl Edge {
         // E(x, y) = (x1 - x0) * (y - y0) - (y1 - y0) * (x - x0); interior > 0 for CCW.
         let dx = x1 - x0;
         let dy = y1 - y0;
-        // Left edges (going down) and top edges (horizontal, going left) own their centres.
-        let owns = dy < 0 || (dy == 0 && dx < 0);
+        // Left edges (going down) and bottom edges (horizontal, going right)
+        // own their centres, as in llvmpipe; with the snapping to 1/256 this
+        // also matches both Mesa drivers for edges a hair from a centre.
+        let owns = dy < 0 || (dy == 0 && dx > 0);
         let bias = if owns { 0 } else { -1 };
         Edge { a: dx, b: -dy, c: -dx * y0 + dy * x0 + bias }
     }
