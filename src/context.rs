@@ -55,7 +55,7 @@ pub(crate) struct Immediate {
 /// let px = ctx.read_rgba8();
 /// assert_eq!(px[(32 * 64 + 32) * 4], 255); // the centre is red
 /// ```
-#[derive(Clone, Debug)]
+#[derive(Debug)]
 pub struct Context {
     pub(crate) st: State,
     pub(crate) fb: Framebuffer,
@@ -96,7 +96,7 @@ impl Context {
     /// The first time a context is bound, viewport and scissor take the window size.
     pub fn resize(&mut self, width: i32, height: i32) {
         if width != self.fb.width || height != self.fb.height {
-            self.queue.discard();
+            self.queue.discard(&mut self.fb);
         }
         self.fb.resize(width.max(0), height.max(0));
         self.dirty();
@@ -111,6 +111,13 @@ impl Context {
         self.st.viewport.height = h;
         self.st.scissor = Scissor { enabled: self.st.scissor.enabled, x: 0, y: 0, width: w, height: h };
         self.dirty();
+    }
+
+    /// Sets how many threads rasterize (default: `SWGL_THREADS`, else all
+    /// cores). With more than one, rasterization also overlaps the caller's
+    /// vertex processing.
+    pub fn set_threads(&mut self, n: usize) {
+        self.queue.set_threads(&mut self.fb, n);
     }
 
     /// Rasterizes every primitive drawn so far (glFinish without the OSMesa buffer update).
@@ -678,9 +685,9 @@ impl Context {
         }
         let fb = &self.fb;
         let color = (mask & GL_COLOR_BUFFER_BIT != 0).then(|| crate::raster::rgba8(&self.st.color.clear) | !fb.format_mask());
-        let depth = (mask & GL_DEPTH_BUFFER_BIT != 0 && self.st.depth.mask && !fb.depth.is_empty())
+        let depth = (mask & GL_DEPTH_BUFFER_BIT != 0 && self.st.depth.mask && fb.has_depth())
             .then(|| fb.depth_value(self.st.depth.clear));
-        let stencil = (mask & GL_STENCIL_BUFFER_BIT != 0 && !fb.stencil.is_empty()).then_some((self.st.stencil.clear & 0xff) as u8);
+        let stencil = (mask & GL_STENCIL_BUFFER_BIT != 0 && fb.has_stencil()).then_some((self.st.stencil.clear & 0xff) as u8);
         let ops = FragmentOps { depth_func: None, depth_write: false, color_mask: self.color_mask_bits(), bounds: self.draw_bounds() };
         self.queue.push(&mut self.fb, Command { prim: Prim::Clear { color, depth, stencil }, ops });
     }
@@ -703,7 +710,7 @@ impl Context {
                 .collect();
             let need_eye = !user.is_empty();
             let v = &self.st.viewport;
-            let depth_present = !self.fb.depth.is_empty();
+            let depth_present = self.fb.has_depth();
             let d = &self.st.depth;
             let ops = FragmentOps {
                 depth_func: if d.test && depth_present { Some(d.func) } else { None },

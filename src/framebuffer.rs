@@ -79,6 +79,45 @@ impl Framebuffer {
         }
     }
 
+    /// Moves the planes out into a framebuffer of the same shape, leaving this
+    /// one with empty planes (its shape and bits stay for queries).
+    pub fn take_planes(&mut self) -> Framebuffer {
+        let mut planes = self.clone_shape();
+        std::mem::swap(&mut planes.color, &mut self.color);
+        std::mem::swap(&mut planes.depth, &mut self.depth);
+        std::mem::swap(&mut planes.stencil, &mut self.stencil);
+        planes
+    }
+
+    /// Puts back planes taken by [`Framebuffer::take_planes`].
+    pub fn put_planes(&mut self, planes: Framebuffer) {
+        self.color = planes.color;
+        self.depth = planes.depth;
+        self.stencil = planes.stencil;
+    }
+
+    /// New, cleared planes of this framebuffer's shape.
+    pub fn fresh_planes(&self) -> Framebuffer {
+        let mut f = Framebuffer::new(self.width, self.height, self.depth_bits, self.stencil_bits, self.accum_bits);
+        f.set_color_bits(self.color_bits);
+        f
+    }
+
+    /// This framebuffer's shape and bits with empty planes.
+    fn clone_shape(&self) -> Framebuffer {
+        Framebuffer { color: Vec::new(), depth: Vec::new(), stencil: Vec::new(), ..*self }
+    }
+
+    /// Whether there is a depth buffer.
+    pub fn has_depth(&self) -> bool {
+        self.depth_bits > 0
+    }
+
+    /// Whether there is a stencil buffer.
+    pub fn has_stencil(&self) -> bool {
+        self.stencil_bits > 0
+    }
+
     /// Resizes the planes, keeping nothing of the old contents.
     pub fn resize(&mut self, width: i32, height: i32) {
         if width != self.width || height != self.height {

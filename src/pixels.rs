@@ -247,7 +247,7 @@ impl Context {
             self.record_error(GlError::InvalidValue);
             return None;
         }
-        if (format == GL_DEPTH_COMPONENT && self.fb.depth.is_empty()) || (format == GL_STENCIL_INDEX && self.fb.stencil.is_empty()) {
+        if (format == GL_DEPTH_COMPONENT && !self.fb.has_depth()) || (format == GL_STENCIL_INDEX && !self.fb.has_stencil()) {
             self.record_error(GlError::InvalidOperation);
             return None;
         }

@@ -428,7 +428,7 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
         // SAFETY: c is a live handle, not in use on another thread.
         let os = unsafe { &mut *c };
         os.ctx.flush();
-        if os.depth_bits == 0 || os.ctx.fb.depth.is_empty() {
+        if !os.ctx.fb.has_depth() {
             out(0, 0, 0, std::ptr::null_mut());
             return GL_FALSE as u8;
         }

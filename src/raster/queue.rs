@@ -11,8 +11,9 @@ use crate::framebuffer::Framebuffer;
 
 /// Rows of one band.
 pub const BAND_ROWS: i32 = 32;
-/// A queue this long is flushed before it takes more commands.
-const MAX_QUEUED: usize = 1 << 16;
+/// A queue this long is handed to the raster thread (or flushed) before it
+/// takes more commands.
+const MAX_QUEUED: usize = 4096;
 /// Flushes with fewer (command, band) pairs than this run on the calling thread.
 const MIN_PARALLEL_ENTRIES: usize = 64;
 
@@ -21,14 +22,26 @@ const MIN_PARALLEL_ENTRIES: usize = 64;
 #[allow(missing_docs)]
 pub enum Prim {
     /// A triangle, smooth or with a flat colour.
-    Triangle { v: [WinVertex; 3], flat: Option<[f32; 4]> },
+    Triangle {
+        v: [WinVertex; 3],
+        flat: Option<[f32; 4]>,
+    },
     /// A line segment of a width, smooth or with a flat colour.
-    Line { a: WinVertex, b: WinVertex, width: f32, flat: Option<[f32; 4]> },
+    Line {
+        a: WinVertex,
+        b: WinVertex,
+        width: f32,
+        flat: Option<[f32; 4]>,
+    },
     /// A point of a size.
     Point { v: WinVertex, size: f32 },
     /// glClear of the bounds: the packed colour (written through the colour
     /// mask), the depth value and the stencil value, where present.
-    Clear { color: Option<u32>, depth: Option<u32>, stencil: Option<u8> },
+    Clear {
+        color: Option<u32>,
+        depth: Option<u32>,
+        stencil: Option<u8>,
+    },
 }
 
 /// A primitive and the fragment operations it is drawn with.
@@ -63,7 +76,9 @@ impl Command {
                 let (lo, hi) = minmax(&[a.y, b.y]);
                 span(lo, hi, width.clamp(1.0, line::MAX_LINE_WIDTH) * 0.5 + 1.0)
             }
-            Prim::Point { v, size } => span(v.y, v.y, size.clamp(1.0, point::MAX_POINT_SIZE) * 0.5 + 1.0),
+            Prim::Point { v, size } => {
+                span(v.y, v.y, size.clamp(1.0, point::MAX_POINT_SIZE) * 0.5 + 1.0)
+            }
             Prim::Clear { .. } => (b[1], b[3]),
         }
     }
@@ -75,13 +90,23 @@ impl Command {
             Prim::Triangle { v, flat } => triangle::draw(t, ops, [&v[0], &v[1], &v[2]], *flat),
             Prim::Line { a, b, width, flat } => line::draw(t, ops, a, b, *width, *flat),
             Prim::Point { v, size } => point::draw(t, ops, v, *size),
-            Prim::Clear { color, depth, stencil } => clear(t, ops, *color, *depth, *stencil),
+            Prim::Clear {
+                color,
+                depth,
+                stencil,
+            } => clear(t, ops, *color, *depth, *stencil),
         }
     }
 }
 
 /// Clears the part of `ops.bounds` inside the band.
-fn clear(t: &mut Target, ops: &FragmentOps, color: Option<u32>, depth: Option<u32>, stencil: Option<u8>) {
+fn clear(
+    t: &mut Target,
+    ops: &FragmentOps,
+    color: Option<u32>,
+    depth: Option<u32>,
+    stencil: Option<u8>,
+) {
     let o = t.clip(ops);
     let b = o.bounds;
     if o.is_empty() {
@@ -109,13 +134,64 @@ fn clear(t: &mut Target, ops: &FragmentOps, color: Option<u32>, depth: Option<u3
 }
 
 /// The recorded commands and, for each band, the indices of those touching it.
-#[derive(Clone, Debug)]
+///
+/// With more than one thread, a full batch is handed to a raster thread of
+/// the queue's own, together with the framebuffer's planes, while the caller
+/// goes on recording the next batch: vertex processing and rasterization
+/// overlap. At most one batch is in flight; the planes come back before
+/// anything else touches them (the next hand-off, a flush, a discard).
+#[derive(Debug)]
 pub struct Queue {
     cmds: Vec<Command>,
     bins: Vec<Vec<u32>>,
     threads: usize,
     /// Set by every push: the image may have changed since `take_changed`.
     changed: bool,
+    worker: Option<Worker>,
+    /// A batch is being rasterized by the worker, which holds the planes.
+    in_flight: bool,
+}
+
+/// A batch for the raster thread: commands, bins and the planes they draw on.
+struct Job {
+    cmds: Vec<Command>,
+    bins: Vec<Vec<u32>>,
+    fb: Framebuffer,
+}
+
+/// The raster thread: it takes jobs and gives back the planes (and the
+/// emptied vectors, for reuse) when a job is done.
+#[derive(Debug)]
+struct Worker {
+    jobs: std::sync::mpsc::Sender<Job>,
+    done: std::sync::mpsc::Receiver<Job>,
+}
+
+impl std::fmt::Debug for Job {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "Job({} commands)", self.cmds.len())
+    }
+}
+
+impl Worker {
+    fn start() -> Option<Worker> {
+        let (jobs, job_rx) = std::sync::mpsc::channel::<Job>();
+        let (done_tx, done) = std::sync::mpsc::channel::<Job>();
+        std::thread::Builder::new()
+            .name("swgl-raster".into())
+            .spawn(move || {
+                for mut job in job_rx {
+                    replay(&job.cmds, &job.bins, 1, &mut job.fb);
+                    job.cmds.clear();
+                    job.bins.iter_mut().for_each(Vec::clear);
+                    if done_tx.send(job).is_err() {
+                        break;
+                    }
+                }
+            })
+            .ok()?;
+        Some(Worker { jobs, done })
+    }
 }
 
 impl Default for Queue {
@@ -136,7 +212,21 @@ fn thread_count() -> usize {
 impl Queue {
     /// An empty queue.
     pub fn new() -> Queue {
-        Queue { cmds: Vec::new(), bins: Vec::new(), threads: thread_count(), changed: false }
+        Queue {
+            cmds: Vec::new(),
+            bins: Vec::new(),
+            threads: thread_count(),
+            changed: false,
+            worker: None,
+            in_flight: false,
+        }
+    }
+
+    /// Sets the number of threads that rasterize (at least 1); the queue is
+    /// flushed first.
+    pub fn set_threads(&mut self, fb: &mut Framebuffer, n: usize) {
+        self.flush(fb);
+        self.threads = n.clamp(1, 64);
     }
 
     /// Whether no command is waiting.
@@ -162,7 +252,7 @@ impl Queue {
             return;
         }
         if self.cmds.len() >= MAX_QUEUED {
-            self.flush(fb);
+            self.hand_off(fb);
         }
         let idx = self.cmds.len() as u32;
         self.cmds.push(cmd);
@@ -173,14 +263,72 @@ impl Queue {
         }
     }
 
-    /// Drops every waiting command (the framebuffer they were for is gone).
-    pub fn discard(&mut self) {
+    /// Drops every waiting command (the framebuffer they were for is going
+    /// away); a batch in flight is waited for first, so its planes are back.
+    pub fn discard(&mut self, fb: &mut Framebuffer) {
+        self.sync(fb);
+        self.clear_commands();
+    }
+
+    fn clear_commands(&mut self) {
         self.cmds.clear();
         self.bins.iter_mut().for_each(Vec::clear);
     }
 
+    /// Waits for the batch in flight and puts its planes back into `fb`. If
+    /// the raster thread died, the planes are lost: `fb` gets fresh ones.
+    fn sync(&mut self, fb: &mut Framebuffer) {
+        if !self.in_flight {
+            return;
+        }
+        self.in_flight = false;
+        match self.worker.as_ref().map(|w| w.done.recv()) {
+            Some(Ok(job)) => {
+                fb.put_planes(job.fb);
+                if self.cmds.capacity() == 0 {
+                    self.cmds = job.cmds;
+                }
+            }
+            _ => {
+                self.worker = None;
+                fb.put_planes(fb.fresh_planes());
+            }
+        }
+    }
+
+    /// Hands the waiting commands to the raster thread and keeps recording;
+    /// runs them here when there is no second thread.
+    fn hand_off(&mut self, fb: &mut Framebuffer) {
+        self.sync(fb);
+        if self.threads < 2 {
+            self.flush(fb);
+            return;
+        }
+        if self.worker.is_none() {
+            self.worker = Worker::start();
+        }
+        let Some(worker) = &self.worker else {
+            self.flush(fb);
+            return;
+        };
+        let bins = self.bins.iter().map(|_| Vec::new()).collect();
+        let job = Job { cmds: std::mem::take(&mut self.cmds), bins: std::mem::replace(&mut self.bins, bins), fb: fb.take_planes() };
+        match worker.jobs.send(job) {
+            Ok(()) => self.in_flight = true,
+            Err(std::sync::mpsc::SendError(job)) => {
+                // The thread is gone: run the batch here.
+                self.worker = None;
+                fb.put_planes(job.fb);
+                self.cmds = job.cmds;
+                self.bins = job.bins;
+                self.flush(fb);
+            }
+        }
+    }
+
     /// Executes every waiting command on `fb`, band by band.
     pub fn flush(&mut self, fb: &mut Framebuffer) {
+        self.sync(fb);
         if self.cmds.is_empty() {
             return;
         }
@@ -188,7 +336,7 @@ impl Queue {
         struct Discard<'q>(&'q mut Queue);
         impl Drop for Discard<'_> {
             fn drop(&mut self) {
-                self.0.discard();
+                self.0.clear_commands();
             }
         }
         let q = Discard(self);
@@ -197,63 +345,71 @@ impl Queue {
 
     /// Executes every waiting command on `fb`, band by band, on the queue's threads.
     fn replay(&self, fb: &mut Framebuffer) {
-        let width = fb.width as usize;
-        let band_len = BAND_ROWS as usize * width;
-        let (height, depth_max) = (fb.height, fb.depth_max);
-        let bands = self.bins.len();
-        // Starting threads costs tens of microseconds: small flushes (a program
-        // calling glFlush after every primitive) stay on this thread.
-        let entries: usize = self.bins.iter().map(Vec::len).sum();
-        let threads = if entries < MIN_PARALLEL_ENTRIES { 1 } else { self.threads };
-        let mut depth = fb.depth.chunks_mut(band_len.max(1));
-        let mut stencil = fb.stencil.chunks_mut(band_len.max(1));
-        let mut work: Vec<Vec<(Target, &[u32])>> = (0..threads).map(|_| Vec::new()).collect();
-        for (i, color) in fb.color.chunks_mut(band_len.max(1)).enumerate().take(bands) {
-            let bin = self.bins[i].as_slice();
-            let y0 = i as i32 * BAND_ROWS;
-            let t = Target {
-                color,
-                depth: depth.next().unwrap_or_default(),
-                stencil: stencil.next().unwrap_or_default(),
-                y0,
-                y1: (y0 + BAND_ROWS).min(height),
-                width,
-                depth_max,
-            };
-            if !bin.is_empty() {
-                work[i % threads].push((t, bin));
+        replay(&self.cmds, &self.bins, self.threads, fb);
+    }
+}
+
+/// Executes `cmds` (binned by `bins`) on `fb`, band by band, on up to `threads` threads.
+fn replay(cmds: &[Command], bins: &[Vec<u32>], threads: usize, fb: &mut Framebuffer) {
+    let width = fb.width as usize;
+    let band_len = BAND_ROWS as usize * width;
+    let (height, depth_max) = (fb.height, fb.depth_max);
+    let bands = bins.len();
+    // Starting threads costs tens of microseconds: small flushes (a program
+    // calling glFlush after every primitive) stay on this thread.
+    let entries: usize = bins.iter().map(Vec::len).sum();
+    let threads = if entries < MIN_PARALLEL_ENTRIES {
+        1
+    } else {
+        threads
+    };
+    let mut depth = fb.depth.chunks_mut(band_len.max(1));
+    let mut stencil = fb.stencil.chunks_mut(band_len.max(1));
+    let mut work: Vec<Vec<(Target, &[u32])>> = (0..threads).map(|_| Vec::new()).collect();
+    for (i, color) in fb.color.chunks_mut(band_len.max(1)).enumerate().take(bands) {
+        let bin = bins[i].as_slice();
+        let y0 = i as i32 * BAND_ROWS;
+        let t = Target {
+            color,
+            depth: depth.next().unwrap_or_default(),
+            stencil: stencil.next().unwrap_or_default(),
+            y0,
+            y1: (y0 + BAND_ROWS).min(height),
+            width,
+            depth_max,
+        };
+        if !bin.is_empty() {
+            work[i % threads].push((t, bin));
+        }
+    }
+    let run = |bands: Vec<(Target, &[u32])>| {
+        for (mut t, bin) in bands {
+            for &c in bin {
+                cmds[c as usize].run(&mut t);
             }
         }
-        let cmds = self.cmds.as_slice();
-        let run = |bands: Vec<(Target, &[u32])>| {
-            for (mut t, bin) in bands {
-                for &c in bin {
-                    cmds[c as usize].run(&mut t);
+    };
+    let mut work = work.into_iter().filter(|w| !w.is_empty());
+    let first = work.next();
+    std::thread::scope(|s| {
+        let mut here = Vec::new();
+        for w in work {
+            // A thread the system refuses is run here instead.
+            let (tx, rx) = std::sync::mpsc::channel();
+            let spawned = std::thread::Builder::new().spawn_scoped(s, move || {
+                if let Ok(w) = rx.recv() {
+                    run(w);
                 }
-            }
-        };
-        let mut work = work.into_iter().filter(|w| !w.is_empty());
-        let first = work.next();
-        std::thread::scope(|s| {
-            let mut here = Vec::new();
-            for w in work {
-                // A thread the system refuses is run here instead.
-                let (tx, rx) = std::sync::mpsc::channel();
-                let spawned = std::thread::Builder::new().spawn_scoped(s, move || {
-                    if let Ok(w) = rx.recv() {
-                        run(w);
-                    }
-                });
-                match spawned {
-                    Ok(_) => {
-                        let _ = tx.send(w);
-                    }
-                    Err(_) => here.push(w),
+            });
+            match spawned {
+                Ok(_) => {
+                    let _ = tx.send(w);
                 }
+                Err(_) => here.push(w),
             }
-            for w in first.into_iter().chain(here) {
-                run(w);
-            }
-        });
-    }
+        }
+        for w in first.into_iter().chain(here) {
+            run(w);
+        }
+    });
 }
