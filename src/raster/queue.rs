@@ -150,6 +150,8 @@ pub struct Queue {
     worker: Option<Worker>,
     /// A batch is being rasterized by the worker, which holds the planes.
     in_flight: bool,
+    /// The emptied vectors of the last batch, recorded into next.
+    spare: Option<(Vec<Command>, Vec<Vec<u32>>)>,
 }
 
 /// A batch for the raster thread: commands, bins and the planes they draw on.
@@ -219,6 +221,7 @@ impl Queue {
             changed: false,
             worker: None,
             in_flight: false,
+            spare: None,
         }
     }
 
@@ -285,9 +288,7 @@ impl Queue {
         match self.worker.as_ref().map(|w| w.done.recv()) {
             Some(Ok(job)) => {
                 fb.put_planes(job.fb);
-                if self.cmds.capacity() == 0 {
-                    self.cmds = job.cmds;
-                }
+                self.spare = Some((job.cmds, job.bins));
             }
             _ => {
                 self.worker = None;
@@ -311,8 +312,9 @@ impl Queue {
             self.flush(fb);
             return;
         };
-        let bins = self.bins.iter().map(|_| Vec::new()).collect();
-        let job = Job { cmds: std::mem::take(&mut self.cmds), bins: std::mem::replace(&mut self.bins, bins), fb: fb.take_planes() };
+        let (cmds, mut bins) = self.spare.take().unwrap_or_default();
+        bins.resize_with(self.bins.len(), Vec::new);
+        let job = Job { cmds: std::mem::replace(&mut self.cmds, cmds), bins: std::mem::replace(&mut self.bins, bins), fb: fb.take_planes() };
         match worker.jobs.send(job) {
             Ok(()) => self.in_flight = true,
             Err(std::sync::mpsc::SendError(job)) => {
