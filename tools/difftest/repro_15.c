@@ -8,20 +8,23 @@
  * v2-v0 run almost on top of each other through the window.
  * Expected (softpipe and llvmpipe agree): the overlapping pixels show the
  * edge v2->v0 (yellow to white): (27, 0) = 255 255 49, (28, 2) = 255 255 65.
- * Mesa does not clip x/y geometrically (guard band), so it draws the edges in
- * the input order v0v1, v1v2, v2v0 and v2v0 ends on top.
- * Actual (swgl): they show v0->v1 (white): (27, 0) = 255 255 255. swgl clips
- * the triangle against y = 0 and draws the clipped polygon starting from a
- * clip vertex: (part of v2v0), v0->(part of v0v1), so v0v1 ends on top.
+ * Actual (swgl): they show v0->v1 (white): (27, 0) = 255 255 255.
  *
- * Suggested rule (matches Mesa in every case measured, see repro_14 for
- * POINT mode): after clipping, keep drawing the edges (and points) in the
- * order of the original vertices that start them (v0's edge first), instead
- * of the order of the clipped vertex list. For near/far and user planes Mesa
- * clips for real, and there swgl already agrees (random scenes and
- * hand-made tests of every rotation of the vertex order match exactly).
+ * Measured on a thin triangle A (apex, inside), B, C (close together) whose
+ * edges AB and CA overlap, for four input orders; which edge ends on top:
+ *   order   all inside          B, C below the window (clipped)
+ *           Mesa    swgl        Mesa    swgl
+ *   ABC     AB      AB          CA      AB   <- differs
+ *   BCA     CA      CA          AB      AB
+ *   CAB     AB      AB          AB      AB
+ *   ACB     CA      CA          AB      CA   <- differs
+ * So swgl now uses Mesa's edge order for unclipped polygons (repro_04 fix),
+ * but after clipping both change the order, differently. Presumably both
+ * draw the clipped polygon's vertex list in order and the two clippers start
+ * their output lists at different vertices (a guess from the table, not
+ * checked in either source). repro_14 is the same effect in GL_POINT mode.
  * Spec: the order of the edges of one polygon is not specified; this is a
- * reference difference, 25 pixels here.
+ * reference difference only (25 pixels here), low priority.
  *
  * Measured output (mkrepro.py):
  *   softpipe:
