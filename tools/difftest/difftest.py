@@ -191,7 +191,7 @@ def evaluate(scene_path, tag="r"):
     if cls == "match" and dsl[0] <= MAX_BAD and dss[0] > MAX_BAD and dls[0] > MAX_BAD:
         cls = "DEPTH-CANDIDATE"
     # error logs: compare the non-image lines of swgl and softpipe
-    if logs["swgl"] != logs["softpipe"] and cls in ("match",):
+    if logs["swgl"] != logs["softpipe"] and logs["swgl"] != logs["llvmpipe"] and cls in ("match",):
         cls = "log-differs"
     return {"class": cls, "sl": sl, "ss": ss, "ls": ls, "imgs": res, "logs": logs,
             "dsl": dsl, "dss": dss, "dls": dls}
@@ -205,6 +205,10 @@ AVOID_KNOWN = os.environ.get("DT_AVOID_KNOWN", "1") != "0"
 
 # DT_MANY=1: 6..16 primitives with twice the state changes (dirty-state bugs)
 MANY = os.environ.get("DT_MANY") == "1"
+
+# DT_BIG=1: 150..400 primitives (several thousand commands: swgl's batching
+# to its raster thread)
+BIG = os.environ.get("DT_BIG") == "1"
 
 # probability that a primitive of a perspective scene is a GLU quadric
 QUADRIC_P = float(os.environ.get("DT_QUADRIC_P", "0.12"))
@@ -320,12 +324,17 @@ class Gen:
             self.viewport()
         if r.random() < 0.3:
             self.c("glDepthRange", r.choice([0, 0.25, 0.5, 1, -0.5]), r.choice([1, 0.75, 0.5, 0, 1.5]))
-        for _ in range(r.randint(1, 5) if not MANY else r.randint(6, 16)):
+        nprims = r.randint(1, 5) if not MANY else r.randint(6, 16)
+        if BIG:
+            nprims = r.randint(150, 400)
+        for _ in range(nprims):
             self.state_changes()
             if MANY:
                 self.state_changes()
             start = len(self.lines)
             self.prim()
+            if r.random() < 0.1:
+                self.c("readpixel", r.randint(0, self.W - 1), r.randint(0, self.H - 1))
             if r.random() < 0.12:
                 # invariance: the same primitive again, other colour, depth
                 # test EQUAL or LEQUAL must pass wherever it was drawn
@@ -336,6 +345,8 @@ class Gen:
                 self.lines += block
         if r.random() < 0.3:
             self.c("geterror")
+        if r.random() < 0.2:
+            self.c("checkbuf")
 
     def scissor(self):
         r = self.r
@@ -412,7 +423,7 @@ class Gen:
         if k == "pixels":
             x, y = r.uniform(-W * 0.3, W * 1.3), r.uniform(-H * 0.3, H * 1.3)
             if special < 0.05:
-                x *= r.choice([1e3, 1e6])
+                x *= r.choice([1e3, 1e6] if not AVOID_KNOWN else [1e3, 1e4])
             if r.random() < 0.5:
                 q = r.choice([1, 2, 4])
                 x, y = round(x * q) / q, round(y * q) / q
@@ -655,6 +666,23 @@ def minimise(path, out, mode="image"):
         return False
     # keep "size" and the first full clear (the initial buffer is undefined)
     keep = next(i for i, l in enumerate(lines) if l.startswith("glClear "))
+    # coarse pass for big scenes: drop runs of whole units (ddmin-like)
+    chunk = max(1, len(units(lines)) // 2)
+    while chunk >= 4:
+        us = [u for u in units(lines) if u[0] > keep]
+        k = len(us) - chunk
+        progressed = False
+        while k >= 0:
+            a, b = us[k][0], us[min(k + chunk, len(us)) - 1][1]
+            if all(removable(lines, x, y) for x, y in us[k:k + chunk]):
+                trial = lines[:a] + lines[b:]
+                if is_candidate(trial, tmp, mode):
+                    lines = trial
+                    us = [u for u in units(lines) if u[0] > keep]
+                    progressed = True
+            k -= chunk
+        if not progressed:
+            chunk //= 2
     changed = True
     while changed:
         changed = False
@@ -854,6 +882,14 @@ def to_c(lines, probes=(), comment=""):
             body.append('    { %s v[32]; int k; for (k = 0; k < 32; k++) v[k] = (%s)-12345; %s(%s, v);'
                         ' printf("%s %s:"); for (k = 0; k < %d; k++) printf(" %s", %sv[k]); printf("\\n"); }'
                         % (ty, ty, fn, a[0], name, a[0], n, pf, cast))
+        elif name == "readpixel":
+            body.append('    { unsigned char p4[4] = { 1, 2, 3, 4 }; glReadPixels(%s, %s, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p4);'
+                        ' printf("readpixel %s %s: %%d %%d %%d %%d\\n", p4[0], p4[1], p4[2], p4[3]); }' % (a[0], a[1], a[0], a[1]))
+        elif name == "checkbuf":
+            body.append('    { size_t k, nd = 0; glFinish(); glPixelStorei(GL_PACK_ALIGNMENT, 1);'
+                        ' glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px);'
+                        ' for (k = 0; k < (size_t)w * h * 4; k++) nd += px[k] != buf[k];'
+                        ' printf("checkbuf: %lu bytes differ\\n", (unsigned long)nd); }')
         elif name == "isenabled":
             body.append('    printf("isenabled %s: %%d\\n", glIsEnabled(%s));' % (a[0], a[0]))
         else:

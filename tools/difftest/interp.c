@@ -214,6 +214,23 @@ int main(int argc, char **argv)
         else if (IS("geterror")) printf("error %d: 0x%04x\n", lineno, glGetError());
         else if (IS("get") || IS("geti") || IS("getb") || IS("getd")) dump_get(c, tok[1], (GLenum)a[1], (int)a[2]);
         else if (IS("isenabled")) printf("isenabled %s: %d\n", tok[1], glIsEnabled((GLenum)a[1]));
+        else if (IS("readpixel")) {
+            /* one pixel mid-scene: the implementation must flush pending drawing */
+            unsigned char p4[4] = { 1, 2, 3, 4 };
+            glReadPixels((GLint)a[1], (GLint)a[2], 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p4);
+            printf("readpixel %d %d: %d %d %d %d\n", (int)a[1], (int)a[2], p4[0], p4[1], p4[2], p4[3]);
+        }
+        else if (IS("checkbuf")) {
+            /* after glFinish the OSMesa buffer must hold what glReadPixels returns */
+            unsigned char *rb = malloc((size_t)w * h * 4);
+            size_t k, nd = 0;
+            glFinish();
+            glPixelStorei(GL_PACK_ALIGNMENT, 1);
+            glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rb);
+            for (k = 0; k < (size_t)w * h * 4; k++) nd += rb[k] != buf[k];
+            printf("checkbuf: %lu bytes differ\n", (unsigned long)nd);
+            free(rb);
+        }
         else { fprintf(stderr, "line %d: unknown call %s\n", lineno, c); return 3; }
 #undef IS
     }
