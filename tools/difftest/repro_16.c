@@ -18,7 +18,7 @@
  * render into several OSMesa buffers and read them after switching rely
  * on it. Found with tools/difftest/contexts.c (everything else there -
  * per-context state, alternating contexts, viewport kept on re-bind,
- * depth bits per context - matches). Likely related to the new batching /
+ * depth bits per context - matches). Possibly related to the new batching /
  * raster thread: when OSMesaMakeCurrent makes a different context current,
  * flush the previous context's pending work into its buffer first.
  *
