@@ -297,6 +297,12 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(ctx: *mut OsContext, buffer: *mut c_v
                 // Current on another thread.
                 return GL_FALSE as u8;
             }
+            if !old.is_null() {
+                // Like Mesa: switching contexts flushes the previous one's
+                // rendering into its buffer (re-binding the same one does not).
+                // SAFETY: `old` is this thread's live current context.
+                unsafe { (*old).write_out() };
+            }
             release(old);
         }
         if os.buffer != buffer as *mut u8 {
