@@ -161,8 +161,9 @@ struct Job {
     fb: Framebuffer,
 }
 
-/// The raster thread: it takes jobs and gives back the planes (and the
-/// emptied vectors, for reuse) when a job is done.
+/// The raster thread: it takes jobs, shades their bands (on up to the
+/// queue's thread count, so that a caller waiting at a flush leaves no core
+/// idle) and gives back the planes and the emptied vectors when a job is done.
 #[derive(Debug)]
 struct Worker {
     jobs: std::sync::mpsc::Sender<Job>,
@@ -176,14 +177,14 @@ impl std::fmt::Debug for Job {
 }
 
 impl Worker {
-    fn start() -> Option<Worker> {
+    fn start(threads: usize) -> Option<Worker> {
         let (jobs, job_rx) = std::sync::mpsc::channel::<Job>();
         let (done_tx, done) = std::sync::mpsc::channel::<Job>();
         std::thread::Builder::new()
             .name("swgl-raster".into())
             .spawn(move || {
                 for mut job in job_rx {
-                    replay(&job.cmds, &job.bins, 1, &mut job.fb);
+                    replay(&job.cmds, &job.bins, threads, &mut job.fb);
                     job.cmds.clear();
                     job.bins.iter_mut().for_each(Vec::clear);
                     if done_tx.send(job).is_err() {
@@ -306,7 +307,7 @@ impl Queue {
             return;
         }
         if self.worker.is_none() {
-            self.worker = Worker::start();
+            self.worker = Worker::start(self.threads);
         }
         let Some(worker) = &self.worker else {
             self.flush(fb);
