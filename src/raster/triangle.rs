@@ -243,39 +243,128 @@ fn depth_pass_bits(f: CompareFunc) -> u32 {
 
 /// Shades one span: depth test, colour, masked write. `DEPTH`: a depth test
 /// runs; `SMOOTH`: colours are interpolated; `PERSP`: divided by interpolated 1/w.
+/// Interpolants are evaluated as `start + i * step` (no accumulated drift), so
+/// the 4-pixel path and the scalar path give the same values.
 #[inline(always)]
 fn span<const DEPTH: bool, const SMOOTH: bool, const PERSP: bool>(
     color: &mut [u32],
     depth: &mut [u32],
     ops: &FragmentOps,
     zmax: u32,
-    mut s: Span,
+    s: Span,
 ) {
+    let start = span4::<DEPTH, SMOOTH, PERSP>(color, depth, ops, zmax, &s);
     let mask = ops.color_mask;
-    for i in 0..color.len() {
+    for i in start..color.len() {
+        let fi = i as f32;
         let pass = if DEPTH {
-            let zv = ((s.z + 0.5) as u32).min(zmax);
+            let zv = ((s.z + i as f64 * s.dz + 0.5) as u32).min(zmax);
             let d = &mut depth[i];
             let ok = (s.depth_pass >> ((zv >= *d) as u32 + (zv > *d) as u32)) & 1 != 0;
             if ok && ops.depth_write {
                 *d = zv;
             }
-            s.z += s.dz;
             ok
         } else {
             true
         };
-        let rgba = if SMOOTH {
-            let c = if PERSP { s.col * (1.0 / s.iw) } else { s.col };
-            s.iw += s.diw;
-            s.col += s.dcol;
-            pack_color(c)
-        } else {
-            s.flat
-        };
         if pass {
+            let rgba = if SMOOTH { pack_color(pixel_color::<PERSP>(&s, fi)) } else { s.flat };
             let dst = &mut color[i];
             *dst = (*dst & !mask) | (rgba & mask);
         }
     }
+}
+
+/// The colour of pixel `i` of a span, in [0, 255] scale.
+#[inline(always)]
+fn pixel_color<const PERSP: bool>(s: &Span, i: f32) -> Vec4 {
+    let c = s.col + s.dcol * i;
+    if PERSP {
+        c * (1.0 / (s.iw + s.diw * i))
+    } else {
+        c
+    }
+}
+
+/// Shades the span four pixels at a time with SSE2 (depth test, colour pack,
+/// masked writes); returns how many pixels it did (a multiple of 4).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+#[allow(unsafe_code)]
+fn span4<const DEPTH: bool, const SMOOTH: bool, const PERSP: bool>(
+    color: &mut [u32],
+    depth: &mut [u32],
+    ops: &FragmentOps,
+    zmax: u32,
+    s: &Span,
+) -> usize {
+    use std::arch::x86_64::*;
+    let n = color.len() & !3;
+    // Depth values are compared as signed 32-bit lanes.
+    if n == 0 || (DEPTH && (zmax > i32::MAX as u32 || depth.len() < n)) {
+        return 0;
+    }
+    let bit = |b: u32| if s.depth_pass & b != 0 { -1 } else { 0 };
+    // SAFETY: SSE2 is part of the x86_64 baseline. Every load and store is
+    // unaligned and covers exactly one 4-element chunk of `color` or `depth`,
+    // both at least `n` long (checked above), so no access leaves the slices.
+    unsafe {
+        let (m_lt, m_eq, m_gt) = (_mm_set1_epi32(bit(1)), _mm_set1_epi32(bit(2)), _mm_set1_epi32(bit(4)));
+        let zmaxv = _mm_set1_epi32(zmax as i32);
+        let cmask = _mm_set1_epi32(ops.color_mask as i32);
+        let flat = _mm_set1_epi32(s.flat as i32);
+        for k in (0..n).step_by(4) {
+            let pass = if DEPTH {
+                let z = |i: usize| s.z + i as f64 * s.dz + 0.5;
+                let zk = |j: usize| _mm_set_pd(z(k + j + 1), z(k + j));
+                let (z01, z23) = (zk(0), zk(2));
+                let mut zi = _mm_unpacklo_epi64(_mm_cvttpd_epi32(z01), _mm_cvttpd_epi32(z23));
+                // clamp to [0, zmax] (SSE2 has no 32-bit min/max)
+                zi = _mm_andnot_si128(_mm_srai_epi32(zi, 31), zi);
+                let over = _mm_cmpgt_epi32(zi, zmaxv);
+                zi = _mm_or_si128(_mm_and_si128(over, zmaxv), _mm_andnot_si128(over, zi));
+                let dp = depth.as_mut_ptr().add(k) as *mut __m128i;
+                let d = _mm_loadu_si128(dp);
+                let pass = _mm_or_si128(
+                    _mm_or_si128(_mm_and_si128(_mm_cmplt_epi32(zi, d), m_lt), _mm_and_si128(_mm_cmpeq_epi32(zi, d), m_eq)),
+                    _mm_and_si128(_mm_cmpgt_epi32(zi, d), m_gt),
+                );
+                if _mm_movemask_epi8(pass) == 0 {
+                    continue;
+                }
+                if ops.depth_write {
+                    _mm_storeu_si128(dp, _mm_or_si128(_mm_and_si128(pass, zi), _mm_andnot_si128(pass, d)));
+                }
+                pass
+            } else {
+                _mm_set1_epi32(-1)
+            };
+            let src = if SMOOTH {
+                let px = |j: usize| _mm_cvtps_epi32(pixel_color::<PERSP>(s, (k + j) as f32).clamp(Vec4::ZERO, Vec4::splat(255.0)).into());
+                let (p0, p1, p2, p3) = (px(0), px(1), px(2), px(3));
+                _mm_packus_epi16(_mm_packs_epi32(p0, p1), _mm_packs_epi32(p2, p3))
+            } else {
+                flat
+            };
+            let m = _mm_and_si128(cmask, pass);
+            let cp = color.as_mut_ptr().add(k) as *mut __m128i;
+            let dst = _mm_loadu_si128(cp);
+            _mm_storeu_si128(cp, _mm_or_si128(_mm_andnot_si128(m, dst), _mm_and_si128(src, m)));
+        }
+    }
+    n
+}
+
+/// Without SSE2 every pixel takes the scalar path.
+#[cfg(not(target_arch = "x86_64"))]
+#[inline(always)]
+fn span4<const DEPTH: bool, const SMOOTH: bool, const PERSP: bool>(
+    _color: &mut [u32],
+    _depth: &mut [u32],
+    _ops: &FragmentOps,
+    _zmax: u32,
+    _s: &Span,
+) -> usize {
+    0
 }
