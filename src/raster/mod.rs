@@ -104,11 +104,6 @@ impl FragmentOps {
         self.bounds[0] >= self.bounds[2] || self.bounds[1] >= self.bounds[3]
     }
 
-    /// Whether fragments change nothing at all (colour fully masked, no depth write).
-    pub fn writes_nothing(&self) -> bool {
-        self.color_mask == 0 && !self.depth_write
-    }
-
     /// Processes one fragment at window pixel (x, y), which must lie inside `bounds`.
     #[inline(always)]
     pub fn fragment(&self, fb: &mut Target, x: i32, y: i32, z: f64, color: &[f32; 4]) {

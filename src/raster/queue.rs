@@ -233,11 +233,6 @@ impl Queue {
         self.threads = n.clamp(1, 64);
     }
 
-    /// Whether no command is waiting.
-    pub fn is_empty(&self) -> bool {
-        self.cmds.is_empty()
-    }
-
     /// Whether anything was drawn since the last call (and resets the flag).
     pub fn take_changed(&mut self) -> bool {
         std::mem::take(&mut self.changed)
