@@ -239,6 +239,7 @@ impl Context {
         if and != 0 {
             return;
         }
+        let was_clipped = or != 0;
         let clipped: &[ClipVertex] = if or == 0 {
             verts.as_slice()
         } else {
@@ -286,32 +287,34 @@ impl Context {
                 }
             }
             PolygonMode::Line => {
-                // Edges in Mesa's order, which shows where edges of degenerate
-                // polygons overlap: each fan triangle (0, i, i+1) draws its
-                // closing edge, then its first, then i → i+1.
+                // Edges in Mesa's order, visible where edges of degenerate
+                // polygons overlap: a triangle's as v2→v0, v0→v1, v1→v2; a
+                // clipped polygon's (emitted by Mesa as the fan (i-1, i, 0))
+                // in turn from vertex 0.
                 let wl = r.line_width;
                 let n = win.len();
-                let mut edge = |k: usize| {
+                let order: &[usize] = if was_clipped { &SEQ[..n] } else { &[2, 0, 1] };
+                for &k in order {
                     if edges[k] {
                         let (a, b) = (win[k], win[(k + 1) % n]);
                         queue.push(fb, Command { prim: Prim::Line { a, b, width: wl, flat }, ops });
                     }
-                };
-                for i in 1..n - 1 {
-                    if i == n - 2 {
-                        edge(n - 1);
-                    }
-                    if i == 1 {
-                        edge(0);
-                    }
-                    edge(i);
                 }
             }
             PolygonMode::Point => {
+                // Points in Mesa's order: a triangle's v0, v1, v2; a clipped
+                // polygon's, from its fan (i-1, i, 0): vertex 1, vertex 0, then
+                // the rest in turn (1, 2, 0 when it is a triangle).
                 let ps = r.point_size;
-                for (i, w) in win.iter().enumerate() {
-                    if edges[i] {
-                        let mut p = *w;
+                let n = win.len();
+                let order: &[usize] = match (was_clipped, n) {
+                    (false, _) => &SEQ[..n],
+                    (true, 3) => &[1, 2, 0],
+                    (true, _) => &CLIPPED_POINT_ORDER[..n],
+                };
+                for &k in order {
+                    if edges[k] {
+                        let mut p = win[k];
                         if let Some(c) = flat {
                             p.color = c;
                         }
@@ -322,6 +325,25 @@ impl Context {
         }
     }
 }
+
+/// 1, 0, 2, 3, …: the order Mesa draws the vertex points of a clipped polygon.
+const CLIPPED_POINT_ORDER: [usize; MAX_CLIPPED] = {
+    let mut s = SEQ;
+    s[0] = 1;
+    s[1] = 0;
+    s
+};
+
+/// 0, 1, 2, … for indexing the vertices of a clipped polygon in turn.
+const SEQ: [usize; MAX_CLIPPED] = {
+    let mut s = [0; MAX_CLIPPED];
+    let mut i = 0;
+    while i < MAX_CLIPPED {
+        s[i] = i;
+        i += 1;
+    }
+    s
+};
 
 /// Most vertices a clipped triangle can have (3 plus one per clip plane).
 const MAX_CLIPPED: usize = 3 + 6 + crate::state::MAX_CLIP_PLANES;
