@@ -2,7 +2,7 @@
  * depth, stencil, packed types), the pack modes (alignment, row length,
  * skips, swap bytes), regions partly outside the window, the errors, and
  * the OSMesa buffer after MakeCurrent, Y_UP and a scissored clear; logged
- * as text and compared with Mesa's log. (From tools/difftest/readpixels.c,
+ * as text and compared with Mesa's log. (Grew out of the differential tester,
  * with the triangle's vertices moved off pixel-centre ties.) */
 #include <GL/gl.h>
 #include <GL/glu.h>

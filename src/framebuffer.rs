@@ -130,6 +130,13 @@ impl Framebuffer {
     /// Converts a window depth in [0, 1] to a depth-buffer value.
     #[inline(always)]
     pub fn depth_value(&self, z: f64) -> u32 {
-        (z.clamp(0.0, 1.0) * self.depth_max as f64 + 0.5) as u32
+        depth_value(z, self.depth_max)
     }
+}
+
+/// Converts a window depth in [0, 1] to a value of a depth buffer whose
+/// largest value is `max` (clamped, rounded to nearest).
+#[inline(always)]
+pub fn depth_value(z: f64, max: u32) -> u32 {
+    (z.clamp(0.0, 1.0) * max as f64 + 0.5) as u32
 }

@@ -55,7 +55,7 @@ impl<'a> Target<'a> {
     /// Converts a window depth in [0, 1] to a depth-buffer value.
     #[inline(always)]
     pub fn depth_value(&self, z: f64) -> u32 {
-        (z.clamp(0.0, 1.0) * self.depth_max as f64 + 0.5) as u32
+        crate::framebuffer::depth_value(z, self.depth_max)
     }
 
     /// `ops` with its bounds limited to this band.

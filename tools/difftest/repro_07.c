@@ -8,7 +8,7 @@
  * format for ReadPixels; reading it when the GL is in RGBA mode is
  * INVALID_OPERATION (the enum is legal, the operation is not).
  *
- * Found by tools/difftest/readpixels.c, which checks ~40 glReadPixels and
+ * Found by capi-tests/readpixels_formats.c, which checks ~40 glReadPixels and
  * OSMesa cases (formats RED..BGRA, LUMINANCE(_ALPHA), types ubyte, byte,
  * ushort, short, uint, float, depth as float/uint/ushort, stencil, pack
  * alignment/row length/skips/swap bytes, regions partly outside the window,
