@@ -6,7 +6,7 @@ use crate::clip::{ClipVertex, Planes};
 use crate::enums::*;
 use crate::error::GlError;
 use crate::framebuffer::Framebuffer;
-use crate::raster::queue::{Command, Prim, Queue};
+use crate::raster::queue::Queue;
 use crate::raster::FragmentOps;
 use crate::state::*;
 use crate::types::*;
@@ -689,7 +689,7 @@ impl Context {
             .then(|| fb.depth_value(self.st.depth.clear));
         let stencil = (mask & GL_STENCIL_BUFFER_BIT != 0 && fb.has_stencil()).then_some((self.st.stencil.clear & 0xff) as u8);
         let ops = FragmentOps { depth_func: None, depth_write: false, color_mask: self.color_mask_bits(), bounds: self.draw_bounds() };
-        self.queue.push(&mut self.fb, Command { prim: Prim::Clear { color, depth, stencil }, ops });
+        self.queue.clear(&mut self.fb, &ops, color, depth, stencil);
     }
 
     pub(crate) fn color_mask_bits(&self) -> u32 {

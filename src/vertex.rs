@@ -7,7 +7,6 @@
 use crate::clip::ClipVertex;
 use crate::context::{Context, Derived, Immediate};
 use crate::error::GlError;
-use crate::raster::queue::{Command, Prim};
 use crate::raster::WinVertex;
 use crate::types::*;
 use glam::Vec4;
@@ -169,8 +168,7 @@ impl Context {
             return;
         }
         let w = to_window(d, v);
-        let cmd = Command { prim: Prim::Point { v: w, size: self.st.raster.point_size }, ops: d.ops };
-        self.queue.push(&mut self.fb, cmd);
+        self.queue.point(&mut self.fb, &d.ops, w, self.st.raster.point_size);
     }
 
     fn line_prim(&mut self, a: &ClipVertex, b: &ClipVertex) {
@@ -189,8 +187,7 @@ impl Context {
             }
         };
         let (wa, wb) = (to_window(d, &ca), to_window(d, &cb));
-        let cmd = Command { prim: Prim::Line { a: wa, b: wb, width: self.st.raster.line_width, flat }, ops: d.ops };
-        self.queue.push(&mut self.fb, cmd);
+        self.queue.line(&mut self.fb, &d.ops, wa, wb, self.st.raster.line_width, flat);
     }
 
     /// Edge flags of a triangle cut from a larger polygon: `ea`, `eb`, `ec` say
@@ -283,7 +280,7 @@ impl Context {
         match mode {
             PolygonMode::Fill => {
                 for i in 1..win.len() - 1 {
-                    queue.push(fb, Command { prim: Prim::Triangle { v: [win[0], win[i], win[i + 1]], flat }, ops });
+                    queue.triangle(fb, &ops, [win[0], win[i], win[i + 1]], flat);
                 }
             }
             PolygonMode::Line => {
@@ -297,7 +294,7 @@ impl Context {
                 for &k in order {
                     if edges[k] {
                         let (a, b) = (win[k], win[(k + 1) % n]);
-                        queue.push(fb, Command { prim: Prim::Line { a, b, width: wl, flat }, ops });
+                        queue.line(fb, &ops, a, b, wl, flat);
                     }
                 }
             }
@@ -318,7 +315,7 @@ impl Context {
                         if let Some(c) = flat {
                             p.color = c;
                         }
-                        queue.push(fb, Command { prim: Prim::Point { v: p, size: ps }, ops });
+                        queue.point(fb, &ops, p, ps);
                     }
                 }
             }

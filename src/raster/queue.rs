@@ -262,6 +262,26 @@ impl Queue {
         }
     }
 
+    /// Queues a triangle (the sink of primitive assembly).
+    pub fn triangle(&mut self, fb: &mut Framebuffer, ops: &FragmentOps, v: [WinVertex; 3], flat: Option<[f32; 4]>) {
+        self.push(fb, Command { prim: Prim::Triangle { v, flat }, ops: *ops });
+    }
+
+    /// Queues a line segment of `width`.
+    pub fn line(&mut self, fb: &mut Framebuffer, ops: &FragmentOps, a: WinVertex, b: WinVertex, width: f32, flat: Option<[f32; 4]>) {
+        self.push(fb, Command { prim: Prim::Line { a, b, width, flat }, ops: *ops });
+    }
+
+    /// Queues a point of `size`.
+    pub fn point(&mut self, fb: &mut Framebuffer, ops: &FragmentOps, v: WinVertex, size: f32) {
+        self.push(fb, Command { prim: Prim::Point { v, size }, ops: *ops });
+    }
+
+    /// Queues a clear of `ops.bounds` through `ops.color_mask`.
+    pub fn clear(&mut self, fb: &mut Framebuffer, ops: &FragmentOps, color: Option<u32>, depth: Option<u32>, stencil: Option<u8>) {
+        self.push(fb, Command { prim: Prim::Clear { color, depth, stencil }, ops: *ops });
+    }
+
     /// Drops every waiting command (the framebuffer they were for is going
     /// away); a batch in flight is waited for first, so its planes are back.
     pub fn discard(&mut self, fb: &mut Framebuffer) {
