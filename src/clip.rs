@@ -32,10 +32,36 @@ impl ClipVertex {
 }
 
 /// The clip planes in force: view volume always, user planes where enabled.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Copy, Debug, Default)]
 pub struct Planes {
-    /// Enabled user planes in eye coordinates.
-    pub user: Vec<Vec4>,
+    /// Enabled user planes in eye coordinates; the first `user_count` count.
+    pub user: [Vec4; crate::state::MAX_CLIP_PLANES],
+    /// Number of enabled user planes.
+    pub user_count: usize,
+}
+
+impl Planes {
+    /// The view volume and the given user planes (at most 8).
+    pub fn with_user(user: &[Vec4]) -> Planes {
+        let mut p = Planes::default();
+        for (d, s) in p.user.iter_mut().zip(user) {
+            *d = *s;
+        }
+        p.user_count = user.len().min(p.user.len());
+        p
+    }
+}
+
+/// Outcode of clip coordinates against the view volume only (bit i: outside
+/// plane i, in the order of [`Planes::distance`]); NaN counts as outside.
+#[inline(always)]
+pub fn view_outcode(c: Vec4) -> u32 {
+    (!(c.w + c.x >= 0.0)) as u32
+        | ((!(c.w - c.x >= 0.0)) as u32) << 1
+        | ((!(c.w + c.y >= 0.0)) as u32) << 2
+        | ((!(c.w - c.y >= 0.0)) as u32) << 3
+        | ((!(c.w + c.z >= 0.0)) as u32) << 4
+        | ((!(c.w - c.z >= 0.0)) as u32) << 5
 }
 
 /// Number of view-volume planes.
@@ -59,7 +85,7 @@ impl Planes {
 
     /// Total number of planes.
     pub fn count(&self) -> usize {
-        VIEW_PLANES + self.user.len()
+        VIEW_PLANES + self.user_count
     }
 
     /// Bit i set: `v` is outside plane i. NaN coordinates count as outside.
@@ -186,7 +212,7 @@ mod tests {
 
     #[test]
     fn user_plane_clips_in_eye_space() {
-        let planes = Planes { user: vec![Vec4::new(1.0, 0.0, 0.0, 0.0)] }; // keep x >= 0
+        let planes = Planes::with_user(&[Vec4::new(1.0, 0.0, 0.0, 0.0)]); // keep x >= 0
         let a = v(-0.5, 0.0, 0.0, 1.0);
         let b = v(0.5, 0.0, 0.0, 1.0);
         let codes = planes.outcode(&a) | planes.outcode(&b);
@@ -206,6 +232,14 @@ mod tests {
         let (na, nb) = planes.clip_line(&a, &b, codes).unwrap();
         assert!((na.clip.z + 2.0).abs() < 1e-5);
         assert!((nb.clip.z - 2.0).abs() < 1e-5);
+    }
+
+    #[test]
+    fn view_outcode_matches_planes() {
+        let planes = Planes::default();
+        for c in [v(2.0, 0.0, 0.0, 1.0), v(0.0, -3.0, 0.5, 1.0), v(0.0, 0.0, 1.5, 1.0), v(f32::NAN, 0.0, 0.0, 1.0), v(0.1, 0.2, 0.3, 1.0)] {
+            assert_eq!(view_outcode(c.clip), planes.outcode(&c));
+        }
     }
 
     #[test]

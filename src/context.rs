@@ -3,19 +3,26 @@
 //! points in `capi` decode their arguments and call one of these.
 
 use crate::clip::{ClipVertex, Planes};
+use crate::dlist::{Cmd, Lists};
 use crate::enums::*;
 use crate::error::GlError;
 use crate::framebuffer::Framebuffer;
 use crate::raster::queue::Queue;
 use crate::raster::FragmentOps;
+use crate::state::attrib::{AttribFrame, ClientFrame};
 use crate::state::*;
 use crate::types::*;
+use crate::vertex::arrays::ArrayState;
+use crate::vertex::batch::{Batch, Processed};
+use crate::vertex::Immediate;
 use glam::{DMat4, Mat4, Vec4};
 
-/// Values derived from state once per glBegin (matrices cannot change inside Begin/End).
+/// Values derived from state, recomputed per dirty group before drawing
+/// (matrices cannot change inside Begin/End).
 #[derive(Clone, Debug)]
 pub(crate) struct Derived {
     pub modelview: Mat4,
+    pub projection: Mat4,
     pub mvp: Mat4,
     pub planes: Planes,
     pub need_eye: bool,
@@ -23,19 +30,6 @@ pub(crate) struct Derived {
     /// Viewport transform: window = ndc * scale + offset.
     pub vp_scale: [f32; 3],
     pub vp_offset: [f32; 3],
-}
-
-/// The primitive being assembled between glBegin and glEnd.
-#[derive(Clone, Debug)]
-pub(crate) struct Immediate {
-    pub mode: PrimitiveMode,
-    /// Vertices kept for the primitive in progress (at most what the mode needs,
-    /// except for GL_POLYGON, which keeps them all).
-    pub verts: Vec<ClipVertex>,
-    /// Number of vertices received since glBegin.
-    pub count: usize,
-    /// First vertex (line loops and triangle fans).
-    pub first: Option<ClipVertex>,
 }
 
 /// An OpenGL context with its own framebuffer.
@@ -61,7 +55,21 @@ pub struct Context {
     pub(crate) fb: Framebuffer,
     pub(crate) error: Option<GlError>,
     pub(crate) imm: Option<Immediate>,
-    pub(crate) derived: Option<Derived>,
+    pub(crate) derived: Derived,
+    /// State groups changed since `derived` was computed.
+    pub(crate) dirty: Dirty,
+    /// The vertices of the primitive in progress.
+    pub(crate) batch: Batch,
+    /// The batch after the vertex stages.
+    pub(crate) processed: Processed,
+    /// Client vertex array state (GL_CLIENT_VERTEX_ARRAY_BIT).
+    pub(crate) arrays: ArrayState,
+    /// glPushAttrib's stack.
+    pub(crate) attrib_stack: Vec<AttribFrame>,
+    /// glPushClientAttrib's stack.
+    pub(crate) client_stack: Vec<ClientFrame>,
+    /// Display lists.
+    pub(crate) lists: Lists,
     /// Scratch space for clipping.
     pub(crate) scratch: Vec<ClipVertex>,
     pub(crate) scratch_tmp: Vec<ClipVertex>,
@@ -84,7 +92,23 @@ impl Context {
             fb: Framebuffer::new(w, h, depth_bits, stencil_bits, accum_bits),
             error: None,
             imm: None,
-            derived: None,
+            derived: Derived {
+                modelview: Mat4::IDENTITY,
+                projection: Mat4::IDENTITY,
+                mvp: Mat4::IDENTITY,
+                planes: Planes::default(),
+                need_eye: false,
+                ops: FragmentOps { depth_func: None, depth_write: false, color_mask: 0, bounds: [0; 4] },
+                vp_scale: [0.0; 3],
+                vp_offset: [0.0; 3],
+            },
+            dirty: Dirty::ALL,
+            batch: Batch::default(),
+            processed: Processed::default(),
+            arrays: ArrayState::default(),
+            attrib_stack: Vec::new(),
+            client_stack: Vec::new(),
+            lists: Lists::default(),
             scratch: Vec::new(),
             scratch_tmp: Vec::new(),
             pixel_store: Default::default(),
@@ -99,7 +123,7 @@ impl Context {
             self.queue.discard(&mut self.fb);
         }
         self.fb.resize(width.max(0), height.max(0));
-        self.dirty();
+        self.mark(Dirty::FRAMEBUFFER);
     }
 
     /// Sets viewport and scissor to the whole window (what a first MakeCurrent does).
@@ -109,8 +133,8 @@ impl Context {
         self.st.viewport.y = 0;
         self.st.viewport.width = w;
         self.st.viewport.height = h;
-        self.st.scissor = Scissor { enabled: self.st.scissor.enabled, x: 0, y: 0, width: w, height: h };
-        self.dirty();
+        self.st.scissor = Scissor { x: 0, y: 0, width: w, height: h };
+        self.mark(Dirty::VIEWPORT | Dirty::FRAGMENT);
     }
 
     /// Sets how many threads rasterize (default: `SWGL_THREADS`, else all
@@ -156,6 +180,13 @@ impl Context {
         }
     }
 
+    /// Records `e`, raised by the entry point for the reason `why` (printed
+    /// with `SWGL_DEBUG`).
+    pub fn gl_error(&mut self, e: GlError, why: &str) {
+        let _ = why;
+        self.record_error(e);
+    }
+
     /// glGetError: returns and clears the recorded error.
     pub fn get_error(&mut self) -> Option<GlError> {
         if self.imm.is_some() {
@@ -184,120 +215,226 @@ impl Context {
     }
 
     /// Decodes a raw enum argument of a command that is not allowed between Begin
-    /// and End: checks Begin/End first (as Mesa does), then the value.
+    /// and End: checks Begin/End first (as Mesa does), then the value. While a
+    /// display list is compiled, a bad value is recorded and raised when the
+    /// list executes.
     pub fn enum_arg<T: TryFrom<u32, Error = GlError>>(&mut self, v: u32) -> Option<T> {
-        if !self.outside() {
-            return None;
-        }
         match T::try_from(v) {
             Ok(t) => Some(t),
             Err(e) => {
-                self.record_error(e);
+                if !self.deferred_error(e) && self.outside() {
+                    self.record_error(e);
+                }
                 None
             }
         }
     }
 
-    /// Marks derived state stale.
+    /// While a list is compiled (and not executed), records `e` into it to be
+    /// raised when the list runs, and returns true.
+    pub(crate) fn deferred_error(&mut self, e: GlError) -> bool {
+        self.save(|| Cmd::Error(e))
+    }
+
+    /// Marks state groups changed: derived state is recomputed where needed.
+    #[inline]
+    pub(crate) fn mark(&mut self, d: Dirty) {
+        self.dirty |= d;
+    }
+
+    /// Marks all derived state stale.
     #[inline]
     pub(crate) fn dirty(&mut self) {
-        self.derived = None;
+        self.dirty = Dirty::ALL;
+    }
+
+    /// The one setter helper: assigns `v` to the field `f` selects, and marks
+    /// `d` when the value changes (nothing happens when it does not).
+    #[inline]
+    pub(crate) fn set<T: PartialEq>(&mut self, d: Dirty, f: impl Fn(&mut Groups) -> &mut T, v: T) {
+        let slot = f(&mut self.st.g);
+        if *slot != v {
+            *slot = v;
+            self.dirty |= d;
+        }
     }
 
     // ----- current attributes (allowed inside Begin/End) ------------------
 
     /// glColor4f.
+    #[inline]
     pub fn color4f(&mut self, r: f32, g: f32, b: f32, a: f32) {
-        self.st.current.color = [r, g, b, a];
+        if self.save(|| Cmd::Color([r, g, b, a])) {
+            return;
+        }
+        let c = [r, g, b, a];
+        self.st.current.color = c;
+        if self.imm.is_some() {
+            let n = self.batch.len();
+            self.batch.color.set(c, n);
+        }
+    }
+
+    /// glSecondaryColor3f (stored; colour sum comes with lighting).
+    pub fn secondary_color3f(&mut self, r: f32, g: f32, b: f32) {
+        if self.save(|| Cmd::SecondaryColor([r, g, b, 1.0])) {
+            return;
+        }
+        let c = [r, g, b, 1.0];
+        self.st.current.secondary_color = c;
+        if self.imm.is_some() {
+            let n = self.batch.len();
+            self.batch.secondary.set(c, n);
+        }
     }
 
     /// glNormal3f.
+    #[inline]
     pub fn normal3f(&mut self, x: f32, y: f32, z: f32) {
+        if self.save(|| Cmd::Normal([x, y, z])) {
+            return;
+        }
         self.st.current.normal = [x, y, z];
+        if self.imm.is_some() {
+            let n = self.batch.len();
+            self.batch.normal.set([x, y, z], n);
+        }
     }
 
     /// glEdgeFlag: whether the edges that start at the following vertices are
     /// boundary edges (drawn in polygon modes GL_LINE and GL_POINT).
     pub fn edge_flag(&mut self, flag: bool) {
+        if self.save(|| Cmd::EdgeFlag(flag)) {
+            return;
+        }
         self.st.current.edge_flag = flag;
+        if self.imm.is_some() {
+            let n = self.batch.len();
+            self.batch.edge.set(flag, n);
+        }
     }
 
     /// glTexCoord4f.
+    #[inline]
     pub fn tex_coord4f(&mut self, s: f32, t: f32, r: f32, q: f32) {
+        if self.save(|| Cmd::TexCoord([s, t, r, q])) {
+            return;
+        }
         self.st.current.tex_coord = [s, t, r, q];
+        if self.imm.is_some() {
+            let n = self.batch.len();
+            self.batch.tex.set([s, t, r, q], n);
+        }
+    }
+
+    /// glFogCoordf (stored; fog comes with its issue).
+    pub fn fog_coord(&mut self, f: f32) {
+        if self.save(|| Cmd::FogCoord(f)) {
+            return;
+        }
+        self.st.current.fog_coord = f;
+        if self.imm.is_some() {
+            let n = self.batch.len();
+            self.batch.fog.set(f, n);
+        }
+    }
+
+    /// glIndexf: the current colour index (kept as state; RGBA contexts ignore it).
+    pub fn index(&mut self, i: f32) {
+        if self.save(|| Cmd::Index(i)) {
+            return;
+        }
+        self.st.current.index = i;
     }
 
     // ----- matrices (§2.11.2) -------------------------------------------
 
     /// glMatrixMode.
     pub fn matrix_mode(&mut self, mode: MatrixMode) {
+        if self.save(|| Cmd::MatrixMode(mode)) {
+            return;
+        }
         if self.outside() {
-            self.st.transform.matrix_mode = mode;
+            self.set(Dirty::default(), |g| &mut g.transform.matrix_mode, mode);
         }
     }
 
     fn with_matrix(&mut self, f: impl FnOnce(&mut Mat4)) {
         if self.outside() {
             f(self.st.current_stack().top_mut());
-            self.dirty();
+            self.mark(Dirty::MATRIX);
         }
     }
 
     /// glLoadIdentity.
     pub fn load_identity(&mut self) {
+        if self.save(|| Cmd::LoadIdentity) {
+            return;
+        }
         self.with_matrix(|m| *m = Mat4::IDENTITY);
     }
 
     /// glLoadMatrixf: `m` is column-major.
     pub fn load_matrix(&mut self, m: &[f32; 16]) {
+        if self.save(|| Cmd::LoadMatrix(Box::new(*m))) {
+            return;
+        }
         let m = Mat4::from_cols_array(m);
         self.with_matrix(|t| *t = m);
     }
 
     /// glMultMatrixf: `m` is column-major.
     pub fn mult_matrix(&mut self, m: &[f32; 16]) {
+        if self.save(|| Cmd::MultMatrix(Box::new(*m))) {
+            return;
+        }
         let m = Mat4::from_cols_array(m);
         self.with_matrix(|t| *t *= m);
     }
 
     /// glLoadMatrixd (computed in double, stored in single precision).
     pub fn load_matrixd(&mut self, m: &[f64; 16]) {
+        if self.save(|| Cmd::LoadMatrixd(Box::new(*m))) {
+            return;
+        }
         let m = DMat4::from_cols_array(m).as_mat4();
         self.with_matrix(|t| *t = m);
     }
 
     /// glMultMatrixd: the product is formed in double precision.
     pub fn mult_matrixd(&mut self, m: &[f64; 16]) {
+        if self.save(|| Cmd::MultMatrixd(Box::new(*m))) {
+            return;
+        }
         let m = DMat4::from_cols_array(m);
         self.with_matrix(|t| *t = (t.as_dmat4() * m).as_mat4());
     }
 
     /// glLoadTransposeMatrixf: `m` is row-major.
     pub fn load_transpose_matrix(&mut self, m: &[f32; 16]) {
-        let m = Mat4::from_cols_array(m).transpose();
-        self.with_matrix(|t| *t = m);
+        self.load_matrix(&Mat4::from_cols_array(m).transpose().to_cols_array());
     }
 
     /// glMultTransposeMatrixf: `m` is row-major.
     pub fn mult_transpose_matrix(&mut self, m: &[f32; 16]) {
-        let m = Mat4::from_cols_array(m).transpose();
-        self.with_matrix(|t| *t *= m);
+        self.mult_matrix(&Mat4::from_cols_array(m).transpose().to_cols_array());
     }
 
     /// glLoadTransposeMatrixd.
     pub fn load_transpose_matrixd(&mut self, m: &[f64; 16]) {
-        let m = DMat4::from_cols_array(m).transpose().as_mat4();
-        self.with_matrix(|t| *t = m);
+        self.load_matrixd(&DMat4::from_cols_array(m).transpose().to_cols_array());
     }
 
     /// glMultTransposeMatrixd.
     pub fn mult_transpose_matrixd(&mut self, m: &[f64; 16]) {
-        let m = DMat4::from_cols_array(m).transpose();
-        self.with_matrix(|t| *t = (t.as_dmat4() * m).as_mat4());
+        self.mult_matrixd(&DMat4::from_cols_array(m).transpose().to_cols_array());
     }
 
     /// glTranslated.
     pub fn translate(&mut self, x: f64, y: f64, z: f64) {
+        if self.save(|| Cmd::Translate([x, y, z])) {
+            return;
+        }
         let mut m = DMat4::IDENTITY;
         m.w_axis = glam::DVec4::new(x, y, z, 1.0);
         self.with_matrix(|t| *t = (t.as_dmat4() * m).as_mat4());
@@ -305,12 +442,18 @@ impl Context {
 
     /// glScaled.
     pub fn scale(&mut self, x: f64, y: f64, z: f64) {
+        if self.save(|| Cmd::Scale([x, y, z])) {
+            return;
+        }
         let m = DMat4::from_diagonal(glam::DVec4::new(x, y, z, 1.0));
         self.with_matrix(|t| *t = (t.as_dmat4() * m).as_mat4());
     }
 
     /// glRotated: `angle` degrees about (x, y, z); a zero axis leaves the matrix unchanged.
     pub fn rotate(&mut self, angle: f64, x: f64, y: f64, z: f64) {
+        if self.save(|| Cmd::Rotate([angle, x, y, z])) {
+            return;
+        }
         let len = (x * x + y * y + z * z).sqrt();
         if !(len > 0.0) || !len.is_finite() {
             // Nothing to rotate about; still an (ignored) matrix command.
@@ -331,6 +474,9 @@ impl Context {
 
     /// glFrustum; GL_INVALID_VALUE if near or far <= 0, left == right, bottom == top or near == far.
     pub fn frustum(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) {
+        if self.save(|| Cmd::Frustum(Box::new([l, r, b, t, n, f]))) {
+            return;
+        }
         if !self.outside() {
             return;
         }
@@ -349,6 +495,9 @@ impl Context {
 
     /// glOrtho; GL_INVALID_VALUE if left == right, bottom == top or near == far.
     pub fn ortho(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) {
+        if self.save(|| Cmd::Ortho(Box::new([l, r, b, t, n, f]))) {
+            return;
+        }
         if !self.outside() {
             return;
         }
@@ -367,6 +516,9 @@ impl Context {
 
     /// glPushMatrix; GL_STACK_OVERFLOW when the stack is full.
     pub fn push_matrix(&mut self) {
+        if self.save(|| Cmd::PushMatrix) {
+            return;
+        }
         if !self.outside() {
             return;
         }
@@ -381,6 +533,9 @@ impl Context {
 
     /// glPopMatrix; GL_STACK_UNDERFLOW when only one matrix is left.
     pub fn pop_matrix(&mut self) {
+        if self.save(|| Cmd::PopMatrix) {
+            return;
+        }
         if !self.outside() {
             return;
         }
@@ -390,12 +545,12 @@ impl Context {
             return;
         }
         s.stack.pop();
-        self.dirty();
+        self.mark(Dirty::MATRIX);
     }
 
     /// The top of a matrix stack, column-major.
     pub fn matrix(&self, mode: MatrixMode) -> [f32; 16] {
-        let t = &self.st.transform;
+        let t = &self.st.matrices;
         match mode {
             MatrixMode::Modelview => t.modelview.top(),
             MatrixMode::Projection => t.projection.top(),
@@ -408,6 +563,9 @@ impl Context {
 
     /// glViewport; GL_INVALID_VALUE for a negative size. Sizes clamp to GL_MAX_VIEWPORT_DIMS.
     pub fn viewport(&mut self, x: i32, y: i32, w: i32, h: i32) {
+        if self.save(|| Cmd::Viewport([x, y, w, h])) {
+            return;
+        }
         if !self.outside() {
             return;
         }
@@ -415,28 +573,32 @@ impl Context {
             self.record_error(GlError::InvalidValue);
             return;
         }
-        let v = &mut self.st.viewport;
-        v.x = x;
-        v.y = y;
-        v.width = w.min(MAX_VIEWPORT);
-        v.height = h.min(MAX_VIEWPORT);
-        self.dirty();
+        let (w, h) = (w.min(MAX_VIEWPORT), h.min(MAX_VIEWPORT));
+        self.set(Dirty::VIEWPORT, |g| &mut g.viewport.x, x);
+        self.set(Dirty::VIEWPORT, |g| &mut g.viewport.y, y);
+        self.set(Dirty::VIEWPORT, |g| &mut g.viewport.width, w);
+        self.set(Dirty::VIEWPORT, |g| &mut g.viewport.height, h);
     }
 
     /// glDepthRange; values clamp to [0, 1].
     pub fn depth_range(&mut self, n: f64, f: f64) {
+        if self.save(|| Cmd::DepthRange(n, f)) {
+            return;
+        }
         if !self.outside() {
             return;
         }
         let clamp = |v: f64| if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) };
-        self.st.viewport.near = clamp(n);
-        self.st.viewport.far = clamp(f);
-        self.dirty();
+        self.set(Dirty::VIEWPORT, |g| &mut g.viewport.near, clamp(n));
+        self.set(Dirty::VIEWPORT, |g| &mut g.viewport.far, clamp(f));
     }
 
     /// glClipPlane: `plane` is GL_CLIP_PLANE0 + i; the equation is taken to eye space
     /// by the inverse of the current modelview matrix.
     pub fn clip_plane(&mut self, plane: u32, eq: &[f64; 4]) {
+        if self.save(|| Cmd::ClipPlane(plane, *eq)) {
+            return;
+        }
         if !self.outside() {
             return;
         }
@@ -445,49 +607,38 @@ impl Context {
             self.record_error(GlError::InvalidEnum);
             return;
         }
-        let mv = self.st.transform.modelview.top().as_dmat4();
+        let mv = self.st.matrices.modelview.top().as_dmat4();
         let inv = mv.inverse();
         // p_eye = p_obj * M^-1 (row vector times matrix) = (M^-T) p_obj.
         let p = inv.transpose() * glam::DVec4::from_array(*eq);
-        self.st.transform.clip_planes[i] = p.to_array();
-        self.dirty();
+        self.set(Dirty::TRANSFORM, |g| &mut g.transform.clip_planes[i], p.to_array());
     }
 
     // ----- enables ---------------------------------------------------------
 
     /// glEnable / glDisable.
     pub fn set_enabled(&mut self, cap: u32, on: bool) {
+        if self.save(|| Cmd::Enable(cap, on)) {
+            return;
+        }
         if !self.outside() {
             return;
         }
-        let st = &mut self.st;
-        match cap {
-            GL_DEPTH_TEST => st.depth.test = on,
-            GL_SCISSOR_TEST => st.scissor.enabled = on,
-            GL_CULL_FACE => st.raster.cull_enabled = on,
-            GL_DITHER => st.color.dither = on,
-            GL_NORMALIZE => st.transform.normalize = on,
-            GL_RESCALE_NORMAL => st.transform.rescale_normal = on,
-            GL_POINT_SMOOTH => st.raster.point_smooth = on,
-            GL_LINE_SMOOTH => st.raster.line_smooth = on,
-            GL_POLYGON_SMOOTH => st.raster.polygon_smooth = on,
-            c if (GL_CLIP_PLANE0..GL_CLIP_PLANE0 + MAX_CLIP_PLANES as u32).contains(&c) => {
-                let bit = 1 << (c - GL_CLIP_PLANE0);
-                if on {
-                    st.transform.clip_enabled |= bit;
-                } else {
-                    st.transform.clip_enabled &= !bit;
-                }
-            }
-            c => match st.pending_caps.get_mut(&c) {
-                Some(v) => *v = on,
-                None => {
-                    self.record_error(GlError::InvalidEnum);
-                    return;
-                }
-            },
+        let Some(c) = Cap::from_gl(cap) else {
+            self.record_error(GlError::InvalidEnum);
+            return;
+        };
+        if self.st.caps.has(c) == on {
+            return;
         }
-        self.dirty();
+        self.st.caps.set(c, on);
+        self.mark(match c.group() {
+            GL_TRANSFORM_BIT => Dirty::TRANSFORM,
+            GL_DEPTH_BUFFER_BIT | GL_COLOR_BUFFER_BIT | GL_SCISSOR_BIT | GL_STENCIL_BUFFER_BIT => Dirty::FRAGMENT,
+            GL_POLYGON_BIT | GL_POINT_BIT | GL_LINE_BIT => Dirty::RASTER,
+            // Capabilities whose features do not exist yet change nothing drawn.
+            _ => Dirty::default(),
+        });
     }
 
     /// glIsEnabled.
@@ -495,34 +646,23 @@ impl Context {
         if !self.outside() {
             return false;
         }
-        let st = &self.st;
-        match cap {
-            GL_DEPTH_TEST => st.depth.test,
-            GL_SCISSOR_TEST => st.scissor.enabled,
-            GL_CULL_FACE => st.raster.cull_enabled,
-            GL_DITHER => st.color.dither,
-            GL_NORMALIZE => st.transform.normalize,
-            GL_RESCALE_NORMAL => st.transform.rescale_normal,
-            GL_POINT_SMOOTH => st.raster.point_smooth,
-            GL_LINE_SMOOTH => st.raster.line_smooth,
-            GL_POLYGON_SMOOTH => st.raster.polygon_smooth,
-            c if (GL_CLIP_PLANE0..GL_CLIP_PLANE0 + MAX_CLIP_PLANES as u32).contains(&c) => {
-                st.transform.clip_enabled & (1 << (c - GL_CLIP_PLANE0)) != 0
-            }
-            c => match st.pending_caps.get(&c) {
-                Some(&v) => v,
-                None => {
-                    self.record_error(GlError::InvalidEnum);
-                    false
-                }
-            },
+        if let Some(c) = Cap::from_gl(cap) {
+            return self.st.caps.has(c);
         }
+        if let Some(k) = crate::vertex::arrays::ArrayKind::from_cap(cap) {
+            return self.arrays.get(k).enabled;
+        }
+        self.record_error(GlError::InvalidEnum);
+        false
     }
 
     // ----- rasterization state -------------------------------------------
 
     /// glPointSize; GL_INVALID_VALUE if size <= 0.
     pub fn point_size(&mut self, size: f32) {
+        if self.save(|| Cmd::PointSize(size)) {
+            return;
+        }
         if !self.outside() {
             return;
         }
@@ -530,11 +670,14 @@ impl Context {
             self.record_error(GlError::InvalidValue);
             return;
         }
-        self.st.raster.point_size = size;
+        self.set(Dirty::RASTER, |g| &mut g.point.size, size);
     }
 
     /// glLineWidth; GL_INVALID_VALUE if width <= 0.
     pub fn line_width(&mut self, width: f32) {
+        if self.save(|| Cmd::LineWidth(width)) {
+            return;
+        }
         if !self.outside() {
             return;
         }
@@ -542,48 +685,60 @@ impl Context {
             self.record_error(GlError::InvalidValue);
             return;
         }
-        self.st.raster.line_width = width;
+        self.set(Dirty::RASTER, |g| &mut g.line.width, width);
     }
 
     /// glPolygonMode.
     pub fn polygon_mode(&mut self, face: Face, mode: PolygonMode) {
+        if self.save(|| Cmd::PolygonMode(face, mode)) {
+            return;
+        }
         if !self.outside() {
             return;
         }
-        let r = &mut self.st.raster;
-        match face {
-            Face::Front => r.polygon_mode_front = mode,
-            Face::Back => r.polygon_mode_back = mode,
-            Face::FrontAndBack => {
-                r.polygon_mode_front = mode;
-                r.polygon_mode_back = mode;
-            }
+        if face != Face::Back {
+            self.set(Dirty::RASTER, |g| &mut g.polygon.mode_front, mode);
+        }
+        if face != Face::Front {
+            self.set(Dirty::RASTER, |g| &mut g.polygon.mode_back, mode);
         }
     }
 
     /// glCullFace.
     pub fn cull_face(&mut self, face: Face) {
+        if self.save(|| Cmd::CullFace(face)) {
+            return;
+        }
         if self.outside() {
-            self.st.raster.cull_face = face;
+            self.set(Dirty::RASTER, |g| &mut g.polygon.cull_face, face);
         }
     }
 
     /// glFrontFace.
     pub fn front_face(&mut self, dir: FrontFace) {
+        if self.save(|| Cmd::FrontFace(dir)) {
+            return;
+        }
         if self.outside() {
-            self.st.raster.front_face = dir;
+            self.set(Dirty::RASTER, |g| &mut g.polygon.front_face, dir);
         }
     }
 
     /// glShadeModel.
     pub fn shade_model(&mut self, model: ShadeModel) {
+        if self.save(|| Cmd::ShadeModel(model)) {
+            return;
+        }
         if self.outside() {
-            self.st.raster.shade_model = model;
+            self.set(Dirty::RASTER, |g| &mut g.lighting.shade_model, model);
         }
     }
 
     /// glHint.
     pub fn hint(&mut self, target: u32, mode: HintMode) {
+        if self.save(|| Cmd::Hint(target, mode)) {
+            return;
+        }
         if !self.outside() {
             return;
         }
@@ -594,6 +749,7 @@ impl Context {
             GL_LINE_SMOOTH_HINT => h.line_smooth = mode,
             GL_POLYGON_SMOOTH_HINT => h.polygon_smooth = mode,
             GL_FOG_HINT => h.fog = mode,
+            GL_GENERATE_MIPMAP_HINT => h.generate_mipmap = mode,
             _ => self.record_error(GlError::InvalidEnum),
         }
     }
@@ -602,52 +758,71 @@ impl Context {
 
     /// glDepthFunc.
     pub fn depth_func(&mut self, func: CompareFunc) {
+        if self.save(|| Cmd::DepthFunc(func)) {
+            return;
+        }
         if self.outside() {
-            self.st.depth.func = func;
-            self.dirty();
+            self.set(Dirty::FRAGMENT, |g| &mut g.depth.func, func);
         }
     }
 
     /// glDepthMask.
     pub fn depth_mask(&mut self, on: bool) {
+        if self.save(|| Cmd::DepthMask(on)) {
+            return;
+        }
         if self.outside() {
-            self.st.depth.mask = on;
-            self.dirty();
+            self.set(Dirty::FRAGMENT, |g| &mut g.depth.mask, on);
         }
     }
 
     /// glClearDepth (clamped to [0, 1]).
     pub fn clear_depth(&mut self, d: f64) {
+        if self.save(|| Cmd::ClearDepth(d)) {
+            return;
+        }
         if self.outside() {
-            self.st.depth.clear = if d.is_nan() { 0.0 } else { d.clamp(0.0, 1.0) };
+            let d = if d.is_nan() { 0.0 } else { d.clamp(0.0, 1.0) };
+            self.set(Dirty::default(), |g| &mut g.depth.clear, d);
         }
     }
 
     /// glClearColor (clamped to [0, 1]).
     pub fn clear_color(&mut self, r: f32, g: f32, b: f32, a: f32) {
+        if self.save(|| Cmd::ClearColor([r, g, b, a])) {
+            return;
+        }
         if self.outside() {
             let c = |v: f32| if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) };
-            self.st.color.clear = [c(r), c(g), c(b), c(a)];
+            self.set(Dirty::default(), |gr| &mut gr.color.clear, [c(r), c(g), c(b), c(a)]);
         }
     }
 
     /// glClearStencil.
     pub fn clear_stencil(&mut self, s: i32) {
+        if self.save(|| Cmd::ClearStencil(s)) {
+            return;
+        }
         if self.outside() {
-            self.st.stencil.clear = s;
+            self.set(Dirty::default(), |g| &mut g.stencil.clear, s);
         }
     }
 
     /// glColorMask.
     pub fn color_mask(&mut self, r: bool, g: bool, b: bool, a: bool) {
+        if self.save(|| Cmd::ColorMask([r, g, b, a])) {
+            return;
+        }
         if self.outside() {
-            self.st.color.mask = [r, g, b, a];
-            self.dirty();
+            self.set(Dirty::FRAGMENT, |gr| &mut gr.color.mask, [r, g, b, a]);
         }
     }
 
     /// glScissor; GL_INVALID_VALUE for a negative size.
     pub fn scissor(&mut self, x: i32, y: i32, w: i32, h: i32) {
+        if self.save(|| Cmd::Scissor([x, y, w, h])) {
+            return;
+        }
         if !self.outside() {
             return;
         }
@@ -655,15 +830,14 @@ impl Context {
             self.record_error(GlError::InvalidValue);
             return;
         }
-        self.st.scissor = Scissor { enabled: self.st.scissor.enabled, x, y, width: w, height: h };
-        self.dirty();
+        self.set(Dirty::FRAGMENT, |g| &mut g.scissor, Scissor { x, y, width: w, height: h });
     }
 
     /// The window rectangle fragments may touch: window ∩ scissor.
     pub(crate) fn draw_bounds(&self) -> [i32; 4] {
         let mut b = [0, 0, self.fb.width, self.fb.height];
         let s = &self.st.scissor;
-        if s.enabled {
+        if self.st.caps.has(Cap::ScissorTest) {
             b[0] = b[0].max(s.x);
             b[1] = b[1].max(s.y);
             b[2] = b[2].min(s.x.saturating_add(s.width));
@@ -675,6 +849,9 @@ impl Context {
     /// glClear with a mask of GL_COLOR_BUFFER_BIT, GL_DEPTH_BUFFER_BIT,
     /// GL_STENCIL_BUFFER_BIT, GL_ACCUM_BUFFER_BIT. Honours scissor and masks.
     pub fn clear(&mut self, mask: u32) {
+        if self.save(|| Cmd::Clear(mask)) {
+            return;
+        }
         if !self.outside() {
             return;
         }
@@ -697,40 +874,114 @@ impl Context {
         u32::from_le_bytes([m[0] as u8 * 0xff, m[1] as u8 * 0xff, m[2] as u8 * 0xff, m[3] as u8 * 0xff]) & self.fb.format_mask()
     }
 
+    // ----- attribute stacks (§6.1.14) ---------------------------------------
+
+    /// glPushAttrib; GL_STACK_OVERFLOW when GL_MAX_ATTRIB_STACK_DEPTH are pushed.
+    pub fn push_attrib(&mut self, mask: u32) {
+        if self.save(|| Cmd::PushAttrib(mask)) {
+            return;
+        }
+        if !self.outside() {
+            return;
+        }
+        if self.attrib_stack.len() >= crate::state::attrib::MAX_ATTRIB_STACK_DEPTH {
+            self.record_error(GlError::StackOverflow);
+            return;
+        }
+        self.attrib_stack.push(AttribFrame { mask, saved: Box::new(self.st.g.clone()) });
+    }
+
+    /// glPopAttrib; GL_STACK_UNDERFLOW when the stack is empty.
+    pub fn pop_attrib(&mut self) {
+        if self.save(|| Cmd::PopAttrib) {
+            return;
+        }
+        if !self.outside() {
+            return;
+        }
+        let Some(f) = self.attrib_stack.pop() else {
+            self.record_error(GlError::StackUnderflow);
+            return;
+        };
+        let d = crate::state::attrib::restore(&mut self.st.g, &f.saved, f.mask);
+        self.mark(d);
+    }
+
+    /// glPushClientAttrib (not compiled into display lists).
+    pub fn push_client_attrib(&mut self, mask: u32) {
+        if !self.outside() {
+            return;
+        }
+        if self.client_stack.len() >= crate::state::attrib::MAX_CLIENT_ATTRIB_STACK_DEPTH {
+            self.record_error(GlError::StackOverflow);
+            return;
+        }
+        self.client_stack.push(ClientFrame { mask, pixel_store: self.pixel_store, arrays: self.arrays });
+    }
+
+    /// glPopClientAttrib.
+    pub fn pop_client_attrib(&mut self) {
+        if !self.outside() {
+            return;
+        }
+        let Some(f) = self.client_stack.pop() else {
+            self.record_error(GlError::StackUnderflow);
+            return;
+        };
+        if f.mask & GL_CLIENT_PIXEL_STORE_BIT != 0 {
+            self.pixel_store = f.pixel_store;
+        }
+        if f.mask & GL_CLIENT_VERTEX_ARRAY_BIT != 0 {
+            self.arrays = f.arrays;
+        }
+    }
+
     // ----- derived state -------------------------------------------------
 
+    /// Brings derived state up to date with the groups marked dirty.
     pub(crate) fn derive(&mut self) -> &Derived {
-        if self.derived.is_none() {
-            let t = &self.st.transform;
-            let mv = *t.modelview.top();
-            let mvp = *t.projection.top() * mv;
-            let user: Vec<Vec4> = (0..MAX_CLIP_PLANES)
-                .filter(|i| t.clip_enabled & (1 << i) != 0)
-                .map(|i| glam::DVec4::from_array(t.clip_planes[i]).as_vec4())
-                .collect();
-            let need_eye = !user.is_empty();
+        let dirty = std::mem::take(&mut self.dirty);
+        if dirty.any(Dirty::MATRIX | Dirty::TRANSFORM) {
+            let m = &self.st.matrices;
+            let d = &mut self.derived;
+            d.modelview = *m.modelview.top();
+            d.projection = *m.projection.top();
+            d.mvp = d.projection * d.modelview;
+            let enabled = self.st.caps.clip_planes();
+            let mut user = [Vec4::ZERO; MAX_CLIP_PLANES];
+            let mut n = 0;
+            for (i, p) in self.st.transform.clip_planes.iter().enumerate() {
+                if enabled & (1 << i) != 0 {
+                    user[n] = glam::DVec4::from_array(*p).as_vec4();
+                    n += 1;
+                }
+            }
+            d.planes = Planes::with_user(&user[..n]);
+            d.need_eye = n > 0;
+        }
+        if dirty.any(Dirty::VIEWPORT) {
             let v = &self.st.viewport;
-            let depth_present = self.fb.has_depth();
-            let d = &self.st.depth;
-            let ops = FragmentOps {
-                depth_func: if d.test && depth_present { Some(d.func) } else { None },
-                depth_write: d.test && depth_present && d.mask,
-                color_mask: self.color_mask_bits(),
-                bounds: self.draw_bounds(),
-            };
             let half_w = v.width as f32 * 0.5;
             let half_h = v.height as f32 * 0.5;
             let (n, f) = (v.near as f32, v.far as f32);
-            self.derived = Some(Derived {
-                modelview: mv,
-                mvp,
-                planes: Planes { user },
-                need_eye,
-                ops,
-                vp_scale: [half_w, half_h, (f - n) * 0.5],
-                vp_offset: [v.x as f32 + half_w, v.y as f32 + half_h, (n + f) * 0.5],
-            });
+            self.derived.vp_scale = [half_w, half_h, (f - n) * 0.5];
+            self.derived.vp_offset = [v.x as f32 + half_w, v.y as f32 + half_h, (n + f) * 0.5];
         }
-        self.derived.as_ref().expect("derived state was just computed")
+        if dirty.any(Dirty::FRAGMENT | Dirty::FRAMEBUFFER) {
+            let depth_present = self.fb.has_depth();
+            let d = &self.st.depth;
+            let test = self.st.caps.has(Cap::DepthTest) && depth_present;
+            self.derived.ops = FragmentOps {
+                depth_func: if test { Some(d.func) } else { None },
+                depth_write: test && d.mask,
+                color_mask: self.color_mask_bits(),
+                bounds: self.draw_bounds(),
+            };
+        }
+        &self.derived
     }
 }
+
+/// Most vertices a clipped triangle can have (3 plus one per clip plane).
+#[allow(dead_code)]
+const _CLIP_VERTEX_IS_SMALL: () = assert!(std::mem::size_of::<ClipVertex>() <= 64);

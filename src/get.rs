@@ -96,8 +96,9 @@ impl Context {
 
     fn get_inner(&self, pname: u32) -> Option<Values> {
         let st = &self.st;
-        let t = &st.transform;
-        let r = &st.raster;
+        let t = &st.matrices;
+        let caps = &st.caps;
+        let arr = &self.arrays;
         let mat = |m: &glam::Mat4, transpose: bool| {
             let m = if transpose { m.transpose() } else { *m };
             Values::float(&m.to_cols_array())
@@ -107,7 +108,7 @@ impl Context {
             GL_CURRENT_COLOR => Values::norm(&st.current.color.map(|c| c as f64)),
             GL_CURRENT_NORMAL => Values::norm(&st.current.normal.map(|c| c as f64)),
             GL_CURRENT_TEXTURE_COORDS => Values::float(&st.current.tex_coord),
-            GL_MATRIX_MODE => e(t.matrix_mode.to_gl()),
+            GL_MATRIX_MODE => e(st.transform.matrix_mode.to_gl()),
             GL_MODELVIEW_MATRIX => mat(t.modelview.top(), false),
             GL_PROJECTION_MATRIX => mat(t.projection.top(), false),
             GL_TEXTURE_MATRIX => mat(t.texture.top(), false),
@@ -127,29 +128,20 @@ impl Context {
             GL_DEPTH_RANGE => Values::norm(&[st.viewport.near, st.viewport.far]),
             GL_MAX_VIEWPORT_DIMS => Values::int(&[MAX_VIEWPORT as i64, MAX_VIEWPORT as i64]),
             GL_MAX_CLIP_PLANES => Values::int(&[MAX_CLIP_PLANES as i64]),
-            GL_NORMALIZE => Values::bool(&[t.normalize]),
-            GL_RESCALE_NORMAL => Values::bool(&[t.rescale_normal]),
-            GL_POINT_SIZE => Values::float(&[r.point_size]),
+            GL_POINT_SIZE => Values::float(&[st.point.size]),
             GL_POINT_SIZE_RANGE | GL_ALIASED_POINT_SIZE_RANGE => Values::float(&[1.0, MAX_POINT_SIZE]),
             GL_POINT_SIZE_GRANULARITY | GL_LINE_WIDTH_GRANULARITY => Values::float(&[1.0]),
-            GL_LINE_WIDTH => Values::float(&[r.line_width]),
+            GL_LINE_WIDTH => Values::float(&[st.line.width]),
             GL_LINE_WIDTH_RANGE | GL_ALIASED_LINE_WIDTH_RANGE => Values::float(&[1.0, MAX_LINE_WIDTH]),
-            GL_POINT_SMOOTH => Values::bool(&[r.point_smooth]),
-            GL_LINE_SMOOTH => Values::bool(&[r.line_smooth]),
-            GL_POLYGON_SMOOTH => Values::bool(&[r.polygon_smooth]),
-            GL_POLYGON_MODE => Values::int(&[r.polygon_mode_front.to_gl() as i64, r.polygon_mode_back.to_gl() as i64]),
-            GL_CULL_FACE => Values::bool(&[r.cull_enabled]),
-            GL_CULL_FACE_MODE => e(r.cull_face.to_gl()),
-            GL_FRONT_FACE => e(r.front_face.to_gl()),
-            GL_SHADE_MODEL => e(r.shade_model.to_gl()),
-            GL_DEPTH_TEST => Values::bool(&[st.depth.test]),
+            GL_POLYGON_MODE => Values::int(&[st.polygon.mode_front.to_gl() as i64, st.polygon.mode_back.to_gl() as i64]),
+            GL_CULL_FACE_MODE => e(st.polygon.cull_face.to_gl()),
+            GL_FRONT_FACE => e(st.polygon.front_face.to_gl()),
+            GL_SHADE_MODEL => e(st.lighting.shade_model.to_gl()),
             GL_DEPTH_FUNC => e(st.depth.func.to_gl()),
             GL_DEPTH_WRITEMASK => Values::bool(&[st.depth.mask]),
             GL_DEPTH_CLEAR_VALUE => Values::norm(&[st.depth.clear]),
             GL_COLOR_CLEAR_VALUE => Values::norm(&st.color.clear.map(|c| c as f64)),
             GL_COLOR_WRITEMASK => Values::bool(&st.color.mask),
-            GL_DITHER => Values::bool(&[st.color.dither]),
-            GL_SCISSOR_TEST => Values::bool(&[st.scissor.enabled]),
             GL_SCISSOR_BOX => {
                 let s = &st.scissor;
                 Values::int(&[s.x as i64, s.y as i64, s.width as i64, s.height as i64])
@@ -160,6 +152,7 @@ impl Context {
             GL_LINE_SMOOTH_HINT => e(st.hints.line_smooth.to_gl()),
             GL_POLYGON_SMOOTH_HINT => e(st.hints.polygon_smooth.to_gl()),
             GL_FOG_HINT => e(st.hints.fog.to_gl()),
+            GL_GENERATE_MIPMAP_HINT => e(st.hints.generate_mipmap.to_gl()),
             GL_RED_BITS => Values::int(&[self.fb.color_bits[0] as i64]),
             GL_GREEN_BITS => Values::int(&[self.fb.color_bits[1] as i64]),
             GL_BLUE_BITS => Values::int(&[self.fb.color_bits[2] as i64]),
@@ -173,8 +166,38 @@ impl Context {
             // Selection and feedback come later; rendering is the only mode so far.
             GL_RENDER_MODE => e(GL_RENDER),
             // Limits of stacks and tables that later features fill; programs size their data by them.
-            GL_MAX_ATTRIB_STACK_DEPTH | GL_MAX_CLIENT_ATTRIB_STACK_DEPTH => Values::int(&[16]),
-            GL_MAX_NAME_STACK_DEPTH | GL_MAX_LIST_NESTING => Values::int(&[64]),
+            GL_MAX_ATTRIB_STACK_DEPTH => Values::int(&[attrib::MAX_ATTRIB_STACK_DEPTH as i64]),
+            GL_MAX_CLIENT_ATTRIB_STACK_DEPTH => Values::int(&[attrib::MAX_CLIENT_ATTRIB_STACK_DEPTH as i64]),
+            GL_ATTRIB_STACK_DEPTH => Values::int(&[self.attrib_stack.len() as i64]),
+            GL_CLIENT_ATTRIB_STACK_DEPTH => Values::int(&[self.client_stack.len() as i64]),
+            GL_MAX_LIST_NESTING => Values::int(&[crate::dlist::MAX_LIST_NESTING as i64]),
+            GL_LIST_BASE => Values::int(&[st.list.base as i64]),
+            GL_LIST_INDEX => Values::int(&[self.list_compiling().0 as i64]),
+            GL_LIST_MODE => e(self.list_compiling().1),
+            GL_MAX_ELEMENTS_VERTICES | GL_MAX_ELEMENTS_INDICES => Values::int(&[crate::vertex::BATCH_VERTICES as i64]),
+            GL_VERTEX_ARRAY_SIZE => Values::int(&[arr.vertex.size as i64]),
+            GL_VERTEX_ARRAY_TYPE => e(arr.vertex.ty),
+            GL_VERTEX_ARRAY_STRIDE => Values::int(&[arr.vertex.stride as i64]),
+            GL_NORMAL_ARRAY_TYPE => e(arr.normal.ty),
+            GL_NORMAL_ARRAY_STRIDE => Values::int(&[arr.normal.stride as i64]),
+            GL_COLOR_ARRAY_SIZE => Values::int(&[arr.color.size as i64]),
+            GL_COLOR_ARRAY_TYPE => e(arr.color.ty),
+            GL_COLOR_ARRAY_STRIDE => Values::int(&[arr.color.stride as i64]),
+            GL_SECONDARY_COLOR_ARRAY_SIZE => Values::int(&[arr.secondary_color.size as i64]),
+            GL_SECONDARY_COLOR_ARRAY_TYPE => e(arr.secondary_color.ty),
+            GL_SECONDARY_COLOR_ARRAY_STRIDE => Values::int(&[arr.secondary_color.stride as i64]),
+            GL_FOG_COORD_ARRAY_TYPE => e(arr.fog_coord.ty),
+            GL_FOG_COORD_ARRAY_STRIDE => Values::int(&[arr.fog_coord.stride as i64]),
+            GL_INDEX_ARRAY_TYPE => e(arr.index.ty),
+            GL_INDEX_ARRAY_STRIDE => Values::int(&[arr.index.stride as i64]),
+            GL_TEXTURE_COORD_ARRAY_SIZE => Values::int(&[arr.tex_coord.size as i64]),
+            GL_TEXTURE_COORD_ARRAY_TYPE => e(arr.tex_coord.ty),
+            GL_TEXTURE_COORD_ARRAY_STRIDE => Values::int(&[arr.tex_coord.stride as i64]),
+            GL_EDGE_FLAG_ARRAY_STRIDE => Values::int(&[arr.edge_flag.stride as i64]),
+            c if crate::vertex::arrays::ArrayKind::from_cap(c).is_some() => {
+                Values::bool(&[arr.get(crate::vertex::arrays::ArrayKind::from_cap(c).unwrap_or(crate::vertex::arrays::ArrayKind::Vertex)).enabled])
+            }
+            GL_MAX_NAME_STACK_DEPTH => Values::int(&[64]),
             GL_MAX_LIGHTS => Values::int(&[8]),
             GL_MAX_TEXTURE_SIZE => Values::int(&[2048]),
             GL_MAX_EVAL_ORDER => Values::int(&[30]),
@@ -183,11 +206,11 @@ impl Context {
             GL_INDEX_MODE | GL_DOUBLEBUFFER | GL_STEREO => Values::bool(&[false]),
             GL_AUX_BUFFERS => Values::int(&[0]),
             GL_SUBPIXEL_BITS => Values::int(&[crate::raster::triangle::SUBPIXEL_BITS as i64]),
-            c if (GL_CLIP_PLANE0..GL_CLIP_PLANE0 + MAX_CLIP_PLANES as u32).contains(&c) => {
-                Values::bool(&[t.clip_enabled & (1 << (c - GL_CLIP_PLANE0)) != 0])
-            }
             GL_EDGE_FLAG => Values::bool(&[st.current.edge_flag]),
-            c if st.pending_caps.contains_key(&c) => Values::bool(&[st.pending_caps[&c]]),
+            GL_CURRENT_SECONDARY_COLOR => Values::norm(&st.current.secondary_color.map(|c| c as f64)),
+            GL_CURRENT_FOG_COORD => Values::float(&[st.current.fog_coord]),
+            GL_CURRENT_INDEX => Values::float(&[st.current.index]),
+            c if Cap::from_gl(c).is_some() => Values::bool(&[Cap::from_gl(c).is_some_and(|c| caps.has(c))]),
             p => return self.pixel_store_value(p).map(|v| Values::int(&[v as i64])),
         })
     }

@@ -10,6 +10,7 @@
 pub mod capi;
 pub mod clip;
 pub mod context;
+mod dlist;
 #[allow(missing_docs)]
 pub mod enums;
 pub mod error;
@@ -22,7 +23,7 @@ pub mod raster;
 #[allow(missing_docs)]
 pub mod state;
 pub mod types;
-mod vertex;
+pub mod vertex;
 
 pub use context::Context;
 pub use error::GlError;

@@ -183,7 +183,11 @@ pub unsafe extern "C" fn glEdgeFlagv(flag: *const GLboolean) {
 pub extern "C" fn glBegin(mode: GLenum) {
     gl(|c| match PrimitiveMode::try_from(mode) {
         Ok(m) => c.begin(m),
-        Err(e) => c.record_error(if c.in_begin_end() { GlError::InvalidOperation } else { e }),
+        Err(e) => {
+            if !c.deferred_error(e) {
+                c.record_error(if c.in_begin_end() { GlError::InvalidOperation } else { e });
+            }
+        }
     });
 }
 
@@ -519,3 +523,31 @@ pub unsafe extern "C" fn glReadPixels(x: GLint, y: GLint, w: GLsizei, h: GLsizei
     let out = unsafe { std::slice::from_raw_parts_mut(data as *mut u8, len) };
     gl(|c| c.read_pixels(x, y, w, h, format, ty, out));
 }
+
+// ----- secondary colour, fog coordinate, colour index (stored attributes) --
+
+macro_rules! secondary_family {
+    ($t:ty, $n:ident, $nv:ident, $ne:ident, $nev:ident) => {
+        attr!($n, $nv, $t, [r, g, b], norm, |c, v| c.secondary_color3f(v[0], v[1], v[2]));
+        attr!($ne, $nev, $t, [r, g, b], norm, |c, v| c.secondary_color3f(v[0], v[1], v[2]));
+    };
+}
+secondary_family!(i8, glSecondaryColor3b, glSecondaryColor3bv, glSecondaryColor3bEXT, glSecondaryColor3bvEXT);
+secondary_family!(i16, glSecondaryColor3s, glSecondaryColor3sv, glSecondaryColor3sEXT, glSecondaryColor3svEXT);
+secondary_family!(i32, glSecondaryColor3i, glSecondaryColor3iv, glSecondaryColor3iEXT, glSecondaryColor3ivEXT);
+secondary_family!(f32, glSecondaryColor3f, glSecondaryColor3fv, glSecondaryColor3fEXT, glSecondaryColor3fvEXT);
+secondary_family!(f64, glSecondaryColor3d, glSecondaryColor3dv, glSecondaryColor3dEXT, glSecondaryColor3dvEXT);
+secondary_family!(u8, glSecondaryColor3ub, glSecondaryColor3ubv, glSecondaryColor3ubEXT, glSecondaryColor3ubvEXT);
+secondary_family!(u16, glSecondaryColor3us, glSecondaryColor3usv, glSecondaryColor3usEXT, glSecondaryColor3usvEXT);
+secondary_family!(u32, glSecondaryColor3ui, glSecondaryColor3uiv, glSecondaryColor3uiEXT, glSecondaryColor3uivEXT);
+
+attr!(glFogCoordf, glFogCoordfv, f32, [f], plain, |c, v| c.fog_coord(v[0]));
+attr!(glFogCoordd, glFogCoorddv, f64, [f], plain, |c, v| c.fog_coord(v[0]));
+attr!(glFogCoordfEXT, glFogCoordfvEXT, f32, [f], plain, |c, v| c.fog_coord(v[0]));
+attr!(glFogCoorddEXT, glFogCoorddvEXT, f64, [f], plain, |c, v| c.fog_coord(v[0]));
+
+attr!(glIndexs, glIndexsv, i16, [i], plain, |c, v| c.index(v[0]));
+attr!(glIndexi, glIndexiv, i32, [i], plain, |c, v| c.index(v[0]));
+attr!(glIndexf, glIndexfv, f32, [i], plain, |c, v| c.index(v[0]));
+attr!(glIndexd, glIndexdv, f64, [i], plain, |c, v| c.index(v[0]));
+attr!(glIndexub, glIndexubv, u8, [i], plain, |c, v| c.index(v[0]));

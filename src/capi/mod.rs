@@ -6,6 +6,7 @@
 #![allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
 
 pub mod gl;
+pub mod gl_arrays;
 pub mod glu;
 pub mod osmesa;
 pub mod pending;

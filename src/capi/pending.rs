@@ -17,12 +17,6 @@ pub extern "C" fn glBitmap(_a0: i32, _a1: i32, _a2: f32, _a3: f32, _a4: f32, _a5
 /// `glBlendFunc`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glBlendFunc(_a0: u32, _a1: u32) {}
-/// `glCallList`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glCallList(_a0: u32) {}
-/// `glCallLists`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glCallLists(_a0: i32, _a1: u32, _a2: *const c_void) {}
 /// `glClearAccum`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glClearAccum(_a0: f32, _a1: f32, _a2: f32, _a3: f32) {}
@@ -35,18 +29,12 @@ pub extern "C" fn glColorMaterial(_a0: u32, _a1: u32) {}
 /// `glCopyPixels`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glCopyPixels(_a0: i32, _a1: i32, _a2: i32, _a3: i32, _a4: u32) {}
-/// `glDeleteLists`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glDeleteLists(_a0: u32, _a1: i32) {}
 /// `glDrawBuffer`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glDrawBuffer(_a0: u32) {}
 /// `glDrawPixels`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glDrawPixels(_a0: i32, _a1: i32, _a2: u32, _a3: u32, _a4: *const c_void) {}
-/// `glEndList`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glEndList() {}
 /// `glEvalCoord1d`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glEvalCoord1d(_a0: f64) {}
@@ -98,11 +86,6 @@ pub extern "C" fn glFogi(_a0: u32, _a1: i32) {}
 /// `glFogiv`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glFogiv(_a0: u32, _a1: *const c_void) {}
-/// `glGenLists`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glGenLists(_a0: i32) -> u32 {
-    0
-}
 /// `glGetLightfv`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glGetLightfv(_a0: u32, _a1: u32, _a2: *const c_void) {}
@@ -169,38 +152,9 @@ pub extern "C" fn glGetTexParameteriv(_a0: u32, _a1: u32, _a2: *const c_void) {}
 /// `glIndexMask`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glIndexMask(_a0: u32) {}
-/// `glIndexd`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glIndexd(_a0: f64) {}
-/// `glIndexdv`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glIndexdv(_a0: *const c_void) {}
-/// `glIndexf`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glIndexf(_a0: f32) {}
-/// `glIndexfv`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glIndexfv(_a0: *const c_void) {}
-/// `glIndexi`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glIndexi(_a0: i32) {}
-/// `glIndexiv`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glIndexiv(_a0: *const c_void) {}
-/// `glIndexs`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glIndexs(_a0: i16) {}
-/// `glIndexsv`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glIndexsv(_a0: *const c_void) {}
 /// `glInitNames`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glInitNames() {}
-/// `glIsList`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glIsList(_a0: u32) -> u8 {
-    0
-}
 /// `glLightModelf`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glLightModelf(_a0: u32, _a1: f32) {}
@@ -228,9 +182,6 @@ pub extern "C" fn glLightiv(_a0: u32, _a1: u32, _a2: *const c_void) {}
 /// `glLineStipple`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glLineStipple(_a0: i32, _a1: u16) {}
-/// `glListBase`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glListBase(_a0: u32) {}
 /// `glLoadName`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glLoadName(_a0: u32) {}
@@ -273,9 +224,6 @@ pub extern "C" fn glMateriali(_a0: u32, _a1: u32, _a2: i32) {}
 /// `glMaterialiv`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glMaterialiv(_a0: u32, _a1: u32, _a2: *const c_void) {}
-/// `glNewList`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glNewList(_a0: u32, _a1: u32) {}
 /// `glPassThrough`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glPassThrough(_a0: f32) {}
@@ -300,15 +248,9 @@ pub extern "C" fn glPixelZoom(_a0: f32, _a1: f32) {}
 /// `glPolygonStipple`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glPolygonStipple(_a0: *const c_void) {}
-/// `glPopAttrib`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glPopAttrib() {}
 /// `glPopName`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glPopName() {}
-/// `glPushAttrib`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glPushAttrib(_a0: u32) {}
 /// `glPushName`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glPushName(_a0: u32) {}
@@ -457,15 +399,9 @@ pub extern "C" fn glTexParameteriv(_a0: u32, _a1: u32, _a2: *const c_void) {}
 pub extern "C" fn glAreTexturesResident(_a0: i32, _a1: *const c_void, _a2: *const c_void) -> u8 {
     0
 }
-/// `glArrayElement`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glArrayElement(_a0: i32) {}
 /// `glBindTexture`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glBindTexture(_a0: u32, _a1: u32) {}
-/// `glColorPointer`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glColorPointer(_a0: i32, _a1: u32, _a2: i32, _a3: *const c_void) {}
 /// `glCopyTexImage1D`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glCopyTexImage1D(_a0: u32, _a1: i32, _a2: u32, _a3: i32, _a4: i32, _a5: i32, _a6: i32) {}
@@ -481,77 +417,29 @@ pub extern "C" fn glCopyTexSubImage2D(_a0: u32, _a1: i32, _a2: i32, _a3: i32, _a
 /// `glDeleteTextures`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glDeleteTextures(_a0: i32, _a1: *const c_void) {}
-/// `glDisableClientState`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glDisableClientState(_a0: u32) {}
-/// `glDrawArrays`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glDrawArrays(_a0: u32, _a1: i32, _a2: i32) {}
-/// `glDrawElements`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glDrawElements(_a0: u32, _a1: i32, _a2: u32, _a3: *const c_void) {}
-/// `glEdgeFlagPointer`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glEdgeFlagPointer(_a0: i32, _a1: *const c_void) {}
-/// `glEnableClientState`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glEnableClientState(_a0: u32) {}
 /// `glGenTextures`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glGenTextures(_a0: i32, _a1: *const c_void) {}
-/// `glGetPointerv`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glGetPointerv(_a0: u32, _a1: *const c_void) {}
-/// `glIndexPointer`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glIndexPointer(_a0: u32, _a1: i32, _a2: *const c_void) {}
-/// `glIndexub`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glIndexub(_a0: u8) {}
-/// `glIndexubv`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glIndexubv(_a0: *const c_void) {}
-/// `glInterleavedArrays`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glInterleavedArrays(_a0: u32, _a1: i32, _a2: *const c_void) {}
 /// `glIsTexture`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glIsTexture(_a0: u32) -> u8 {
     0
 }
-/// `glNormalPointer`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glNormalPointer(_a0: u32, _a1: i32, _a2: *const c_void) {}
 /// `glPolygonOffset`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glPolygonOffset(_a0: f32, _a1: f32) {}
-/// `glPopClientAttrib`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glPopClientAttrib() {}
 /// `glPrioritizeTextures`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glPrioritizeTextures(_a0: i32, _a1: *const c_void, _a2: *const c_void) {}
-/// `glPushClientAttrib`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glPushClientAttrib(_a0: u32) {}
-/// `glTexCoordPointer`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glTexCoordPointer(_a0: i32, _a1: u32, _a2: i32, _a3: *const c_void) {}
 /// `glTexSubImage1D`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glTexSubImage1D(_a0: u32, _a1: i32, _a2: i32, _a3: i32, _a4: u32, _a5: u32, _a6: *const c_void) {}
 /// `glTexSubImage2D`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glTexSubImage2D(_a0: u32, _a1: i32, _a2: i32, _a3: i32, _a4: i32, _a5: i32, _a6: u32, _a7: u32, _a8: *const c_void) {}
-/// `glVertexPointer`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glVertexPointer(_a0: i32, _a1: u32, _a2: i32, _a3: *const c_void) {}
 /// `glCopyTexSubImage3D`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glCopyTexSubImage3D(_a0: u32, _a1: i32, _a2: i32, _a3: i32, _a4: i32, _a5: i32, _a6: i32, _a7: i32, _a8: i32) {}
-/// `glDrawRangeElements`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glDrawRangeElements(_a0: u32, _a1: u32, _a2: u32, _a3: i32, _a4: u32, _a5: *const c_void) {}
 /// `glTexImage3D`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glTexImage3D(_a0: u32, _a1: i32, _a2: i32, _a3: i32, _a4: i32, _a5: i32, _a6: i32, _a7: u32, _a8: u32, _a9: *const c_void) {}
@@ -789,27 +677,6 @@ pub extern "C" fn glSampleCoverage(_a0: f32, _a1: u8) {}
 /// `glBlendFuncSeparate`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glBlendFuncSeparate(_a0: u32, _a1: u32, _a2: u32, _a3: u32) {}
-/// `glFogCoordPointer`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glFogCoordPointer(_a0: u32, _a1: i32, _a2: *const c_void) {}
-/// `glFogCoordd`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glFogCoordd(_a0: f64) {}
-/// `glFogCoorddv`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glFogCoorddv(_a0: *const c_void) {}
-/// `glFogCoordf`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glFogCoordf(_a0: f32) {}
-/// `glFogCoordfv`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glFogCoordfv(_a0: *const c_void) {}
-/// `glMultiDrawArrays`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glMultiDrawArrays(_a0: u32, _a1: *const c_void, _a2: *const c_void, _a3: i32) {}
-/// `glMultiDrawElements`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glMultiDrawElements(_a0: u32, _a1: *const c_void, _a2: u32, _a3: *const c_void, _a4: i32) {}
 /// `glPointParameterf`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glPointParameterf(_a0: u32, _a1: f32) {}
@@ -822,57 +689,6 @@ pub extern "C" fn glPointParameteri(_a0: u32, _a1: i32) {}
 /// `glPointParameteriv`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glPointParameteriv(_a0: u32, _a1: *const c_void) {}
-/// `glSecondaryColor3b`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glSecondaryColor3b(_a0: i8, _a1: i8, _a2: i8) {}
-/// `glSecondaryColor3bv`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glSecondaryColor3bv(_a0: *const c_void) {}
-/// `glSecondaryColor3d`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glSecondaryColor3d(_a0: f64, _a1: f64, _a2: f64) {}
-/// `glSecondaryColor3dv`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glSecondaryColor3dv(_a0: *const c_void) {}
-/// `glSecondaryColor3f`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glSecondaryColor3f(_a0: f32, _a1: f32, _a2: f32) {}
-/// `glSecondaryColor3fv`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glSecondaryColor3fv(_a0: *const c_void) {}
-/// `glSecondaryColor3i`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glSecondaryColor3i(_a0: i32, _a1: i32, _a2: i32) {}
-/// `glSecondaryColor3iv`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glSecondaryColor3iv(_a0: *const c_void) {}
-/// `glSecondaryColor3s`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glSecondaryColor3s(_a0: i16, _a1: i16, _a2: i16) {}
-/// `glSecondaryColor3sv`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glSecondaryColor3sv(_a0: *const c_void) {}
-/// `glSecondaryColor3ub`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glSecondaryColor3ub(_a0: u8, _a1: u8, _a2: u8) {}
-/// `glSecondaryColor3ubv`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glSecondaryColor3ubv(_a0: *const c_void) {}
-/// `glSecondaryColor3ui`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glSecondaryColor3ui(_a0: u32, _a1: u32, _a2: u32) {}
-/// `glSecondaryColor3uiv`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glSecondaryColor3uiv(_a0: *const c_void) {}
-/// `glSecondaryColor3us`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glSecondaryColor3us(_a0: u16, _a1: u16, _a2: u16) {}
-/// `glSecondaryColor3usv`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glSecondaryColor3usv(_a0: *const c_void) {}
-/// `glSecondaryColorPointer`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glSecondaryColorPointer(_a0: i32, _a1: u32, _a2: i32, _a3: *const c_void) {}
 /// `glWindowPos2d`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glWindowPos2d(_a0: f64, _a1: f64) {}

@@ -1,0 +1,401 @@
+//! GL entry points of client vertex arrays (§2.8), glPushClientAttrib and
+//! the attribute stacks. Client pointers are turned into bounded slices here,
+//! once the count or the largest index of a draw is known; the core never
+//! sees a raw pointer.
+
+use super::{gl, with_current};
+use crate::enums::*;
+use crate::error::GlError;
+use crate::types::PrimitiveMode;
+use crate::vertex::arrays::{ArrayKind, ArrayPointer, ArrayView, ClientArrays};
+use crate::Context;
+use libc::c_void;
+
+type GLenum = u32;
+type GLint = i32;
+type GLsizei = i32;
+type GLuint = u32;
+type GLbitfield = u32;
+
+macro_rules! pointer_fn {
+    ($name:ident, $kind:expr, |$size:ident, $ty:ident| ($($arg:ident: $t:ty),*)) => {
+        #[doc = concat!("`", stringify!($name), "`.")]
+        #[no_mangle]
+        pub extern "C" fn $name($($arg: $t,)* stride: GLsizei, ptr: *const c_void) {
+            gl(|c| c.array_pointer($kind, $size, $ty, stride, ptr as usize));
+        }
+    };
+}
+pointer_fn!(glVertexPointer, ArrayKind::Vertex, |size, ty| (size: GLint, ty: GLenum));
+pointer_fn!(glColorPointer, ArrayKind::Color, |size, ty| (size: GLint, ty: GLenum));
+pointer_fn!(glTexCoordPointer, ArrayKind::TexCoord, |size, ty| (size: GLint, ty: GLenum));
+pointer_fn!(glSecondaryColorPointer, ArrayKind::SecondaryColor, |size, ty| (size: GLint, ty: GLenum));
+pointer_fn!(glSecondaryColorPointerEXT, ArrayKind::SecondaryColor, |size, ty| (size: GLint, ty: GLenum));
+
+macro_rules! typed_pointer_fn {
+    ($name:ident, $kind:expr, $size:expr) => {
+        #[doc = concat!("`", stringify!($name), "`.")]
+        #[no_mangle]
+        pub extern "C" fn $name(ty: GLenum, stride: GLsizei, ptr: *const c_void) {
+            gl(|c| c.array_pointer($kind, $size, ty, stride, ptr as usize));
+        }
+    };
+}
+typed_pointer_fn!(glNormalPointer, ArrayKind::Normal, 3);
+typed_pointer_fn!(glIndexPointer, ArrayKind::Index, 1);
+typed_pointer_fn!(glFogCoordPointer, ArrayKind::FogCoord, 1);
+typed_pointer_fn!(glFogCoordPointerEXT, ArrayKind::FogCoord, 1);
+
+/// `glEdgeFlagPointer`.
+#[no_mangle]
+pub extern "C" fn glEdgeFlagPointer(stride: GLsizei, ptr: *const c_void) {
+    gl(|c| c.array_pointer(ArrayKind::EdgeFlag, 1, GL_UNSIGNED_BYTE, stride, ptr as usize));
+}
+
+/// `glEnableClientState`.
+#[no_mangle]
+pub extern "C" fn glEnableClientState(cap: GLenum) {
+    gl(|c| c.client_state(cap, true));
+}
+
+/// `glDisableClientState`.
+#[no_mangle]
+pub extern "C" fn glDisableClientState(cap: GLenum) {
+    gl(|c| c.client_state(cap, false));
+}
+
+/// `glInterleavedArrays`.
+#[no_mangle]
+pub extern "C" fn glInterleavedArrays(format: GLenum, stride: GLsizei, ptr: *const c_void) {
+    gl(|c| c.interleaved_arrays(format, stride, ptr as usize));
+}
+
+/// `glGetPointerv`: NULL is written for a bad name.
+#[no_mangle]
+pub unsafe extern "C" fn glGetPointerv(pname: GLenum, params: *mut *mut c_void) {
+    let p = with_current(|c| c.get_pointer(pname)).unwrap_or(0);
+    if !params.is_null() {
+        // SAFETY: a non-null pointer to room for one pointer, by contract.
+        unsafe { params.write_unaligned(p as *mut c_void) };
+    }
+}
+
+/// One enabled array bounded to `n` elements; `Err` for a NULL pointer or a
+/// span beyond the address space.
+///
+/// # Safety
+/// The caller of the GL draw guarantees that the enabled arrays hold the
+/// elements the draw reads.
+unsafe fn view<'a>(p: &ArrayPointer, n: usize) -> Result<Option<ArrayView<'a>>, GlError> {
+    if !p.enabled {
+        return Ok(None);
+    }
+    if p.ptr == 0 {
+        return Err(GlError::InvalidOperation);
+    }
+    let len = p.span(n).ok_or(GlError::InvalidValue)?;
+    if p.ptr.checked_add(len).is_none() || len > isize::MAX as usize {
+        return Err(GlError::InvalidValue);
+    }
+    // SAFETY: a non-null client address holding `len` bytes for the `n`
+    // elements the draw reads, by the GL contract; `len` fits the address space.
+    Ok(Some(ArrayView::new(unsafe { std::slice::from_raw_parts(p.ptr as *const u8, len) }, p)))
+}
+
+/// The enabled arrays of the current context bounded to `n` elements.
+///
+/// # Safety
+/// As [`view`].
+unsafe fn bounded<'a>(c: &Context, n: usize) -> Result<ClientArrays<'a>, GlError> {
+    let s = c.array_state();
+    // SAFETY: as this function's contract.
+    unsafe {
+        Ok(ClientArrays {
+            vertex: view(&s.vertex, n)?,
+            normal: view(&s.normal, n)?,
+            color: view(&s.color, n)?,
+            secondary_color: view(&s.secondary_color, n)?,
+            fog_coord: view(&s.fog_coord, n)?,
+            tex_coord: view(&s.tex_coord, n)?,
+            edge_flag: view(&s.edge_flag, n)?,
+        })
+    }
+}
+
+/// Decodes a draw's mode, or records the error (GL_INVALID_OPERATION inside
+/// Begin/End comes first).
+fn draw_mode(c: &mut Context, mode: GLenum) -> Option<PrimitiveMode> {
+    c.enum_arg::<PrimitiveMode>(mode)
+}
+
+/// `glDrawArrays`.
+#[no_mangle]
+pub extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
+    gl(|c| {
+        if count < 0 {
+            c.gl_error(GlError::InvalidValue, "glDrawArrays: negative count");
+            return;
+        }
+        let Some(m) = draw_mode(c, mode) else { return };
+        if first < 0 {
+            c.gl_error(GlError::InvalidValue, "glDrawArrays: negative first");
+            return;
+        }
+        let n = first as usize + count as usize;
+        // SAFETY: the arrays hold `first + count` elements, by the GL contract.
+        match unsafe { bounded(c, n) } {
+            Ok(a) => c.draw_arrays(m, first, count, &a),
+            Err(e) => c.gl_error(e, "glDrawArrays: an enabled array has a NULL pointer or an impossible size"),
+        }
+    });
+}
+
+/// `glMultiDrawArrays`: glDrawArrays for each of `drawcount` ranges.
+#[no_mangle]
+pub unsafe extern "C" fn glMultiDrawArrays(mode: GLenum, first: *const GLint, count: *const GLsizei, drawcount: GLsizei) {
+    if drawcount < 0 {
+        gl(|c| c.gl_error(GlError::InvalidValue, "glMultiDrawArrays: negative drawcount"));
+        return;
+    }
+    if first.is_null() || count.is_null() {
+        return;
+    }
+    for i in 0..drawcount as usize {
+        // SAFETY: `first` and `count` hold `drawcount` values, by contract.
+        let (f, n) = unsafe { (first.add(i).read_unaligned(), count.add(i).read_unaligned()) };
+        glDrawArrays(mode, f, n);
+    }
+}
+
+/// Reads `count` indices of `ty`; `None` for a bad type.
+///
+/// # Safety
+/// Non-null `p` holds `count` indices of `ty`.
+unsafe fn read_indices(ty: GLenum, count: usize, p: *const c_void) -> Option<Vec<u32>> {
+    // SAFETY: as this function's contract, for each width.
+    unsafe {
+        Some(match ty {
+            GL_UNSIGNED_BYTE => std::slice::from_raw_parts(p as *const u8, count).iter().map(|&i| i as u32).collect(),
+            GL_UNSIGNED_SHORT => (0..count).map(|i| (p as *const u16).add(i).read_unaligned() as u32).collect(),
+            GL_UNSIGNED_INT => (0..count).map(|i| (p as *const u32).add(i).read_unaligned()).collect(),
+            _ => return None,
+        })
+    }
+}
+
+/// Checks and runs one glDrawElements-style draw.
+///
+/// # Safety
+/// `indices` holds `count` indices of `ty`, and the arrays every element they name.
+unsafe fn draw_elements(c: &mut Context, name: &str, mode: GLenum, count: GLsizei, ty: GLenum, indices: *const c_void, range: Option<(u32, u32)>) {
+    if count < 0 {
+        c.gl_error(GlError::InvalidValue, &format!("{name}: negative count"));
+        return;
+    }
+    let Some(m) = draw_mode(c, mode) else { return };
+    if !matches!(ty, GL_UNSIGNED_BYTE | GL_UNSIGNED_SHORT | GL_UNSIGNED_INT) {
+        if !c.deferred_error(GlError::InvalidEnum) {
+            c.gl_error(GlError::InvalidEnum, &format!("{name}: bad index type {ty:#x}"));
+        }
+        return;
+    }
+    if let Some((start, end)) = range {
+        if end < start {
+            c.gl_error(GlError::InvalidValue, &format!("{name}: end < start"));
+            return;
+        }
+    }
+    if count == 0 || indices.is_null() {
+        return;
+    }
+    // SAFETY: `indices` holds `count` indices of `ty`, by this function's contract.
+    let Some(idx) = (unsafe { read_indices(ty, count as usize, indices) }) else { return };
+    let n = idx.iter().copied().max().map_or(0, |m| m as usize + 1);
+    // SAFETY: the arrays hold every element the indices name, by contract.
+    match unsafe { bounded(c, n) } {
+        Ok(a) => c.draw_elements(m, &idx, &a),
+        Err(e) => c.gl_error(e, &format!("{name}: an enabled array has a NULL pointer or an impossible size")),
+    }
+}
+
+/// `glDrawElements`.
+#[no_mangle]
+pub unsafe extern "C" fn glDrawElements(mode: GLenum, count: GLsizei, ty: GLenum, indices: *const c_void) {
+    // SAFETY: the caller's indices and arrays, by the GL contract.
+    gl(|c| unsafe { draw_elements(c, "glDrawElements", mode, count, ty, indices, None) });
+}
+
+/// `glDrawRangeElements`: `start` and `end` are only checked (every index is read anyway).
+#[no_mangle]
+pub unsafe extern "C" fn glDrawRangeElements(mode: GLenum, start: GLuint, end: GLuint, count: GLsizei, ty: GLenum, indices: *const c_void) {
+    // SAFETY: the caller's indices and arrays, by the GL contract.
+    gl(|c| unsafe { draw_elements(c, "glDrawRangeElements", mode, count, ty, indices, Some((start, end))) });
+}
+
+/// `glDrawRangeElementsEXT`.
+#[no_mangle]
+pub unsafe extern "C" fn glDrawRangeElementsEXT(mode: GLenum, start: GLuint, end: GLuint, count: GLsizei, ty: GLenum, indices: *const c_void) {
+    // SAFETY: forwarded with the caller's contract.
+    unsafe { glDrawRangeElements(mode, start, end, count, ty, indices) }
+}
+
+/// `glMultiDrawElements`.
+#[no_mangle]
+pub unsafe extern "C" fn glMultiDrawElements(mode: GLenum, count: *const GLsizei, ty: GLenum, indices: *const *const c_void, drawcount: GLsizei) {
+    if drawcount < 0 {
+        gl(|c| c.gl_error(GlError::InvalidValue, "glMultiDrawElements: negative drawcount"));
+        return;
+    }
+    if count.is_null() || indices.is_null() {
+        return;
+    }
+    for i in 0..drawcount as usize {
+        // SAFETY: `count` and `indices` hold `drawcount` values, by contract.
+        let (n, p) = unsafe { (count.add(i).read_unaligned(), indices.add(i).read_unaligned()) };
+        // SAFETY: each index list and the arrays, by the GL contract.
+        unsafe { glDrawElements(mode, n, ty, p) };
+    }
+}
+
+/// `glArrayElement`: element `i` of the enabled arrays, as immediate-mode calls.
+#[no_mangle]
+pub extern "C" fn glArrayElement(i: GLint) {
+    gl(|c| {
+        if i < 0 {
+            c.gl_error(GlError::InvalidValue, "glArrayElement: negative index");
+            return;
+        }
+        // SAFETY: the arrays hold element `i`, by the GL contract.
+        match unsafe { bounded(c, i as usize + 1) } {
+            Ok(a) => c.array_element(i as usize, &a),
+            Err(e) => c.gl_error(e, "glArrayElement: an enabled array has a NULL pointer or an impossible size"),
+        }
+    });
+}
+
+/// `glArrayElementEXT`.
+#[no_mangle]
+pub extern "C" fn glArrayElementEXT(i: GLint) {
+    glArrayElement(i);
+}
+
+/// `glDrawArraysEXT`.
+#[no_mangle]
+pub extern "C" fn glDrawArraysEXT(mode: GLenum, first: GLint, count: GLsizei) {
+    glDrawArrays(mode, first, count);
+}
+
+// ----- attribute stacks --------------------------------------------------
+
+/// `glPushAttrib`.
+#[no_mangle]
+pub extern "C" fn glPushAttrib(mask: GLbitfield) {
+    gl(|c| c.push_attrib(mask));
+}
+
+/// `glPopAttrib`.
+#[no_mangle]
+pub extern "C" fn glPopAttrib() {
+    gl(|c| c.pop_attrib());
+}
+
+/// `glPushClientAttrib`.
+#[no_mangle]
+pub extern "C" fn glPushClientAttrib(mask: GLbitfield) {
+    gl(|c| c.push_client_attrib(mask));
+}
+
+/// `glPopClientAttrib`.
+#[no_mangle]
+pub extern "C" fn glPopClientAttrib() {
+    gl(|c| c.pop_client_attrib());
+}
+
+// ----- display lists -----------------------------------------------------
+
+/// `glNewList`.
+#[no_mangle]
+pub extern "C" fn glNewList(list: GLuint, mode: GLenum) {
+    gl(|c| c.new_list(list, mode));
+}
+
+/// `glEndList`.
+#[no_mangle]
+pub extern "C" fn glEndList() {
+    gl(|c| c.end_list());
+}
+
+/// `glCallList`.
+#[no_mangle]
+pub extern "C" fn glCallList(list: GLuint) {
+    gl(|c| c.call_list(list));
+}
+
+/// `glCallLists`: `n` names of `ty` (§5.4 table 5.7), each plus GL_LIST_BASE.
+#[no_mangle]
+pub unsafe extern "C" fn glCallLists(n: GLsizei, ty: GLenum, lists: *const c_void) {
+    gl(|c| {
+        if n < 0 {
+            if !c.deferred_error(GlError::InvalidValue) {
+                c.gl_error(GlError::InvalidValue, "glCallLists: negative n");
+            }
+            return;
+        }
+        let bytes = match ty {
+            GL_BYTE | GL_UNSIGNED_BYTE => 1,
+            GL_SHORT | GL_UNSIGNED_SHORT | GL_2_BYTES => 2,
+            GL_3_BYTES => 3,
+            GL_INT | GL_UNSIGNED_INT | GL_FLOAT | GL_4_BYTES => 4,
+            _ => {
+                if !c.deferred_error(GlError::InvalidEnum) {
+                    c.gl_error(GlError::InvalidEnum, &format!("glCallLists: bad type {ty:#x}"));
+                }
+                return;
+            }
+        };
+        if lists.is_null() || n == 0 {
+            return;
+        }
+        let Some(len) = (n as usize).checked_mul(bytes) else { return };
+        // SAFETY: `lists` holds `n` names of `ty`, by contract.
+        let b = unsafe { std::slice::from_raw_parts(lists as *const u8, len) };
+        let names: Vec<u32> = b
+            .chunks_exact(bytes)
+            .map(|d| match ty {
+                GL_BYTE => d[0] as i8 as i32 as u32,
+                GL_UNSIGNED_BYTE => d[0] as u32,
+                GL_SHORT => i16::from_ne_bytes([d[0], d[1]]) as i32 as u32,
+                GL_UNSIGNED_SHORT => u16::from_ne_bytes([d[0], d[1]]) as u32,
+                GL_INT | GL_UNSIGNED_INT => u32::from_ne_bytes([d[0], d[1], d[2], d[3]]),
+                GL_FLOAT => f32::from_ne_bytes([d[0], d[1], d[2], d[3]]) as i32 as u32,
+                // GL_2_BYTES, GL_3_BYTES, GL_4_BYTES: big-endian unsigned.
+                _ => d.iter().fold(0u32, |v, &x| (v << 8) | x as u32),
+            })
+            .collect();
+        c.call_lists(&names);
+    });
+}
+
+/// `glGenLists`.
+#[no_mangle]
+pub extern "C" fn glGenLists(range: GLsizei) -> GLuint {
+    with_current(|c| c.gen_lists(range)).unwrap_or(0)
+}
+
+/// `glDeleteLists`.
+#[no_mangle]
+pub extern "C" fn glDeleteLists(list: GLuint, range: GLsizei) {
+    gl(|c| c.delete_lists(list, range));
+}
+
+/// `glIsList`.
+#[no_mangle]
+pub extern "C" fn glIsList(list: GLuint) -> u8 {
+    with_current(|c| c.is_list(list) as u8).unwrap_or(0)
+}
+
+/// `glListBase`.
+#[no_mangle]
+pub extern "C" fn glListBase(base: GLuint) {
+    gl(|c| c.list_base(base));
+}

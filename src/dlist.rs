@@ -1,0 +1,314 @@
+//! Display lists (OpenGL 1.5 §5.4) and the one command representation
+//! behind them: record or execute. Every listable command's public method
+//! begins with `if self.save(|| Cmd::X(..)) { return; }`: while a list is
+//! compiled the command is appended to it (and, for GL_COMPILE, not
+//! executed); otherwise, or for GL_COMPILE_AND_EXECUTE, the method goes on
+//! and executes. A list replays by calling the same methods, so the errors of
+//! its commands are raised when it executes, as Mesa raises them. Commands
+//! that lists never hold (§5.4: client state, queries, glFlush/glFinish,
+//! glNewList itself, …) simply have no `save` call. glDrawArrays and
+//! glDrawElements are dereferenced at compile time into a vertex batch.
+
+use crate::context::Context;
+use crate::enums::*;
+use crate::error::GlError;
+use crate::types::*;
+use crate::vertex::batch::Batch;
+use std::collections::HashMap;
+use std::sync::Arc;
+
+/// GL_MAX_LIST_NESTING.
+pub const MAX_LIST_NESTING: u32 = 64;
+
+/// One listable command with its arguments.
+#[derive(Clone, Debug)]
+#[allow(missing_docs)]
+pub enum Cmd {
+    Begin(PrimitiveMode),
+    End,
+    Vertex([f32; 4]),
+    Color([f32; 4]),
+    SecondaryColor([f32; 4]),
+    Normal([f32; 3]),
+    TexCoord([f32; 4]),
+    FogCoord(f32),
+    Index(f32),
+    EdgeFlag(bool),
+    Rect([f32; 4]),
+    /// glDrawArrays / glDrawElements, dereferenced.
+    Draw(PrimitiveMode, Arc<Batch>),
+    Enable(u32, bool),
+    MatrixMode(MatrixMode),
+    LoadIdentity,
+    LoadMatrix(Box<[f32; 16]>),
+    MultMatrix(Box<[f32; 16]>),
+    LoadMatrixd(Box<[f64; 16]>),
+    MultMatrixd(Box<[f64; 16]>),
+    Translate([f64; 3]),
+    Scale([f64; 3]),
+    Rotate([f64; 4]),
+    Frustum(Box<[f64; 6]>),
+    Ortho(Box<[f64; 6]>),
+    PushMatrix,
+    PopMatrix,
+    Viewport([i32; 4]),
+    DepthRange(f64, f64),
+    ClipPlane(u32, [f64; 4]),
+    PointSize(f32),
+    LineWidth(f32),
+    PolygonMode(Face, PolygonMode),
+    CullFace(Face),
+    FrontFace(FrontFace),
+    ShadeModel(ShadeModel),
+    Hint(u32, HintMode),
+    DepthFunc(CompareFunc),
+    DepthMask(bool),
+    ClearDepth(f64),
+    ClearColor([f32; 4]),
+    ClearStencil(i32),
+    ColorMask([bool; 4]),
+    Scissor([i32; 4]),
+    Clear(u32),
+    PushAttrib(u32),
+    PopAttrib,
+    CallList(u32),
+    /// glCallLists: the names before the list base is added.
+    CallLists(Arc<[u32]>),
+    ListBase(u32),
+    /// A command whose arguments were rejected while compiling: the error
+    /// is raised when the list executes.
+    Error(GlError),
+}
+
+/// The display lists of a context.
+#[derive(Debug, Default)]
+pub struct Lists {
+    /// Defined lists by name (glGenLists makes empty ones).
+    pub defs: HashMap<u32, Arc<Vec<Cmd>>>,
+    /// The list being compiled: name, whether it also executes, commands.
+    pub compiling: Option<(u32, bool, Vec<Cmd>)>,
+    /// Lists executing (nesting depth).
+    pub depth: u32,
+}
+
+impl Context {
+    /// Records `cmd` into the list being compiled; returns true when the
+    /// command must not execute now (GL_COMPILE). Commands run by an
+    /// executing list are not recorded again.
+    #[inline(always)]
+    pub(crate) fn save(&mut self, cmd: impl FnOnce() -> Cmd) -> bool {
+        match &mut self.lists.compiling {
+            Some((_, execute, cmds)) if self.lists.depth == 0 => {
+                cmds.push(cmd());
+                !*execute
+            }
+            _ => false,
+        }
+    }
+
+    /// Whether a display list is being compiled (by the caller, not by an executing list).
+    #[inline]
+    pub(crate) fn compiling(&self) -> bool {
+        self.lists.compiling.is_some() && self.lists.depth == 0
+    }
+
+    /// Executes one recorded command.
+    fn execute(&mut self, c: &Cmd) {
+        match c {
+            Cmd::Begin(m) => self.begin(*m),
+            Cmd::End => self.end(),
+            Cmd::Vertex(v) => self.vertex4f(v[0], v[1], v[2], v[3]),
+            Cmd::Color(v) => self.color4f(v[0], v[1], v[2], v[3]),
+            Cmd::SecondaryColor(v) => self.secondary_color3f(v[0], v[1], v[2]),
+            Cmd::Normal(v) => self.normal3f(v[0], v[1], v[2]),
+            Cmd::TexCoord(v) => self.tex_coord4f(v[0], v[1], v[2], v[3]),
+            Cmd::FogCoord(f) => self.fog_coord(*f),
+            Cmd::Index(i) => self.index(*i),
+            Cmd::EdgeFlag(f) => self.edge_flag(*f),
+            Cmd::Rect(r) => self.rect(r[0], r[1], r[2], r[3]),
+            Cmd::Draw(m, b) => self.draw_batch(*m, b),
+            Cmd::Enable(cap, on) => self.set_enabled(*cap, *on),
+            Cmd::MatrixMode(m) => self.matrix_mode(*m),
+            Cmd::LoadIdentity => self.load_identity(),
+            Cmd::LoadMatrix(m) => self.load_matrix(m),
+            Cmd::MultMatrix(m) => self.mult_matrix(m),
+            Cmd::LoadMatrixd(m) => self.load_matrixd(m),
+            Cmd::MultMatrixd(m) => self.mult_matrixd(m),
+            Cmd::Translate(v) => self.translate(v[0], v[1], v[2]),
+            Cmd::Scale(v) => self.scale(v[0], v[1], v[2]),
+            Cmd::Rotate(v) => self.rotate(v[0], v[1], v[2], v[3]),
+            Cmd::Frustum(v) => self.frustum(v[0], v[1], v[2], v[3], v[4], v[5]),
+            Cmd::Ortho(v) => self.ortho(v[0], v[1], v[2], v[3], v[4], v[5]),
+            Cmd::PushMatrix => self.push_matrix(),
+            Cmd::PopMatrix => self.pop_matrix(),
+            Cmd::Viewport(v) => self.viewport(v[0], v[1], v[2], v[3]),
+            Cmd::DepthRange(n, f) => self.depth_range(*n, *f),
+            Cmd::ClipPlane(p, eq) => self.clip_plane(*p, eq),
+            Cmd::PointSize(s) => self.point_size(*s),
+            Cmd::LineWidth(w) => self.line_width(*w),
+            Cmd::PolygonMode(f, m) => self.polygon_mode(*f, *m),
+            Cmd::CullFace(f) => self.cull_face(*f),
+            Cmd::FrontFace(f) => self.front_face(*f),
+            Cmd::ShadeModel(m) => self.shade_model(*m),
+            Cmd::Hint(t, m) => self.hint(*t, *m),
+            Cmd::DepthFunc(f) => self.depth_func(*f),
+            Cmd::DepthMask(m) => self.depth_mask(*m),
+            Cmd::ClearDepth(d) => self.clear_depth(*d),
+            Cmd::ClearColor(c) => self.clear_color(c[0], c[1], c[2], c[3]),
+            Cmd::ClearStencil(s) => self.clear_stencil(*s),
+            Cmd::ColorMask(m) => self.color_mask(m[0], m[1], m[2], m[3]),
+            Cmd::Scissor(v) => self.scissor(v[0], v[1], v[2], v[3]),
+            Cmd::Clear(m) => self.clear(*m),
+            Cmd::PushAttrib(m) => self.push_attrib(*m),
+            Cmd::PopAttrib => self.pop_attrib(),
+            Cmd::CallList(n) => self.call_list(*n),
+            Cmd::CallLists(names) => self.call_lists(names),
+            Cmd::ListBase(b) => self.list_base(*b),
+            Cmd::Error(e) => self.record_error(*e),
+        }
+    }
+
+    /// glNewList: starts compiling list `name`; `execute` is
+    /// GL_COMPILE_AND_EXECUTE. GL_INVALID_VALUE for name 0,
+    /// GL_INVALID_OPERATION while a list is compiled or inside Begin/End.
+    pub fn new_list(&mut self, name: u32, mode: u32) {
+        if !self.outside() {
+            return;
+        }
+        if name == 0 {
+            self.record_error(GlError::InvalidValue);
+            return;
+        }
+        let execute = match mode {
+            GL_COMPILE => false,
+            GL_COMPILE_AND_EXECUTE => true,
+            _ => {
+                self.record_error(GlError::InvalidEnum);
+                return;
+            }
+        };
+        if self.lists.compiling.is_some() {
+            self.record_error(GlError::InvalidOperation);
+            return;
+        }
+        self.lists.compiling = Some((name, execute, Vec::new()));
+    }
+
+    /// glEndList: the compiled list replaces any list of that name.
+    pub fn end_list(&mut self) {
+        if !self.outside() {
+            return;
+        }
+        match self.lists.compiling.take() {
+            Some((name, _, cmds)) => {
+                self.lists.defs.insert(name, Arc::new(cmds));
+            }
+            None => self.record_error(GlError::InvalidOperation),
+        }
+    }
+
+    /// glCallList: executes list `name` (nothing if undefined or nested
+    /// deeper than GL_MAX_LIST_NESTING). Allowed inside Begin/End.
+    pub fn call_list(&mut self, name: u32) {
+        if self.save(|| Cmd::CallList(name)) {
+            return;
+        }
+        if self.lists.depth >= MAX_LIST_NESTING {
+            return;
+        }
+        let Some(list) = self.lists.defs.get(&name).cloned() else { return };
+        self.lists.depth += 1;
+        for c in list.iter() {
+            self.execute(c);
+        }
+        self.lists.depth -= 1;
+    }
+
+    /// glCallLists with the names already decoded: each plus GL_LIST_BASE.
+    pub fn call_lists(&mut self, names: &[u32]) {
+        if self.save(|| Cmd::CallLists(names.into())) {
+            return;
+        }
+        for &n in names {
+            let base = self.st.list.base;
+            self.call_list(base.wrapping_add(n));
+        }
+    }
+
+    /// glListBase.
+    pub fn list_base(&mut self, base: u32) {
+        if self.save(|| Cmd::ListBase(base)) {
+            return;
+        }
+        if self.outside() {
+            self.st.list.base = base;
+        }
+    }
+
+    /// glGenLists: the first of `range` consecutive unused names, made into
+    /// empty lists; 0 for a range of 0 or when no such run exists.
+    pub fn gen_lists(&mut self, range: i32) -> u32 {
+        if !self.outside() {
+            return 0;
+        }
+        if range < 0 {
+            self.record_error(GlError::InvalidValue);
+            return 0;
+        }
+        if range == 0 {
+            return 0;
+        }
+        let r = range as u32;
+        let mut first = 1u32;
+        'search: loop {
+            let Some(last) = first.checked_add(r - 1) else {
+                self.record_error(GlError::OutOfMemory);
+                return 0;
+            };
+            for n in first..=last {
+                if self.lists.defs.contains_key(&n) {
+                    first = n + 1;
+                    continue 'search;
+                }
+            }
+            for n in first..=last {
+                self.lists.defs.insert(n, Arc::new(Vec::new()));
+            }
+            return first;
+        }
+    }
+
+    /// glDeleteLists: deletes the lists `list .. list + range`.
+    pub fn delete_lists(&mut self, list: u32, range: i32) {
+        if !self.outside() {
+            return;
+        }
+        if range < 0 {
+            self.record_error(GlError::InvalidValue);
+            return;
+        }
+        if range as usize >= self.lists.defs.len() {
+            self.lists.defs.retain(|&n, _| n < list || n - list >= range as u32);
+        } else {
+            for k in 0..range as u32 {
+                self.lists.defs.remove(&list.wrapping_add(k));
+            }
+        }
+    }
+
+    /// glIsList.
+    pub fn is_list(&mut self, name: u32) -> bool {
+        if !self.outside() {
+            return false;
+        }
+        self.lists.defs.contains_key(&name)
+    }
+
+    /// GL_LIST_INDEX and GL_LIST_MODE: the list being compiled and its mode (0, 0 when none).
+    pub(crate) fn list_compiling(&self) -> (u32, u32) {
+        match &self.lists.compiling {
+            Some((n, e, _)) => (*n, if *e { GL_COMPILE_AND_EXECUTE } else { GL_COMPILE }),
+            None => (0, 0),
+        }
+    }
+}

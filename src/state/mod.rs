@@ -1,0 +1,301 @@
+//! GL state, grouped as glPushAttrib groups it (OpenGL 1.5 §6.2, tables
+//! 6.5–6.30): one `Clone` struct per group, so that push/pop is a copy of the
+//! groups a mask names (see [`attrib`]). Enables live in one typed set
+//! ([`caps::Caps`]); each flag also belongs to its group. The matrix stacks
+//! belong to no group (GL_TRANSFORM_BIT does not save them) and live in
+//! [`Matrices`]. Every change marks its group in a [`Dirty`] mask so that
+//! derived state is recomputed only where needed.
+
+pub mod attrib;
+pub mod caps;
+
+pub use caps::{Cap, Caps};
+
+use crate::types::*;
+use glam::Mat4;
+
+/// Number of user clip planes (GL_MAX_CLIP_PLANES).
+pub const MAX_CLIP_PLANES: usize = 8;
+/// Depth of the modelview stack (GL_MAX_MODELVIEW_STACK_DEPTH).
+pub const MAX_MODELVIEW_DEPTH: usize = 32;
+/// Depth of the projection stack.
+pub const MAX_PROJECTION_DEPTH: usize = 32;
+/// Depth of the texture matrix stack.
+pub const MAX_TEXTURE_DEPTH: usize = 32;
+/// Largest viewport (GL_MAX_VIEWPORT_DIMS).
+pub const MAX_VIEWPORT: i32 = 16384;
+
+/// Dirty bits: which state groups changed since derived state was computed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub struct Dirty(pub u32);
+
+impl Dirty {
+    /// The matrix stacks.
+    pub const MATRIX: Dirty = Dirty(1 << 0);
+    /// GL_TRANSFORM_BIT (clip planes, normalize).
+    pub const TRANSFORM: Dirty = Dirty(1 << 1);
+    /// GL_VIEWPORT_BIT.
+    pub const VIEWPORT: Dirty = Dirty(1 << 2);
+    /// Fragment state: depth, colour buffer, scissor, stencil groups and their enables.
+    pub const FRAGMENT: Dirty = Dirty(1 << 3);
+    /// Rasterization state read per primitive (point, line, polygon, shading).
+    pub const RASTER: Dirty = Dirty(1 << 4);
+    /// The framebuffer changed size.
+    pub const FRAMEBUFFER: Dirty = Dirty(1 << 5);
+    /// Everything.
+    pub const ALL: Dirty = Dirty(u32::MAX);
+
+    /// Whether any bit of `o` is set.
+    #[inline(always)]
+    pub fn any(self, o: Dirty) -> bool {
+        self.0 & o.0 != 0
+    }
+}
+
+impl std::ops::BitOr for Dirty {
+    type Output = Dirty;
+    fn bitor(self, o: Dirty) -> Dirty {
+        Dirty(self.0 | o.0)
+    }
+}
+
+impl std::ops::BitOrAssign for Dirty {
+    fn bitor_assign(&mut self, o: Dirty) {
+        self.0 |= o.0;
+    }
+}
+
+/// Current vertex attributes (GL_CURRENT_BIT).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Current {
+    pub color: [f32; 4],
+    pub secondary_color: [f32; 4],
+    pub normal: [f32; 3],
+    pub tex_coord: [f32; 4],
+    pub fog_coord: f32,
+    pub index: f32,
+    pub edge_flag: bool,
+}
+
+/// A matrix stack; the top is the last element, never empty.
+#[derive(Clone, Debug)]
+pub struct MatrixStack {
+    pub stack: Vec<Mat4>,
+    pub max_depth: usize,
+}
+
+impl MatrixStack {
+    fn new(max_depth: usize) -> Self {
+        MatrixStack { stack: vec![Mat4::IDENTITY], max_depth }
+    }
+    /// The current (top) matrix.
+    pub fn top(&self) -> &Mat4 {
+        self.stack.last().expect("matrix stack is never empty")
+    }
+    /// The current (top) matrix, mutable.
+    pub fn top_mut(&mut self) -> &mut Mat4 {
+        self.stack.last_mut().expect("matrix stack is never empty")
+    }
+}
+
+/// The matrix stacks (part of no attribute group).
+#[derive(Clone, Debug)]
+pub struct Matrices {
+    pub modelview: MatrixStack,
+    pub projection: MatrixStack,
+    pub texture: MatrixStack,
+}
+
+/// GL_TRANSFORM_BIT: matrix mode and user clip planes (their enables and
+/// GL_NORMALIZE / GL_RESCALE_NORMAL are in [`Caps`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Transform {
+    pub matrix_mode: MatrixMode,
+    /// User clip planes in eye coordinates.
+    pub clip_planes: [[f64; 4]; MAX_CLIP_PLANES],
+}
+
+/// Viewport and depth range (GL_VIEWPORT_BIT).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Viewport {
+    pub x: i32,
+    pub y: i32,
+    pub width: i32,
+    pub height: i32,
+    pub near: f64,
+    pub far: f64,
+}
+
+/// GL_POINT_BIT.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Point {
+    pub size: f32,
+}
+
+/// GL_LINE_BIT.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Line {
+    pub width: f32,
+}
+
+/// GL_POLYGON_BIT.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Polygon {
+    pub mode_front: PolygonMode,
+    pub mode_back: PolygonMode,
+    pub cull_face: Face,
+    pub front_face: FrontFace,
+}
+
+/// GL_LIGHTING_BIT (the shading model so far; lights and materials come with lighting).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Lighting {
+    pub shade_model: ShadeModel,
+}
+
+/// Depth buffer state (GL_DEPTH_BUFFER_BIT).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Depth {
+    pub func: CompareFunc,
+    pub mask: bool,
+    pub clear: f64,
+}
+
+/// Colour buffer state (GL_COLOR_BUFFER_BIT).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ColorBuffer {
+    pub clear: [f32; 4],
+    pub mask: [bool; 4],
+}
+
+/// Scissor box (GL_SCISSOR_BIT).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scissor {
+    pub x: i32,
+    pub y: i32,
+    pub width: i32,
+    pub height: i32,
+}
+
+/// Stencil buffer state (GL_STENCIL_BUFFER_BIT): only the clear value so far.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Stencil {
+    pub clear: i32,
+}
+
+/// Hints (GL_HINT_BIT).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Hints {
+    pub perspective_correction: HintMode,
+    pub point_smooth: HintMode,
+    pub line_smooth: HintMode,
+    pub polygon_smooth: HintMode,
+    pub fog: HintMode,
+    pub generate_mipmap: HintMode,
+}
+
+/// GL_LIST_BIT.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ListGroup {
+    pub base: u32,
+}
+
+/// The state glPushAttrib can save: one field per group.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Groups {
+    pub current: Current,
+    pub point: Point,
+    pub line: Line,
+    pub polygon: Polygon,
+    pub lighting: Lighting,
+    pub transform: Transform,
+    pub viewport: Viewport,
+    pub depth: Depth,
+    pub color: ColorBuffer,
+    pub scissor: Scissor,
+    pub stencil: Stencil,
+    pub hints: Hints,
+    pub list: ListGroup,
+    /// GL_ENABLE_BIT (each flag also belongs to its group).
+    pub caps: Caps,
+}
+
+/// All GL state of a context but the objects and the framebuffer.
+#[derive(Clone, Debug)]
+pub struct State {
+    /// The attribute groups.
+    pub g: Groups,
+    /// The matrix stacks.
+    pub matrices: Matrices,
+}
+
+impl std::ops::Deref for State {
+    type Target = Groups;
+    fn deref(&self) -> &Groups {
+        &self.g
+    }
+}
+
+impl std::ops::DerefMut for State {
+    fn deref_mut(&mut self) -> &mut Groups {
+        &mut self.g
+    }
+}
+
+impl State {
+    /// The initial state of a context whose window is `width` x `height`.
+    pub fn new(width: i32, height: i32) -> State {
+        State {
+            g: Groups {
+                current: Current {
+                    color: [1.0; 4],
+                    secondary_color: [0.0, 0.0, 0.0, 1.0],
+                    normal: [0.0, 0.0, 1.0],
+                    tex_coord: [0.0, 0.0, 0.0, 1.0],
+                    fog_coord: 0.0,
+                    index: 1.0,
+                    edge_flag: true,
+                },
+                point: Point { size: 1.0 },
+                line: Line { width: 1.0 },
+                polygon: Polygon {
+                    mode_front: PolygonMode::Fill,
+                    mode_back: PolygonMode::Fill,
+                    cull_face: Face::Back,
+                    front_face: FrontFace::Ccw,
+                },
+                lighting: Lighting { shade_model: ShadeModel::Smooth },
+                transform: Transform { matrix_mode: MatrixMode::Modelview, clip_planes: [[0.0; 4]; MAX_CLIP_PLANES] },
+                viewport: Viewport { x: 0, y: 0, width, height, near: 0.0, far: 1.0 },
+                depth: Depth { func: CompareFunc::Less, mask: true, clear: 1.0 },
+                color: ColorBuffer { clear: [0.0; 4], mask: [true; 4] },
+                scissor: Scissor { x: 0, y: 0, width, height },
+                stencil: Stencil { clear: 0 },
+                hints: Hints {
+                    perspective_correction: HintMode::DontCare,
+                    point_smooth: HintMode::DontCare,
+                    line_smooth: HintMode::DontCare,
+                    polygon_smooth: HintMode::DontCare,
+                    fog: HintMode::DontCare,
+                    generate_mipmap: HintMode::DontCare,
+                },
+                list: ListGroup { base: 0 },
+                caps: Caps::default(),
+            },
+            matrices: Matrices {
+                modelview: MatrixStack::new(MAX_MODELVIEW_DEPTH),
+                projection: MatrixStack::new(MAX_PROJECTION_DEPTH),
+                texture: MatrixStack::new(MAX_TEXTURE_DEPTH),
+            },
+        }
+    }
+
+    /// The matrix stack selected by glMatrixMode.
+    pub fn current_stack(&mut self) -> &mut MatrixStack {
+        match self.g.transform.matrix_mode {
+            MatrixMode::Modelview => &mut self.matrices.modelview,
+            MatrixMode::Projection => &mut self.matrices.projection,
+            MatrixMode::Texture => &mut self.matrices.texture,
+        }
+    }
+}

@@ -1,0 +1,357 @@
+//! Batch processing and primitive assembly (OpenGL 1.5 §2.6.1, §2.11–§2.14):
+//! the per-batch stages (transform to clip coordinates, colour clamping,
+//! outcodes, perspective division and the viewport transform), then the split
+//! of each primitive type into points, lines and triangles by vertex index,
+//! flat shading's provoking vertex, clipping, facing, culling and polygon
+//! mode; primitives go to the raster queue. A primitive whose vertices are all
+//! inside every clip plane takes the window coordinates computed for the
+//! batch; one that needs clipping is clipped as [`ClipVertex`]es.
+
+use super::Carry;
+use crate::clip::ClipVertex;
+use crate::context::{Context, Derived};
+use crate::raster::WinVertex;
+use crate::types::*;
+use glam::Vec4;
+
+impl Context {
+    /// Runs the vertex stages over the whole batch into `self.processed`.
+    pub(crate) fn process_batch(&mut self) {
+        self.derive();
+        let d = &self.derived;
+        let b = &self.batch;
+        let p = &mut self.processed;
+        let n = b.len();
+        p.clip.clear();
+        p.eye.clear();
+        p.color.clear();
+        p.outcode.clear();
+        p.win.clear();
+        p.edge.clear();
+        if d.need_eye {
+            let mv = d.modelview;
+            let proj = d.projection;
+            p.eye.extend(b.obj.iter().map(|o| mv * Vec4::from_array(*o)));
+            p.clip.extend(p.eye.iter().map(|e| proj * *e));
+        } else {
+            let mvp = d.mvp;
+            p.clip.extend(b.obj.iter().map(|o| mvp * Vec4::from_array(*o)));
+        }
+        // Colours are clamped to [0, 1] before clipping and interpolation (§2.14.6).
+        let clamp = |c: [f32; 4]| c.map(|c| if c > 0.0 { c.min(1.0) } else { 0.0 });
+        if b.color.varying {
+            p.color.extend(b.color.data.iter().map(|&c| clamp(c)));
+        } else {
+            p.color.resize(n, clamp(b.color.value));
+        }
+        if b.edge.varying {
+            p.edge.extend_from_slice(&b.edge.data);
+        } else {
+            p.edge.resize(n, b.edge.value);
+        }
+        if d.planes.user_count == 0 {
+            p.outcode.extend(p.clip.iter().map(|c| crate::clip::view_outcode(*c)));
+        } else {
+            for i in 0..n {
+                let v = ClipVertex { clip: p.clip[i], eye: p.eye[i], color: [0.0; 4], edge: false };
+                p.outcode.push(d.planes.outcode(&v));
+            }
+        }
+        for i in 0..n {
+            p.win.push(to_window(d, p.clip[i], p.color[i]));
+        }
+    }
+
+    fn flat(&self) -> bool {
+        self.st.lighting.shade_model == ShadeModel::Flat
+    }
+
+    /// Assembles the primitives of the processed batch: `n` positions, in
+    /// order or through `elts`; `count` is the number of vertices since
+    /// glBegin (for line loops); `at_end` closes loops and draws polygons.
+    pub(crate) fn assemble(&mut self, mode: PrimitiveMode, n: usize, elts: Option<&[u32]>, carry: Carry, at_end: bool, count: usize) {
+        let at = |k: usize| elts.map_or(k, |e| e[k] as usize);
+        match mode {
+            PrimitiveMode::Points => {
+                for k in 0..n {
+                    self.point_prim(at(k));
+                }
+            }
+            PrimitiveMode::Lines => {
+                for k in 0..n / 2 {
+                    self.line_prim(at(2 * k), at(2 * k + 1));
+                }
+            }
+            PrimitiveMode::LineStrip | PrimitiveMode::LineLoop => {
+                let start = if carry.loop_cont { 1 } else { 0 };
+                for k in start..n.saturating_sub(1) {
+                    self.line_prim(at(k), at(k + 1));
+                }
+                if mode == PrimitiveMode::LineLoop && at_end && count >= 2 && n >= 2 {
+                    self.line_prim(at(n - 1), at(0));
+                }
+            }
+            PrimitiveMode::Triangles => {
+                for k in 0..n / 3 {
+                    let (a, b, c) = (at(3 * k), at(3 * k + 1), at(3 * k + 2));
+                    self.tri(a, b, c, [true; 3], self.flat_color(c));
+                }
+            }
+            PrimitiveMode::TriangleStrip => {
+                for k in 0..n.saturating_sub(2) {
+                    let (a, b, c) = (at(k), at(k + 1), at(k + 2));
+                    // Odd triangles swap their first two vertices to keep the winding.
+                    let odd = (k % 2 == 1) != carry.strip_odd;
+                    let flat = self.flat_color(c);
+                    if odd {
+                        self.tri(b, a, c, [true; 3], flat);
+                    } else {
+                        self.tri(a, b, c, [true; 3], flat);
+                    }
+                }
+            }
+            PrimitiveMode::TriangleFan => {
+                for k in 1..n.saturating_sub(1) {
+                    let c = at(k + 1);
+                    self.tri(at(0), at(k), c, [true; 3], self.flat_color(c));
+                }
+            }
+            PrimitiveMode::Quads => {
+                for k in 0..n / 4 {
+                    let q = [at(4 * k), at(4 * k + 1), at(4 * k + 2), at(4 * k + 3)];
+                    self.quad_prim(q, q[3], false);
+                }
+            }
+            PrimitiveMode::QuadStrip => {
+                for k in 0..if n >= 4 { (n - 2) / 2 } else { 0 } {
+                    let q = [at(2 * k), at(2 * k + 1), at(2 * k + 3), at(2 * k + 2)];
+                    self.quad_prim(q, q[2], true);
+                }
+            }
+            PrimitiveMode::Polygon => {
+                if at_end && n >= 3 {
+                    let flat = self.flat_color(at(0));
+                    for i in 1..n - 1 {
+                        self.tri(at(0), at(i), at(i + 1), [i == 1, true, i + 1 == n - 1], flat);
+                    }
+                }
+            }
+        }
+    }
+
+    /// The flat-shading colour of provoking vertex `i`, when shading is flat.
+    #[inline]
+    fn flat_color(&self, i: usize) -> Option<[f32; 4]> {
+        self.flat().then(|| self.processed.color[i])
+    }
+
+    fn point_prim(&mut self, i: usize) {
+        if self.processed.outcode[i] != 0 {
+            return;
+        }
+        let w = self.processed.win[i];
+        self.queue.point(&mut self.fb, &self.derived.ops, w, self.st.point.size);
+    }
+
+    fn line_prim(&mut self, a: usize, b: usize) {
+        let p = &self.processed;
+        let d = &self.derived;
+        let codes = (p.outcode[a], p.outcode[b]);
+        if codes.0 & codes.1 != 0 {
+            return;
+        }
+        let flat = self.flat().then_some(p.color[b]);
+        let (wa, wb) = if codes.0 | codes.1 == 0 {
+            (p.win[a], p.win[b])
+        } else {
+            match d.planes.clip_line(&p.clip_vertex(a), &p.clip_vertex(b), codes.0 | codes.1) {
+                Some((ca, cb)) => (to_window(d, ca.clip, ca.color), to_window(d, cb.clip, cb.color)),
+                None => return,
+            }
+        };
+        self.queue.line(&mut self.fb, &d.ops, wa, wb, self.st.line.width, flat);
+    }
+
+    /// A quad `q` (vertex indices in boundary order), split before clipping as
+    /// Mesa does: GL_QUADS along the diagonal v1–v3, (0, 1, 3) and (1, 2, 3);
+    /// a quad of a GL_QUAD_STRIP along v0–v2 (the strip's vertices 2i and
+    /// 2i+3), (0, 1, 2) and (0, 2, 3). `provoking` is the vertex whose colour
+    /// flat shading uses.
+    fn quad_prim(&mut self, q: [usize; 4], provoking: usize, strip: bool) {
+        let flat = self.flat_color(provoking);
+        if strip {
+            self.tri(q[0], q[1], q[2], [true, true, false], flat);
+            self.tri(q[0], q[2], q[3], [false, true, true], flat);
+        } else {
+            self.tri(q[0], q[1], q[3], [true, false, true], flat);
+            self.tri(q[1], q[2], q[3], [true, true, false], flat);
+        }
+    }
+
+    /// One triangle of the batch; `outline[k]` says whether the edge that
+    /// starts at its k-th vertex lies on the outline of the primitive it was
+    /// cut from (polygon mode GL_LINE draws only the outline).
+    #[inline]
+    fn tri(&mut self, a: usize, b: usize, c: usize, outline: [bool; 3], flat: Option<[f32; 4]>) {
+        let p = &self.processed;
+        if p.outcode[a] | p.outcode[b] | p.outcode[c] == 0 {
+            let r = &self.st.polygon;
+            if r.mode_front == PolygonMode::Fill && r.mode_back == PolygonMode::Fill {
+                let (wa, wb, wc) = (p.win[a], p.win[b], p.win[c]);
+                let area = (wa.x as f64 * wb.y as f64 - wb.x as f64 * wa.y as f64)
+                    + (wb.x as f64 * wc.y as f64 - wc.x as f64 * wb.y as f64)
+                    + (wc.x as f64 * wa.y as f64 - wa.x as f64 * wc.y as f64);
+                let front = if r.front_face == FrontFace::Ccw { area > 0.0 } else { area < 0.0 };
+                if self.st.caps.has(crate::state::Cap::CullFace) {
+                    let culled = match r.cull_face {
+                        Face::Front => front,
+                        Face::Back => !front,
+                        Face::FrontAndBack => true,
+                    };
+                    if culled {
+                        return;
+                    }
+                }
+                self.queue.triangle(&mut self.fb, &self.derived.ops, [wa, wb, wc], flat);
+                return;
+            }
+        }
+        let v = [p.clip_vertex(a), p.clip_vertex(b), p.clip_vertex(c)];
+        let v = [0, 1, 2].map(|k| ClipVertex { edge: v[k].edge && outline[k], ..v[k] });
+        self.triangle_prim(&v, flat);
+    }
+
+    /// Clips, culls and rasterizes one triangle; `flat` is the flat-shading colour.
+    fn triangle_prim(&mut self, verts: &[ClipVertex; 3], flat: Option<[f32; 4]>) {
+        let d = &self.derived;
+        let mut and = u32::MAX;
+        let mut or = 0;
+        for v in verts {
+            let c = d.planes.outcode(v);
+            and &= c;
+            or |= c;
+        }
+        if and != 0 {
+            return;
+        }
+        let was_clipped = or != 0;
+        let clipped: &[ClipVertex] = if or == 0 {
+            verts.as_slice()
+        } else {
+            d.planes.clip_polygon(verts, or, &mut self.scratch, &mut self.scratch_tmp);
+            if self.scratch.is_empty() {
+                return;
+            }
+            &self.scratch
+        };
+        let n = clipped.len().min(MAX_CLIPPED);
+        let mut win = [WinVertex::default(); MAX_CLIPPED];
+        let mut edges = [false; MAX_CLIPPED];
+        for (i, v) in clipped[..n].iter().enumerate() {
+            win[i] = to_window(d, v.clip, v.color);
+            edges[i] = v.edge;
+        }
+        let win = &win[..n];
+
+        // Facing from the signed area in window coordinates (§2.14.1).
+        let mut area = 0.0f64;
+        for i in 0..win.len() {
+            let (p, q) = (&win[i], &win[(i + 1) % win.len()]);
+            area += p.x as f64 * q.y as f64 - q.x as f64 * p.y as f64;
+        }
+        let r = &self.st.polygon;
+        let ccw_front = r.front_face == FrontFace::Ccw;
+        // Zero area is back-facing for either winding.
+        let front = if ccw_front { area > 0.0 } else { area < 0.0 };
+        if self.st.caps.has(crate::state::Cap::CullFace) {
+            let culled = match r.cull_face {
+                Face::Front => front,
+                Face::Back => !front,
+                Face::FrontAndBack => true,
+            };
+            if culled {
+                return;
+            }
+        }
+        let mode = if front { r.mode_front } else { r.mode_back };
+        let (fb, queue, ops) = (&mut self.fb, &mut self.queue, d.ops);
+        match mode {
+            PolygonMode::Fill => {
+                for i in 1..win.len() - 1 {
+                    queue.triangle(fb, &ops, [win[0], win[i], win[i + 1]], flat);
+                }
+            }
+            PolygonMode::Line => {
+                // Edges in Mesa's order, visible where edges of degenerate
+                // polygons overlap: a triangle's as v2→v0, v0→v1, v1→v2; a
+                // clipped polygon's (emitted by Mesa as the fan (i-1, i, 0))
+                // in turn from vertex 0.
+                let wl = self.st.line.width;
+                let n = win.len();
+                let order: &[usize] = if was_clipped { &SEQ[..n] } else { &[2, 0, 1] };
+                for &k in order {
+                    if edges[k] {
+                        let (a, b) = (win[k], win[(k + 1) % n]);
+                        queue.line(fb, &ops, a, b, wl, flat);
+                    }
+                }
+            }
+            PolygonMode::Point => {
+                // Points in Mesa's order: a triangle's v0, v1, v2; a clipped
+                // polygon's, from its fan (i-1, i, 0): vertex 1, vertex 0, then
+                // the rest in turn (1, 2, 0 when it is a triangle).
+                let ps = self.st.point.size;
+                let n = win.len();
+                let order: &[usize] = match (was_clipped, n) {
+                    (false, _) => &SEQ[..n],
+                    (true, 3) => &[1, 2, 0],
+                    (true, _) => &CLIPPED_POINT_ORDER[..n],
+                };
+                for &k in order {
+                    if edges[k] {
+                        let mut p = win[k];
+                        if let Some(c) = flat {
+                            p.color = c;
+                        }
+                        queue.point(fb, &ops, p, ps);
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// 1, 0, 2, 3, …: the order Mesa draws the vertex points of a clipped polygon.
+const CLIPPED_POINT_ORDER: [usize; MAX_CLIPPED] = {
+    let mut s = SEQ;
+    s[0] = 1;
+    s[1] = 0;
+    s
+};
+
+/// 0, 1, 2, … for indexing the vertices of a clipped polygon in turn.
+const SEQ: [usize; MAX_CLIPPED] = {
+    let mut s = [0; MAX_CLIPPED];
+    let mut i = 0;
+    while i < MAX_CLIPPED {
+        s[i] = i;
+        i += 1;
+    }
+    s
+};
+
+/// Most vertices a clipped triangle can have (3 plus one per clip plane).
+const MAX_CLIPPED: usize = 3 + 6 + crate::state::MAX_CLIP_PLANES;
+
+/// Perspective division and the viewport transform (§2.11.1).
+#[inline]
+fn to_window(d: &Derived, clip: Vec4, color: [f32; 4]) -> WinVertex {
+    let inv_w = 1.0 / clip.w;
+    WinVertex {
+        x: clip.x * inv_w * d.vp_scale[0] + d.vp_offset[0],
+        y: clip.y * inv_w * d.vp_scale[1] + d.vp_offset[1],
+        z: clip.z * inv_w * d.vp_scale[2] + d.vp_offset[2],
+        inv_w,
+        color,
+    }
+}

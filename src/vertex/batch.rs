@@ -1,0 +1,174 @@
+//! Vertex batches: the structure-of-arrays form every vertex source fills
+//! (glBegin/glEnd, vertex arrays, display lists; later evaluators and
+//! glRasterPos). An attribute is either constant over the batch (the current
+//! value when the batch began, which no call changed) or varying, with one
+//! value per vertex: glVertex stores only what varies.
+//!
+//! A batch is processed in one pass per stage over all its vertices
+//! ([`Context::process_batch`]): modelview and projection transform, colour
+//! clamping (lighting, texture coordinate generation and fog join here), the
+//! outcodes of the view volume and user clip planes, and the window
+//! coordinates of every vertex; primitive assembly (`assemble.rs`) then reads
+//! the processed arrays by index.
+
+use crate::clip::ClipVertex;
+use crate::raster::WinVertex;
+use glam::Vec4;
+
+/// One attribute of a batch: a constant, or a value per vertex.
+#[derive(Clone, Debug, Default)]
+pub struct Attr<T: Copy> {
+    /// The value of every vertex while `varying` is false; otherwise the
+    /// value the next vertex takes.
+    pub value: T,
+    /// One value per vertex once `varying`.
+    pub data: Vec<T>,
+    /// Whether the values differ per vertex.
+    pub varying: bool,
+}
+
+impl<T: Copy + PartialEq> Attr<T> {
+    /// Starts a batch whose vertices take `v` until it changes.
+    pub fn reset(&mut self, v: T) {
+        self.value = v;
+        self.data.clear();
+        self.varying = false;
+    }
+
+    /// The attribute changes to `v` after `n` vertices.
+    #[inline]
+    pub fn set(&mut self, v: T, n: usize) {
+        if !self.varying {
+            if v == self.value {
+                return;
+            }
+            if n > 0 {
+                self.data.clear();
+                self.data.resize(n, self.value);
+                self.varying = true;
+            }
+        }
+        self.value = v;
+    }
+
+    /// Stores the value of a new vertex.
+    #[inline(always)]
+    pub fn push(&mut self) {
+        if self.varying {
+            self.data.push(self.value);
+        }
+    }
+
+    /// The value of vertex `i`.
+    #[inline(always)]
+    pub fn get(&self, i: usize) -> T {
+        if self.varying {
+            self.data.get(i).copied().unwrap_or(self.value)
+        } else {
+            self.value
+        }
+    }
+
+    /// Keeps only the vertices `keep` (in that order) at the start.
+    pub fn keep(&mut self, keep: &[usize]) {
+        if self.varying {
+            let vals: Vec<T> = keep.iter().map(|&i| self.get(i)).collect();
+            self.data.clear();
+            self.data.extend_from_slice(&vals);
+        }
+    }
+}
+
+/// Vertices in object coordinates with their attributes, as sent.
+#[derive(Clone, Debug, Default)]
+pub struct Batch {
+    /// Object coordinates.
+    pub obj: Vec<[f32; 4]>,
+    /// Primary colour.
+    pub color: Attr<[f32; 4]>,
+    /// Secondary colour (stored; used once colour sum exists).
+    pub secondary: Attr<[f32; 4]>,
+    /// Normal.
+    pub normal: Attr<[f32; 3]>,
+    /// Texture coordinates of unit 0 (more units come with multitexture).
+    pub tex: Attr<[f32; 4]>,
+    /// Fog coordinate.
+    pub fog: Attr<f32>,
+    /// Edge flag of the edge that starts at the vertex.
+    pub edge: Attr<bool>,
+}
+
+impl Batch {
+    /// Empties the batch; its vertices will take the current values `cur`.
+    pub fn reset(&mut self, cur: &crate::state::Current) {
+        self.obj.clear();
+        self.color.reset(cur.color);
+        self.secondary.reset(cur.secondary_color);
+        self.normal.reset(cur.normal);
+        self.tex.reset(cur.tex_coord);
+        self.fog.reset(cur.fog_coord);
+        self.edge.reset(cur.edge_flag);
+    }
+
+    /// Number of vertices.
+    #[inline(always)]
+    pub fn len(&self) -> usize {
+        self.obj.len()
+    }
+
+    /// Appends a vertex with the attributes' current values.
+    #[inline(always)]
+    pub fn push(&mut self, obj: [f32; 4]) {
+        self.obj.push(obj);
+        self.color.push();
+        self.secondary.push();
+        self.normal.push();
+        self.tex.push();
+        self.fog.push();
+        self.edge.push();
+    }
+
+    /// Keeps only the vertices `keep` (in that order), for a primitive that
+    /// goes on into the next batch.
+    pub fn keep(&mut self, keep: &[usize]) {
+        let obj: Vec<[f32; 4]> = keep.iter().map(|&i| self.obj[i]).collect();
+        self.obj.clear();
+        self.obj.extend_from_slice(&obj);
+        self.color.keep(keep);
+        self.secondary.keep(keep);
+        self.normal.keep(keep);
+        self.tex.keep(keep);
+        self.fog.keep(keep);
+        self.edge.keep(keep);
+    }
+}
+
+/// The processed vertices of a batch, indexed like it.
+#[derive(Clone, Debug, Default)]
+pub struct Processed {
+    /// Clip coordinates.
+    pub clip: Vec<Vec4>,
+    /// Eye coordinates (filled only when a stage needs them).
+    pub eye: Vec<Vec4>,
+    /// Colours clamped to [0, 1].
+    pub color: Vec<[f32; 4]>,
+    /// Outcodes against the view volume and the enabled user planes.
+    pub outcode: Vec<u32>,
+    /// Window coordinates (meaningful where the outcode is 0).
+    pub win: Vec<WinVertex>,
+    /// Edge flags.
+    pub edge: Vec<bool>,
+}
+
+impl Processed {
+    /// Vertex `i` as the clipper takes it.
+    #[inline]
+    pub fn clip_vertex(&self, i: usize) -> ClipVertex {
+        ClipVertex {
+            clip: self.clip[i],
+            eye: self.eye.get(i).copied().unwrap_or(Vec4::ZERO),
+            color: self.color[i],
+            edge: self.edge[i],
+        }
+    }
+}

@@ -1,0 +1,366 @@
+//! The vertex front end (OpenGL 1.5 §2.6–§2.14): every source of vertices —
+//! glBegin/glEnd, client vertex arrays, display lists — fills a [`Batch`];
+//! the batch is processed as a whole (transform, clamp, outcodes, window
+//! coordinates; `Context::process_batch`) and its primitives are assembled by
+//! index (`assemble.rs`) and sent to the sink: the raster queue.
+//!
+//! Long primitives are processed in batches of about [`BATCH_VERTICES`]
+//! vertices; the vertices a primitive still needs (the last two of a strip,
+//! the first of a fan) are carried into the next batch. A GL_POLYGON stays
+//! in one batch.
+
+pub mod arrays;
+mod assemble;
+pub mod batch;
+
+use crate::context::Context;
+use crate::error::GlError;
+use crate::types::*;
+use arrays::ClientArrays;
+use batch::Batch;
+
+/// Vertices processed together.
+pub const BATCH_VERTICES: usize = 1024;
+
+/// How a primitive goes on from one batch into the next.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Carry {
+    /// GL_TRIANGLE_STRIP: the batch's first triangle has an odd number.
+    pub strip_odd: bool,
+    /// GL_LINE_LOOP: vertex 0 is the loop's first vertex, vertex 1 the end of
+    /// the previous segment (no segment from 0 to 1).
+    pub loop_cont: bool,
+}
+
+/// The primitive being assembled between glBegin and glEnd.
+#[derive(Clone, Debug)]
+pub(crate) struct Immediate {
+    /// The glBegin mode.
+    pub mode: PrimitiveMode,
+    /// Vertices received since glBegin.
+    pub count: usize,
+    /// State carried between batches.
+    pub carry: Carry,
+}
+
+/// The positions of a batch a primitive of `mode` still needs after the
+/// first `n` were assembled (not at the end), and how it goes on.
+fn carried(mode: PrimitiveMode, n: usize, carry: &mut Carry) -> Vec<usize> {
+    match mode {
+        PrimitiveMode::Points => vec![],
+        PrimitiveMode::Lines => (n - n % 2..n).collect(),
+        PrimitiveMode::Triangles => (n - n % 3..n).collect(),
+        PrimitiveMode::Quads => (n - n % 4..n).collect(),
+        PrimitiveMode::LineStrip => (n.saturating_sub(1)..n).collect(),
+        PrimitiveMode::LineLoop | PrimitiveMode::TriangleFan => {
+            if mode == PrimitiveMode::LineLoop && n >= 2 {
+                carry.loop_cont = true;
+            }
+            if n >= 2 {
+                vec![0, n - 1]
+            } else {
+                (0..n).collect()
+            }
+        }
+        PrimitiveMode::TriangleStrip => {
+            if n >= 3 && (n - 2) % 2 == 1 {
+                carry.strip_odd = !carry.strip_odd;
+            }
+            (n.saturating_sub(2)..n).collect()
+        }
+        PrimitiveMode::QuadStrip => {
+            let q = if n >= 4 { (n - 2) / 2 } else { 0 };
+            (2 * q..n).collect()
+        }
+        PrimitiveMode::Polygon => (0..n).collect(),
+    }
+}
+
+impl Context {
+    /// glBegin.
+    pub fn begin(&mut self, mode: PrimitiveMode) {
+        if self.save(|| crate::dlist::Cmd::Begin(mode)) {
+            return;
+        }
+        if self.imm.is_some() {
+            self.record_error(GlError::InvalidOperation);
+            return;
+        }
+        self.derive();
+        let cur = self.st.current.clone();
+        self.batch.reset(&cur);
+        self.imm = Some(Immediate { mode, count: 0, carry: Carry::default() });
+    }
+
+    /// glEnd: assembles what is left (closes line loops, draws polygons).
+    pub fn end(&mut self) {
+        if self.save(|| crate::dlist::Cmd::End) {
+            return;
+        }
+        let Some(imm) = self.imm.take() else {
+            self.record_error(GlError::InvalidOperation);
+            return;
+        };
+        self.run_batch(imm.mode, imm.count, imm.carry, true, None);
+    }
+
+    /// glVertex4f: appends a vertex to the open primitive. Outside
+    /// Begin/End it does nothing (the result is undefined by the spec).
+    #[inline]
+    pub fn vertex4f(&mut self, x: f32, y: f32, z: f32, w: f32) {
+        if self.save(|| crate::dlist::Cmd::Vertex([x, y, z, w])) {
+            return;
+        }
+        let Some(imm) = self.imm.as_mut() else { return };
+        imm.count += 1;
+        self.batch.push([x, y, z, w]);
+        if self.batch.len() >= BATCH_VERTICES && imm.mode != PrimitiveMode::Polygon {
+            self.continue_batch();
+        }
+    }
+
+    /// Assembles the full batch of the open primitive and keeps what the
+    /// primitive still needs.
+    fn continue_batch(&mut self) {
+        let Some(imm) = self.imm.as_mut() else { return };
+        let (mode, count, carry_in) = (imm.mode, imm.count, imm.carry);
+        let n = self.batch.len();
+        let mut carry = carry_in;
+        let keep = carried(mode, n, &mut carry);
+        self.run_batch(mode, count, carry_in, false, None);
+        self.batch.keep(&keep);
+        if let Some(imm) = self.imm.as_mut() {
+            imm.carry = carry;
+        }
+    }
+
+    /// Processes the batch and assembles its primitives; `elts` (if any)
+    /// gives the order of its vertices.
+    fn run_batch(&mut self, mode: PrimitiveMode, count: usize, carry: Carry, at_end: bool, elts: Option<&[u32]>) {
+        if self.batch.len() == 0 {
+            return;
+        }
+        self.process_batch();
+        let n = elts.map_or(self.batch.len(), |e| e.len());
+        self.assemble(mode, n, elts, carry, at_end, count);
+    }
+
+    /// glVertex3f.
+    pub fn vertex3f(&mut self, x: f32, y: f32, z: f32) {
+        self.vertex4f(x, y, z, 1.0);
+    }
+
+    /// glVertex2f.
+    pub fn vertex2f(&mut self, x: f32, y: f32) {
+        self.vertex4f(x, y, 0.0, 1.0);
+    }
+
+    /// glRectf: a polygon (x1,y1) (x2,y1) (x2,y2) (x1,y2) at z = 0.
+    pub fn rect(&mut self, x1: f32, y1: f32, x2: f32, y2: f32) {
+        if self.save(|| crate::dlist::Cmd::Rect([x1, y1, x2, y2])) {
+            return;
+        }
+        if !self.outside() {
+            return;
+        }
+        self.begin(PrimitiveMode::Polygon);
+        self.vertex2f(x1, y1);
+        self.vertex2f(x2, y1);
+        self.vertex2f(x2, y2);
+        self.vertex2f(x1, y2);
+        self.end();
+    }
+
+    // ----- vertex arrays (§2.8) ----------------------------------------------
+
+    /// glDrawArrays over arrays the caller has bounded to `first + count` elements.
+    pub fn draw_arrays(&mut self, mode: PrimitiveMode, first: i32, count: i32, arrays: &ClientArrays) {
+        if first < 0 || count < 0 {
+            // Checked before Begin/End, as Mesa does.
+            if self.outside() {
+                self.record_error(GlError::InvalidValue);
+            }
+            return;
+        }
+        if !self.outside() {
+            return;
+        }
+        let (first, count) = (first as usize, count as usize);
+        if arrays.vertex.is_none() || count == 0 {
+            return;
+        }
+        if self.compiling() {
+            // Dereferenced now: the list keeps the vertices.
+            let mut b = Batch::default();
+            b.reset(&self.st.current);
+            for i in first..first + count {
+                arrays.fetch(&mut b, i);
+            }
+            let executes = self.save(|| crate::dlist::Cmd::Draw(mode, std::sync::Arc::new(b)));
+            if executes {
+                return;
+            }
+        }
+        self.draw_from(mode, count, |b, k| arrays.fetch(b, first + k));
+    }
+
+    /// Draws `count` vertices produced by `fetch(batch, k)` as one primitive
+    /// of `mode`, in batches.
+    pub(crate) fn draw_from(&mut self, mode: PrimitiveMode, count: usize, mut fetch: impl FnMut(&mut Batch, usize)) {
+        self.derive();
+        let cur = self.st.current.clone();
+        self.batch.reset(&cur);
+        self.imm = Some(Immediate { mode, count: 0, carry: Carry::default() });
+        for k in 0..count {
+            fetch(&mut self.batch, k);
+            if let Some(imm) = self.imm.as_mut() {
+                imm.count += 1;
+            }
+            if self.batch.len() >= BATCH_VERTICES && mode != PrimitiveMode::Polygon {
+                self.continue_batch();
+            }
+        }
+        let imm = self.imm.take();
+        if let Some(imm) = imm {
+            self.run_batch(mode, imm.count, imm.carry, true, None);
+        }
+    }
+
+    /// Draws a recorded batch (a display list's glDrawArrays / glDrawElements).
+    pub(crate) fn draw_batch(&mut self, mode: PrimitiveMode, b: &Batch) {
+        if !self.outside() {
+            return;
+        }
+        let n = b.len();
+        self.draw_from(mode, n, |dst, k| {
+            let m = dst.len();
+            dst.color.set(b.color.get(k), m);
+            dst.secondary.set(b.secondary.get(k), m);
+            dst.normal.set(b.normal.get(k), m);
+            dst.tex.set(b.tex.get(k), m);
+            dst.fog.set(b.fog.get(k), m);
+            dst.edge.set(b.edge.get(k), m);
+            dst.push(b.obj[k]);
+        });
+    }
+
+    /// glDrawElements / glDrawRangeElements over `indices` (already widened
+    /// to u32) and arrays bounded to the largest index + 1. Each distinct
+    /// vertex of a batch is fetched and transformed once.
+    pub fn draw_elements(&mut self, mode: PrimitiveMode, indices: &[u32], arrays: &ClientArrays) {
+        if !self.outside() {
+            return;
+        }
+        if arrays.vertex.is_none() || indices.is_empty() {
+            return;
+        }
+        if self.compiling() {
+            let mut b = Batch::default();
+            b.reset(&self.st.current);
+            for &i in indices {
+                arrays.fetch(&mut b, i as usize);
+            }
+            if self.save(|| crate::dlist::Cmd::Draw(mode, std::sync::Arc::new(b))) {
+                return;
+            }
+        }
+        self.derive();
+        let mut carry = Carry::default();
+        let mut elts: Vec<u32> = Vec::new();
+        let mut local: Vec<u32> = Vec::new();
+        let mut pos = 0;
+        // Batches of positions; each keeps the positions the next one needs.
+        let chunk = if mode == PrimitiveMode::Polygon { usize::MAX } else { BATCH_VERTICES };
+        while pos < indices.len() {
+            let take = chunk.min(indices.len() - pos);
+            elts.extend_from_slice(&indices[pos..pos + take]);
+            pos += take;
+            let at_end = pos >= indices.len();
+            // Distinct vertices of this batch, fetched once each.
+            let lo = *elts.iter().min().unwrap_or(&0);
+            let hi = *elts.iter().max().unwrap_or(&0);
+            let cur = self.st.current.clone();
+            self.batch.reset(&cur);
+            local.clear();
+            if (hi - lo) as usize <= 2 * elts.len() {
+                let mut map = vec![u32::MAX; (hi - lo) as usize + 1];
+                for &e in &elts {
+                    let slot = &mut map[(e - lo) as usize];
+                    if *slot == u32::MAX {
+                        *slot = self.batch.len() as u32;
+                        arrays.fetch(&mut self.batch, e as usize);
+                    }
+                    local.push(*slot);
+                }
+            } else {
+                let mut sorted: Vec<u32> = elts.clone();
+                sorted.sort_unstable();
+                sorted.dedup();
+                for &e in &sorted {
+                    arrays.fetch(&mut self.batch, e as usize);
+                }
+                local.extend(elts.iter().map(|e| sorted.binary_search(e).unwrap_or(0) as u32));
+            }
+            let carry_in = carry;
+            let keep = if at_end { Vec::new() } else { carried(mode, elts.len(), &mut carry) };
+            self.run_batch(mode, indices.len(), carry_in, at_end, Some(&local));
+            let kept: Vec<u32> = keep.iter().map(|&k| elts[k]).collect();
+            elts.clear();
+            elts.extend_from_slice(&kept);
+        }
+    }
+
+    /// glArrayElement: the attributes of element `i` of the enabled arrays,
+    /// then its vertex, as the immediate-mode calls would give them (§2.8).
+    pub fn array_element(&mut self, i: usize, arrays: &ClientArrays) {
+        if let Some(a) = &arrays.edge_flag {
+            self.edge_flag(a.flag(i));
+        }
+        if let Some(a) = &arrays.tex_coord {
+            let t = a.get4(i, false, [0.0, 0.0, 0.0, 1.0]);
+            self.tex_coord4f(t[0], t[1], t[2], t[3]);
+        }
+        if let Some(a) = &arrays.fog_coord {
+            self.fog_coord(a.get4(i, false, [0.0; 4])[0]);
+        }
+        if let Some(a) = &arrays.secondary_color {
+            let c = a.get4(i, true, [0.0, 0.0, 0.0, 1.0]);
+            self.secondary_color3f(c[0], c[1], c[2]);
+        }
+        if let Some(a) = &arrays.color {
+            let c = a.get4(i, true, [0.0, 0.0, 0.0, 1.0]);
+            self.color4f(c[0], c[1], c[2], c[3]);
+        }
+        if let Some(a) = &arrays.normal {
+            let n = a.get4(i, true, [0.0; 4]);
+            self.normal3f(n[0], n[1], n[2]);
+        }
+        if let Some(a) = &arrays.vertex {
+            let v = a.get4(i, false, [0.0, 0.0, 0.0, 1.0]);
+            self.vertex4f(v[0], v[1], v[2], v[3]);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn carried_vertices_per_mode() {
+        let mut c = Carry::default();
+        assert_eq!(carried(PrimitiveMode::Triangles, 1024, &mut c), vec![1023]);
+        assert_eq!(carried(PrimitiveMode::Lines, 1024, &mut c), Vec::<usize>::new());
+        assert_eq!(carried(PrimitiveMode::QuadStrip, 1024, &mut c), vec![1022, 1023]);
+        assert_eq!(carried(PrimitiveMode::QuadStrip, 1025, &mut c), vec![1022, 1023, 1024]);
+        assert_eq!(carried(PrimitiveMode::TriangleFan, 1024, &mut c), vec![0, 1023]);
+        let mut c = Carry::default();
+        assert_eq!(carried(PrimitiveMode::TriangleStrip, 1024, &mut c), vec![1022, 1023]);
+        assert!(!c.strip_odd, "1022 triangles: the next one is even");
+        assert_eq!(carried(PrimitiveMode::TriangleStrip, 1025, &mut c), vec![1023, 1024]);
+        assert!(c.strip_odd);
+        let mut c = Carry::default();
+        carried(PrimitiveMode::LineLoop, 1024, &mut c);
+        assert!(c.loop_cont);
+    }
+}
