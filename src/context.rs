@@ -60,6 +60,8 @@ pub struct Context {
     pub(crate) dirty: Dirty,
     /// The vertices of the primitive in progress.
     pub(crate) batch: Batch,
+    /// Vertices processed together (see [`crate::vertex::BATCH_VERTICES`]).
+    pub(crate) batch_limit: usize,
     /// The batch after the vertex stages.
     pub(crate) processed: Processed,
     /// Client vertex array state (GL_CLIENT_VERTEX_ARRAY_BIT).
@@ -104,6 +106,7 @@ impl Context {
             },
             dirty: Dirty::ALL,
             batch: Batch::default(),
+            batch_limit: crate::vertex::BATCH_VERTICES,
             processed: Processed::default(),
             arrays: ArrayState::default(),
             attrib_stack: Vec::new(),

@@ -114,7 +114,7 @@ impl Context {
         let Some(imm) = self.imm.as_mut() else { return };
         imm.count += 1;
         self.batch.push([x, y, z, w]);
-        if self.batch.len() >= BATCH_VERTICES && imm.mode != PrimitiveMode::Polygon {
+        if self.batch.len() >= self.batch_limit && imm.mode != PrimitiveMode::Polygon {
             self.continue_batch();
         }
     }
@@ -143,6 +143,13 @@ impl Context {
         self.process_batch();
         let n = elts.map_or(self.batch.len(), |e| e.len());
         self.assemble(mode, n, elts, carry, at_end, count);
+    }
+
+    /// Sets the number of vertices processed together (at least 4; for tests
+    /// of the split of long primitives).
+    #[doc(hidden)]
+    pub fn set_batch_limit(&mut self, n: usize) {
+        self.batch_limit = n.max(4);
     }
 
     /// glVertex3f.
@@ -216,7 +223,7 @@ impl Context {
             if let Some(imm) = self.imm.as_mut() {
                 imm.count += 1;
             }
-            if self.batch.len() >= BATCH_VERTICES && mode != PrimitiveMode::Polygon {
+            if self.batch.len() >= self.batch_limit && mode != PrimitiveMode::Polygon {
                 self.continue_batch();
             }
         }
@@ -270,7 +277,7 @@ impl Context {
         let mut local: Vec<u32> = Vec::new();
         let mut pos = 0;
         // Batches of positions; each keeps the positions the next one needs.
-        let chunk = if mode == PrimitiveMode::Polygon { usize::MAX } else { BATCH_VERTICES };
+        let chunk = if mode == PrimitiveMode::Polygon { usize::MAX } else { self.batch_limit };
         while pos < indices.len() {
             let take = chunk.min(indices.len() - pos);
             elts.extend_from_slice(&indices[pos..pos + take]);
