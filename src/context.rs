@@ -150,10 +150,16 @@ impl Context {
     // ----- errors -------------------------------------------------------
 
     /// Records `e` unless an earlier error is still unread (§2.5).
+    #[track_caller]
     pub fn record_error(&mut self, e: GlError) {
-        if self.error.is_none() {
-            self.error = Some(e);
-        }
+        crate::error::record(&mut self.error, e, None::<fn() -> String>);
+    }
+
+    /// As [`Context::record_error`], with the reason `SWGL_DEBUG` prints (`why`
+    /// is only called then).
+    #[track_caller]
+    pub fn record_error_why(&mut self, e: GlError, why: impl FnOnce() -> String) {
+        crate::error::record(&mut self.error, e, Some(why));
     }
 
     /// glGetError: returns and clears the recorded error.
@@ -176,7 +182,7 @@ impl Context {
     #[inline]
     pub(crate) fn outside(&mut self) -> bool {
         if self.imm.is_some() {
-            self.record_error(GlError::InvalidOperation);
+            self.record_error_why(GlError::InvalidOperation, || "not allowed between glBegin and glEnd".into());
             false
         } else {
             true
@@ -192,7 +198,7 @@ impl Context {
         match T::try_from(v) {
             Ok(t) => Some(t),
             Err(e) => {
-                self.record_error(e);
+                self.record_error_why(e, || format!("0x{v:04x} is not a valid {}", crate::error::short_type_name::<T>()));
                 None
             }
         }

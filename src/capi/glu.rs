@@ -108,8 +108,11 @@ fn on_context(f: impl FnOnce(&mut ContextSink<'_>)) {
 }
 
 /// Runs `f`, returning `default` if it panics (pure calls, no context).
-fn guarded<R>(default: R, f: impl FnOnce() -> R) -> R {
-    catch_unwind(AssertUnwindSafe(f)).unwrap_or(default)
+fn guarded<R, F: FnOnce() -> R>(default: R, f: F) -> R {
+    catch_unwind(AssertUnwindSafe(f)).unwrap_or_else(|payload| {
+        super::report_panic(std::any::type_name::<F>(), &*payload, "");
+        default
+    })
 }
 
 /// The quadric behind a C handle, or `None` for NULL.
@@ -127,12 +130,14 @@ unsafe fn quadric<'a>(q: *mut GLUquadric) -> Option<&'a mut GLUquadric> {
 ///
 /// # Safety
 /// As for [`quadric`].
-unsafe fn draw(q: *mut GLUquadric, f: impl Fn(&mut Quadric, &mut dyn GlSink)) {
+unsafe fn draw<F: Fn(&mut Quadric, &mut dyn GlSink)>(q: *mut GLUquadric, f: F) {
     // SAFETY: forwarded contract.
     let Some(q) = (unsafe { quadric(q) }) else { return };
     let quad = &mut q.quadric;
     if super::current_ptr().is_null() {
-        let _ = catch_unwind(AssertUnwindSafe(|| f(quad, &mut NullSink)));
+        if let Err(payload) = catch_unwind(AssertUnwindSafe(|| f(quad, &mut NullSink))) {
+            super::report_panic(std::any::type_name::<F>(), &*payload, "");
+        }
     } else {
         let _ = with_current(|ctx| f(quad, &mut ContextSink(ctx)));
     }

@@ -1,8 +1,8 @@
 //! The C ABI: the only place with `extern "C"` functions and raw pointers.
 //!
 //! Every entry point goes through [`with_current`] (or [`gl`]): no current
-//! context means the call does nothing; a panic is caught here and never
-//! unwinds into C.
+//! context means the call does nothing; a panic is caught here, reported on
+//! stderr and recorded as GL_OUT_OF_MEMORY, and never unwinds into C.
 #![allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
 
 pub mod gl;
@@ -10,6 +10,7 @@ pub mod glu;
 pub mod osmesa;
 pub mod pending;
 
+use crate::error::EntryScope;
 use crate::Context;
 use std::cell::Cell;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -28,7 +29,17 @@ pub(crate) fn set_current_ptr(p: *mut osmesa::OsContext) {
 }
 
 /// Runs `f` on the current context; `None` when there is none or `f` panicked.
-pub(crate) fn with_current<R>(f: impl FnOnce(&mut Context) -> R) -> Option<R> {
+///
+/// The entry point's name, for the messages of `SWGL_DEBUG` and of a caught
+/// panic, comes from the type name of `f`, a closure defined in the entry point.
+#[inline]
+pub(crate) fn with_current<R, F: FnOnce(&mut Context) -> R>(f: F) -> Option<R> {
+    with_current_as(std::any::type_name::<F>(), f)
+}
+
+/// As [`with_current`], naming the entry point: `entry` is its name or the type
+/// name of a closure defined in it (see [`crate::error::entry_name`]).
+pub(crate) fn with_current_as<R>(entry: &'static str, f: impl FnOnce(&mut Context) -> R) -> Option<R> {
     let p = current_ptr();
     if p.is_null() {
         return None;
@@ -38,13 +49,23 @@ pub(crate) fn with_current<R>(f: impl FnOnce(&mut Context) -> R) -> Option<R> {
     // one thread (MakeCurrent refuses a context bound elsewhere), and entry points
     // never call user code while holding this borrow, so the `&mut` is unique.
     let os = unsafe { &mut *p };
+    let _scope = crate::error::debug_enabled().then(|| EntryScope::enter(entry));
     match catch_unwind(AssertUnwindSafe(|| f(&mut os.ctx))) {
         Ok(r) => Some(r),
-        Err(_) => {
-            os.ctx.record_error(crate::GlError::OutOfMemory);
+        Err(payload) => {
+            report_panic(entry, &*payload, " (recorded as GL_OUT_OF_MEMORY)");
+            os.ctx.record_error_why(crate::GlError::OutOfMemory, || "a panic was caught".into());
             None
         }
     }
+}
+
+/// Prints, always, that a panic was caught at the C boundary in `entry` (a name
+/// or a closure type name), with the panic's message and `what` was done about it.
+#[cold]
+pub(crate) fn report_panic(entry: &str, payload: &(dyn std::any::Any + Send), what: &str) {
+    let line = crate::error::format_panic(crate::error::entry_name(entry), payload);
+    crate::error::eprint_line(&format!("{line}{what}"));
 }
 
 /// Runs `f` on the current context, discarding the result.

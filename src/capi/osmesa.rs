@@ -181,8 +181,13 @@ fn create(format: u32, depth: i32, stencil: i32, accum: i32) -> *mut OsContext {
 }
 
 /// Runs `f`, turning a panic into `default`.
-fn guard<R>(default: R, f: impl FnOnce() -> R) -> R {
-    std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)).unwrap_or(default)
+fn guard<R, F: FnOnce() -> R>(default: R, f: F) -> R {
+    let entry = std::any::type_name::<F>();
+    let _scope = crate::error::debug_enabled().then(|| crate::error::EntryScope::enter(entry));
+    std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)).unwrap_or_else(|payload| {
+        super::report_panic(entry, &*payload, "");
+        default
+    })
 }
 
 /// OSMesaCreateContext: a context with 24 depth and 8 stencil bits.
