@@ -2,13 +2,16 @@
 //!
 //! Every entry point goes through [`with_current`] (or [`gl`]): no current
 //! context means the call does nothing; a panic is caught here, reported on
-//! stderr and recorded as GL_OUT_OF_MEMORY, and never unwinds into C.
+//! stderr and recorded as GL_OUT_OF_MEMORY, and never unwinds into C. The
+//! entry points of features not implemented yet (`pending.rs`) all go through
+//! `stub::not_implemented`.
 #![allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
 
 pub mod gl;
 pub mod glu;
 pub mod osmesa;
 pub mod pending;
+mod stub;
 
 use crate::error::EntryScope;
 use crate::Context;

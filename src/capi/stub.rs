@@ -1,0 +1,297 @@
+//! The one helper behind every entry point of `pending.rs` (features not
+//! implemented yet), and the out-parameter sizes it needs.
+//!
+//! A stub [`not_implemented`]: writes zeros (0, FALSE, NULL) to its
+//! out-parameters, as many values as the caller is guaranteed to provide for
+//! the arguments given and nothing when that is unknown (an unknown pname, an
+//! image whose size depends on state that does not exist yet); prints
+//! `swgl: <name> is not implemented yet` once per function and process; records
+//! GL_INVALID_OPERATION on the current context, if any; returns zero or NULL.
+//!
+//! `tools/gen_pending.py` decides, per function, which pointer arguments are
+//! outputs and which of the functions below gives their length. This file must
+//! not name GL entry points (the generator would take them for implemented).
+
+use super::with_current_as;
+use crate::enums::*;
+use crate::error::GlError;
+use libc::c_void;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+/// Zero bytes a stub writes to one out-parameter: `rows` runs of `len` bytes,
+/// `stride` bytes apart, the first at `ptr + offset`. NULL pointers are skipped.
+pub(crate) struct Out {
+    ptr: *mut u8,
+    offset: usize,
+    len: usize,
+    stride: usize,
+    rows: usize,
+}
+
+impl Out {
+    /// `count` values of `T` at `ptr`.
+    ///
+    /// # Safety
+    /// A non-null `ptr` must be valid for writing `count` values of `T`.
+    pub(crate) unsafe fn values<T>(ptr: *mut T, count: usize) -> Out {
+        Out { ptr: ptr.cast(), offset: 0, len: count.saturating_mul(std::mem::size_of::<T>()), stride: 0, rows: 1 }
+    }
+
+    /// `n` values of `T` at `ptr`, `n` a GLsizei argument (nothing when negative).
+    ///
+    /// # Safety
+    /// As for [`Out::values`] with `n` values.
+    pub(crate) unsafe fn n<T>(ptr: *mut T, n: i32) -> Out {
+        // SAFETY: forwarded contract.
+        unsafe { Out::values(ptr, usize::try_from(n).unwrap_or(0)) }
+    }
+
+    /// `size` bytes at `ptr`, `size` a GLsizeiptr argument (nothing when negative).
+    ///
+    /// # Safety
+    /// A non-null `ptr` must be valid for writing `size` bytes.
+    pub(crate) unsafe fn bytes(ptr: *mut c_void, size: isize) -> Out {
+        // SAFETY: forwarded contract.
+        unsafe { Out::values(ptr.cast::<u8>(), usize::try_from(size).unwrap_or(0)) }
+    }
+
+    /// The 32x32 polygon stipple packed as a bitmap under the current context's
+    /// pack modes (§4.3.2): 32 rows of 4 bytes. Nothing without a current
+    /// context or when GL_PACK_SKIP_PIXELS does not start the rows on a byte
+    /// (the bytes would be shared with pixels outside the image).
+    ///
+    /// # Safety
+    /// A non-null `ptr` must be valid for writing the stipple as those modes lay it out.
+    pub(crate) unsafe fn polygon_stipple(ptr: *mut u8) -> Out {
+        let nothing = Out { ptr, offset: 0, len: 0, stride: 0, rows: 0 };
+        let Some(pack) = with_current_as("", |c| c.pixel_store.pack) else { return nothing };
+        if pack.skip_pixels % 8 != 0 {
+            return nothing;
+        }
+        let width = if pack.row_length > 0 { pack.row_length as usize } else { 32 };
+        let align = pack.alignment.max(1) as usize;
+        let stride = width.div_ceil(8).div_ceil(align) * align;
+        let offset = pack.skip_rows as usize * stride + pack.skip_pixels as usize / 8;
+        Out { ptr, offset, len: 4, stride, rows: 32 }
+    }
+
+    /// Writes the zeros.
+    fn write(&self) {
+        if self.ptr.is_null() {
+            return;
+        }
+        for r in 0..self.rows {
+            // SAFETY: the constructors' contracts: the caller provides these bytes.
+            unsafe { std::ptr::write_bytes(self.ptr.add(self.offset + r * self.stride), 0, self.len) };
+        }
+    }
+}
+
+/// What a stub returns: 0, FALSE or NULL.
+pub(crate) trait Zero {
+    /// The zero value.
+    fn zero() -> Self;
+}
+impl Zero for () {
+    fn zero() -> Self {}
+}
+macro_rules! zero_int {
+    ($($t:ty),*) => { $(impl Zero for $t { fn zero() -> Self { 0 } })* };
+}
+zero_int!(u8, u16, u32, i32, isize);
+impl Zero for *mut c_void {
+    fn zero() -> Self {
+        std::ptr::null_mut()
+    }
+}
+impl Zero for *const c_void {
+    fn zero() -> Self {
+        std::ptr::null()
+    }
+}
+
+/// The body of every stub: see the module documentation. `warned` is the
+/// function's own flag for the once-per-process message.
+#[inline(never)]
+pub(crate) fn not_implemented<R: Zero>(name: &'static str, warned: &AtomicBool, outs: &[Out]) -> R {
+    for o in outs {
+        o.write();
+    }
+    if !warned.load(Ordering::Relaxed) && !warned.swap(true, Ordering::Relaxed) {
+        crate::error::eprint_line(&format!("swgl: {name} is not implemented yet"));
+    }
+    let _ = with_current_as(name, |c| c.record_error_why(GlError::InvalidOperation, || "not implemented yet".into()));
+    R::zero()
+}
+
+// ----- how many values a query returns, per pname (0: unknown) --------------
+
+/// Values of a light parameter (`GetLight*`, table 2.10).
+pub(crate) fn light_values(pname: u32) -> usize {
+    match pname {
+        GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR | GL_POSITION => 4,
+        GL_SPOT_DIRECTION => 3,
+        GL_SPOT_EXPONENT | GL_SPOT_CUTOFF | GL_CONSTANT_ATTENUATION | GL_LINEAR_ATTENUATION | GL_QUADRATIC_ATTENUATION => 1,
+        _ => 0,
+    }
+}
+
+/// Values of a material parameter (`GetMaterial*`).
+pub(crate) fn material_values(pname: u32) -> usize {
+    match pname {
+        GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR | GL_EMISSION => 4,
+        GL_COLOR_INDEXES => 3,
+        GL_SHININESS => 1,
+        _ => 0,
+    }
+}
+
+/// Values of an evaluator map query (`GetMap*`): GL_ORDER and GL_DOMAIN have
+/// one and two per dimension; GL_COEFF depends on the map's order (unknown).
+pub(crate) fn map_values(target: u32, query: u32) -> usize {
+    let dims = match target {
+        GL_MAP1_COLOR_4 | GL_MAP1_INDEX | GL_MAP1_NORMAL | GL_MAP1_TEXTURE_COORD_1 | GL_MAP1_TEXTURE_COORD_2
+        | GL_MAP1_TEXTURE_COORD_3 | GL_MAP1_TEXTURE_COORD_4 | GL_MAP1_VERTEX_3 | GL_MAP1_VERTEX_4 => 1,
+        GL_MAP2_COLOR_4 | GL_MAP2_INDEX | GL_MAP2_NORMAL | GL_MAP2_TEXTURE_COORD_1 | GL_MAP2_TEXTURE_COORD_2
+        | GL_MAP2_TEXTURE_COORD_3 | GL_MAP2_TEXTURE_COORD_4 | GL_MAP2_VERTEX_3 | GL_MAP2_VERTEX_4 => 2,
+        _ => return 0,
+    };
+    match query {
+        GL_ORDER => dims,
+        GL_DOMAIN => 2 * dims,
+        _ => 0,
+    }
+}
+
+/// Values of a pixel map (`GetPixelMap*`): its size, which is at least 1 and
+/// is 1 until a map is loaded (none can be yet).
+pub(crate) fn pixel_map_values(map: u32) -> usize {
+    match map {
+        GL_PIXEL_MAP_I_TO_I | GL_PIXEL_MAP_S_TO_S | GL_PIXEL_MAP_I_TO_R | GL_PIXEL_MAP_I_TO_G | GL_PIXEL_MAP_I_TO_B
+        | GL_PIXEL_MAP_I_TO_A | GL_PIXEL_MAP_R_TO_R | GL_PIXEL_MAP_G_TO_G | GL_PIXEL_MAP_B_TO_B | GL_PIXEL_MAP_A_TO_A => 1,
+        _ => 0,
+    }
+}
+
+/// Values of a texture environment parameter (`GetTexEnv*`).
+pub(crate) fn tex_env_values(pname: u32) -> usize {
+    match pname {
+        GL_TEXTURE_ENV_COLOR => 4,
+        GL_TEXTURE_ENV_MODE | GL_COMBINE_RGB | GL_COMBINE_ALPHA | GL_SOURCE0_RGB | GL_SOURCE1_RGB | GL_SOURCE2_RGB
+        | GL_SOURCE0_ALPHA | GL_SOURCE1_ALPHA | GL_SOURCE2_ALPHA | GL_OPERAND0_RGB | GL_OPERAND1_RGB | GL_OPERAND2_RGB
+        | GL_OPERAND0_ALPHA | GL_OPERAND1_ALPHA | GL_OPERAND2_ALPHA | GL_RGB_SCALE | GL_ALPHA_SCALE | GL_TEXTURE_LOD_BIAS => 1,
+        _ => 0,
+    }
+}
+
+/// Values of a texture coordinate generation parameter (`GetTexGen*`).
+pub(crate) fn tex_gen_values(pname: u32) -> usize {
+    match pname {
+        GL_OBJECT_PLANE | GL_EYE_PLANE => 4,
+        GL_TEXTURE_GEN_MODE => 1,
+        _ => 0,
+    }
+}
+
+/// Values of a texture image parameter (`GetTexLevelParameter*`).
+pub(crate) fn tex_level_values(pname: u32) -> usize {
+    match pname {
+        GL_TEXTURE_WIDTH | GL_TEXTURE_HEIGHT | GL_TEXTURE_DEPTH | GL_TEXTURE_INTERNAL_FORMAT | GL_TEXTURE_BORDER
+        | GL_TEXTURE_RED_SIZE | GL_TEXTURE_GREEN_SIZE | GL_TEXTURE_BLUE_SIZE | GL_TEXTURE_ALPHA_SIZE
+        | GL_TEXTURE_LUMINANCE_SIZE | GL_TEXTURE_INTENSITY_SIZE | GL_TEXTURE_DEPTH_SIZE | GL_TEXTURE_COMPRESSED
+        | GL_TEXTURE_COMPRESSED_IMAGE_SIZE => 1,
+        _ => 0,
+    }
+}
+
+/// Values of a texture object parameter (`GetTexParameter*`).
+pub(crate) fn tex_values(pname: u32) -> usize {
+    match pname {
+        GL_TEXTURE_BORDER_COLOR => 4,
+        GL_TEXTURE_MIN_FILTER | GL_TEXTURE_MAG_FILTER | GL_TEXTURE_WRAP_S | GL_TEXTURE_WRAP_T | GL_TEXTURE_WRAP_R
+        | GL_TEXTURE_PRIORITY | GL_TEXTURE_RESIDENT | GL_TEXTURE_MIN_LOD | GL_TEXTURE_MAX_LOD | GL_TEXTURE_BASE_LEVEL
+        | GL_TEXTURE_MAX_LEVEL | GL_GENERATE_MIPMAP | GL_DEPTH_TEXTURE_MODE | GL_TEXTURE_COMPARE_MODE
+        | GL_TEXTURE_COMPARE_FUNC | GL_TEXTURE_LOD_BIAS => 1,
+        _ => 0,
+    }
+}
+
+/// Values of a colour table parameter (imaging subset).
+pub(crate) fn color_table_values(pname: u32) -> usize {
+    match pname {
+        GL_COLOR_TABLE_SCALE | GL_COLOR_TABLE_BIAS => 4,
+        GL_COLOR_TABLE_FORMAT | GL_COLOR_TABLE_WIDTH | GL_COLOR_TABLE_RED_SIZE | GL_COLOR_TABLE_GREEN_SIZE
+        | GL_COLOR_TABLE_BLUE_SIZE | GL_COLOR_TABLE_ALPHA_SIZE | GL_COLOR_TABLE_LUMINANCE_SIZE
+        | GL_COLOR_TABLE_INTENSITY_SIZE => 1,
+        _ => 0,
+    }
+}
+
+/// Values of a convolution parameter (imaging subset).
+pub(crate) fn convolution_values(pname: u32) -> usize {
+    match pname {
+        GL_CONVOLUTION_BORDER_COLOR | GL_CONVOLUTION_FILTER_SCALE | GL_CONVOLUTION_FILTER_BIAS => 4,
+        GL_CONVOLUTION_BORDER_MODE | GL_CONVOLUTION_FORMAT | GL_CONVOLUTION_WIDTH | GL_CONVOLUTION_HEIGHT
+        | GL_MAX_CONVOLUTION_WIDTH | GL_MAX_CONVOLUTION_HEIGHT => 1,
+        _ => 0,
+    }
+}
+
+/// Values of a histogram parameter (imaging subset).
+pub(crate) fn histogram_values(pname: u32) -> usize {
+    match pname {
+        GL_HISTOGRAM_WIDTH | GL_HISTOGRAM_FORMAT | GL_HISTOGRAM_RED_SIZE | GL_HISTOGRAM_GREEN_SIZE
+        | GL_HISTOGRAM_BLUE_SIZE | GL_HISTOGRAM_ALPHA_SIZE | GL_HISTOGRAM_LUMINANCE_SIZE | GL_HISTOGRAM_SINK => 1,
+        _ => 0,
+    }
+}
+
+/// Values of a minmax parameter (imaging subset).
+pub(crate) fn minmax_values(pname: u32) -> usize {
+    match pname {
+        GL_MINMAX_FORMAT | GL_MINMAX_SINK => 1,
+        _ => 0,
+    }
+}
+
+/// Values of a buffer object parameter (`GetBufferParameteriv`).
+pub(crate) fn buffer_values(pname: u32) -> usize {
+    match pname {
+        GL_BUFFER_SIZE | GL_BUFFER_USAGE | GL_BUFFER_ACCESS | GL_BUFFER_MAPPED => 1,
+        _ => 0,
+    }
+}
+
+/// Pointers of a buffer object pointer query (`GetBufferPointerv`).
+pub(crate) fn buffer_pointer_values(pname: u32) -> usize {
+    match pname {
+        GL_BUFFER_MAP_POINTER => 1,
+        _ => 0,
+    }
+}
+
+/// Values of a query object parameter (`GetQueryObject*`).
+pub(crate) fn query_object_values(pname: u32) -> usize {
+    match pname {
+        GL_QUERY_RESULT | GL_QUERY_RESULT_AVAILABLE => 1,
+        _ => 0,
+    }
+}
+
+/// Values of a query target parameter (`GetQueryiv`).
+pub(crate) fn query_values(pname: u32) -> usize {
+    match pname {
+        GL_CURRENT_QUERY | GL_QUERY_COUNTER_BITS => 1,
+        _ => 0,
+    }
+}
+
+/// Pointers of a client pointer query (`GetPointerv`).
+pub(crate) fn pointer_values(pname: u32) -> usize {
+    match pname {
+        GL_VERTEX_ARRAY_POINTER | GL_NORMAL_ARRAY_POINTER | GL_COLOR_ARRAY_POINTER | GL_INDEX_ARRAY_POINTER
+        | GL_TEXTURE_COORD_ARRAY_POINTER | GL_EDGE_FLAG_ARRAY_POINTER | GL_FOG_COORD_ARRAY_POINTER
+        | GL_SECONDARY_COLOR_ARRAY_POINTER | GL_FEEDBACK_BUFFER_POINTER | GL_SELECTION_BUFFER_POINTER => 1,
+        _ => 0,
+    }
+}
