@@ -94,8 +94,7 @@ pub fn entry_name(raw: &str) -> &str {
         let rest = w.strip_prefix("glu").or_else(|| w.strip_prefix("gl"));
         rest.is_some_and(|r| r.starts_with(|c: char| c.is_ascii_uppercase())) || w.starts_with("OSMesa")
     };
-    let words = raw.split(|c: char| !(c.is_alphanumeric() || c == '_')).filter(|w| !w.is_empty());
-    if let Some(w) = words.filter(|w| is_entry(w)).last() {
+    if let Some(w) = raw.split(|c: char| !(c.is_alphanumeric() || c == '_')).rfind(|w| is_entry(w)) {
         return w;
     }
     let mut s = raw;

@@ -89,7 +89,7 @@ impl Context {
         }
         let v = self.get_inner(pname);
         if v.is_none() {
-            self.record_error(GlError::InvalidEnum);
+            self.record_error_why(GlError::InvalidEnum, || format!("0x{pname:04x} is not a state that can be queried"));
         }
         v
     }
@@ -199,7 +199,7 @@ impl Context {
         }
         let i = plane.wrapping_sub(GL_CLIP_PLANE0) as usize;
         if i >= MAX_CLIP_PLANES {
-            self.record_error(GlError::InvalidEnum);
+            self.record_error_why(GlError::InvalidEnum, || format!("0x{plane:04x} is not GL_CLIP_PLANE0..5"));
             return None;
         }
         Some(self.st.transform.clip_planes[i])
@@ -216,7 +216,7 @@ impl Context {
             GL_VERSION => concat!("1.5 swgl ", env!("CARGO_PKG_VERSION"), "\0"),
             GL_EXTENSIONS => EXTENSIONS,
             _ => {
-                self.record_error(GlError::InvalidEnum);
+                self.record_error_why(GlError::InvalidEnum, || format!("0x{name:04x} is not a string name"));
                 return None;
             }
         })

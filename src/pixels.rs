@@ -151,7 +151,7 @@ impl Context {
                 (&mut self.pixel_store.unpack, pname)
             }
             _ => {
-                self.record_error(GlError::InvalidEnum);
+                self.record_error_why(GlError::InvalidEnum, || format!("0x{pname:04x} is not a pixel store parameter"));
                 return;
             }
         };
@@ -176,7 +176,7 @@ impl Context {
             _ => value < 0,
         };
         if bad {
-            self.record_error(GlError::InvalidValue);
+            self.record_error_why(GlError::InvalidValue, || format!("{value} is not a valid value of 0x{pname:04x}"));
             return;
         }
         match k {
@@ -225,14 +225,14 @@ impl Context {
         let Some(comps) = format_components(format) else {
             // Colour indices are a valid format, but not of an RGBA framebuffer.
             let e = if format == GL_COLOR_INDEX { GlError::InvalidOperation } else { GlError::InvalidEnum };
-            self.record_error(e);
+            self.record_error_why(e, || format!("format 0x{format:04x} cannot be read from an RGBA framebuffer"));
             return None;
         };
         let (pixel, component) = if let Some(s) = type_size(ty) {
             (s * comps.len(), s)
         } else if let Some((size, fields, _)) = packed_type(ty) {
             if fields.len() != comps.len() || !matches!(format, GL_RGB | GL_RGBA | GL_BGRA) || (fields.len() == 3 && format != GL_RGB) {
-                self.record_error(GlError::InvalidOperation);
+                self.record_error_why(GlError::InvalidOperation, || format!("packed type 0x{ty:04x} does not fit format 0x{format:04x}"));
                 return None;
             }
             (size, size)
@@ -240,15 +240,15 @@ impl Context {
             self.record_error(if format == GL_STENCIL_INDEX { GlError::InvalidOperation } else { GlError::InvalidEnum });
             return None;
         } else {
-            self.record_error(GlError::InvalidEnum);
+            self.record_error_why(GlError::InvalidEnum, || format!("0x{ty:04x} is not a pixel type"));
             return None;
         };
         if w < 0 || h < 0 {
-            self.record_error(GlError::InvalidValue);
+            self.record_error_why(GlError::InvalidValue, || format!("negative size {w}x{h}"));
             return None;
         }
         if (format == GL_DEPTH_COMPONENT && !self.fb.has_depth()) || (format == GL_STENCIL_INDEX && !self.fb.has_stencil()) {
-            self.record_error(GlError::InvalidOperation);
+            self.record_error_why(GlError::InvalidOperation, || "the framebuffer has no such buffer".into());
             return None;
         }
         if format != GL_STENCIL_INDEX && ty == GL_FLOAT && comps.contains(&6) {
@@ -257,7 +257,7 @@ impl Context {
         }
         let l = layout(&self.pixel_store.pack, w as usize, h as usize, pixel, component);
         if l.is_none() {
-            self.record_error(GlError::InvalidValue);
+            self.record_error_why(GlError::InvalidValue, || "the image is too large for the address space".into());
         }
         l
     }
@@ -267,7 +267,7 @@ impl Context {
     pub fn read_pixels(&mut self, x: i32, y: i32, w: i32, h: i32, format: u32, ty: u32, out: &mut [u8]) {
         let Some(l) = self.read_pixels_layout(w, h, format, ty) else { return };
         if out.len() < l.start + l.span {
-            self.record_error(GlError::InvalidOperation);
+            self.record_error_why(GlError::InvalidOperation, || format!("the output slice holds {} bytes, the image needs {}", out.len(), l.start + l.span));
             return;
         }
         self.flush();

@@ -100,3 +100,69 @@ pub(crate) unsafe fn read_array<T: Copy, const N: usize>(p: *const T) -> Option<
 mod procs {
     include!(concat!(env!("OUT_DIR"), "/procs.rs"));
 }
+
+// No names of pending GL entry points in here: tools/gen_pending.py takes every
+// gl name in src/capi/ for an implemented one.
+#[cfg(test)]
+mod tests {
+    use crate::enums::*;
+
+    /// Stands for an entry point whose implementation panics.
+    fn glTestPanic() {
+        super::gl(|_| panic!("boom {}", 42));
+    }
+
+    /// Run by `caught_panic_is_reported` in a child process: a panic inside an
+    /// entry point is caught and recorded as GL_OUT_OF_MEMORY.
+    #[test]
+    #[ignore = "run in a child process by caught_panic_is_reported"]
+    fn panic_child() {
+        let ctx = super::osmesa::OSMesaCreateContextExt(super::osmesa::OSMESA_RGBA, 0, 0, 0, std::ptr::null_mut());
+        let mut buf = vec![0u8; 4 * 4 * 4];
+        // SAFETY: a live context and a buffer of 4x4 RGBA pixels that outlives the binding.
+        assert_eq!(unsafe { super::osmesa::OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, 4, 4) }, 1);
+        glTestPanic();
+        assert_eq!(super::gl::glGetError(), GL_OUT_OF_MEMORY);
+        // SAFETY: unbinds, then destroys the context created above.
+        unsafe {
+            super::osmesa::OSMesaMakeCurrent(std::ptr::null_mut(), std::ptr::null_mut(), 0, 0, 0);
+            super::osmesa::OSMesaDestroyContext(ctx);
+        }
+    }
+
+    #[test]
+    fn caught_panic_is_reported() {
+        let exe = std::env::current_exe().expect("current_exe");
+        let out = std::process::Command::new(exe)
+            .args(["capi::tests::panic_child", "--exact", "--ignored", "--nocapture", "--test-threads=1"])
+            .env_remove("SWGL_DEBUG")
+            .output()
+            .expect("run the test binary");
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        let stdout = String::from_utf8_lossy(&out.stdout);
+        assert!(out.status.success(), "the child failed:\n{stdout}\n{stderr}");
+        assert!(stdout.contains("1 passed"), "the child test did not run:\n{stdout}");
+        let want = "swgl: panic in glTestPanic: boom 42 (recorded as GL_OUT_OF_MEMORY)";
+        assert_eq!(stderr.lines().filter(|l| *l == want).count(), 1, "want the line {want:?} once on stderr, got:\n{stderr}");
+    }
+
+    #[test]
+    fn panic_payloads_are_printed() {
+        let s: Box<dyn std::any::Any + Send> = Box::new(String::from("index out of bounds"));
+        assert_eq!(crate::error::format_panic("glFoo", &*s), "swgl: panic in glFoo: index out of bounds");
+        let s: Box<dyn std::any::Any + Send> = Box::new("static");
+        assert_eq!(crate::error::format_panic("glFoo", &*s), "swgl: panic in glFoo: static");
+        let s: Box<dyn std::any::Any + Send> = Box::new(7u32);
+        assert!(crate::error::format_panic("glFoo", &*s).starts_with("swgl: panic in glFoo: ("));
+    }
+
+    #[test]
+    fn entry_names_come_from_closure_types() {
+        use crate::error::entry_name;
+        assert_eq!(entry_name("swgl::capi::gl::glDepthFunc::{{closure}}"), "glDepthFunc");
+        assert_eq!(entry_name("swgl::capi::glu::on_context<swgl::capi::glu::gluSphere::{{closure}}>::{{closure}}"), "gluSphere");
+        assert_eq!(entry_name("swgl::capi::osmesa::OSMesaPixelStore::{{closure}}"), "OSMesaPixelStore");
+        assert_eq!(entry_name("glXyzzy"), "glXyzzy");
+        assert_eq!(entry_name("swgl::capi::tests::helper::{{closure}}::{{closure}}"), "helper");
+    }
+}

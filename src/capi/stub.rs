@@ -71,8 +71,12 @@ impl Out {
         let width = if pack.row_length > 0 { pack.row_length as usize } else { 32 };
         let align = pack.alignment.max(1) as usize;
         let stride = width.div_ceil(8).div_ceil(align) * align;
-        let offset = pack.skip_rows as usize * stride + pack.skip_pixels as usize / 8;
-        Out { ptr, offset, len: 4, stride, rows: 32 }
+        let offset = (pack.skip_rows.max(0) as usize).checked_mul(stride).and_then(|o| o.checked_add(pack.skip_pixels.max(0) as usize / 8));
+        // Absurd pack modes that overflow the address space: the caller cannot hold that.
+        match offset.and_then(|o| stride.checked_mul(31).and_then(|s| s.checked_add(o + 4))) {
+            Some(end) if end <= isize::MAX as usize => Out { ptr, offset: offset.unwrap_or(0), len: 4, stride, rows: 32 },
+            _ => nothing,
+        }
     }
 
     /// Writes the zeros.
