@@ -177,17 +177,23 @@ impl Context {
     // ----- errors -------------------------------------------------------
 
     /// Records `e` unless an earlier error is still unread (§2.5).
+    #[track_caller]
     pub fn record_error(&mut self, e: GlError) {
-        if self.error.is_none() {
-            self.error = Some(e);
-        }
+        crate::error::record(&mut self.error, e, None::<fn() -> String>);
+    }
+
+    /// As [`Context::record_error`], with the reason `SWGL_DEBUG` prints (`why`
+    /// is only called then).
+    #[track_caller]
+    pub fn record_error_why(&mut self, e: GlError, why: impl FnOnce() -> String) {
+        crate::error::record(&mut self.error, e, Some(why));
     }
 
     /// Records `e`, raised by the entry point for the reason `why` (printed
     /// with `SWGL_DEBUG`).
+    #[track_caller]
     pub fn gl_error(&mut self, e: GlError, why: &str) {
-        let _ = why;
-        self.record_error(e);
+        self.record_error_why(e, || why.to_string());
     }
 
     /// glGetError: returns and clears the recorded error.
@@ -210,7 +216,7 @@ impl Context {
     #[inline]
     pub(crate) fn outside(&mut self) -> bool {
         if self.imm.is_some() {
-            self.record_error(GlError::InvalidOperation);
+            self.record_error_why(GlError::InvalidOperation, || "not allowed between glBegin and glEnd".into());
             false
         } else {
             true
@@ -226,7 +232,7 @@ impl Context {
             Ok(t) => Some(t),
             Err(e) => {
                 if !self.deferred_error(e) && self.outside() {
-                    self.record_error(e);
+                    self.record_error_why(e, || format!("0x{v:04x} is not a valid {}", crate::error::short_type_name::<T>()));
                 }
                 None
             }
