@@ -377,8 +377,9 @@ int main(int argc, char **argv)
     glPointSize(1.0f);
     glShadeModel(GL_SMOOTH);
     glColor3f(0.0f, 0.0f, 0.0f);
-    /* Mesa 22 loses the restored current colour when the glColor just
-     * before this pop has not been flushed (a glGet flushes it). */
+    /* Mesa 22 quirk: if this glColor is still unflushed at the pop, restoring
+     * a later group (shade model, point size, polygon mode, line width) flushes
+     * it over the restored current colour; a glGet flushes it first. */
     logf_("GL_CURRENT_COLOR before the pop", GL_CURRENT_COLOR, 4);
     glPopAttrib();
     glGetIntegerv(GL_SCISSOR_BOX, iv);

@@ -381,9 +381,8 @@ static void edge_cells(void)
     glVertexPointer(2, GL_FLOAT, 0, poly);
     glEdgeFlagPointer(0, pflags);
     glDrawArrays(GL_POLYGON, 0, 5);
-    /* the current edge flag is untouched by glDrawArrays with the array
-     * enabled? (indeterminate) -- with the array disabled it is used: set
-     * it false, nothing is drawn */
+    /* with the edge flag array disabled the current edge flag is used: set
+     * false, no edge is drawn */
     glDisableClientState(GL_EDGE_FLAG_ARRAY);
     glEdgeFlag(GL_FALSE);
     cell(144.0f, 72.0f);
