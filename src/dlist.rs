@@ -246,7 +246,7 @@ impl Context {
     }
 
     /// glGenLists: the first of `range` consecutive unused names, made into
-    /// empty lists; 0 for a range of 0 or when no such run exists.
+    /// empty lists; 0 for a range of 0, GL_OUT_OF_MEMORY when no such run exists.
     pub fn gen_lists(&mut self, range: i32) -> u32 {
         if !self.outside() {
             return 0;
@@ -259,6 +259,15 @@ impl Context {
             return 0;
         }
         let r = range as u32;
+        // After the largest name in use, as Mesa allocates (names freed by
+        // glDeleteLists are not handed out again while higher ones are free).
+        let max = self.lists.defs.keys().copied().max().unwrap_or(0);
+        if let Some(last) = max.checked_add(r) {
+            for n in max + 1..=last {
+                self.lists.defs.insert(n, Arc::new(Vec::new()));
+            }
+            return max + 1;
+        }
         let mut first = 1u32;
         'search: loop {
             let Some(last) = first.checked_add(r - 1) else {
