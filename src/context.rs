@@ -5,7 +5,7 @@
 use crate::clip::{ClipVertex, Planes};
 use crate::dlist::{Cmd, Lists};
 use crate::enums::*;
-use crate::error::GlError;
+use crate::error::{GlError, GlResult};
 use crate::framebuffer::Framebuffer;
 use crate::raster::queue::Queue;
 use crate::raster::FragmentOps;
@@ -34,17 +34,26 @@ pub(crate) struct Derived {
 
 /// An OpenGL context with its own framebuffer.
 ///
+/// Methods are the GL commands. Those that can reject their arguments up
+/// front (negative sizes, degenerate matrices, stack overflow and underflow,
+/// display-list misuse) return a [`GlResult`]; the error is also recorded,
+/// as the C API records it, for [`Context::get_error`]. While a display list
+/// is compiled with [`crate::ListMode::Compile`] commands are recorded and
+/// return `Ok`: their errors are raised when the list executes.
+///
+/// A `Context` is `Send`: it may be moved to another thread and render there.
+///
 /// ```
-/// use swgl::{Context, PrimitiveMode};
+/// use swgl::{ClearMask, Context, PrimitiveMode};
 /// let mut ctx = Context::new(64, 64);
 /// ctx.clear_color(0.0, 0.0, 0.0, 1.0);
-/// ctx.clear(swgl::enums::GL_COLOR_BUFFER_BIT);
-/// ctx.begin(PrimitiveMode::Triangles);
-/// ctx.color4f(1.0, 0.0, 0.0, 1.0);
-/// ctx.vertex2f(-1.0, -1.0);
-/// ctx.vertex2f(1.0, -1.0);
-/// ctx.vertex2f(0.0, 1.0);
-/// ctx.end();
+/// ctx.clear(ClearMask::COLOR);
+/// let mut p = ctx.begin(PrimitiveMode::Triangles);
+/// p.color4f(1.0, 0.0, 0.0, 1.0);
+/// p.vertex2f(-1.0, -1.0);
+/// p.vertex2f(1.0, -1.0);
+/// p.vertex2f(0.0, 1.0);
+/// p.end();
 /// assert_eq!(ctx.get_error(), None);
 /// let px = ctx.read_rgba8();
 /// assert_eq!(px[(32 * 64 + 32) * 4], 255); // the centre is red
@@ -209,6 +218,13 @@ impl Context {
     /// Whether the context is between glBegin and glEnd.
     pub fn in_begin_end(&self) -> bool {
         self.imm.is_some()
+    }
+
+    /// Records `e` and returns it as the `Err` of a method that returns a [`GlResult`].
+    #[track_caller]
+    pub(crate) fn reject(&mut self, e: GlError) -> GlResult {
+        self.record_error(e);
+        Err(e)
     }
 
     /// For commands not allowed between Begin and End: records
@@ -482,16 +498,15 @@ impl Context {
     }
 
     /// glFrustum; GL_INVALID_VALUE if near or far <= 0, left == right, bottom == top or near == far.
-    pub fn frustum(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) {
+    pub fn frustum(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) -> GlResult {
         if self.save(|| Cmd::Frustum(Box::new([l, r, b, t, n, f]))) {
-            return;
+            return Ok(());
         }
         if !self.outside() {
-            return;
+            return Err(GlError::InvalidOperation);
         }
         if n <= 0.0 || f <= 0.0 || l == r || b == t || n == f {
-            self.record_error(GlError::InvalidValue);
-            return;
+            return self.reject(GlError::InvalidValue);
         }
         let m = DMat4::from_cols_array(&[
             2.0 * n / (r - l), 0.0, 0.0, 0.0,
@@ -500,19 +515,19 @@ impl Context {
             0.0, 0.0, -2.0 * f * n / (f - n), 0.0,
         ]);
         self.with_matrix(|tm| *tm = (tm.as_dmat4() * m).as_mat4());
+        Ok(())
     }
 
     /// glOrtho; GL_INVALID_VALUE if left == right, bottom == top or near == far.
-    pub fn ortho(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) {
+    pub fn ortho(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) -> GlResult {
         if self.save(|| Cmd::Ortho(Box::new([l, r, b, t, n, f]))) {
-            return;
+            return Ok(());
         }
         if !self.outside() {
-            return;
+            return Err(GlError::InvalidOperation);
         }
         if l == r || b == t || n == f {
-            self.record_error(GlError::InvalidValue);
-            return;
+            return self.reject(GlError::InvalidValue);
         }
         let m = DMat4::from_cols_array(&[
             2.0 / (r - l), 0.0, 0.0, 0.0,
@@ -521,40 +536,41 @@ impl Context {
             -(r + l) / (r - l), -(t + b) / (t - b), -(f + n) / (f - n), 1.0,
         ]);
         self.with_matrix(|tm| *tm = (tm.as_dmat4() * m).as_mat4());
+        Ok(())
     }
 
     /// glPushMatrix; GL_STACK_OVERFLOW when the stack is full.
-    pub fn push_matrix(&mut self) {
+    pub fn push_matrix(&mut self) -> GlResult {
         if self.save(|| Cmd::PushMatrix) {
-            return;
+            return Ok(());
         }
         if !self.outside() {
-            return;
+            return Err(GlError::InvalidOperation);
         }
         let s = self.st.current_stack();
         if s.stack.len() >= s.max_depth {
-            self.record_error(GlError::StackOverflow);
-            return;
+            return self.reject(GlError::StackOverflow);
         }
         let top = *s.top();
         s.stack.push(top);
+        Ok(())
     }
 
     /// glPopMatrix; GL_STACK_UNDERFLOW when only one matrix is left.
-    pub fn pop_matrix(&mut self) {
+    pub fn pop_matrix(&mut self) -> GlResult {
         if self.save(|| Cmd::PopMatrix) {
-            return;
+            return Ok(());
         }
         if !self.outside() {
-            return;
+            return Err(GlError::InvalidOperation);
         }
         let s = self.st.current_stack();
         if s.stack.len() <= 1 {
-            self.record_error(GlError::StackUnderflow);
-            return;
+            return self.reject(GlError::StackUnderflow);
         }
         s.stack.pop();
         self.mark(Dirty::MATRIX);
+        Ok(())
     }
 
     /// The top of a matrix stack, column-major.
@@ -571,22 +587,22 @@ impl Context {
     // ----- viewport, clip planes -----------------------------------------
 
     /// glViewport; GL_INVALID_VALUE for a negative size. Sizes clamp to GL_MAX_VIEWPORT_DIMS.
-    pub fn viewport(&mut self, x: i32, y: i32, w: i32, h: i32) {
+    pub fn viewport(&mut self, x: i32, y: i32, w: i32, h: i32) -> GlResult {
         if self.save(|| Cmd::Viewport([x, y, w, h])) {
-            return;
+            return Ok(());
         }
         if !self.outside() {
-            return;
+            return Err(GlError::InvalidOperation);
         }
         if w < 0 || h < 0 {
-            self.record_error(GlError::InvalidValue);
-            return;
+            return self.reject(GlError::InvalidValue);
         }
         let (w, h) = (w.min(MAX_VIEWPORT), h.min(MAX_VIEWPORT));
         self.set(Dirty::VIEWPORT, |g| &mut g.viewport.x, x);
         self.set(Dirty::VIEWPORT, |g| &mut g.viewport.y, y);
         self.set(Dirty::VIEWPORT, |g| &mut g.viewport.width, w);
         self.set(Dirty::VIEWPORT, |g| &mut g.viewport.height, h);
+        Ok(())
     }
 
     /// glDepthRange; values clamp to [0, 1].
@@ -604,29 +620,30 @@ impl Context {
 
     /// glClipPlane: `plane` is GL_CLIP_PLANE0 + i; the equation is taken to eye space
     /// by the inverse of the current modelview matrix.
-    pub fn clip_plane(&mut self, plane: u32, eq: &[f64; 4]) {
+    pub fn clip_plane(&mut self, plane: u32, eq: &[f64; 4]) -> GlResult {
         if self.save(|| Cmd::ClipPlane(plane, *eq)) {
-            return;
+            return Ok(());
         }
         if !self.outside() {
-            return;
+            return Err(GlError::InvalidOperation);
         }
         let i = plane.wrapping_sub(GL_CLIP_PLANE0) as usize;
         if i >= MAX_CLIP_PLANES {
-            self.record_error(GlError::InvalidEnum);
-            return;
+            return self.reject(GlError::InvalidEnum);
         }
         let mv = self.st.matrices.modelview.top().as_dmat4();
         let inv = mv.inverse();
         // p_eye = p_obj * M^-1 (row vector times matrix) = (M^-T) p_obj.
         let p = inv.transpose() * glam::DVec4::from_array(*eq);
         self.set(Dirty::TRANSFORM, |g| &mut g.transform.clip_planes[i], p.to_array());
+        Ok(())
     }
 
     // ----- enables ---------------------------------------------------------
 
-    /// glEnable / glDisable.
-    pub fn set_enabled(&mut self, cap: u32, on: bool) {
+    /// glEnable / glDisable with a raw GLenum (the C layer's; Rust callers use
+    /// [`Context::enable`], [`Context::disable`] and [`Context::set_capability`]).
+    pub(crate) fn set_enabled(&mut self, cap: u32, on: bool) {
         if self.save(|| Cmd::Enable(cap, on)) {
             return;
         }
@@ -650,8 +667,8 @@ impl Context {
         });
     }
 
-    /// glIsEnabled.
-    pub fn is_enabled(&mut self, cap: u32) -> bool {
+    /// glIsEnabled with a raw GLenum: capabilities and client arrays.
+    pub(crate) fn is_enabled_raw(&mut self, cap: u32) -> bool {
         if !self.outside() {
             return false;
         }
@@ -668,33 +685,33 @@ impl Context {
     // ----- rasterization state -------------------------------------------
 
     /// glPointSize; GL_INVALID_VALUE if size <= 0.
-    pub fn point_size(&mut self, size: f32) {
+    pub fn point_size(&mut self, size: f32) -> GlResult {
         if self.save(|| Cmd::PointSize(size)) {
-            return;
+            return Ok(());
         }
         if !self.outside() {
-            return;
+            return Err(GlError::InvalidOperation);
         }
         if !(size > 0.0) {
-            self.record_error(GlError::InvalidValue);
-            return;
+            return self.reject(GlError::InvalidValue);
         }
         self.set(Dirty::RASTER, |g| &mut g.point.size, size);
+        Ok(())
     }
 
     /// glLineWidth; GL_INVALID_VALUE if width <= 0.
-    pub fn line_width(&mut self, width: f32) {
+    pub fn line_width(&mut self, width: f32) -> GlResult {
         if self.save(|| Cmd::LineWidth(width)) {
-            return;
+            return Ok(());
         }
         if !self.outside() {
-            return;
+            return Err(GlError::InvalidOperation);
         }
         if !(width > 0.0) {
-            self.record_error(GlError::InvalidValue);
-            return;
+            return self.reject(GlError::InvalidValue);
         }
         self.set(Dirty::RASTER, |g| &mut g.line.width, width);
+        Ok(())
     }
 
     /// glPolygonMode.
@@ -828,18 +845,18 @@ impl Context {
     }
 
     /// glScissor; GL_INVALID_VALUE for a negative size.
-    pub fn scissor(&mut self, x: i32, y: i32, w: i32, h: i32) {
+    pub fn scissor(&mut self, x: i32, y: i32, w: i32, h: i32) -> GlResult {
         if self.save(|| Cmd::Scissor([x, y, w, h])) {
-            return;
+            return Ok(());
         }
         if !self.outside() {
-            return;
+            return Err(GlError::InvalidOperation);
         }
         if w < 0 || h < 0 {
-            self.record_error(GlError::InvalidValue);
-            return;
+            return self.reject(GlError::InvalidValue);
         }
         self.set(Dirty::FRAGMENT, |g| &mut g.scissor, Scissor { x, y, width: w, height: h });
+        Ok(())
     }
 
     /// The window rectangle fragments may touch: window ∩ scissor.
@@ -857,7 +874,8 @@ impl Context {
 
     /// glClear with a mask of GL_COLOR_BUFFER_BIT, GL_DEPTH_BUFFER_BIT,
     /// GL_STENCIL_BUFFER_BIT, GL_ACCUM_BUFFER_BIT. Honours scissor and masks.
-    pub fn clear(&mut self, mask: u32) {
+    /// (The C layer's; Rust callers use [`Context::clear`] with a [`crate::ClearMask`].)
+    pub(crate) fn clear_raw(&mut self, mask: u32) {
         if self.save(|| Cmd::Clear(mask)) {
             return;
         }
@@ -886,56 +904,55 @@ impl Context {
     // ----- attribute stacks (§6.1.14) ---------------------------------------
 
     /// glPushAttrib; GL_STACK_OVERFLOW when GL_MAX_ATTRIB_STACK_DEPTH are pushed.
-    pub fn push_attrib(&mut self, mask: u32) {
+    pub fn push_attrib(&mut self, mask: u32) -> GlResult {
         if self.save(|| Cmd::PushAttrib(mask)) {
-            return;
+            return Ok(());
         }
         if !self.outside() {
-            return;
+            return Err(GlError::InvalidOperation);
         }
         if self.attrib_stack.len() >= crate::state::attrib::MAX_ATTRIB_STACK_DEPTH {
-            self.record_error(GlError::StackOverflow);
-            return;
+            return self.reject(GlError::StackOverflow);
         }
         self.attrib_stack.push(AttribFrame { mask, saved: Box::new(self.st.g.clone()) });
+        Ok(())
     }
 
     /// glPopAttrib; GL_STACK_UNDERFLOW when the stack is empty.
-    pub fn pop_attrib(&mut self) {
+    pub fn pop_attrib(&mut self) -> GlResult {
         if self.save(|| Cmd::PopAttrib) {
-            return;
+            return Ok(());
         }
         if !self.outside() {
-            return;
+            return Err(GlError::InvalidOperation);
         }
         let Some(f) = self.attrib_stack.pop() else {
-            self.record_error(GlError::StackUnderflow);
-            return;
+            return self.reject(GlError::StackUnderflow);
         };
         let d = crate::state::attrib::restore(&mut self.st.g, &f.saved, f.mask);
         self.mark(d);
+        Ok(())
     }
 
     /// glPushClientAttrib (not compiled into display lists).
-    pub fn push_client_attrib(&mut self, mask: u32) {
+    pub fn push_client_attrib(&mut self, mask: u32) -> GlResult {
         if !self.outside() {
-            return;
+            return Err(GlError::InvalidOperation);
         }
         if self.client_stack.len() >= crate::state::attrib::MAX_CLIENT_ATTRIB_STACK_DEPTH {
-            self.record_error(GlError::StackOverflow);
-            return;
+            return self.reject(GlError::StackOverflow);
         }
         self.client_stack.push(ClientFrame { mask, pixel_store: self.pixel_store, arrays: self.arrays });
+        Ok(())
     }
 
     /// glPopClientAttrib.
-    pub fn pop_client_attrib(&mut self) {
+    pub fn pop_client_attrib(&mut self) -> GlResult {
         if !self.outside() {
-            return;
+            return Err(GlError::InvalidOperation);
         }
         let Some(f) = self.client_stack.pop() else {
-            self.record_error(GlError::StackUnderflow);
-            return;
+            return self.reject(GlError::StackUnderflow);
         };
         if f.mask & GL_CLIENT_PIXEL_STORE_BIT != 0 {
             self.pixel_store = f.pixel_store;
@@ -943,6 +960,7 @@ impl Context {
         if f.mask & GL_CLIENT_VERTEX_ARRAY_BIT != 0 {
             self.arrays = f.arrays;
         }
+        Ok(())
     }
 
     // ----- derived state -------------------------------------------------

@@ -11,7 +11,7 @@
 
 use crate::context::Context;
 use crate::enums::*;
-use crate::error::GlError;
+use crate::error::{GlError, GlResult};
 use crate::types::*;
 use crate::vertex::batch::Batch;
 use std::collections::HashMap;
@@ -112,11 +112,12 @@ impl Context {
         self.lists.compiling.is_some() && self.lists.depth == 0
     }
 
-    /// Executes one recorded command.
+    /// Executes one recorded command (errors are recorded on the context;
+    /// the `GlResult` some methods return is for Rust callers).
     fn execute(&mut self, c: &Cmd) {
         match c {
-            Cmd::Begin(m) => self.begin(*m),
-            Cmd::End => self.end(),
+            Cmd::Begin(m) => self.begin_raw(*m),
+            Cmd::End => self.end_raw(),
             Cmd::Vertex(v) => self.vertex4f(v[0], v[1], v[2], v[3]),
             Cmd::Color(v) => self.color4f(v[0], v[1], v[2], v[3]),
             Cmd::SecondaryColor(v) => self.secondary_color3f(v[0], v[1], v[2]),
@@ -137,15 +138,15 @@ impl Context {
             Cmd::Translate(v) => self.translate(v[0], v[1], v[2]),
             Cmd::Scale(v) => self.scale(v[0], v[1], v[2]),
             Cmd::Rotate(v) => self.rotate(v[0], v[1], v[2], v[3]),
-            Cmd::Frustum(v) => self.frustum(v[0], v[1], v[2], v[3], v[4], v[5]),
-            Cmd::Ortho(v) => self.ortho(v[0], v[1], v[2], v[3], v[4], v[5]),
-            Cmd::PushMatrix => self.push_matrix(),
-            Cmd::PopMatrix => self.pop_matrix(),
-            Cmd::Viewport(v) => self.viewport(v[0], v[1], v[2], v[3]),
+            Cmd::Frustum(v) => self.frustum(v[0], v[1], v[2], v[3], v[4], v[5]).unwrap_or(()),
+            Cmd::Ortho(v) => self.ortho(v[0], v[1], v[2], v[3], v[4], v[5]).unwrap_or(()),
+            Cmd::PushMatrix => self.push_matrix().unwrap_or(()),
+            Cmd::PopMatrix => self.pop_matrix().unwrap_or(()),
+            Cmd::Viewport(v) => self.viewport(v[0], v[1], v[2], v[3]).unwrap_or(()),
             Cmd::DepthRange(n, f) => self.depth_range(*n, *f),
-            Cmd::ClipPlane(p, eq) => self.clip_plane(*p, eq),
-            Cmd::PointSize(s) => self.point_size(*s),
-            Cmd::LineWidth(w) => self.line_width(*w),
+            Cmd::ClipPlane(p, eq) => self.clip_plane(*p, eq).unwrap_or(()),
+            Cmd::PointSize(s) => self.point_size(*s).unwrap_or(()),
+            Cmd::LineWidth(w) => self.line_width(*w).unwrap_or(()),
             Cmd::PolygonMode(f, m) => self.polygon_mode(*f, *m),
             Cmd::CullFace(f) => self.cull_face(*f),
             Cmd::FrontFace(f) => self.front_face(*f),
@@ -157,10 +158,10 @@ impl Context {
             Cmd::ClearColor(c) => self.clear_color(c[0], c[1], c[2], c[3]),
             Cmd::ClearStencil(s) => self.clear_stencil(*s),
             Cmd::ColorMask(m) => self.color_mask(m[0], m[1], m[2], m[3]),
-            Cmd::Scissor(v) => self.scissor(v[0], v[1], v[2], v[3]),
-            Cmd::Clear(m) => self.clear(*m),
-            Cmd::PushAttrib(m) => self.push_attrib(*m),
-            Cmd::PopAttrib => self.pop_attrib(),
+            Cmd::Scissor(v) => self.scissor(v[0], v[1], v[2], v[3]).unwrap_or(()),
+            Cmd::Clear(m) => self.clear_raw(*m),
+            Cmd::PushAttrib(m) => self.push_attrib(*m).unwrap_or(()),
+            Cmd::PopAttrib => self.pop_attrib().unwrap_or(()),
             Cmd::CallList(n) => self.call_list(*n),
             Cmd::CallLists(names) => self.call_lists(names),
             Cmd::ListBase(b) => self.list_base(*b),
@@ -171,39 +172,37 @@ impl Context {
     /// glNewList: starts compiling list `name`; `execute` is
     /// GL_COMPILE_AND_EXECUTE. GL_INVALID_VALUE for name 0,
     /// GL_INVALID_OPERATION while a list is compiled or inside Begin/End.
-    pub fn new_list(&mut self, name: u32, mode: u32) {
+    /// (The C layer's, with a raw mode; Rust callers use [`Context::new_list`].)
+    pub(crate) fn new_list_raw(&mut self, name: u32, mode: u32) -> GlResult {
         if !self.outside() {
-            return;
+            return Err(GlError::InvalidOperation);
         }
         if name == 0 {
-            self.record_error(GlError::InvalidValue);
-            return;
+            return self.reject(GlError::InvalidValue);
         }
         let execute = match mode {
             GL_COMPILE => false,
             GL_COMPILE_AND_EXECUTE => true,
-            _ => {
-                self.record_error(GlError::InvalidEnum);
-                return;
-            }
+            _ => return self.reject(GlError::InvalidEnum),
         };
         if self.lists.compiling.is_some() {
-            self.record_error(GlError::InvalidOperation);
-            return;
+            return self.reject(GlError::InvalidOperation);
         }
         self.lists.compiling = Some((name, execute, Vec::new()));
+        Ok(())
     }
 
     /// glEndList: the compiled list replaces any list of that name.
-    pub fn end_list(&mut self) {
+    pub fn end_list(&mut self) -> GlResult {
         if !self.outside() {
-            return;
+            return Err(GlError::InvalidOperation);
         }
         match self.lists.compiling.take() {
             Some((name, _, cmds)) => {
                 self.lists.defs.insert(name, Arc::new(cmds));
+                Ok(())
             }
-            None => self.record_error(GlError::InvalidOperation),
+            None => self.reject(GlError::InvalidOperation),
         }
     }
 
@@ -288,13 +287,12 @@ impl Context {
     }
 
     /// glDeleteLists: deletes the lists `list .. list + range`.
-    pub fn delete_lists(&mut self, list: u32, range: i32) {
+    pub fn delete_lists(&mut self, list: u32, range: i32) -> GlResult {
         if !self.outside() {
-            return;
+            return Err(GlError::InvalidOperation);
         }
         if range < 0 {
-            self.record_error(GlError::InvalidValue);
-            return;
+            return self.reject(GlError::InvalidValue);
         }
         if range as usize >= self.lists.defs.len() {
             self.lists.defs.retain(|&n, _| n < list || n - list >= range as u32);
@@ -303,6 +301,7 @@ impl Context {
                 self.lists.defs.remove(&list.wrapping_add(k));
             }
         }
+        Ok(())
     }
 
     /// glIsList.

@@ -228,8 +228,9 @@ impl Context {
         Some(self.st.transform.clip_planes[i])
     }
 
-    /// glGetString: GL_VENDOR, GL_RENDERER, GL_VERSION, GL_EXTENSIONS.
-    pub fn get_string(&mut self, name: u32) -> Option<&'static str> {
+    /// glGetString: GL_VENDOR, GL_RENDERER, GL_VERSION, GL_EXTENSIONS,
+    /// NUL-terminated for C (Rust callers use [`Context::get_string`]).
+    pub(crate) fn get_string_raw(&mut self, name: u32) -> Option<&'static str> {
         if !self.outside() {
             return None;
         }

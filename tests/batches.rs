@@ -41,8 +41,8 @@ fn data(n: usize, seed: u64) -> (Vec<[f32; 4]>, Vec<[f32; 4]>) {
 
 fn setup(ctx: &mut Context, limit: usize, variant: usize) {
     ctx.set_batch_limit(limit);
-    ctx.clear(GL_COLOR_BUFFER_BIT);
-    ctx.set_enabled(GL_CULL_FACE, variant % 2 == 1);
+    ctx.clear(swgl::ClearMask::COLOR);
+    ctx.set_capability(swgl::Capability::CullFace, variant % 2 == 1);
     ctx.cull_face(Face::Back);
     ctx.front_face(if variant % 4 >= 2 { FrontFace::Cw } else { FrontFace::Ccw });
     ctx.shade_model(if variant % 3 == 0 { ShadeModel::Flat } else { ShadeModel::Smooth });
@@ -56,12 +56,12 @@ fn render(limit: usize, mode: PrimitiveMode, n: usize, how: usize, variant: usiz
     let (v, c) = data(n, 7 + n as u64 + variant as u64);
     match how {
         0 => {
-            ctx.begin(mode);
+            let mut prim = ctx.begin(mode);
             for i in 0..n {
-                ctx.color4f(c[i][0], c[i][1], c[i][2], c[i][3]);
-                ctx.vertex4f(v[i][0], v[i][1], v[i][2], v[i][3]);
+                prim.color4f(c[i][0], c[i][1], c[i][2], c[i][3]);
+                prim.vertex4f(v[i][0], v[i][1], v[i][2], v[i][3]);
             }
-            ctx.end();
+            prim.end();
         }
         _ => {
             let vb: Vec<u8> = v.iter().flatten().flat_map(|f| f.to_ne_bytes()).collect();
@@ -131,13 +131,13 @@ fn indexed_vertices_are_shared() {
     a.draw_elements(PrimitiveMode::Quads, &idx, &arrays);
     let mut b = Context::new(64, 64);
     b.set_threads(1);
-    b.begin(PrimitiveMode::Quads);
+    let mut prim = b.begin(PrimitiveMode::Quads);
     for &k in &idx {
         let c = col(k as usize);
-        b.color4f(c[0], c[1], c[2], c[3]);
+        prim.color4f(c[0], c[1], c[2], c[3]);
         let v = verts[k as usize];
-        b.vertex4f(v[0], v[1], v[2], v[3]);
+        prim.vertex4f(v[0], v[1], v[2], v[3]);
     }
-    b.end();
+    prim.end();
     assert!(a.read_rgba8() == b.read_rgba8());
 }

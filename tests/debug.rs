@@ -39,7 +39,7 @@ fn child_makes_errors() {
 
     // The Rust API has no C entry point.
     let mut c = swgl::Context::new(4, 4);
-    c.viewport(0, 0, 4, -4);
+    assert_eq!(c.viewport(0, 0, 4, -4), Err(swgl::GlError::InvalidValue));
     assert_eq!(c.get_error(), Some(swgl::GlError::InvalidValue));
 
     OSMesaMakeCurrent(null_mut(), null_mut(), 0, 0, 0);

@@ -228,9 +228,9 @@ fn replay_quadric(header: &str) -> Vec<Call> {
     let p: Vec<f64> = nums(&w[6..]);
     let log: Log = Rc::default();
     let mut q = quadric_with_log(&log);
-    q.set_draw_style(state[0]);
-    q.set_normals(state[1]);
-    q.set_orientation(state[2]);
+    q.set_draw_style_raw(state[0]);
+    q.set_normals_raw(state[1]);
+    q.set_orientation_raw(state[2]);
     q.set_texture(state[3] != 0);
     let mut gl = Recorder(log.clone());
     match kind {
@@ -313,15 +313,15 @@ fn errors_match_mesa() {
         match w[1] {
             "drawstyle" => {
                 q = quadric_with_log(&log);
-                q.set_draw_style(arg());
+                q.set_draw_style_raw(arg());
                 q.sphere(&mut gl, 1.0, 3, 2);
             }
             "normals" => {
-                q.set_normals(arg());
+                q.set_normals_raw(arg());
                 q.sphere(&mut gl, 1.0, 3, 2);
             }
             "orientation" => {
-                q.set_orientation(arg());
+                q.set_orientation_raw(arg());
                 q.sphere(&mut gl, 1.0, 3, 2);
             }
             "callback" => {
@@ -337,7 +337,7 @@ fn errors_match_mesa() {
             "default_disk" => q.disk(&mut gl, 0.0, 1.0, 3, 1),
             "default_invalid" => {
                 q.cylinder(&mut gl, -1.0, 1.0, 1.0, 3, 1);
-                q.set_draw_style(7);
+                q.set_draw_style_raw(7);
             }
             other => panic!("unknown error case {other}"),
         }

@@ -191,10 +191,10 @@ fn ortho_matches_glam() {
         c.matrix_mode(mode);
         for (l, r, b, t, n, f) in cases {
             c.load_identity();
-            c.ortho(l, r, b, t, n, f);
+            c.ortho(l, r, b, t, n, f).unwrap();
             assert_close("glOrtho", top(&c, mode), DMat4::orthographic_rh_gl(l, r, b, t, n, f));
             c.load_matrix(&f32_array(base));
-            c.ortho(l, r, b, t, n, f);
+            c.ortho(l, r, b, t, n, f).unwrap();
             assert_close("glOrtho after a load", top(&c, mode), as_stored(base) * DMat4::orthographic_rh_gl(l, r, b, t, n, f));
         }
     }
@@ -209,7 +209,7 @@ fn symmetric_frustum_matches_glam_perspective() {
         let h = n * (fovy.to_radians() * 0.5).tan();
         let w = h * aspect;
         c.load_identity();
-        c.frustum(-w, w, -h, h, n, f);
+        c.frustum(-w, w, -h, h, n, f).unwrap();
         assert_close("glFrustum (symmetric)", top(&c, MatrixMode::Projection), DMat4::perspective_rh_gl(fovy.to_radians(), aspect, n, f));
     }
     assert_eq!(c.get_error(), None);
@@ -223,7 +223,7 @@ fn asymmetric_frustum_maps_its_corners_onto_the_ndc_cube() {
     c.matrix_mode(MatrixMode::Projection);
     for (l, r, b, t, n, f) in [(-0.3, 0.7, -0.2, 0.5, 0.5, 50.0), (1.0, 3.0, -2.0, -1.0, 1.0, 2.0), (-2.0, 0.5, 0.25, 1.5, 3.0, 30.0)] {
         c.load_identity();
-        c.frustum(l, r, b, t, n, f);
+        c.frustum(l, r, b, t, n, f).unwrap();
         let m = top(&c, MatrixMode::Projection);
         for (x, nx) in [(l, -1.0), (r, 1.0)] {
             for (y, ny) in [(b, -1.0), (t, 1.0)] {
@@ -240,7 +240,7 @@ fn asymmetric_frustum_maps_its_corners_onto_the_ndc_cube() {
         // Post-multiplied onto what was there.
         let base = samples()[0];
         c.load_matrix(&f32_array(base));
-        c.frustum(l, r, b, t, n, f);
+        c.frustum(l, r, b, t, n, f).unwrap();
         assert_close("glFrustum after a load", top(&c, MatrixMode::Projection), as_stored(base) * m);
     }
     assert_eq!(c.get_error(), None);
@@ -297,7 +297,7 @@ fn push_and_pop_on_each_stack_to_its_limits() {
         // Fill the stack: level k holds translate(k, 2k, 3k).
         c.load_identity();
         for k in 1..max {
-            c.push_matrix();
+            c.push_matrix().unwrap();
             assert_eq!(c.get_error(), None, "{mode:?}: push {k} of {max}");
             assert_close("push copies the top", top(&c, mode), DMat4::from_translation(DVec3::new(k as f64 - 1.0, 2.0 * (k as f64 - 1.0), 3.0 * (k as f64 - 1.0))));
             c.load_identity();
@@ -306,7 +306,7 @@ fn push_and_pop_on_each_stack_to_its_limits() {
         }
         // One more overflows and changes nothing.
         let before = top(&c, mode);
-        c.push_matrix();
+        assert_eq!(c.push_matrix(), Err(GlError::StackOverflow));
         assert_eq!(c.get_error(), Some(GlError::StackOverflow), "{mode:?}: push beyond {max}");
         assert_eq!(int(&mut c, depth_enum), max);
         assert_close("overflowing push leaves the top", top(&c, mode), before);
@@ -316,12 +316,12 @@ fn push_and_pop_on_each_stack_to_its_limits() {
         }
         // Pop back down, checking each level.
         for k in (0..max - 1).rev() {
-            c.pop_matrix();
+            c.pop_matrix().unwrap();
             assert_eq!(c.get_error(), None);
             assert_close("pop restores", top(&c, mode), DMat4::from_translation(DVec3::new(k as f64, 2.0 * k as f64, 3.0 * k as f64)));
             assert_eq!(int(&mut c, depth_enum), k + 1);
         }
-        c.pop_matrix();
+        assert_eq!(c.pop_matrix(), Err(GlError::StackUnderflow));
         assert_eq!(c.get_error(), Some(GlError::StackUnderflow), "{mode:?}: pop at depth 1");
         assert_close("underflowing pop leaves the top", top(&c, mode), DMat4::IDENTITY);
         assert_eq!(int(&mut c, depth_enum), 1);
@@ -340,7 +340,7 @@ fn matrix_queries_return_the_tops_and_their_transposes() {
     for (i, (mode, _, _)) in names.iter().enumerate() {
         c.matrix_mode(*mode);
         c.load_matrixd(&s[i].to_cols_array());
-        c.push_matrix();
+        c.push_matrix().unwrap();
         c.rotate(10.0 * i as f64 + 5.0, 1.0, 2.0, 3.0);
     }
     for (i, (mode, plain, transposed)) in names.iter().enumerate() {

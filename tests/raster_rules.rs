@@ -20,7 +20,7 @@ fn ctx2d() -> Context {
     let mut c = Context::new(W, H);
     c.matrix_mode(MatrixMode::Projection);
     c.load_identity();
-    c.ortho(0.0, W as f64, 0.0, H as f64, -1.0, 1.0);
+    c.ortho(0.0, W as f64, 0.0, H as f64, -1.0, 1.0).unwrap();
     c.matrix_mode(MatrixMode::Modelview);
     c.load_identity();
     assert_eq!(c.get_error(), None);
@@ -30,7 +30,7 @@ fn ctx2d() -> Context {
 /// Clears to black, runs `draw` with the colour white, returns which pixels changed.
 fn coverage(c: &mut Context, draw: impl FnOnce(&mut Context)) -> Vec<bool> {
     c.clear_color(0.0, 0.0, 0.0, 0.0);
-    c.clear(GL_COLOR_BUFFER_BIT);
+    c.clear(swgl::ClearMask::COLOR);
     c.color4f(1.0, 1.0, 1.0, 1.0);
     draw(c);
     assert_eq!(c.get_error(), None);
@@ -44,11 +44,11 @@ fn add(hits: &mut [u32], cov: &[bool]) {
 }
 
 fn draw_tri(c: &mut Context, t: &[(f32, f32); 3]) {
-    c.begin(PrimitiveMode::Triangles);
+    let mut prim = c.begin(PrimitiveMode::Triangles);
     for &(x, y) in t {
-        c.vertex2f(x, y);
+        prim.vertex2f(x, y);
     }
-    c.end();
+    prim.end();
 }
 
 /// Per-pixel hit counts of drawing each triangle on its own.
@@ -147,16 +147,16 @@ fn check_fan(name: &str, cx: f32, cy: f32, ring: Vec<(f32, f32)>) {
 
         // The same fan drawn as one GL_TRIANGLE_FAN covers the same pixels.
         let once = coverage(&mut c, |c| {
-            c.begin(PrimitiveMode::TriangleFan);
-            c.vertex2f(cx, cy);
+            let mut prim = c.begin(PrimitiveMode::TriangleFan);
+            prim.vertex2f(cx, cy);
             let mut order: Vec<(f32, f32)> = ring.clone();
             if reverse {
                 order.reverse();
             }
             for &(x, y) in order.iter().chain(order.first()) {
-                c.vertex2f(x, y);
+                prim.vertex2f(x, y);
             }
-            c.end();
+            prim.end();
         });
         let summed: Vec<bool> = hits.iter().map(|&h| h > 0).collect();
         assert!(once == summed, "{name}: GL_TRIANGLE_FAN covers other pixels than its triangles one by one");
@@ -209,12 +209,12 @@ fn quad_grid_with_edges_through_pixel_centres_covers_each_pixel_once() {
         for i in 0..lines.len() - 1 {
             let (x0, x1, y0, y1) = (lines[i], lines[i + 1], lines[j], lines[j + 1]);
             let cov = coverage(&mut c, |c| {
-                c.begin(PrimitiveMode::Quads);
-                c.vertex2f(x0, y0);
-                c.vertex2f(x1, y0);
-                c.vertex2f(x1, y1);
-                c.vertex2f(x0, y1);
-                c.end();
+                let mut prim = c.begin(PrimitiveMode::Quads);
+                prim.vertex2f(x0, y0);
+                prim.vertex2f(x1, y0);
+                prim.vertex2f(x1, y1);
+                prim.vertex2f(x0, y1);
+                prim.end();
             });
             add(&mut hits, &cov);
         }
@@ -233,12 +233,12 @@ fn quad_grid_inside_the_window_owns_edges_once() {
         for i in 0..10 {
             let (x0, x1, y0, y1) = (lines[i], lines[i + 1], lines[j], lines[j + 1]);
             let cov = coverage(&mut c, |c| {
-                c.begin(PrimitiveMode::Quads);
-                c.vertex2f(x0, y0);
-                c.vertex2f(x1, y0);
-                c.vertex2f(x1, y1);
-                c.vertex2f(x0, y1);
-                c.end();
+                let mut prim = c.begin(PrimitiveMode::Quads);
+                prim.vertex2f(x0, y0);
+                prim.vertex2f(x1, y0);
+                prim.vertex2f(x1, y1);
+                prim.vertex2f(x0, y1);
+                prim.end();
             });
             add(&mut hits, &cov);
         }
@@ -288,12 +288,12 @@ fn strip_grid_with_diagonals_through_pixel_centres_covers_each_pixel_once() {
     for j in 0..xs.len() - 1 {
         let (yb, yt) = (xs[j], xs[j + 1]);
         let cov = coverage(&mut c, |c| {
-            c.begin(PrimitiveMode::TriangleStrip);
+            let mut prim = c.begin(PrimitiveMode::TriangleStrip);
             for &x in &xs {
-                c.vertex2f(x, yt);
-                c.vertex2f(x, yb);
+                prim.vertex2f(x, yt);
+                prim.vertex2f(x, yb);
             }
-            c.end();
+            prim.end();
         });
         add(&mut strip_hits, &cov);
     }
@@ -314,12 +314,12 @@ fn strip_grid_with_diagonals_through_pixel_centres_covers_each_pixel_once() {
     for i in 0..xs.len() - 1 {
         let (xl, xr) = (xs[i], xs[i + 1]);
         let cov = coverage(&mut c, |c| {
-            c.begin(PrimitiveMode::QuadStrip);
+            let mut prim = c.begin(PrimitiveMode::QuadStrip);
             for &y in &xs {
-                c.vertex2f(xl, y);
-                c.vertex2f(xr, y);
+                prim.vertex2f(xl, y);
+                prim.vertex2f(xr, y);
             }
-            c.end();
+            prim.end();
         });
         add(&mut qs_hits, &cov);
     }
@@ -374,7 +374,7 @@ fn jittered_mesh_covers_each_pixel_once() {
 fn two_triangles_filling_the_viewport_cover_each_pixel_once() {
     // In NDC with identity matrices, and with a viewport at an odd offset.
     let mut c = Context::new(W, H);
-    c.viewport(3, 5, 41, 37);
+    c.viewport(3, 5, 41, 37).unwrap();
     let t1 = [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0)];
     let t2 = [(-1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)];
     let hits = tri_hits(&mut c, &[t1, t2]);
@@ -404,12 +404,12 @@ fn zero_area_triangles_draw_nothing() {
         assert!(drawn(&cov).is_empty(), "zero-area triangle {t:?} drew {:?}", drawn(&cov));
         // Also as a quad with two equal vertices pairs and as a polygon.
         let cov = coverage(&mut c, |c| {
-            c.begin(PrimitiveMode::Polygon);
+            let mut prim = c.begin(PrimitiveMode::Polygon);
             for &(x, y) in t {
-                c.vertex2f(x, y);
+                prim.vertex2f(x, y);
             }
-            c.vertex2f(t[0].0, t[0].1);
-            c.end();
+            prim.vertex2f(t[0].0, t[0].1);
+            prim.end();
         });
         assert!(drawn(&cov).is_empty(), "zero-area polygon {t:?} drew {:?}", drawn(&cov));
     }
@@ -432,11 +432,11 @@ fn nan_and_infinite_vertices_never_panic_and_stay_bounded() {
                     _ => v[bad_vertex].3 = bad,
                 }
                 let cov = coverage(&mut c, |c| {
-                    c.begin(PrimitiveMode::Triangles);
+                    let mut prim = c.begin(PrimitiveMode::Triangles);
                     for &(x, y, z, w) in &v {
-                        c.vertex4f(x, y, z, w);
+                        prim.vertex4f(x, y, z, w);
                     }
-                    c.end();
+                    prim.end();
                 });
                 if bad.is_nan() {
                     // Whatever is drawn stays within the box of the finite values.
@@ -460,11 +460,11 @@ fn nan_and_infinite_vertices_never_panic_and_stay_bounded() {
     assert!(cov[idx(5, 5)] && !cov[idx(60, 60)]);
     // w = 0 vertices (points at infinity) do not panic either.
     let _ = coverage(&mut c, |c| {
-        c.begin(PrimitiveMode::Triangles);
-        c.vertex4f(10.0, 10.0, 0.0, 0.0);
-        c.vertex4f(30.0, 10.0, 0.0, 1.0);
-        c.vertex4f(0.0, 0.0, 0.0, 0.0);
-        c.end();
+        let mut prim = c.begin(PrimitiveMode::Triangles);
+        prim.vertex4f(10.0, 10.0, 0.0, 0.0);
+        prim.vertex4f(30.0, 10.0, 0.0, 1.0);
+        prim.vertex4f(0.0, 0.0, 0.0, 0.0);
+        prim.end();
     });
 }
 
@@ -475,13 +475,13 @@ fn huge_coordinates_never_panic_and_large_ones_cover_the_window() {
         let _ = coverage(&mut c, |c| draw_tri(c, &[(-s, -s), (s, -s), (0.0, s)]));
         let _ = coverage(&mut c, |c| draw_tri(c, &[(10.0, 10.0), (s, 20.0), (20.0, 30.0)]));
         let _ = coverage(&mut c, |c| {
-            c.begin(PrimitiveMode::Lines);
-            c.vertex2f(-s, 3.0);
-            c.vertex2f(s, 40.0);
-            c.end();
-            c.begin(PrimitiveMode::Points);
-            c.vertex2f(s, s);
-            c.end();
+            let mut prim = c.begin(PrimitiveMode::Lines);
+            prim.vertex2f(-s, 3.0);
+            prim.vertex2f(s, 40.0);
+            prim.end();
+            let mut prim = c.begin(PrimitiveMode::Points);
+            prim.vertex2f(s, s);
+            prim.end();
         });
     }
     // A triangle a few thousand windows wide is clipped, not lost: it covers everything.
@@ -496,11 +496,11 @@ fn huge_coordinates_never_panic_and_large_ones_cover_the_window() {
 // Lines (§3.4.1).
 
 fn draw_lines(c: &mut Context, mode: PrimitiveMode, v: &[(f32, f32)]) {
-    c.begin(mode);
+    let mut prim = c.begin(mode);
     for &(x, y) in v {
-        c.vertex2f(x, y);
+        prim.vertex2f(x, y);
     }
-    c.end();
+    prim.end();
 }
 
 /// Hit counts of each segment of a closed loop drawn on its own.
@@ -703,11 +703,11 @@ fn points_cover_size_squared_pixels_where_the_spec_puts_them() {
     let mut c = ctx2d();
     for s in 1..=8 {
         for (x, y) in [(20.25f32, 30.75f32), (20.5, 30.5), (20.0, 30.0), (20.75, 30.25), (20.875, 30.125), (21.0, 29.5)] {
-            c.point_size(s as f32);
+            c.point_size(s as f32).unwrap();
             let cov = coverage(&mut c, |c| {
-                c.begin(PrimitiveMode::Points);
-                c.vertex2f(x, y);
-                c.end();
+                let mut prim = c.begin(PrimitiveMode::Points);
+                prim.vertex2f(x, y);
+                prim.end();
             });
             let (xr, yr) = (point_span(x, s), point_span(y, s));
             let mut want = Vec::new();
@@ -725,11 +725,11 @@ fn points_cover_size_squared_pixels_where_the_spec_puts_them() {
 fn point_sizes_round_to_integers() {
     let mut c = ctx2d();
     for (size, px) in [(0.3f32, 1), (1.4, 1), (2.4, 2), (2.6, 3), (3.9, 4)] {
-        c.point_size(size);
+        c.point_size(size).unwrap();
         let cov = coverage(&mut c, |c| {
-            c.begin(PrimitiveMode::Points);
-            c.vertex2f(30.25, 30.25);
-            c.end();
+            let mut prim = c.begin(PrimitiveMode::Points);
+            prim.vertex2f(30.25, 30.25);
+            prim.end();
         });
         assert_eq!(drawn(&cov).len(), px * px, "point size {size}");
     }
@@ -738,19 +738,19 @@ fn point_sizes_round_to_integers() {
 #[test]
 fn points_are_clipped_by_their_centre_only() {
     let mut c = ctx2d();
-    c.point_size(4.0);
+    c.point_size(4.0).unwrap();
     // Centre inside, square partly outside the window: the inside part is drawn.
     let cov = coverage(&mut c, |c| {
-        c.begin(PrimitiveMode::Points);
-        c.vertex2f(0.25, 40.25);
-        c.end();
+        let mut prim = c.begin(PrimitiveMode::Points);
+        prim.vertex2f(0.25, 40.25);
+        prim.end();
     });
     assert_eq!(drawn(&cov), vec![(0, 38), (1, 38), (0, 39), (1, 39), (0, 40), (1, 40), (0, 41), (1, 41)]);
     // Centre outside: nothing, although the square would reach into the window.
     let cov = coverage(&mut c, |c| {
-        c.begin(PrimitiveMode::Points);
-        c.vertex2f(-0.25, 40.25);
-        c.end();
+        let mut prim = c.begin(PrimitiveMode::Points);
+        prim.vertex2f(-0.25, 40.25);
+        prim.end();
     });
     assert!(drawn(&cov).is_empty(), "point with its centre outside drew {:?}", drawn(&cov));
 }
@@ -814,19 +814,19 @@ fn check_clipped_triangle(name: &str, t: &[CV; 3]) {
 fn check_clipped_triangle_in(name: &str, t: &[CV; 3], range: (f64, f64)) {
     let vp = [8, 12, 40, 36];
     let mut c = Context::new(W, H);
-    c.viewport(vp[0], vp[1], vp[2], vp[3]);
+    c.viewport(vp[0], vp[1], vp[2], vp[3]).unwrap();
     c.depth_range(range.0, range.1);
     c.clear_color(0.0, 0.0, 0.0, 0.0);
     c.clear_depth(1.0);
-    c.clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    c.set_enabled(GL_DEPTH_TEST, true);
+    c.clear(swgl::ClearMask::COLOR | swgl::ClearMask::DEPTH);
+    c.set_capability(swgl::Capability::DepthTest, true);
     c.depth_func(swgl::CompareFunc::Always);
-    c.begin(PrimitiveMode::Triangles);
+    let mut prim = c.begin(PrimitiveMode::Triangles);
     for v in t {
-        c.color4f(v.color[0] as f32, v.color[1] as f32, v.color[2] as f32, 1.0);
-        c.vertex4f(v.clip[0] as f32, v.clip[1] as f32, v.clip[2] as f32, v.clip[3] as f32);
+        prim.color4f(v.color[0] as f32, v.color[1] as f32, v.color[2] as f32, 1.0);
+        prim.vertex4f(v.clip[0] as f32, v.clip[1] as f32, v.clip[2] as f32, v.clip[3] as f32);
     }
-    c.end();
+    prim.end();
     assert_eq!(c.get_error(), None);
     let fb = c.framebuffer();
     let max = fb.depth_max as f64;
@@ -930,14 +930,14 @@ fn lines_are_clipped_to_the_viewport_and_interpolate_perspective_correctly() {
     // NDC x = 1. Window: x from 18 to 88 (cut at 48), row 30.
     let vp = [8, 12, 40, 36];
     let mut c = Context::new(W, H);
-    c.viewport(vp[0], vp[1], vp[2], vp[3]);
+    c.viewport(vp[0], vp[1], vp[2], vp[3]).unwrap();
     let cov = coverage(&mut c, |c| {
-        c.begin(PrimitiveMode::Lines);
-        c.color4f(0.0, 0.0, 1.0, 1.0);
-        c.vertex4f(-0.5, 0.05, 0.0, 1.0);
-        c.color4f(1.0, 0.0, 1.0, 1.0);
-        c.vertex4f(6.0, 0.1, 0.0, 2.0);
-        c.end();
+        let mut prim = c.begin(PrimitiveMode::Lines);
+        prim.color4f(0.0, 0.0, 1.0, 1.0);
+        prim.vertex4f(-0.5, 0.05, 0.0, 1.0);
+        prim.color4f(1.0, 0.0, 1.0, 1.0);
+        prim.vertex4f(6.0, 0.1, 0.0, 2.0);
+        prim.end();
     });
     let d = drawn(&cov);
     let want: Vec<(i32, i32)> = (18..48).map(|x| (x, 30)).collect();
@@ -951,11 +951,11 @@ fn lines_are_clipped_to_the_viewport_and_interpolate_perspective_correctly() {
     }
     // A point outside the near or far plane is not drawn, inside it is.
     let cov = coverage(&mut c, |c| {
-        c.begin(PrimitiveMode::Points);
-        c.vertex4f(0.0, 0.0, -1.5, 1.0);
-        c.vertex4f(0.5, 0.0, 2.2, 2.0);
-        c.vertex4f(0.0, 0.5, 0.9, 1.0);
-        c.end();
+        let mut prim = c.begin(PrimitiveMode::Points);
+        prim.vertex4f(0.0, 0.0, -1.5, 1.0);
+        prim.vertex4f(0.5, 0.0, 2.2, 2.0);
+        prim.vertex4f(0.0, 0.5, 0.9, 1.0);
+        prim.end();
     });
     assert_eq!(drawn(&cov), vec![(28, 39)], "only the point inside the depth range");
 }
@@ -964,16 +964,16 @@ fn lines_are_clipped_to_the_viewport_and_interpolate_perspective_correctly() {
 fn triangle_behind_the_eye_draws_nothing() {
     let mut c = Context::new(W, H);
     c.matrix_mode(MatrixMode::Projection);
-    c.frustum(-1.0, 1.0, -1.0, 1.0, 1.0, 10.0);
+    c.frustum(-1.0, 1.0, -1.0, 1.0, 1.0, 10.0).unwrap();
     c.matrix_mode(MatrixMode::Modelview);
     // All three vertices behind the eye (eye z > 0, so clip w < 0); a naive
     // division by w would draw them mirrored onto the screen.
     let cov = coverage(&mut c, |c| {
-        c.begin(PrimitiveMode::Triangles);
-        c.vertex3f(-5.0, -4.0, 2.0);
-        c.vertex3f(5.0, -4.0, 2.0);
-        c.vertex3f(0.0, 5.0, 3.0);
-        c.end();
+        let mut prim = c.begin(PrimitiveMode::Triangles);
+        prim.vertex3f(-5.0, -4.0, 2.0);
+        prim.vertex3f(5.0, -4.0, 2.0);
+        prim.vertex3f(0.0, 5.0, 3.0);
+        prim.end();
     });
     assert!(drawn(&cov).is_empty(), "triangle behind the eye drew {} pixels", drawn(&cov).len());
     // Directly in clip coordinates: all w < 0.
@@ -981,11 +981,11 @@ fn triangle_behind_the_eye_draws_nothing() {
         c.matrix_mode(MatrixMode::Projection);
         c.load_identity();
         c.matrix_mode(MatrixMode::Modelview);
-        c.begin(PrimitiveMode::Triangles);
-        c.vertex4f(0.5, 0.5, 0.0, -1.0);
-        c.vertex4f(-0.5, 0.5, 0.0, -1.0);
-        c.vertex4f(0.0, -0.5, 0.0, -1.0);
-        c.end();
+        let mut prim = c.begin(PrimitiveMode::Triangles);
+        prim.vertex4f(0.5, 0.5, 0.0, -1.0);
+        prim.vertex4f(-0.5, 0.5, 0.0, -1.0);
+        prim.vertex4f(0.0, -0.5, 0.0, -1.0);
+        prim.end();
     });
     assert!(drawn(&cov).is_empty(), "triangle with w < 0 drew {} pixels", drawn(&cov).len());
 }
@@ -996,14 +996,14 @@ fn triangle_partly_behind_the_eye_draws_only_its_front_part() {
     // the front vertex's side may be drawn, and the front vertex's pixel is.
     let mut c = Context::new(W, H);
     c.matrix_mode(MatrixMode::Projection);
-    c.frustum(-1.0, 1.0, -1.0, 1.0, 1.0, 10.0);
+    c.frustum(-1.0, 1.0, -1.0, 1.0, 1.0, 10.0).unwrap();
     c.matrix_mode(MatrixMode::Modelview);
     let cov = coverage(&mut c, |c| {
-        c.begin(PrimitiveMode::Triangles);
-        c.vertex3f(0.0, -1.0, -2.0); // in front: NDC y = -0.5 → window y = 16
-        c.vertex3f(-3.0, -1.0, 2.0); // behind the eye
-        c.vertex3f(3.0, -1.0, 2.0);
-        c.end();
+        let mut prim = c.begin(PrimitiveMode::Triangles);
+        prim.vertex3f(0.0, -1.0, -2.0); // in front: NDC y = -0.5 → window y = 16
+        prim.vertex3f(-3.0, -1.0, 2.0); // behind the eye
+        prim.vertex3f(3.0, -1.0, 2.0);
+        prim.end();
     });
     // Cut at the near plane, the triangle is (32,16), (8,0), (56,0) in window coordinates.
     let ring = [(8.0f32, 0.0f32), (56.0, 0.0), (32.0, 16.0)];
@@ -1038,16 +1038,16 @@ fn user_clip_planes_cut_a_full_screen_quad_at_the_expected_column() {
             if let Some((tx, ty)) = mv {
                 c.translate(*tx, *ty, 0.0);
             }
-            c.clip_plane(GL_CLIP_PLANE0 + plane, eq);
+            c.clip_plane(GL_CLIP_PLANE0 + plane, eq).unwrap();
             c.load_identity();
-            c.set_enabled(GL_CLIP_PLANE0 + plane, true);
+            c.set_capability(swgl::Capability::clip_plane(plane as usize), true);
             let cov = coverage(&mut c, |c| {
-                c.begin(PrimitiveMode::Quads);
-                c.vertex2f(0.0, 0.0);
-                c.vertex2f(64.0, 0.0);
-                c.vertex2f(64.0, 64.0);
-                c.vertex2f(0.0, 64.0);
-                c.end();
+                let mut prim = c.begin(PrimitiveMode::Quads);
+                prim.vertex2f(0.0, 0.0);
+                prim.vertex2f(64.0, 0.0);
+                prim.vertex2f(64.0, 64.0);
+                prim.vertex2f(0.0, 64.0);
+                prim.end();
             });
             let mut bad = Vec::new();
             for y in 0..H {
@@ -1068,17 +1068,17 @@ fn user_clip_planes_cut_a_full_screen_quad_at_the_expected_column() {
 #[test]
 fn user_clip_planes_combine_and_disable() {
     let mut c = ctx2d();
-    c.clip_plane(GL_CLIP_PLANE1, &[1.0, 0.0, 0.0, -10.25]);
-    c.clip_plane(GL_CLIP_PLANE4, &[0.0, -1.0, 0.0, 50.25]);
-    c.set_enabled(GL_CLIP_PLANE1, true);
-    c.set_enabled(GL_CLIP_PLANE4, true);
+    c.clip_plane(GL_CLIP_PLANE1, &[1.0, 0.0, 0.0, -10.25]).unwrap();
+    c.clip_plane(GL_CLIP_PLANE4, &[0.0, -1.0, 0.0, 50.25]).unwrap();
+    c.set_capability(swgl::Capability::ClipPlane1, true);
+    c.set_capability(swgl::Capability::ClipPlane4, true);
     let quad = |c: &mut Context| {
-        c.begin(PrimitiveMode::Quads);
-        c.vertex2f(0.0, 0.0);
-        c.vertex2f(64.0, 0.0);
-        c.vertex2f(64.0, 64.0);
-        c.vertex2f(0.0, 64.0);
-        c.end();
+        let mut prim = c.begin(PrimitiveMode::Quads);
+        prim.vertex2f(0.0, 0.0);
+        prim.vertex2f(64.0, 0.0);
+        prim.vertex2f(64.0, 64.0);
+        prim.vertex2f(0.0, 64.0);
+        prim.end();
     };
     let cov = coverage(&mut c, quad);
     for y in 0..H {
@@ -1086,7 +1086,7 @@ fn user_clip_planes_combine_and_disable() {
             assert_eq!(cov[idx(x, y)], x >= 10 && y <= 49, "two planes at ({x},{y})");
         }
     }
-    c.set_enabled(GL_CLIP_PLANE1, false);
+    c.set_capability(swgl::Capability::ClipPlane1, false);
     let cov = coverage(&mut c, quad);
     for y in 0..H {
         for x in 0..W {
@@ -1095,14 +1095,14 @@ fn user_clip_planes_combine_and_disable() {
     }
     // Lines and points are clipped by user planes too.
     let cov = coverage(&mut c, |c| {
-        c.begin(PrimitiveMode::Lines);
-        c.vertex2f(5.5, 0.25);
-        c.vertex2f(5.5, 63.75);
-        c.end();
-        c.begin(PrimitiveMode::Points);
-        c.vertex2f(20.5, 55.5);
-        c.vertex2f(21.5, 45.5);
-        c.end();
+        let mut prim = c.begin(PrimitiveMode::Lines);
+        prim.vertex2f(5.5, 0.25);
+        prim.vertex2f(5.5, 63.75);
+        prim.end();
+        let mut prim = c.begin(PrimitiveMode::Points);
+        prim.vertex2f(20.5, 55.5);
+        prim.vertex2f(21.5, 45.5);
+        prim.end();
     });
     let d = drawn(&cov);
     assert!(d.iter().all(|&(_, y)| y <= 49), "line/point beyond plane 4: {:?}", d.iter().filter(|p| p.1 > 49).collect::<Vec<_>>());

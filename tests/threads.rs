@@ -2,7 +2,6 @@
 //! of rasterizing on one thread: many batches (more than one hand-off to the
 //! raster thread), state changes, clears and read-backs between them.
 
-use swgl::enums::*;
 use swgl::*;
 
 /// A deterministic scene of `n` triangles with state changes every so often.
@@ -15,8 +14,8 @@ fn scene(c: &mut Context, n: usize, seed: u32) -> Vec<Vec<u8>> {
         (x % 10_000) as f32 / 10_000.0
     };
     let mut snapshots = Vec::new();
-    c.set_enabled(GL_DEPTH_TEST, true);
-    c.clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    c.set_capability(swgl::Capability::DepthTest, true);
+    c.clear(swgl::ClearMask::COLOR | swgl::ClearMask::DEPTH);
     for i in 0..n {
         if i % 997 == 0 {
             c.depth_func(if i % 2 == 0 { CompareFunc::Less } else { CompareFunc::Gequal });
@@ -24,22 +23,22 @@ fn scene(c: &mut Context, n: usize, seed: u32) -> Vec<Vec<u8>> {
             c.color_mask(true, i % 5 != 0, true, true);
         }
         if i % 4001 == 4000 {
-            c.set_enabled(GL_SCISSOR_TEST, true);
-            c.scissor(10, 20, 60, 50);
+            c.set_capability(swgl::Capability::ScissorTest, true);
+            c.scissor(10, 20, 60, 50).unwrap();
             c.clear_color(0.1, 0.2, 0.3, 1.0);
-            c.clear(GL_COLOR_BUFFER_BIT);
-            c.set_enabled(GL_SCISSOR_TEST, false);
+            c.clear(swgl::ClearMask::COLOR);
+            c.set_capability(swgl::Capability::ScissorTest, false);
         }
         if i % 6007 == 6006 {
             snapshots.push(c.read_rgba8());
         }
         let mode = if i % 7 == 0 { PrimitiveMode::LineLoop } else { PrimitiveMode::Triangles };
-        c.begin(mode);
+        let mut prim = c.begin(mode);
         for _ in 0..3 {
-            c.color4f(rnd(), rnd(), rnd(), 1.0);
-            c.vertex3f(rnd() * 2.2 - 1.1, rnd() * 2.2 - 1.1, rnd() * 2.0 - 1.0);
+            prim.color4f(rnd(), rnd(), rnd(), 1.0);
+            prim.vertex3f(rnd() * 2.2 - 1.1, rnd() * 2.2 - 1.1, rnd() * 2.0 - 1.0);
         }
-        c.end();
+        prim.end();
     }
     snapshots.push(c.read_rgba8());
     snapshots
@@ -68,16 +67,16 @@ fn resizing_while_a_batch_is_in_flight_keeps_the_planes_consistent() {
     c.set_threads(2);
     for round in 0..3 {
         for _ in 0..5000 {
-            c.begin(PrimitiveMode::Triangles);
-            c.vertex2f(-1.0, -1.0);
-            c.vertex2f(1.0, -1.0);
-            c.vertex2f(0.0, 1.0);
-            c.end();
+            let mut prim = c.begin(PrimitiveMode::Triangles);
+            prim.vertex2f(-1.0, -1.0);
+            prim.vertex2f(1.0, -1.0);
+            prim.vertex2f(0.0, 1.0);
+            prim.end();
         }
         let s = 32 + round * 16;
         c.resize(s, s);
         c.reset_viewport_to_window();
-        c.clear(GL_COLOR_BUFFER_BIT);
+        c.clear(swgl::ClearMask::COLOR);
         let px = c.read_rgba8();
         assert_eq!(px.len(), (s * s * 4) as usize);
     }

@@ -182,7 +182,7 @@ pub unsafe extern "C" fn glEdgeFlagv(flag: *const GLboolean) {
 #[no_mangle]
 pub extern "C" fn glBegin(mode: GLenum) {
     gl(|c| match PrimitiveMode::try_from(mode) {
-        Ok(m) => c.begin(m),
+        Ok(m) => c.begin_raw(m),
         Err(e) => {
             if !c.deferred_error(e) {
                 c.record_error(if c.in_begin_end() { GlError::InvalidOperation } else { e });
@@ -194,7 +194,7 @@ pub extern "C" fn glBegin(mode: GLenum) {
 /// glEnd.
 #[no_mangle]
 pub extern "C" fn glEnd() {
-    gl(|c| c.end());
+    gl(|c| c.end_raw());
 }
 
 // ----- matrices ----------------------------------------------------------
@@ -305,7 +305,7 @@ pub unsafe extern "C" fn glClipPlane(plane: GLenum, eq: *const GLdouble) {
     // SAFETY: a non-null pointer to 4 doubles, by contract.
     let eq = unsafe { read_array::<f64, 4>(eq) };
     gl(|c| match eq {
-        Some(e) => c.clip_plane(plane, &e),
+        Some(e) => c.clip_plane(plane, &e).unwrap_or(()),
         None => {
             let _ = c.outside();
         }
@@ -337,7 +337,7 @@ pub extern "C" fn glDisable(cap: GLenum) {
 /// glIsEnabled.
 #[no_mangle]
 pub extern "C" fn glIsEnabled(cap: GLenum) -> GLboolean {
-    gl_or(0, |c| c.is_enabled(cap) as u8)
+    gl_or(0, |c| c.is_enabled_raw(cap) as u8)
 }
 
 // ----- rasterization -----------------------------------------------------
@@ -444,7 +444,7 @@ pub extern "C" fn glScissor(x: GLint, y: GLint, w: GLsizei, h: GLsizei) {
 /// glClear.
 #[no_mangle]
 pub extern "C" fn glClear(mask: GLbitfield) {
-    gl(|c| c.clear(mask));
+    gl(|c| c.clear_raw(mask));
 }
 
 // ----- synchronisation and queries -----------------------------------------
@@ -491,7 +491,7 @@ get_fn!(glGetDoublev, GLdouble, |v| v.as_f64().to_vec());
 /// glGetString: a static NUL-terminated string, or NULL for a bad name.
 #[no_mangle]
 pub extern "C" fn glGetString(name: GLenum) -> *const u8 {
-    match with_current(|c| c.get_string(name)) {
+    match with_current(|c| c.get_string_raw(name)) {
         Some(Some(s)) => s.as_ptr(),
         _ => std::ptr::null(),
     }

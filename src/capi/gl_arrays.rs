@@ -316,7 +316,7 @@ pub extern "C" fn glPopClientAttrib() {
 /// `glNewList`.
 #[no_mangle]
 pub extern "C" fn glNewList(list: GLuint, mode: GLenum) {
-    gl(|c| c.new_list(list, mode));
+    gl(|c| c.new_list_raw(list, mode));
 }
 
 /// `glEndList`.

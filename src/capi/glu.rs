@@ -9,7 +9,6 @@
 
 use super::{read_array, with_current};
 use crate::glu::{self, GlSink, Quadric};
-use crate::types::PrimitiveMode;
 use crate::Context;
 use std::cell::RefCell;
 use std::ffi::{c_double, c_int, c_uchar, c_uint, CStr};
@@ -53,42 +52,6 @@ fn deliver((errors, callback): (Vec<u32>, Option<extern "C" fn(c_uint)>)) {
     }
 }
 
-/// GLU's view of a context: each call maps to one `Context` method.
-struct ContextSink<'a>(&'a mut Context);
-
-impl GlSink for ContextSink<'_> {
-    fn begin(&mut self, mode: u32) {
-        match PrimitiveMode::try_from(mode) {
-            Ok(m) => self.0.begin(m),
-            Err(e) => self.0.record_error(e),
-        }
-    }
-    fn end(&mut self) {
-        self.0.end();
-    }
-    fn vertex3f(&mut self, x: f32, y: f32, z: f32) {
-        self.0.vertex3f(x, y, z);
-    }
-    fn normal3f(&mut self, x: f32, y: f32, z: f32) {
-        self.0.normal3f(x, y, z);
-    }
-    fn tex_coord2f(&mut self, s: f32, t: f32) {
-        self.0.tex_coord4f(s, t, 0.0, 1.0);
-    }
-    fn mult_matrixd(&mut self, m: &[f64; 16]) {
-        self.0.mult_matrixd(m);
-    }
-    fn mult_matrixf(&mut self, m: &[f32; 16]) {
-        self.0.mult_matrix(m);
-    }
-    fn ortho(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) {
-        self.0.ortho(l, r, b, t, n, f);
-    }
-    fn translated(&mut self, x: f64, y: f64, z: f64) {
-        self.0.translate(x, y, z);
-    }
-}
-
 /// A sink that drops everything: shapes drawn with no current context
 /// still validate their parameters and report errors, like Mesa's GLU.
 struct NullSink;
@@ -102,9 +65,9 @@ impl GlSink for NullSink {
     fn mult_matrixd(&mut self, _: &[f64; 16]) {}
 }
 
-/// Runs `f` on the current context through a [`GlSink`]; nothing without one.
-fn on_context(f: impl FnOnce(&mut ContextSink<'_>)) {
-    let _ = with_current(|ctx| f(&mut ContextSink(ctx)));
+/// Runs `f` on the current context (a [`GlSink`]); nothing without one.
+fn on_context(f: impl FnOnce(&mut Context)) {
+    let _ = with_current(f);
 }
 
 /// Runs `f`, returning `default` if it panics (pure calls, no context).
@@ -139,7 +102,7 @@ unsafe fn draw<F: Fn(&mut Quadric, &mut dyn GlSink)>(q: *mut GLUquadric, f: F) {
             super::report_panic(std::any::type_name::<F>(), &*payload, "");
         }
     } else {
-        let _ = with_current(|ctx| f(quad, &mut ContextSink(ctx)));
+        let _ = with_current(|ctx| f(quad, ctx));
     }
     deliver(q.take_errors());
 }
@@ -167,7 +130,7 @@ pub unsafe extern "C" fn gluDeleteQuadric(q: *mut GLUquadric) {
 pub unsafe extern "C" fn gluQuadricDrawStyle(q: *mut GLUquadric, style: c_uint) {
     // SAFETY: `q` is NULL or a live quadric (C API contract).
     if let Some(q) = unsafe { quadric(q) } {
-        q.quadric.set_draw_style(style);
+        q.quadric.set_draw_style_raw(style);
         deliver(q.take_errors());
     }
 }
@@ -177,7 +140,7 @@ pub unsafe extern "C" fn gluQuadricDrawStyle(q: *mut GLUquadric, style: c_uint) 
 pub unsafe extern "C" fn gluQuadricNormals(q: *mut GLUquadric, normals: c_uint) {
     // SAFETY: `q` is NULL or a live quadric (C API contract).
     if let Some(q) = unsafe { quadric(q) } {
-        q.quadric.set_normals(normals);
+        q.quadric.set_normals_raw(normals);
         deliver(q.take_errors());
     }
 }
@@ -187,7 +150,7 @@ pub unsafe extern "C" fn gluQuadricNormals(q: *mut GLUquadric, normals: c_uint) 
 pub unsafe extern "C" fn gluQuadricOrientation(q: *mut GLUquadric, orientation: c_uint) {
     // SAFETY: `q` is NULL or a live quadric (C API contract).
     if let Some(q) = unsafe { quadric(q) } {
-        q.quadric.set_orientation(orientation);
+        q.quadric.set_orientation_raw(orientation);
         deliver(q.take_errors());
     }
 }

@@ -72,9 +72,10 @@ pub(crate) fn report_panic(entry: &str, payload: &(dyn std::any::Any + Send), wh
     crate::error::eprint_line(&format!("{line}{what}"));
 }
 
-/// Runs `f` on the current context, discarding the result.
+/// Runs `f` on the current context, discarding the result (a `GlResult` of
+/// the Rust API: the error is recorded on the context for glGetError).
 #[inline]
-pub(crate) fn gl(f: impl FnOnce(&mut Context)) {
+pub(crate) fn gl<R>(f: impl FnOnce(&mut Context) -> R) {
     let _ = with_current(f);
 }
 

@@ -62,6 +62,61 @@ pub trait GlSink {
     }
 }
 
+/// GLU's view of a [`Context`](crate::Context): each call maps to one
+/// `Context` method, so the GLU functions draw on a context from Rust:
+///
+/// ```
+/// use swgl::glu::{self, DrawStyle, Quadric};
+/// use swgl::{ClearMask, Context, MatrixMode};
+/// let mut ctx = Context::new(64, 64);
+/// ctx.matrix_mode(MatrixMode::Projection);
+/// glu::perspective(&mut ctx, 60.0, 1.0, 1.0, 10.0);
+/// ctx.matrix_mode(MatrixMode::Modelview);
+/// glu::look_at(&mut ctx, [0.0, 0.0, 3.0], [0.0, 0.0, 0.0], [0.0, 1.0, 0.0]);
+/// ctx.clear(ClearMask::COLOR);
+/// let mut sphere = Quadric::new().with_draw_style(DrawStyle::Fill);
+/// sphere.sphere(&mut ctx, 1.0, 16, 8);
+/// assert_eq!(ctx.get_error(), None);
+/// let px = ctx.read_rgba8();
+/// assert_eq!(&px[(32 * 64 + 32) * 4..][..4], &[255, 255, 255, 255]); // the sphere covers the centre
+/// assert_eq!(&px[..4], &[0, 0, 0, 0]); // not the corner
+/// ```
+///
+/// `begin` and `end` here are GLU's raw glBegin/glEnd (a bad mode records
+/// GL_INVALID_ENUM); a Rust caller drawing by hand uses [`Context::begin`](crate::Context::begin).
+impl GlSink for crate::Context {
+    fn begin(&mut self, mode: u32) {
+        match crate::PrimitiveMode::try_from(mode) {
+            Ok(m) => self.begin_raw(m),
+            Err(e) => self.record_error(e),
+        }
+    }
+    fn end(&mut self) {
+        self.end_raw();
+    }
+    fn vertex3f(&mut self, x: f32, y: f32, z: f32) {
+        crate::Context::vertex3f(self, x, y, z);
+    }
+    fn normal3f(&mut self, x: f32, y: f32, z: f32) {
+        crate::Context::normal3f(self, x, y, z);
+    }
+    fn tex_coord2f(&mut self, s: f32, t: f32) {
+        self.tex_coord4f(s, t, 0.0, 1.0);
+    }
+    fn mult_matrixd(&mut self, m: &[f64; 16]) {
+        crate::Context::mult_matrixd(self, m);
+    }
+    fn mult_matrixf(&mut self, m: &[f32; 16]) {
+        self.mult_matrix(m);
+    }
+    fn ortho(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) {
+        let _ = crate::Context::ortho(self, l, r, b, t, n, f);
+    }
+    fn translated(&mut self, x: f64, y: f64, z: f64) {
+        self.translate(x, y, z);
+    }
+}
+
 /// GL boolean true, as returned by `gluProject`/`gluUnProject`.
 pub const GL_TRUE: u8 = 1;
 /// GL boolean false.

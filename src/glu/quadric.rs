@@ -92,8 +92,55 @@ impl Quadric {
         }
     }
 
-    /// `gluQuadricDrawStyle` with a raw enum.
-    pub fn set_draw_style(&mut self, style: u32) {
+    /// `gluQuadricDrawStyle`.
+    pub fn set_draw_style(&mut self, style: DrawStyle) {
+        self.style = style;
+    }
+
+    /// `gluQuadricNormals`.
+    pub fn set_normals(&mut self, normals: Normals) {
+        self.normals = normals;
+    }
+
+    /// `gluQuadricOrientation`.
+    pub fn set_orientation(&mut self, orientation: Orientation) {
+        self.orientation = orientation;
+    }
+
+    /// The quadric with draw style `style` (see [`Quadric::set_draw_style`]).
+    pub fn with_draw_style(mut self, style: DrawStyle) -> Self {
+        self.style = style;
+        self
+    }
+
+    /// The quadric with normals `normals` (see [`Quadric::set_normals`]).
+    pub fn with_normals(mut self, normals: Normals) -> Self {
+        self.normals = normals;
+        self
+    }
+
+    /// The quadric with orientation `orientation` (see [`Quadric::set_orientation`]).
+    pub fn with_orientation(mut self, orientation: Orientation) -> Self {
+        self.orientation = orientation;
+        self
+    }
+
+    /// The quadric with texture coordinates on or off (see [`Quadric::set_texture`]).
+    pub fn with_texture(mut self, on: bool) -> Self {
+        self.texture = on;
+        self
+    }
+
+    /// The quadric with `callback` receiving its GLU error codes
+    /// (`GLU_INVALID_VALUE` for bad shape parameters).
+    pub fn with_error_callback(mut self, callback: impl FnMut(u32) + 'static) -> Self {
+        self.error_callback = Some(Box::new(callback));
+        self
+    }
+
+    /// `gluQuadricDrawStyle` with a raw enum (the C layer's).
+    #[doc(hidden)]
+    pub fn set_draw_style_raw(&mut self, style: u32) {
         self.style = match style {
             super::GLU_FILL => DrawStyle::Fill,
             super::GLU_LINE => DrawStyle::Line,
@@ -103,8 +150,9 @@ impl Quadric {
         };
     }
 
-    /// `gluQuadricNormals` with a raw enum.
-    pub fn set_normals(&mut self, normals: u32) {
+    /// `gluQuadricNormals` with a raw enum (the C layer's).
+    #[doc(hidden)]
+    pub fn set_normals_raw(&mut self, normals: u32) {
         self.normals = match normals {
             super::GLU_SMOOTH => Normals::Smooth,
             super::GLU_FLAT => Normals::Flat,
@@ -113,8 +161,9 @@ impl Quadric {
         };
     }
 
-    /// `gluQuadricOrientation` with a raw enum.
-    pub fn set_orientation(&mut self, orientation: u32) {
+    /// `gluQuadricOrientation` with a raw enum (the C layer's).
+    #[doc(hidden)]
+    pub fn set_orientation_raw(&mut self, orientation: u32) {
         self.orientation = match orientation {
             super::GLU_OUTSIDE => Orientation::Outside,
             super::GLU_INSIDE => Orientation::Inside,

@@ -7,11 +7,11 @@ use crate::enums::*;
 
 macro_rules! caps {
     ($($var:ident = $val:expr, $group:expr, $default:expr;)+) => {
-        /// A capability of glEnable.
+        /// A capability of glEnable, glDisable and glIsEnabled (`swgl::Capability`):
+        /// see `Context::enable`.
         #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
         #[repr(u8)]
-        #[allow(missing_docs)]
-        pub enum Cap { $($var),+ }
+        pub enum Cap { $(#[doc = concat!("`", stringify!($val), "`")] $var),+ }
 
         /// Every capability, in declaration order.
         pub const ALL_CAPS: &[Cap] = &[$(Cap::$var),+];

@@ -77,8 +77,8 @@ fn carried(mode: PrimitiveMode, n: usize, carry: &mut Carry) -> Vec<usize> {
 }
 
 impl Context {
-    /// glBegin.
-    pub fn begin(&mut self, mode: PrimitiveMode) {
+    /// glBegin as C calls it (Rust callers use [`Context::begin`], whose guard ends the primitive).
+    pub(crate) fn begin_raw(&mut self, mode: PrimitiveMode) {
         if self.save(|| crate::dlist::Cmd::Begin(mode)) {
             return;
         }
@@ -93,7 +93,7 @@ impl Context {
     }
 
     /// glEnd: assembles what is left (closes line loops, draws polygons).
-    pub fn end(&mut self) {
+    pub(crate) fn end_raw(&mut self) {
         if self.save(|| crate::dlist::Cmd::End) {
             return;
         }
@@ -106,8 +106,9 @@ impl Context {
 
     /// glVertex4f: appends a vertex to the open primitive. Outside
     /// Begin/End it does nothing (the result is undefined by the spec).
+    /// Rust callers give vertices to the guard of [`Context::begin`].
     #[inline]
-    pub fn vertex4f(&mut self, x: f32, y: f32, z: f32, w: f32) {
+    pub(crate) fn vertex4f(&mut self, x: f32, y: f32, z: f32, w: f32) {
         if self.save(|| crate::dlist::Cmd::Vertex([x, y, z, w])) {
             return;
         }
@@ -153,12 +154,12 @@ impl Context {
     }
 
     /// glVertex3f.
-    pub fn vertex3f(&mut self, x: f32, y: f32, z: f32) {
+    pub(crate) fn vertex3f(&mut self, x: f32, y: f32, z: f32) {
         self.vertex4f(x, y, z, 1.0);
     }
 
     /// glVertex2f.
-    pub fn vertex2f(&mut self, x: f32, y: f32) {
+    pub(crate) fn vertex2f(&mut self, x: f32, y: f32) {
         self.vertex4f(x, y, 0.0, 1.0);
     }
 
@@ -170,12 +171,12 @@ impl Context {
         if !self.outside() {
             return;
         }
-        self.begin(PrimitiveMode::Polygon);
+        self.begin_raw(PrimitiveMode::Polygon);
         self.vertex2f(x1, y1);
         self.vertex2f(x2, y1);
         self.vertex2f(x2, y2);
         self.vertex2f(x1, y2);
-        self.end();
+        self.end_raw();
     }
 
     // ----- vertex arrays (§2.8) ----------------------------------------------
