@@ -187,6 +187,7 @@ impl Context {
 
     /// Records `e` unless an earlier error is still unread (§2.5).
     #[track_caller]
+    #[doc(hidden)]
     pub fn record_error(&mut self, e: GlError) {
         crate::error::record(&mut self.error, e, None::<fn() -> String>);
     }
@@ -194,6 +195,7 @@ impl Context {
     /// As [`Context::record_error`], with the reason `SWGL_DEBUG` prints (`why`
     /// is only called then).
     #[track_caller]
+    #[doc(hidden)]
     pub fn record_error_why(&mut self, e: GlError, why: impl FnOnce() -> String) {
         crate::error::record(&mut self.error, e, Some(why));
     }
@@ -201,6 +203,7 @@ impl Context {
     /// Records `e`, raised by the entry point for the reason `why` (printed
     /// with `SWGL_DEBUG`).
     #[track_caller]
+    #[doc(hidden)]
     pub fn gl_error(&mut self, e: GlError, why: &str) {
         self.record_error_why(e, || why.to_string());
     }
@@ -243,6 +246,7 @@ impl Context {
     /// and End: checks Begin/End first (as Mesa does), then the value. While a
     /// display list is compiled, a bad value is recorded and raised when the
     /// list executes.
+    #[doc(hidden)]
     pub fn enum_arg<T: TryFrom<u32, Error = GlError>>(&mut self, v: u32) -> Option<T> {
         match T::try_from(v) {
             Ok(t) => Some(t),

@@ -218,6 +218,7 @@ impl Context {
 
     /// Validates a glReadPixels request and returns the client-memory layout
     /// it writes, so the caller can bound its pointer.
+    #[doc(hidden)]
     pub fn read_pixels_layout(&mut self, w: i32, h: i32, format: u32, ty: u32) -> Option<Layout> {
         if !self.outside() {
             return None;

@@ -284,3 +284,34 @@ fn glu_draws_on_a_context_with_typed_quadric_settings() {
     assert_eq!(pixel(&mut c, 1, 1), [0, 0, 0, 0]);
     assert_eq!(c.get_error(), None);
 }
+
+/// README.md's Rust example, verbatim between the markers (checked below).
+#[test]
+fn the_readme_example_runs() {
+    // README begin
+    use swgl::{Capability, ClearMask, Context, PrimitiveMode, RowOrder};
+    let mut ctx = Context::builder(256, 256).depth_bits(24).build().expect("a valid configuration");
+    ctx.enable(Capability::DepthTest);
+    ctx.clear(ClearMask::COLOR | ClearMask::DEPTH);
+    let mut tri = ctx.begin(PrimitiveMode::Triangles); // ends when `tri` is dropped or ended
+    tri.color3f(1.0, 0.0, 0.0).vertex2f(-1.0, -1.0);
+    tri.color3f(0.0, 1.0, 0.0).vertex2f(1.0, -1.0);
+    tri.color3f(0.0, 0.0, 1.0).vertex2f(0.0, 1.0);
+    tri.end();
+    let mut rgba = vec![0u8; 256 * 256 * 4];
+    ctx.finish_into_rows(&mut rgba, RowOrder::TopDown).expect("a buffer of 256 x 256 x 4 bytes");
+    // or ctx.read_rgba8(): a new Vec, bottom row first
+    // README end
+    assert_eq!(&rgba[(128 * 256 + 128) * 4 + 3], &255);
+    assert_eq!(ctx.get_error(), None);
+}
+
+#[test]
+fn the_readme_example_is_the_one_tested() {
+    let readme = include_str!("../README.md");
+    let block = readme.split("```rust\n").nth(1).and_then(|b| b.split("```").next()).expect("a Rust block in README.md");
+    let me = include_str!("rust_api.rs");
+    let tested = me.split("// README begin\n").nth(1).and_then(|b| b.split("    // README end").next()).unwrap();
+    let tested: String = tested.lines().map(|l| format!("{}\n", l.strip_prefix("    ").unwrap_or(l))).collect();
+    assert_eq!(tested, block, "README.md's Rust example differs from the_readme_example_runs");
+}

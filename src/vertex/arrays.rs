@@ -411,6 +411,7 @@ mod tests {
 
 impl crate::context::Context {
     /// gl*Pointer: the layout and client address of one array.
+    #[doc(hidden)]
     pub fn array_pointer(&mut self, k: ArrayKind, size: i32, ty: u32, stride: i32, ptr: usize) {
         if let Err(e) = self.arrays.set_pointer(k, size, ty, stride, ptr) {
             self.record_error(e);
@@ -418,6 +419,7 @@ impl crate::context::Context {
     }
 
     /// glEnableClientState / glDisableClientState.
+    #[doc(hidden)]
     pub fn client_state(&mut self, cap: u32, on: bool) {
         match ArrayKind::from_cap(cap) {
             Some(k) => self.arrays.get_mut(k).enabled = on,
@@ -426,6 +428,7 @@ impl crate::context::Context {
     }
 
     /// glInterleavedArrays.
+    #[doc(hidden)]
     pub fn interleaved_arrays(&mut self, format: u32, stride: i32, ptr: usize) {
         if !self.outside() {
             return;
@@ -436,12 +439,14 @@ impl crate::context::Context {
     }
 
     /// The array state (for the C boundary, which bounds the client memory).
+    #[doc(hidden)]
     pub fn array_state(&self) -> &ArrayState {
         &self.arrays
     }
 
     /// glGetPointerv: the address of an array (0 for an unknown name, with
     /// GL_INVALID_ENUM).
+    #[doc(hidden)]
     pub fn get_pointer(&mut self, pname: u32) -> usize {
         let k = match pname {
             GL_VERTEX_ARRAY_POINTER => ArrayKind::Vertex,
