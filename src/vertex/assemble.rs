@@ -188,6 +188,31 @@ impl Context {
         }
     }
 
+    /// Whether a polygon of signed window area `area` faces front (§2.14.1);
+    /// zero area is back-facing for either winding.
+    #[inline]
+    fn front_facing(&self, area: f64) -> bool {
+        if self.st.polygon.front_face == FrontFace::Ccw {
+            area > 0.0
+        } else {
+            area < 0.0
+        }
+    }
+
+    /// Whether face culling discards a polygon of signed window area `area`.
+    #[inline]
+    fn culled(&self, area: f64) -> bool {
+        if !self.st.caps.has(crate::state::Cap::CullFace) {
+            return false;
+        }
+        let front = self.front_facing(area);
+        match self.st.polygon.cull_face {
+            Face::Front => front,
+            Face::Back => !front,
+            Face::FrontAndBack => true,
+        }
+    }
+
     /// One triangle of the batch; `outline[k]` says whether the edge that
     /// starts at its k-th vertex lies on the outline of the primitive it was
     /// cut from (polygon mode GL_LINE draws only the outline).
@@ -201,16 +226,8 @@ impl Context {
                 let area = (wa.x as f64 * wb.y as f64 - wb.x as f64 * wa.y as f64)
                     + (wb.x as f64 * wc.y as f64 - wc.x as f64 * wb.y as f64)
                     + (wc.x as f64 * wa.y as f64 - wa.x as f64 * wc.y as f64);
-                let front = if r.front_face == FrontFace::Ccw { area > 0.0 } else { area < 0.0 };
-                if self.st.caps.has(crate::state::Cap::CullFace) {
-                    let culled = match r.cull_face {
-                        Face::Front => front,
-                        Face::Back => !front,
-                        Face::FrontAndBack => true,
-                    };
-                    if culled {
-                        return;
-                    }
+                if self.culled(area) {
+                    return;
                 }
                 self.queue.triangle(&mut self.fb, &self.derived.ops, [wa, wb, wc], flat);
                 return;
@@ -259,20 +276,11 @@ impl Context {
             let (p, q) = (&win[i], &win[(i + 1) % win.len()]);
             area += p.x as f64 * q.y as f64 - q.x as f64 * p.y as f64;
         }
-        let r = &self.st.polygon;
-        let ccw_front = r.front_face == FrontFace::Ccw;
-        // Zero area is back-facing for either winding.
-        let front = if ccw_front { area > 0.0 } else { area < 0.0 };
-        if self.st.caps.has(crate::state::Cap::CullFace) {
-            let culled = match r.cull_face {
-                Face::Front => front,
-                Face::Back => !front,
-                Face::FrontAndBack => true,
-            };
-            if culled {
-                return;
-            }
+        if self.culled(area) {
+            return;
         }
+        let r = &self.st.polygon;
+        let front = self.front_facing(area);
         let mode = if front { r.mode_front } else { r.mode_back };
         let (fb, queue, ops) = (&mut self.fb, &mut self.queue, d.ops);
         match mode {
