@@ -7,7 +7,7 @@
 use crate::enums::*;
 use crate::error::GlResult;
 use crate::state::caps::Cap as Capability;
-use crate::types::PrimitiveMode;
+use crate::types::{HintMode, HintTarget, PrimitiveMode};
 use crate::vertex::arrays::{ArrayView, ClientArrays};
 use crate::Context;
 use std::fmt;
@@ -498,6 +498,11 @@ impl Context {
     /// glIsEnabled.
     pub fn is_enabled(&mut self, cap: Capability) -> bool {
         self.is_enabled_raw(cap.to_gl())
+    }
+
+    /// glHint.
+    pub fn hint(&mut self, target: HintTarget, mode: HintMode) {
+        self.hint_raw(target.to_gl(), mode);
     }
 
     /// glColor3f: the current colour, alpha 1.

@@ -96,6 +96,7 @@ impl Context {
     }
 
     /// A context with the given depth (0, 16, 24, 32), stencil (0, 8) and accumulation (0, 16) bits.
+    /// The values are not checked: [`Context::builder`] checks them and returns a `Result`.
     pub fn with_buffers(width: i32, height: i32, depth_bits: u32, stencil_bits: u32, accum_bits: u32) -> Context {
         let (w, h) = (width.max(0), height.max(0));
         Context {
@@ -764,8 +765,8 @@ impl Context {
         }
     }
 
-    /// glHint.
-    pub fn hint(&mut self, target: u32, mode: HintMode) {
+    /// glHint with a raw target (the C layer's; Rust callers use [`Context::hint`]).
+    pub(crate) fn hint_raw(&mut self, target: u32, mode: HintMode) {
         if self.save(|| Cmd::Hint(target, mode)) {
             return;
         }

@@ -151,7 +151,7 @@ impl Context {
             Cmd::CullFace(f) => self.cull_face(*f),
             Cmd::FrontFace(f) => self.front_face(*f),
             Cmd::ShadeModel(m) => self.shade_model(*m),
-            Cmd::Hint(t, m) => self.hint(*t, *m),
+            Cmd::Hint(t, m) => self.hint_raw(*t, *m),
             Cmd::DepthFunc(f) => self.depth_func(*f),
             Cmd::DepthMask(m) => self.depth_mask(*m),
             Cmd::ClearDepth(d) => self.clear_depth(*d),

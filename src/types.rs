@@ -144,6 +144,24 @@ gl_enum!(
 );
 
 gl_enum!(
+    /// Targets of glHint.
+    HintTarget {
+        /// GL_PERSPECTIVE_CORRECTION_HINT
+        PerspectiveCorrection = GL_PERSPECTIVE_CORRECTION_HINT,
+        /// GL_POINT_SMOOTH_HINT
+        PointSmooth = GL_POINT_SMOOTH_HINT,
+        /// GL_LINE_SMOOTH_HINT
+        LineSmooth = GL_LINE_SMOOTH_HINT,
+        /// GL_POLYGON_SMOOTH_HINT
+        PolygonSmooth = GL_POLYGON_SMOOTH_HINT,
+        /// GL_FOG_HINT
+        Fog = GL_FOG_HINT,
+        /// GL_GENERATE_MIPMAP_HINT
+        GenerateMipmap = GL_GENERATE_MIPMAP_HINT,
+    }
+);
+
+gl_enum!(
     /// Hint modes of glHint.
     HintMode {
         /// GL_DONT_CARE

@@ -5,8 +5,7 @@
 //! clipping and polygon modes).
 
 use swgl::enums::*;
-use swgl::vertex::arrays::{ArrayPointer, ArrayView, ClientArrays};
-use swgl::{Context, Face, FrontFace, PolygonMode, PrimitiveMode, ShadeModel};
+use swgl::{ArrayPointer, ArrayView, ClientArrays, Context, Face, FrontFace, PolygonMode, PrimitiveMode, ShadeModel};
 
 const MODES: [PrimitiveMode; 10] = [
     PrimitiveMode::Points,

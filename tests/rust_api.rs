@@ -188,6 +188,8 @@ fn capabilities_are_typed() {
     assert!(!c.is_enabled(Capability::DepthTest));
     assert_eq!(Capability::from_gl(enums::GL_SCISSOR_TEST), Some(Capability::ScissorTest));
     assert_eq!(Capability::ScissorTest.to_gl(), enums::GL_SCISSOR_TEST);
+    c.hint(HintTarget::Fog, HintMode::Nicest);
+    assert_eq!(c.get(enums::GL_FOG_HINT).unwrap().as_int().collect::<Vec<_>>(), [enums::GL_NICEST as i32]);
     // The same state as the raw queries see.
     let v = c.get(enums::GL_CLIP_PLANE3).unwrap();
     assert_eq!(v.as_bool().collect::<Vec<_>>(), [true]);

@@ -395,7 +395,7 @@ pub extern "C" fn glShadeModel(mode: GLenum) {
 pub extern "C" fn glHint(target: GLenum, mode: GLenum) {
     gl(|c| {
         if let Some(m) = c.enum_arg::<HintMode>(mode) {
-            c.hint(target, m)
+            c.hint_raw(target, m)
         }
     });
 }
