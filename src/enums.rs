@@ -921,3 +921,14 @@ pub const GL_INCR_WRAP_EXT: u32 = 0x8507;
 pub const GL_DECR_WRAP_EXT: u32 = 0x8508;
 pub const GL_TEXTURE_MAX_ANISOTROPY_EXT: u32 = 0x84FE;
 pub const GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT: u32 = 0x84FF;
+
+// GL_EXT_vertex_array: the count of static elements given to gl*PointerEXT.
+pub const GL_VERTEX_ARRAY_COUNT_EXT: u32 = 0x807D;
+pub const GL_NORMAL_ARRAY_COUNT_EXT: u32 = 0x8080;
+pub const GL_COLOR_ARRAY_COUNT_EXT: u32 = 0x8084;
+pub const GL_INDEX_ARRAY_COUNT_EXT: u32 = 0x8087;
+pub const GL_TEXTURE_COORD_ARRAY_COUNT_EXT: u32 = 0x808B;
+pub const GL_EDGE_FLAG_ARRAY_COUNT_EXT: u32 = 0x808D;
+// GL_EXT_compiled_vertex_array.
+pub const GL_ARRAY_ELEMENT_LOCK_FIRST_EXT: u32 = 0x81A8;
+pub const GL_ARRAY_ELEMENT_LOCK_COUNT_EXT: u32 = 0x81A9;

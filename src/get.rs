@@ -78,8 +78,12 @@ impl Values {
     }
 }
 
-/// GL_EXTENSIONS: only what is implemented (none yet), NUL-terminated for C.
-const EXTENSIONS: &str = "\0";
+/// GL_EXTENSIONS: the extensions whose functionality is complete, space
+/// separated and NUL-terminated for C. docs/extensions.md says why each one is
+/// or is not here; tools/abi-extensions.txt lists the same names so that
+/// tests/abi.rs and tests/extensions.rs require their entry points.
+pub(crate) const EXTENSIONS: &str = "GL_ARB_transpose_matrix GL_EXT_compiled_vertex_array GL_EXT_draw_range_elements \
+GL_EXT_multi_draw_arrays GL_EXT_vertex_array\0";
 
 impl Context {
     /// Looks up state `pname`; `None` (and GL_INVALID_ENUM) for unknown names.
@@ -194,6 +198,22 @@ impl Context {
             GL_TEXTURE_COORD_ARRAY_TYPE => e(arr.tex_coord.ty),
             GL_TEXTURE_COORD_ARRAY_STRIDE => Values::int(&[arr.tex_coord.stride as i64]),
             GL_EDGE_FLAG_ARRAY_STRIDE => Values::int(&[arr.edge_flag.stride as i64]),
+            // GL_EXT_vertex_array and GL_EXT_compiled_vertex_array.
+            GL_VERTEX_ARRAY_COUNT_EXT | GL_NORMAL_ARRAY_COUNT_EXT | GL_COLOR_ARRAY_COUNT_EXT | GL_INDEX_ARRAY_COUNT_EXT
+            | GL_TEXTURE_COORD_ARRAY_COUNT_EXT | GL_EDGE_FLAG_ARRAY_COUNT_EXT => {
+                use crate::vertex::arrays::ArrayKind as K;
+                let k = match pname {
+                    GL_VERTEX_ARRAY_COUNT_EXT => K::Vertex,
+                    GL_NORMAL_ARRAY_COUNT_EXT => K::Normal,
+                    GL_COLOR_ARRAY_COUNT_EXT => K::Color,
+                    GL_INDEX_ARRAY_COUNT_EXT => K::Index,
+                    GL_TEXTURE_COORD_ARRAY_COUNT_EXT => K::TexCoord,
+                    _ => K::EdgeFlag,
+                };
+                Values::int(&[arr.ext_count[k as usize] as i64])
+            }
+            GL_ARRAY_ELEMENT_LOCK_FIRST_EXT => Values::int(&[arr.lock_first as i64]),
+            GL_ARRAY_ELEMENT_LOCK_COUNT_EXT => Values::int(&[arr.lock_count as i64]),
             c if crate::vertex::arrays::ArrayKind::from_cap(c).is_some() => {
                 Values::bool(&[arr.get(crate::vertex::arrays::ArrayKind::from_cap(c).unwrap_or(crate::vertex::arrays::ArrayKind::Vertex)).enabled])
             }

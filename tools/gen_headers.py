@@ -42,11 +42,11 @@ GLEXT_EXTENSIONS = [
     "GL_ARB_transpose_matrix", "GL_ARB_vertex_buffer_object", "GL_ARB_window_pos",
     "GL_EXT_abgr", "GL_EXT_bgra", "GL_EXT_blend_color", "GL_EXT_blend_equation_separate",
     "GL_EXT_blend_func_separate", "GL_EXT_blend_minmax", "GL_EXT_blend_subtract",
-    "GL_EXT_draw_range_elements", "GL_EXT_fog_coord", "GL_EXT_framebuffer_object",
+    "GL_EXT_compiled_vertex_array", "GL_EXT_draw_range_elements", "GL_EXT_fog_coord", "GL_EXT_framebuffer_object",
     "GL_EXT_multi_draw_arrays", "GL_EXT_packed_pixels", "GL_EXT_secondary_color",
     "GL_EXT_separate_specular_color", "GL_EXT_stencil_two_side", "GL_EXT_stencil_wrap",
     "GL_EXT_texture_edge_clamp", "GL_EXT_texture_env_combine",
-    "GL_EXT_texture_filter_anisotropic", "GL_EXT_texture_lod_bias",
+    "GL_EXT_texture_filter_anisotropic", "GL_EXT_texture_lod_bias", "GL_EXT_vertex_array",
     "GL_NV_blend_square", "GL_SGIS_generate_mipmap",
 ]
 

@@ -484,6 +484,20 @@ GLAPI void APIENTRY glBlendEquationEXT(GLenum mode);
 #define GL_FUNC_REVERSE_SUBTRACT_EXT                 0x800B
 #endif /* GL_EXT_blend_subtract */
 
+/* ---- GL_EXT_compiled_vertex_array ---------------------------------------------------- */
+
+#ifndef GL_EXT_compiled_vertex_array
+#define GL_EXT_compiled_vertex_array 1
+#define GL_ARRAY_ELEMENT_LOCK_FIRST_EXT              0x81A8
+#define GL_ARRAY_ELEMENT_LOCK_COUNT_EXT              0x81A9
+typedef void (APIENTRYP PFNGLLOCKARRAYSEXTPROC)(GLint first, GLsizei count);
+typedef void (APIENTRYP PFNGLUNLOCKARRAYSEXTPROC)(void);
+#ifdef GL_GLEXT_PROTOTYPES
+GLAPI void APIENTRY glLockArraysEXT(GLint first, GLsizei count);
+GLAPI void APIENTRY glUnlockArraysEXT(void);
+#endif
+#endif /* GL_EXT_compiled_vertex_array */
+
 /* ---- GL_EXT_draw_range_elements ------------------------------------------------------ */
 
 #ifndef GL_EXT_draw_range_elements
@@ -766,6 +780,64 @@ GLAPI void APIENTRY glActiveStencilFaceEXT(GLenum face);
 #define GL_TEXTURE_FILTER_CONTROL_EXT                0x8500
 #define GL_TEXTURE_LOD_BIAS_EXT                      0x8501
 #endif /* GL_EXT_texture_lod_bias */
+
+/* ---- GL_EXT_vertex_array ------------------------------------------------------------- */
+
+#ifndef GL_EXT_vertex_array
+#define GL_EXT_vertex_array 1
+#define GL_VERTEX_ARRAY_EXT                          0x8074
+#define GL_NORMAL_ARRAY_EXT                          0x8075
+#define GL_COLOR_ARRAY_EXT                           0x8076
+#define GL_INDEX_ARRAY_EXT                           0x8077
+#define GL_TEXTURE_COORD_ARRAY_EXT                   0x8078
+#define GL_EDGE_FLAG_ARRAY_EXT                       0x8079
+#define GL_VERTEX_ARRAY_SIZE_EXT                     0x807A
+#define GL_VERTEX_ARRAY_TYPE_EXT                     0x807B
+#define GL_VERTEX_ARRAY_STRIDE_EXT                   0x807C
+#define GL_VERTEX_ARRAY_COUNT_EXT                    0x807D
+#define GL_NORMAL_ARRAY_TYPE_EXT                     0x807E
+#define GL_NORMAL_ARRAY_STRIDE_EXT                   0x807F
+#define GL_NORMAL_ARRAY_COUNT_EXT                    0x8080
+#define GL_COLOR_ARRAY_SIZE_EXT                      0x8081
+#define GL_COLOR_ARRAY_TYPE_EXT                      0x8082
+#define GL_COLOR_ARRAY_STRIDE_EXT                    0x8083
+#define GL_COLOR_ARRAY_COUNT_EXT                     0x8084
+#define GL_INDEX_ARRAY_TYPE_EXT                      0x8085
+#define GL_INDEX_ARRAY_STRIDE_EXT                    0x8086
+#define GL_INDEX_ARRAY_COUNT_EXT                     0x8087
+#define GL_TEXTURE_COORD_ARRAY_SIZE_EXT              0x8088
+#define GL_TEXTURE_COORD_ARRAY_TYPE_EXT              0x8089
+#define GL_TEXTURE_COORD_ARRAY_STRIDE_EXT            0x808A
+#define GL_TEXTURE_COORD_ARRAY_COUNT_EXT             0x808B
+#define GL_EDGE_FLAG_ARRAY_STRIDE_EXT                0x808C
+#define GL_EDGE_FLAG_ARRAY_COUNT_EXT                 0x808D
+#define GL_VERTEX_ARRAY_POINTER_EXT                  0x808E
+#define GL_NORMAL_ARRAY_POINTER_EXT                  0x808F
+#define GL_COLOR_ARRAY_POINTER_EXT                   0x8090
+#define GL_INDEX_ARRAY_POINTER_EXT                   0x8091
+#define GL_TEXTURE_COORD_ARRAY_POINTER_EXT           0x8092
+#define GL_EDGE_FLAG_ARRAY_POINTER_EXT               0x8093
+typedef void (APIENTRYP PFNGLARRAYELEMENTEXTPROC)(GLint i);
+typedef void (APIENTRYP PFNGLCOLORPOINTEREXTPROC)(GLint size, GLenum type, GLsizei stride, GLsizei count, const void *pointer);
+typedef void (APIENTRYP PFNGLDRAWARRAYSEXTPROC)(GLenum mode, GLint first, GLsizei count);
+typedef void (APIENTRYP PFNGLEDGEFLAGPOINTEREXTPROC)(GLsizei stride, GLsizei count, const GLboolean *pointer);
+typedef void (APIENTRYP PFNGLGETPOINTERVEXTPROC)(GLenum pname, void **params);
+typedef void (APIENTRYP PFNGLINDEXPOINTEREXTPROC)(GLenum type, GLsizei stride, GLsizei count, const void *pointer);
+typedef void (APIENTRYP PFNGLNORMALPOINTEREXTPROC)(GLenum type, GLsizei stride, GLsizei count, const void *pointer);
+typedef void (APIENTRYP PFNGLTEXCOORDPOINTEREXTPROC)(GLint size, GLenum type, GLsizei stride, GLsizei count, const void *pointer);
+typedef void (APIENTRYP PFNGLVERTEXPOINTEREXTPROC)(GLint size, GLenum type, GLsizei stride, GLsizei count, const void *pointer);
+#ifdef GL_GLEXT_PROTOTYPES
+GLAPI void APIENTRY glArrayElementEXT(GLint i);
+GLAPI void APIENTRY glColorPointerEXT(GLint size, GLenum type, GLsizei stride, GLsizei count, const void *pointer);
+GLAPI void APIENTRY glDrawArraysEXT(GLenum mode, GLint first, GLsizei count);
+GLAPI void APIENTRY glEdgeFlagPointerEXT(GLsizei stride, GLsizei count, const GLboolean *pointer);
+GLAPI void APIENTRY glGetPointervEXT(GLenum pname, void **params);
+GLAPI void APIENTRY glIndexPointerEXT(GLenum type, GLsizei stride, GLsizei count, const void *pointer);
+GLAPI void APIENTRY glNormalPointerEXT(GLenum type, GLsizei stride, GLsizei count, const void *pointer);
+GLAPI void APIENTRY glTexCoordPointerEXT(GLint size, GLenum type, GLsizei stride, GLsizei count, const void *pointer);
+GLAPI void APIENTRY glVertexPointerEXT(GLint size, GLenum type, GLsizei stride, GLsizei count, const void *pointer);
+#endif
+#endif /* GL_EXT_vertex_array */
 
 /* ---- GL_NV_blend_square -------------------------------------------------------------- */
 

@@ -9,6 +9,7 @@
 
 pub mod gl;
 pub mod gl_arrays;
+pub mod gl_ext;
 pub mod glu;
 pub mod osmesa;
 pub mod pending;

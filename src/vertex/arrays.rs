@@ -130,6 +130,14 @@ pub struct ArrayState {
     pub index: ArrayPointer,
     pub tex_coord: ArrayPointer,
     pub edge_flag: ArrayPointer,
+    /// GL_EXT_vertex_array: the `count` of static elements last given to each
+    /// array's gl*PointerEXT, indexed by `ArrayKind as usize` (GL_*_ARRAY_COUNT_EXT;
+    /// the core gl*Pointer calls leave it alone). Only queried, never used.
+    pub ext_count: [i32; 8],
+    /// GL_EXT_compiled_vertex_array: GL_ARRAY_ELEMENT_LOCK_FIRST_EXT.
+    pub lock_first: i32,
+    /// GL_ARRAY_ELEMENT_LOCK_COUNT_EXT; 0 when the arrays are not locked.
+    pub lock_count: i32,
 }
 
 impl Default for ArrayState {
@@ -143,6 +151,9 @@ impl Default for ArrayState {
             index: ArrayPointer::new(1, GL_FLOAT),
             tex_coord: ArrayPointer::new(4, GL_FLOAT),
             edge_flag: ArrayPointer::new(1, GL_UNSIGNED_BYTE),
+            ext_count: [0; 8],
+            lock_first: 0,
+            lock_count: 0,
         }
     }
 }
@@ -423,6 +434,55 @@ impl crate::context::Context {
             Some(k) => self.arrays.get_mut(k).enabled = on,
             None => self.record_error(GlError::InvalidEnum),
         }
+    }
+
+    /// gl*PointerEXT (GL_EXT_vertex_array): gl*Pointer plus `count`, the number
+    /// of static elements, kept for GL_*_ARRAY_COUNT_EXT (a negative count is
+    /// GL_INVALID_VALUE, as a negative stride is).
+    pub fn array_pointer_ext(&mut self, k: ArrayKind, size: i32, ty: u32, stride: i32, count: i32, ptr: usize) {
+        if count < 0 {
+            self.record_error_why(GlError::InvalidValue, || format!("negative count {count}"));
+            return;
+        }
+        match self.arrays.set_pointer(k, size, ty, stride, ptr) {
+            Ok(()) => self.arrays.ext_count[k as usize] = count,
+            Err(e) => self.record_error(e),
+        }
+    }
+
+    /// glLockArraysEXT (GL_EXT_compiled_vertex_array): a hint that elements
+    /// `first..first + count` of the enabled arrays will not change until
+    /// glUnlockArraysEXT; drawing is unaffected. Executed immediately, also
+    /// while a display list is compiled. Checks in Mesa's order: inside
+    /// glBegin/glEnd, then `first` < 0 or `count` <= 0 (GL_INVALID_VALUE), then
+    /// already locked (GL_INVALID_OPERATION).
+    pub fn lock_arrays(&mut self, first: i32, count: i32) {
+        if !self.outside() {
+            return;
+        }
+        if first < 0 {
+            self.record_error_why(GlError::InvalidValue, || format!("negative first {first}"));
+        } else if count <= 0 {
+            self.record_error_why(GlError::InvalidValue, || format!("count {count} is not positive"));
+        } else if self.arrays.lock_count != 0 {
+            self.record_error_why(GlError::InvalidOperation, || "the arrays are already locked".into());
+        } else {
+            self.arrays.lock_first = first;
+            self.arrays.lock_count = count;
+        }
+    }
+
+    /// glUnlockArraysEXT: GL_INVALID_OPERATION when the arrays are not locked.
+    pub fn unlock_arrays(&mut self) {
+        if !self.outside() {
+            return;
+        }
+        if self.arrays.lock_count == 0 {
+            self.record_error_why(GlError::InvalidOperation, || "the arrays are not locked".into());
+            return;
+        }
+        self.arrays.lock_first = 0;
+        self.arrays.lock_count = 0;
     }
 
     /// glInterleavedArrays.
