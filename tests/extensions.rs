@@ -19,13 +19,13 @@ fn read(rel: &str) -> String {
     std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("cannot read {}: {e}", p.display()))
 }
 
-/// GL_EXTENSIONS through the Rust API: the string without its NUL.
+/// GL_EXTENSIONS through the Rust API, which gives it without C's NUL
+/// (src/get.rs checks that the C string ends with one).
 fn extension_string() -> String {
     let mut ctx = swgl::Context::new(4, 4);
-    let s = ctx.get_string(GL_EXTENSIONS).expect("GL_EXTENSIONS is a string name");
-    assert!(s.ends_with('\0'), "GL_EXTENSIONS must be NUL-terminated for C");
-    let s = &s[..s.len() - 1];
-    assert!(!s.contains('\0'), "GL_EXTENSIONS has an inner NUL");
+    let s = ctx.get_string(swgl::StringName::Extensions);
+    assert!(!s.contains('\0'), "GL_EXTENSIONS has a NUL inside");
+    assert_eq!(ctx.get_error(), None);
     s.to_string()
 }
 

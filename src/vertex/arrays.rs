@@ -441,6 +441,7 @@ impl crate::context::Context {
     /// gl*PointerEXT (GL_EXT_vertex_array): gl*Pointer plus `count`, the number
     /// of static elements, kept for GL_*_ARRAY_COUNT_EXT (a negative count is
     /// GL_INVALID_VALUE, as a negative stride is).
+    #[doc(hidden)]
     pub fn array_pointer_ext(&mut self, k: ArrayKind, size: i32, ty: u32, stride: i32, count: i32, ptr: usize) {
         if count < 0 {
             self.record_error_why(GlError::InvalidValue, || format!("negative count {count}"));
@@ -458,6 +459,7 @@ impl crate::context::Context {
     /// while a display list is compiled. Checks in Mesa's order: inside
     /// glBegin/glEnd, then `first` < 0 or `count` <= 0 (GL_INVALID_VALUE), then
     /// already locked (GL_INVALID_OPERATION).
+    #[doc(hidden)]
     pub fn lock_arrays(&mut self, first: i32, count: i32) {
         if !self.outside() {
             return;
@@ -475,6 +477,7 @@ impl crate::context::Context {
     }
 
     /// glUnlockArraysEXT: GL_INVALID_OPERATION when the arrays are not locked.
+    #[doc(hidden)]
     pub fn unlock_arrays(&mut self) {
         if !self.outside() {
             return;
