@@ -48,9 +48,10 @@
 //! let xy = [-1.0f32, -1.0, 1.0, -1.0, 1.0, 1.0, -1.0, 1.0];
 //! let rgb = [0u8, 255, 0, 0, 255, 0, 0, 255, 0, 0, 255, 0];
 //! let arrays = ClientArrays::new(ArrayView::from_f32(&xy, 2)).with_color(ArrayView::from_u8(&rgb, 3));
-//! ctx.draw_arrays(PrimitiveMode::TriangleFan, 0, 4, &arrays);
+//! ctx.draw_arrays(PrimitiveMode::TriangleFan, 0, 4, &arrays)?;
 //! ctx.draw_elements(PrimitiveMode::Triangles, &[0, 1, 2], &arrays);
 //! assert_eq!(&ctx.read_rgba8()[..4], &[0, 255, 0, 255]);
+//! # Ok::<(), swgl::GlError>(())
 //! ```
 //!
 //! # Display lists

@@ -72,7 +72,7 @@ fn render(limit: usize, mode: PrimitiveMode, n: usize, how: usize, variant: usiz
                 ..Default::default()
             };
             if how == 1 {
-                ctx.draw_arrays(mode, 0, n as i32, &arrays);
+                ctx.draw_arrays(mode, 0, n as i32, &arrays).unwrap();
             } else {
                 // Every vertex twice, through a scrambled index list of the same order.
                 let idx: Vec<u32> = (0..n as u32).collect();

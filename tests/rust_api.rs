@@ -256,10 +256,12 @@ fn vertex_arrays_from_rust_slices() {
     let xy = [-1.0f32, -1.0, 1.0, -1.0, 1.0, 1.0, -1.0, 1.0];
     let rgba = [255u8, 0, 255, 255].repeat(4);
     let arrays = ClientArrays::new(ArrayView::from_f32(&xy, 2)).with_color(ArrayView::from_u8(&rgba, 4));
-    c.draw_arrays(PrimitiveMode::Quads, 0, 4, &arrays);
+    c.draw_arrays(PrimitiveMode::Quads, 0, 4, &arrays).unwrap();
     assert_eq!(pixel(&mut c, 4, 4), [255, 0, 255, 255]);
     // Too short arrays read as zeros, never out of bounds.
-    c.draw_arrays(PrimitiveMode::Triangles, 2, 30, &arrays);
+    c.draw_arrays(PrimitiveMode::Triangles, 2, 30, &arrays).unwrap();
+    assert_eq!(c.draw_arrays(PrimitiveMode::Triangles, -1, 3, &arrays), Err(GlError::InvalidValue));
+    assert_eq!(c.get_error(), Some(GlError::InvalidValue));
     let mut p = c.begin(PrimitiveMode::Points);
     p.array_element(1000, &arrays);
     p.end();

@@ -144,7 +144,7 @@ pub extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
         let n = first as usize + count as usize;
         // SAFETY: the arrays hold `first + count` elements, by the GL contract.
         match unsafe { bounded(c, n) } {
-            Ok(a) => c.draw_arrays(m, first, count, &a),
+            Ok(a) => c.draw_arrays(m, first, count, &a).unwrap_or(()),
             Err(e) => c.gl_error(e, "glDrawArrays: an enabled array has a NULL pointer or an impossible size"),
         }
     });

@@ -14,7 +14,7 @@ mod assemble;
 pub mod batch;
 
 use crate::context::Context;
-use crate::error::GlError;
+use crate::error::{GlError, GlResult};
 use crate::types::*;
 use arrays::ClientArrays;
 use batch::Batch;
@@ -181,21 +181,23 @@ impl Context {
 
     // ----- vertex arrays (§2.8) ----------------------------------------------
 
-    /// glDrawArrays over arrays the caller has bounded to `first + count` elements.
-    pub fn draw_arrays(&mut self, mode: PrimitiveMode, first: i32, count: i32, arrays: &ClientArrays) {
+    /// glDrawArrays over arrays the caller has bounded to `first + count`
+    /// elements (elements past the end of an array read as zeros).
+    /// `Err(InvalidValue)` for a negative `first` or `count`.
+    pub fn draw_arrays(&mut self, mode: PrimitiveMode, first: i32, count: i32, arrays: &ClientArrays) -> GlResult {
         if first < 0 || count < 0 {
             // Checked before Begin/End, as Mesa does.
-            if self.outside() {
-                self.record_error(GlError::InvalidValue);
+            if !self.outside() {
+                return Err(GlError::InvalidOperation);
             }
-            return;
+            return self.reject(GlError::InvalidValue);
         }
         if !self.outside() {
-            return;
+            return Err(GlError::InvalidOperation);
         }
         let (first, count) = (first as usize, count as usize);
         if arrays.vertex.is_none() || count == 0 {
-            return;
+            return Ok(());
         }
         if self.compiling() {
             // Dereferenced now: the list keeps the vertices.
@@ -206,10 +208,11 @@ impl Context {
             }
             let executes = self.save(|| crate::dlist::Cmd::Draw(mode, std::sync::Arc::new(b)));
             if executes {
-                return;
+                return Ok(());
             }
         }
         self.draw_from(mode, count, |b, k| arrays.fetch(b, first + k));
+        Ok(())
     }
 
     /// Draws `count` vertices produced by `fetch(batch, k)` as one primitive
