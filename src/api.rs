@@ -126,64 +126,133 @@ impl ContextBuilder {
     }
 }
 
-// ----- clear masks -------------------------------------------------------------
+// ----- bit masks -------------------------------------------------------------------
 
-/// The buffers [`Context::clear`] clears: `ClearMask::COLOR | ClearMask::DEPTH`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
-pub struct ClearMask(u32);
+macro_rules! bitmask {
+    ($(#[$m:meta])* $name:ident { $($(#[$cm:meta])* $c:ident = $v:expr;)+ } all = $all:expr) => {
+        $(#[$m])*
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+        pub struct $name(u32);
 
-impl ClearMask {
-    /// The colour buffer (GL_COLOR_BUFFER_BIT).
-    pub const COLOR: ClearMask = ClearMask(GL_COLOR_BUFFER_BIT);
-    /// The depth buffer (GL_DEPTH_BUFFER_BIT).
-    pub const DEPTH: ClearMask = ClearMask(GL_DEPTH_BUFFER_BIT);
-    /// The stencil buffer (GL_STENCIL_BUFFER_BIT).
-    pub const STENCIL: ClearMask = ClearMask(GL_STENCIL_BUFFER_BIT);
-    /// The accumulation buffer (GL_ACCUM_BUFFER_BIT).
-    pub const ACCUM: ClearMask = ClearMask(GL_ACCUM_BUFFER_BIT);
-    /// Every buffer.
-    pub const ALL: ClearMask = ClearMask(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT);
+        impl $name {
+            $($(#[$cm])* pub const $c: $name = $name($v);)+
+            /// Every bit GL accepts.
+            pub const ALL: $name = $name($all);
 
-    /// No buffer.
-    pub const fn empty() -> ClearMask {
-        ClearMask(0)
-    }
+            /// No bit.
+            pub const fn empty() -> $name {
+                $name(0)
+            }
 
-    /// The GL bitfield.
-    pub const fn bits(self) -> u32 {
-        self.0
-    }
+            /// The GL bitfield.
+            pub const fn bits(self) -> u32 {
+                self.0
+            }
 
-    /// Whether every buffer of `other` is in `self`.
-    pub const fn contains(self, other: ClearMask) -> bool {
-        self.0 & other.0 == other.0
-    }
+            /// Whether every bit of `other` is in `self`.
+            pub const fn contains(self, other: $name) -> bool {
+                self.0 & other.0 == other.0
+            }
 
-    /// Whether no buffer is set.
-    pub const fn is_empty(self) -> bool {
-        self.0 == 0
-    }
+            /// Whether no bit is set.
+            pub const fn is_empty(self) -> bool {
+                self.0 == 0
+            }
+        }
+
+        impl std::ops::BitOr for $name {
+            type Output = $name;
+            fn bitor(self, o: $name) -> $name {
+                $name(self.0 | o.0)
+            }
+        }
+
+        impl std::ops::BitOrAssign for $name {
+            fn bitor_assign(&mut self, o: $name) {
+                self.0 |= o.0;
+            }
+        }
+
+        impl std::ops::BitAnd for $name {
+            type Output = $name;
+            fn bitand(self, o: $name) -> $name {
+                $name(self.0 & o.0)
+            }
+        }
+    };
 }
 
-impl std::ops::BitOr for ClearMask {
-    type Output = ClearMask;
-    fn bitor(self, o: ClearMask) -> ClearMask {
-        ClearMask(self.0 | o.0)
-    }
-}
+bitmask!(
+    /// The buffers [`Context::clear`] clears: `ClearMask::COLOR | ClearMask::DEPTH`.
+    ClearMask {
+        /// The colour buffer (GL_COLOR_BUFFER_BIT).
+        COLOR = GL_COLOR_BUFFER_BIT;
+        /// The depth buffer (GL_DEPTH_BUFFER_BIT).
+        DEPTH = GL_DEPTH_BUFFER_BIT;
+        /// The stencil buffer (GL_STENCIL_BUFFER_BIT).
+        STENCIL = GL_STENCIL_BUFFER_BIT;
+        /// The accumulation buffer (GL_ACCUM_BUFFER_BIT).
+        ACCUM = GL_ACCUM_BUFFER_BIT;
+    } all = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT
+);
 
-impl std::ops::BitOrAssign for ClearMask {
-    fn bitor_assign(&mut self, o: ClearMask) {
-        self.0 |= o.0;
-    }
-}
+bitmask!(
+    /// The state groups [`Context::push_attrib`] saves: `AttribMask::ENABLE | AttribMask::DEPTH_BUFFER`.
+    AttribMask {
+        /// GL_CURRENT_BIT: current colour, normal, texture coordinates, edge flag, …
+        CURRENT = GL_CURRENT_BIT;
+        /// GL_POINT_BIT.
+        POINT = GL_POINT_BIT;
+        /// GL_LINE_BIT.
+        LINE = GL_LINE_BIT;
+        /// GL_POLYGON_BIT.
+        POLYGON = GL_POLYGON_BIT;
+        /// GL_POLYGON_STIPPLE_BIT.
+        POLYGON_STIPPLE = GL_POLYGON_STIPPLE_BIT;
+        /// GL_PIXEL_MODE_BIT.
+        PIXEL_MODE = GL_PIXEL_MODE_BIT;
+        /// GL_LIGHTING_BIT.
+        LIGHTING = GL_LIGHTING_BIT;
+        /// GL_FOG_BIT.
+        FOG = GL_FOG_BIT;
+        /// GL_DEPTH_BUFFER_BIT.
+        DEPTH_BUFFER = GL_DEPTH_BUFFER_BIT;
+        /// GL_ACCUM_BUFFER_BIT.
+        ACCUM_BUFFER = GL_ACCUM_BUFFER_BIT;
+        /// GL_STENCIL_BUFFER_BIT.
+        STENCIL_BUFFER = GL_STENCIL_BUFFER_BIT;
+        /// GL_VIEWPORT_BIT: viewport and depth range.
+        VIEWPORT = GL_VIEWPORT_BIT;
+        /// GL_TRANSFORM_BIT: matrix mode, clip planes (not the matrices).
+        TRANSFORM = GL_TRANSFORM_BIT;
+        /// GL_ENABLE_BIT: every capability.
+        ENABLE = GL_ENABLE_BIT;
+        /// GL_COLOR_BUFFER_BIT.
+        COLOR_BUFFER = GL_COLOR_BUFFER_BIT;
+        /// GL_HINT_BIT.
+        HINT = GL_HINT_BIT;
+        /// GL_EVAL_BIT.
+        EVAL = GL_EVAL_BIT;
+        /// GL_LIST_BIT.
+        LIST = GL_LIST_BIT;
+        /// GL_TEXTURE_BIT.
+        TEXTURE = GL_TEXTURE_BIT;
+        /// GL_SCISSOR_BIT.
+        SCISSOR = GL_SCISSOR_BIT;
+        /// GL_MULTISAMPLE_BIT.
+        MULTISAMPLE = GL_MULTISAMPLE_BIT;
+    } all = GL_ALL_ATTRIB_BITS
+);
 
-impl std::ops::BitAnd for ClearMask {
-    type Output = ClearMask;
-    fn bitand(self, o: ClearMask) -> ClearMask {
-        ClearMask(self.0 & o.0)
-    }
-}
+bitmask!(
+    /// The client state groups [`Context::push_client_attrib`] saves.
+    ClientAttribMask {
+        /// GL_CLIENT_PIXEL_STORE_BIT: the pixel store modes.
+        PIXEL_STORE = GL_CLIENT_PIXEL_STORE_BIT;
+        /// GL_CLIENT_VERTEX_ARRAY_BIT: the vertex array state.
+        VERTEX_ARRAY = GL_CLIENT_VERTEX_ARRAY_BIT;
+    } all = GL_CLIENT_ALL_ATTRIB_BITS
+);
 
 // ----- typed names ---------------------------------------------------------------
 
@@ -498,6 +567,18 @@ impl Context {
     /// glIsEnabled.
     pub fn is_enabled(&mut self, cap: Capability) -> bool {
         self.is_enabled_raw(cap.to_gl())
+    }
+
+    /// glPushAttrib: saves the state groups of `mask`. `Err(StackOverflow)`
+    /// when GL_MAX_ATTRIB_STACK_DEPTH (16) are saved.
+    pub fn push_attrib(&mut self, mask: AttribMask) -> GlResult {
+        self.push_attrib_raw(mask.bits())
+    }
+
+    /// glPushClientAttrib: saves the client state groups of `mask`.
+    /// `Err(StackOverflow)` when GL_MAX_CLIENT_ATTRIB_STACK_DEPTH (16) are saved.
+    pub fn push_client_attrib(&mut self, mask: ClientAttribMask) -> GlResult {
+        self.push_client_attrib_raw(mask.bits())
     }
 
     /// glHint.

@@ -909,7 +909,8 @@ impl Context {
     // ----- attribute stacks (§6.1.14) ---------------------------------------
 
     /// glPushAttrib; GL_STACK_OVERFLOW when GL_MAX_ATTRIB_STACK_DEPTH are pushed.
-    pub fn push_attrib(&mut self, mask: u32) -> GlResult {
+    /// (The C layer's, with a raw mask; Rust callers use [`Context::push_attrib`].)
+    pub(crate) fn push_attrib_raw(&mut self, mask: u32) -> GlResult {
         if self.save(|| Cmd::PushAttrib(mask)) {
             return Ok(());
         }
@@ -939,8 +940,9 @@ impl Context {
         Ok(())
     }
 
-    /// glPushClientAttrib (not compiled into display lists).
-    pub fn push_client_attrib(&mut self, mask: u32) -> GlResult {
+    /// glPushClientAttrib (not compiled into display lists), with a raw mask
+    /// (the C layer's; Rust callers use [`Context::push_client_attrib`]).
+    pub(crate) fn push_client_attrib_raw(&mut self, mask: u32) -> GlResult {
         if !self.outside() {
             return Err(GlError::InvalidOperation);
         }

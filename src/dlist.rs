@@ -160,7 +160,7 @@ impl Context {
             Cmd::ColorMask(m) => self.color_mask(m[0], m[1], m[2], m[3]),
             Cmd::Scissor(v) => self.scissor(v[0], v[1], v[2], v[3]).unwrap_or(()),
             Cmd::Clear(m) => self.clear_raw(*m),
-            Cmd::PushAttrib(m) => self.push_attrib(*m).unwrap_or(()),
+            Cmd::PushAttrib(m) => self.push_attrib_raw(*m).unwrap_or(()),
             Cmd::PopAttrib => self.pop_attrib().unwrap_or(()),
             Cmd::CallList(n) => self.call_list(*n),
             Cmd::CallLists(names) => self.call_lists(names),

@@ -74,16 +74,20 @@
 //! # State and enables
 //!
 //! ```
-//! use swgl::{Capability, CompareFunc, Context, GlError};
+//! use swgl::{AttribMask, Capability, CompareFunc, Context, GlError};
 //! let mut ctx = Context::new(64, 64);
 //! ctx.enable(Capability::DepthTest);
 //! ctx.depth_func(CompareFunc::Lequal);
 //! assert!(ctx.is_enabled(Capability::DepthTest));
+//! ctx.push_attrib(AttribMask::ENABLE)?; // saves every capability
 //! ctx.disable(Capability::DepthTest);
 //! assert!(!ctx.is_enabled(Capability::DepthTest));
+//! ctx.pop_attrib()?;
+//! assert!(ctx.is_enabled(Capability::DepthTest));
 //! assert_eq!(ctx.line_width(0.0), Err(GlError::InvalidValue));
 //! assert_eq!(ctx.get_error(), Some(GlError::InvalidValue));
 //! assert_eq!(ctx.get_string(swgl::StringName::Vendor), "swgl");
+//! # Ok::<(), GlError>(())
 //! ```
 //!
 //! # Matrices
@@ -163,7 +167,7 @@ mod types;
 #[doc(hidden)]
 pub mod vertex;
 
-pub use api::{BufferSizeError, BuildError, ClearMask, ContextBuilder, ListMode, Primitive, RowOrder, StringName, MAX_SIZE};
+pub use api::{AttribMask, BufferSizeError, BuildError, ClearMask, ClientAttribMask, ContextBuilder, ListMode, Primitive, RowOrder, StringName, MAX_SIZE};
 pub use context::Context;
 pub use error::{GlError, GlResult};
 pub use state::caps::Cap as Capability;

@@ -155,9 +155,11 @@ fn rejected_values_are_errs_and_recorded_errors() {
     }
     assert_eq!(c.push_matrix(), Err(GlError::StackOverflow));
     for _ in 0..16 {
-        c.push_attrib(enums::GL_ALL_ATTRIB_BITS).unwrap();
+        c.push_attrib(AttribMask::ALL).unwrap();
+        c.push_client_attrib(ClientAttribMask::PIXEL_STORE | ClientAttribMask::VERTEX_ARRAY).unwrap();
     }
-    assert_eq!(c.push_attrib(enums::GL_ALL_ATTRIB_BITS), Err(GlError::StackOverflow));
+    assert_eq!(c.push_attrib(AttribMask::ENABLE), Err(GlError::StackOverflow));
+    assert_eq!(c.push_client_attrib(ClientAttribMask::ALL), Err(GlError::StackOverflow));
     assert_eq!(c.get_error(), Some(GlError::StackOverflow), "the first error stays recorded");
 }
 
@@ -184,8 +186,17 @@ fn capabilities_are_typed() {
     c.enable(Capability::DepthTest);
     c.set_capability(Capability::clip_plane(3), true);
     assert!(c.is_enabled(Capability::DepthTest) && c.is_enabled(Capability::ClipPlane3));
+    c.push_attrib(AttribMask::ENABLE | AttribMask::LINE).unwrap();
     c.disable(Capability::DepthTest);
+    c.line_width(4.0).unwrap();
     assert!(!c.is_enabled(Capability::DepthTest));
+    c.pop_attrib().unwrap();
+    assert!(c.is_enabled(Capability::DepthTest), "restored by the pop");
+    assert_eq!(c.get(enums::GL_LINE_WIDTH).unwrap().as_f64(), [1.0]);
+    c.push_attrib(AttribMask::COLOR_BUFFER).unwrap();
+    c.disable(Capability::DepthTest);
+    c.pop_attrib().unwrap();
+    assert!(!c.is_enabled(Capability::DepthTest), "GL_COLOR_BUFFER_BIT does not hold GL_DEPTH_TEST");
     assert_eq!(Capability::from_gl(enums::GL_SCISSOR_TEST), Some(Capability::ScissorTest));
     assert_eq!(Capability::ScissorTest.to_gl(), enums::GL_SCISSOR_TEST);
     c.hint(HintTarget::Fog, HintMode::Nicest);

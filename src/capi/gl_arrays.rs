@@ -290,7 +290,7 @@ pub extern "C" fn glDrawArraysEXT(mode: GLenum, first: GLint, count: GLsizei) {
 /// `glPushAttrib`.
 #[no_mangle]
 pub extern "C" fn glPushAttrib(mask: GLbitfield) {
-    gl(|c| c.push_attrib(mask));
+    gl(|c| c.push_attrib_raw(mask));
 }
 
 /// `glPopAttrib`.
@@ -302,7 +302,7 @@ pub extern "C" fn glPopAttrib() {
 /// `glPushClientAttrib`.
 #[no_mangle]
 pub extern "C" fn glPushClientAttrib(mask: GLbitfield) {
-    gl(|c| c.push_client_attrib(mask));
+    gl(|c| c.push_client_attrib_raw(mask));
 }
 
 /// `glPopClientAttrib`.
