@@ -46,9 +46,10 @@ def nproc():
         return os.cpu_count() or 1
 
 
-def implementations():
+def implementations(base_dir=None):
     n = nproc()
-    return [
+    extra = [("swgl-base", "swgl-base", {}, None)] if base_dir else []
+    return extra + [
         # name, build kind, extra env, substring the GL_RENDERER must contain
         ("swgl", "swgl", {}, None),
         ("llvmpipe-1t", "mesa", {"GALLIUM_DRIVER": "llvmpipe", "LP_NUM_THREADS": "1"}, "llvmpipe"),
@@ -61,6 +62,9 @@ def log(msg):
     print(msg, file=sys.stderr, flush=True)
 
 
+BASE_LIB_DIR = None  # --base DIR: a second libswgl.so to compare against
+
+
 def compile_scene(scene, kind, verbose):
     """Build one scene; return the binary path or (None, reason)."""
     src = os.path.join(SCENE_DIR, scene + ".c")
@@ -69,12 +73,13 @@ def compile_scene(scene, kind, verbose):
     out = os.path.join(out_dir, scene)
     cc = os.environ.get("CC", "cc")
     cmd = [cc, "-O2", "-I", SCENE_DIR]
-    if kind == "swgl":
-        lib = os.path.join(SWGL_LIB_DIR, "libswgl.so")
+    if kind in ("swgl", "swgl-base"):
+        lib_dir = SWGL_LIB_DIR if kind == "swgl" else BASE_LIB_DIR
+        lib = os.path.join(lib_dir, "libswgl.so")
         if not os.path.exists(lib):
             return None, "no %s" % os.path.relpath(lib, ROOT)
-        cmd += ["-I", SWGL_INCLUDE, src, "-o", out, "-L", SWGL_LIB_DIR, "-lswgl",
-                "-Wl,-rpath," + SWGL_LIB_DIR, "-lm"]
+        cmd += ["-I", SWGL_INCLUDE, src, "-o", out, "-L", lib_dir, "-lswgl",
+                "-Wl,-rpath," + lib_dir, "-lm"]
     else:
         cmd += [src, "-o", out, "-lOSMesa", "-lm"]
     if verbose:
@@ -170,15 +175,19 @@ def main():
     ap.add_argument("--scene", action="append", default=[],
                     help="scene(s) to run, comma-separated or repeated: " + ",".join(SCENES))
     ap.add_argument("--impl", action="append", default=[],
-                    help="implementation(s) to run: swgl,llvmpipe-1t,llvmpipe-Nt,softpipe")
+                    help="implementation(s) to run: swgl,llvmpipe-1t,llvmpipe-Nt,softpipe (and swgl-base with --base)")
     ap.add_argument("--runs", type=int, help="runs per implementation (median is reported)")
     ap.add_argument("--frames", type=int, help="timed frames per run (default: calibrated)")
     ap.add_argument("--target-ms", type=float, help="calibrate frames so a run takes ~this long")
     ap.add_argument("--json", metavar="FILE", help="also write all results as JSON")
     ap.add_argument("--build-lib", action="store_true",
                     help="run `cargo build --release` first to (re)build libswgl.so")
+    ap.add_argument("--base", metavar="DIR",
+                    help="also time the libswgl.so in DIR (column swgl-base), e.g. a copy of an older build")
     ap.add_argument("-v", "--verbose", action="store_true", help="print every run")
     args = ap.parse_args()
+    global BASE_LIB_DIR
+    BASE_LIB_DIR = os.path.abspath(args.base) if args.base else None
 
     runs = args.runs or (2 if args.quick else 5)
     target_ms = args.target_ms or (300.0 if args.quick else 1500.0)
@@ -186,7 +195,7 @@ def main():
     for s in scenes:
         if s not in SCENES:
             ap.error("unknown scene %r (have: %s)" % (s, ", ".join(SCENES)))
-    impls = implementations()
+    impls = implementations(BASE_LIB_DIR)
     if args.impl:
         want = [i for a in args.impl for i in a.split(",") if i]
         want = ["llvmpipe-%dt" % nproc() if w == "llvmpipe-Nt" else w for w in want]

@@ -7,7 +7,7 @@ use crate::enums::*;
 use crate::error::GlError;
 use crate::framebuffer::Framebuffer;
 use crate::raster::queue::Queue;
-use crate::raster::FragmentOps;
+use crate::raster::{FragmentKey, FragmentState};
 use crate::state::*;
 use crate::types::*;
 use glam::{DMat4, Mat4, Vec4};
@@ -19,7 +19,7 @@ pub(crate) struct Derived {
     pub mvp: Mat4,
     pub planes: Planes,
     pub need_eye: bool,
-    pub ops: FragmentOps,
+    pub ops: std::sync::Arc<FragmentState>,
     /// Viewport transform: window = ndc * scale + offset.
     pub vp_scale: [f32; 3],
     pub vp_offset: [f32; 3],
@@ -466,6 +466,7 @@ impl Context {
             GL_SCISSOR_TEST => st.scissor.enabled = on,
             GL_CULL_FACE => st.raster.cull_enabled = on,
             GL_DITHER => st.color.dither = on,
+            GL_ALPHA_TEST => st.color.alpha_test = on,
             GL_NORMALIZE => st.transform.normalize = on,
             GL_RESCALE_NORMAL => st.transform.rescale_normal = on,
             GL_POINT_SMOOTH => st.raster.point_smooth = on,
@@ -501,6 +502,7 @@ impl Context {
             GL_SCISSOR_TEST => st.scissor.enabled,
             GL_CULL_FACE => st.raster.cull_enabled,
             GL_DITHER => st.color.dither,
+            GL_ALPHA_TEST => st.color.alpha_test,
             GL_NORMALIZE => st.transform.normalize,
             GL_RESCALE_NORMAL => st.transform.rescale_normal,
             GL_POINT_SMOOTH => st.raster.point_smooth,
@@ -638,6 +640,15 @@ impl Context {
         }
     }
 
+    /// glAlphaFunc; the reference is clamped to [0, 1].
+    pub fn alpha_func(&mut self, func: CompareFunc, r: f32) {
+        if self.outside() {
+            self.st.color.alpha_func = func;
+            self.st.color.alpha_ref = if r.is_nan() { 0.0 } else { r.clamp(0.0, 1.0) };
+            self.dirty();
+        }
+    }
+
     /// glColorMask.
     pub fn color_mask(&mut self, r: bool, g: bool, b: bool, a: bool) {
         if self.outside() {
@@ -688,7 +699,8 @@ impl Context {
         let depth = (mask & GL_DEPTH_BUFFER_BIT != 0 && self.st.depth.mask && fb.has_depth())
             .then(|| fb.depth_value(self.st.depth.clear));
         let stencil = (mask & GL_STENCIL_BUFFER_BIT != 0 && fb.has_stencil()).then_some((self.st.stencil.clear & 0xff) as u8);
-        let ops = FragmentOps { depth_func: None, depth_write: false, color_mask: self.color_mask_bits(), bounds: self.draw_bounds() };
+        let key = FragmentKey { depth_func: None, depth_write: false, alpha_func: None, color_mask: self.color_mask_bits() };
+        let ops = FragmentState::new(key, self.draw_bounds(), 0.0);
         self.queue.clear(&mut self.fb, &ops, color, depth, stencil);
     }
 
@@ -712,12 +724,14 @@ impl Context {
             let v = &self.st.viewport;
             let depth_present = self.fb.has_depth();
             let d = &self.st.depth;
-            let ops = FragmentOps {
+            let c = &self.st.color;
+            let key = FragmentKey {
                 depth_func: if d.test && depth_present { Some(d.func) } else { None },
                 depth_write: d.test && depth_present && d.mask,
+                alpha_func: c.alpha_test.then_some(c.alpha_func),
                 color_mask: self.color_mask_bits(),
-                bounds: self.draw_bounds(),
             };
+            let ops = FragmentState::new(key, self.draw_bounds(), c.alpha_ref);
             let half_w = v.width as f32 * 0.5;
             let half_h = v.height as f32 * 0.5;
             let (n, f) = (v.near as f32, v.far as f32);

@@ -149,6 +149,9 @@ impl Context {
             GL_COLOR_CLEAR_VALUE => Values::norm(&st.color.clear.map(|c| c as f64)),
             GL_COLOR_WRITEMASK => Values::bool(&st.color.mask),
             GL_DITHER => Values::bool(&[st.color.dither]),
+            GL_ALPHA_TEST => Values::bool(&[st.color.alpha_test]),
+            GL_ALPHA_TEST_FUNC => e(st.color.alpha_func.to_gl()),
+            GL_ALPHA_TEST_REF => Values::norm(&[st.color.alpha_ref as f64]),
             GL_SCISSOR_TEST => Values::bool(&[st.scissor.enabled]),
             GL_SCISSOR_BOX => {
                 let s = &st.scissor;

@@ -103,6 +103,12 @@ pub struct ColorBuffer {
     pub clear: [f32; 4],
     pub mask: [bool; 4],
     pub dither: bool,
+    /// GL_ALPHA_TEST.
+    pub alpha_test: bool,
+    /// glAlphaFunc's function.
+    pub alpha_func: CompareFunc,
+    /// glAlphaFunc's reference, clamped to [0, 1].
+    pub alpha_ref: f32,
 }
 
 /// Scissor state (GL_SCISSOR_BIT).
@@ -178,7 +184,7 @@ impl State {
                 polygon_smooth: false,
             },
             depth: Depth { test: false, func: CompareFunc::Less, mask: true, clear: 1.0 },
-            color: ColorBuffer { clear: [0.0; 4], mask: [true; 4], dither: true },
+            color: ColorBuffer { clear: [0.0; 4], mask: [true; 4], dither: true, alpha_test: false, alpha_func: CompareFunc::Always, alpha_ref: 0.0 },
             scissor: Scissor { enabled: false, x: 0, y: 0, width, height },
             stencil: Stencil { clear: 0 },
             hints: Hints {
@@ -205,7 +211,7 @@ impl State {
 /// GL 1.5 capabilities whose features come in later issues: their enable bit
 /// is state (glEnable, glIsEnabled, glGet) but has no effect on drawing yet.
 pub const PENDING_CAPS: &[u32] = &[
-    GL_ALPHA_TEST, GL_AUTO_NORMAL, GL_BLEND, GL_COLOR_LOGIC_OP, GL_COLOR_MATERIAL, GL_COLOR_SUM,
+    GL_AUTO_NORMAL, GL_BLEND, GL_COLOR_LOGIC_OP, GL_COLOR_MATERIAL, GL_COLOR_SUM,
     GL_COLOR_TABLE, GL_CONVOLUTION_1D, GL_CONVOLUTION_2D, GL_FOG, GL_HISTOGRAM, GL_INDEX_LOGIC_OP,
     GL_LIGHTING, GL_LIGHT0, GL_LIGHT1, GL_LIGHT2, GL_LIGHT3, GL_LIGHT4, GL_LIGHT5, GL_LIGHT6, GL_LIGHT7,
     GL_LINE_STIPPLE, GL_MAP1_COLOR_4, GL_MAP1_INDEX, GL_MAP1_NORMAL, GL_MAP1_TEXTURE_COORD_1,

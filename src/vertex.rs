@@ -276,11 +276,11 @@ impl Context {
             }
         }
         let mode = if front { r.polygon_mode_front } else { r.polygon_mode_back };
-        let (fb, queue, ops) = (&mut self.fb, &mut self.queue, d.ops);
+        let (fb, queue, ops) = (&mut self.fb, &mut self.queue, &d.ops);
         match mode {
             PolygonMode::Fill => {
                 for i in 1..win.len() - 1 {
-                    queue.triangle(fb, &ops, [win[0], win[i], win[i + 1]], flat);
+                    queue.triangle(fb, ops, [win[0], win[i], win[i + 1]], flat);
                 }
             }
             PolygonMode::Line => {
@@ -294,7 +294,7 @@ impl Context {
                 for &k in order {
                     if edges[k] {
                         let (a, b) = (win[k], win[(k + 1) % n]);
-                        queue.line(fb, &ops, a, b, wl, flat);
+                        queue.line(fb, ops, a, b, wl, flat);
                     }
                 }
             }
@@ -315,7 +315,7 @@ impl Context {
                         if let Some(c) = flat {
                             p.color = c;
                         }
-                        queue.point(fb, &ops, p, ps);
+                        queue.point(fb, ops, p, ps);
                     }
                 }
             }

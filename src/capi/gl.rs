@@ -407,6 +407,15 @@ pub extern "C" fn glDepthFunc(func: GLenum) {
         }
     });
 }
+/// glAlphaFunc.
+#[no_mangle]
+pub extern "C" fn glAlphaFunc(func: GLenum, r: GLfloat) {
+    gl(|c| {
+        if let Some(f) = c.enum_arg::<CompareFunc>(func) {
+            c.alpha_func(f, r)
+        }
+    });
+}
 /// glDepthMask.
 #[no_mangle]
 pub extern "C" fn glDepthMask(flag: GLboolean) {

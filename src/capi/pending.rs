@@ -8,9 +8,6 @@ use libc::c_void;
 /// `glAccum`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glAccum(_a0: u32, _a1: f32) {}
-/// `glAlphaFunc`: not implemented yet; does nothing.
-#[no_mangle]
-pub extern "C" fn glAlphaFunc(_a0: u32, _a1: f32) {}
 /// `glBitmap`: not implemented yet; does nothing.
 #[no_mangle]
 pub extern "C" fn glBitmap(_a0: i32, _a1: i32, _a2: f32, _a3: f32, _a4: f32, _a5: f32, _a6: *const c_void) {}

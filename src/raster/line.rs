@@ -5,17 +5,21 @@
 //! fragment across the minor axis. Attributes are interpolated
 //! perspective-correctly.
 
-use super::{iceil, ifloor, FragmentOps, Target, WinVertex};
+use super::fragment::{FragmentState, Gatherer};
+use super::simd::Simd;
+use super::{iceil, ifloor, Target, WinVertex};
 
 /// The largest line width (GL_LINE_WIDTH_RANGE's upper end).
 pub const MAX_LINE_WIDTH: f32 = 255.0;
 
 /// Rasterizes a line from `a` to `b` of (unrounded) `width`; `flat` gives the colour of flat shading.
-pub fn draw(fb: &mut Target, ops: &FragmentOps, a: &WinVertex, b: &WinVertex, width: f32, flat: Option<[f32; 4]>) {
-    let ops = &fb.clip(ops);
-    if ops.is_empty() {
+#[inline(always)]
+pub fn draw<S: Simd>(s: S, fb: &mut Target, st: &FragmentState, a: &WinVertex, b: &WinVertex, width: f32, flat: Option<[f32; 4]>) {
+    let b_ = st.band_bounds(fb);
+    if b_[0] >= b_[2] || b_[1] >= b_[3] {
         return;
     }
+    let mut out = Gatherer::new(s);
     let lim = 1.0e6f32;
     let (ax, ay, bx, by) = (a.x.clamp(-lim, lim), a.y.clamp(-lim, lim), b.x.clamp(-lim, lim), b.y.clamp(-lim, lim));
     if !(ax.is_finite() && ay.is_finite() && bx.is_finite() && by.is_finite()) {
@@ -47,36 +51,48 @@ pub fn draw(fb: &mut Target, ops: &FragmentOps, a: &WinVertex, b: &WinVertex, wi
         last -= step;
     }
     let w = (width.clamp(1.0, MAX_LINE_WIDTH).round() as i64).max(1);
-    let b_ = ops.bounds;
     let (mlo, mhi, nlo, nhi) = if x_major { (b_[0], b_[2], b_[1], b_[3]) } else { (b_[1], b_[3], b_[0], b_[2]) };
     let slope = dn / dm;
-    // Emits the fragments of major-axis column `i`, centred on minor coordinate `n`.
-    let column = |fb: &mut Target, i: i64, n: f32| {
+    // The fragments of major-axis column `i`, centred on minor coordinate
+    // `n`: minor range, depth value, colour and 1/w. (Scalar code: the
+    // fragments are pushed into the pipeline by the caller, see `emit`.)
+    let depth = st.key.depth_func.is_some();
+    let depth_max = fb.depth_max;
+    let column = |i: i64, n: f32| -> Option<(i64, i64, u32, [f32; 4], f32)> {
         if i < mlo as i64 || i >= mhi as i64 {
-            return;
+            return None;
         }
         // The w fragments whose centres lie within w/2 of the line on the minor axis.
         let n0 = iceil(n - w as f32 * 0.5 - 0.5);
         let (k0, k1) = (n0.max(nlo as i64), (n0 + w).min(nhi as i64));
         if k0 >= k1 {
-            return;
+            return None;
         }
         let t = ((i as f32 + 0.5 - am) / dm).clamp(0.0, 1.0);
         // Perspective-correct parameter for attributes.
         let iw = a.inv_w + (b.inv_w - a.inv_w) * t;
         let tp = if iw != 0.0 { t * b.inv_w / iw } else { t };
         let z = a.z as f64 + (b.z as f64 - a.z as f64) * t as f64;
-        let color = match flat {
+        let color: [f32; 4] = match flat {
             Some(c) => c,
             None => std::array::from_fn(|c| a.color[c] + (b.color[c] - a.color[c]) * tp),
         };
-        for k in k0..k1 {
-            let (x, y) = if x_major { (i, k) } else { (k, i) };
-            ops.fragment(fb, x as i32, y as i32, z, &color);
-        }
+        let zv = if depth { crate::framebuffer::depth_value(z, depth_max) } else { 0 };
+        let color = [color[0] * 255.0, color[1] * 255.0, color[2] * 255.0, color[3] * 255.0];
+        Some((k0, k1, zv, color, iw))
     };
+    macro_rules! emit {
+        ($i:expr, $c:expr) => {
+            if let Some((k0, k1, zv, color, iw)) = $c {
+                for k in k0..k1 {
+                    let (x, y) = if x_major { ($i, k) } else { (k, $i) };
+                    out.push(st, fb, fb.index(x as i32, y as i32), zv, color, iw);
+                }
+            }
+        };
+    }
     if let Some((pm, pn)) = start_pixel {
-        column(fb, pm, pn as f32 + 0.5);
+        emit!(pm, column(pm, pn as f32 + 0.5));
     }
     // Skip columns outside the bounds.
     let (first, last) = if step > 0 {
@@ -84,16 +100,16 @@ pub fn draw(fb: &mut Target, ops: &FragmentOps, a: &WinVertex, b: &WinVertex, wi
     } else {
         (first.min(mhi as i64 - 1), last.max(mlo as i64))
     };
-    if (last - first) * step < 0 {
-        return;
-    }
-    let mut i = first;
-    loop {
-        let cm = i as f32 + 0.5;
-        column(fb, i, an + (cm - am) * slope);
-        if i == last {
-            break;
+    if (last - first) * step >= 0 {
+        let mut i = first;
+        loop {
+            let cm = i as f32 + 0.5;
+            emit!(i, column(i, an + (cm - am) * slope));
+            if i == last {
+                break;
+            }
+            i += step;
         }
-        i += step;
     }
+    out.flush(st, fb);
 }

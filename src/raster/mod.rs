@@ -1,14 +1,20 @@
 //! Rasterization (OpenGL 1.5 §3) and the per-fragment operations (§4.1).
 //!
-//! Primitives arrive in window coordinates as [`WinVertex`]; [`triangle`],
-//! [`line`] and [`point`] turn them into fragments that go through the
-//! fragment operations prepared in a [`FragmentOps`] (scissor, depth test,
-//! masks) and land in the [`Framebuffer`].
+//! Primitives arrive in window coordinates as [`WinVertex`] and are queued
+//! ([`queue`]); [`triangle`], [`line`] and [`point`] turn them into groups
+//! of fragments that go through the one fragment pipeline
+//! ([`fragment`], compiled per [`fragment::FragmentKey`], running on the
+//! SIMD layer [`simd`]) and land in the [`Framebuffer`].
 
+pub mod fragment;
 pub mod line;
 pub mod point;
+mod pool;
 pub mod queue;
+pub mod simd;
 pub mod triangle;
+
+pub use fragment::{FragmentKey, FragmentState};
 
 use crate::framebuffer::Framebuffer;
 use glam::Vec4;
@@ -57,18 +63,7 @@ impl<'a> Target<'a> {
     pub fn depth_value(&self, z: f64) -> u32 {
         crate::framebuffer::depth_value(z, self.depth_max)
     }
-
-    /// `ops` with its bounds limited to this band.
-    pub fn clip(&self, ops: &FragmentOps) -> FragmentOps {
-        let mut o = *ops;
-        o.bounds[0] = o.bounds[0].max(0);
-        o.bounds[1] = o.bounds[1].max(self.y0);
-        o.bounds[2] = o.bounds[2].min(self.width as i32);
-        o.bounds[3] = o.bounds[3].min(self.y1);
-        o
-    }
 }
-use crate::types::CompareFunc;
 
 /// A vertex in window coordinates, ready for rasterization.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -83,50 +78,6 @@ pub struct WinVertex {
     pub inv_w: f32,
     /// Primary colour, RGBA in [0, 1].
     pub color: [f32; 4],
-}
-
-/// The fragment operations for one draw, derived from state once per primitive batch.
-#[derive(Clone, Copy, Debug)]
-pub struct FragmentOps {
-    /// Depth comparison, `None` when no test runs (disabled, or no depth buffer).
-    pub depth_func: Option<CompareFunc>,
-    /// Whether passing fragments write the depth buffer.
-    pub depth_write: bool,
-    /// Bytes of the colour pixel that are written (glColorMask).
-    pub color_mask: u32,
-    /// Half-open window rectangle `[x0, y0, x1, y1)`: window ∩ scissor.
-    pub bounds: [i32; 4],
-}
-
-impl FragmentOps {
-    /// Whether no fragment can change the framebuffer (empty bounds).
-    pub fn is_empty(&self) -> bool {
-        self.bounds[0] >= self.bounds[2] || self.bounds[1] >= self.bounds[3]
-    }
-
-    /// Processes one fragment at window pixel (x, y), which must lie inside `bounds`.
-    #[inline(always)]
-    pub fn fragment(&self, fb: &mut Target, x: i32, y: i32, z: f64, color: &[f32; 4]) {
-        let idx = fb.index(x, y);
-        if let Some(func) = self.depth_func {
-            let zv = fb.depth_value(z);
-            if !func.test(zv, fb.depth[idx]) {
-                return;
-            }
-            if self.depth_write {
-                fb.depth[idx] = zv;
-            }
-        }
-        self.write_color(fb, idx, rgba8(color));
-    }
-
-    /// Writes a colour through the colour mask.
-    #[inline(always)]
-    pub fn write_color(&self, fb: &mut Target, idx: usize, c: u32) {
-        let m = self.color_mask;
-        let dst = &mut fb.color[idx];
-        *dst = (*dst & !m) | (c & m);
-    }
 }
 
 /// `floor` as an integer without a libm call (x86_64's baseline has no
@@ -174,8 +125,6 @@ pub fn pack_color(c: Vec4) -> u32 {
         u32::from_le_bytes([round255(c.x), round255(c.y), round255(c.z), round255(c.w)])
     }
 }
-
-
 
 #[cfg(test)]
 mod tests {

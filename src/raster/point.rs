@@ -2,7 +2,9 @@
 //! size `s` covers the `s` x `s` pixels whose centres lie in the square of side
 //! `s` centred on the point (the centre snapped as the spec describes).
 
-use super::{iceil, ifloor, FragmentOps, Target, WinVertex};
+use super::fragment::{FragmentState, Gatherer};
+use super::simd::Simd;
+use super::{iceil, ifloor, Target, WinVertex};
 
 /// The first covered pixel index along one axis for a point at `c` of size `size`.
 fn first_pixel(c: f32, size: i32) -> i64 {
@@ -14,9 +16,10 @@ fn first_pixel(c: f32, size: i32) -> i64 {
 }
 
 /// Rasterizes one point of (unrounded) `size`.
-pub fn draw(fb: &mut Target, ops: &FragmentOps, v: &WinVertex, size: f32) {
-    let ops = &fb.clip(ops);
-    if ops.is_empty() || !(v.x.is_finite() && v.y.is_finite()) {
+#[inline(always)]
+pub fn draw<S: Simd>(simd: S, fb: &mut Target, st: &FragmentState, v: &WinVertex, size: f32) {
+    let b = st.band_bounds(fb);
+    if b[0] >= b[2] || b[1] >= b[3] || !(v.x.is_finite() && v.y.is_finite()) {
         return;
     }
     // Nearest integer, n + 0.5 rounding down as both Mesa drivers do.
@@ -25,17 +28,19 @@ pub fn draw(fb: &mut Target, ops: &FragmentOps, v: &WinVertex, size: f32) {
     let snap = |c: f32| (c.clamp(-1e7, 1e7) * 256.0).round() / 256.0;
     let x0 = first_pixel(snap(v.x), s);
     let y0 = first_pixel(snap(v.y), s);
-    let b = ops.bounds;
     let xa = x0.max(b[0] as i64);
     let xb = (x0 + s as i64).min(b[2] as i64);
     let ya = y0.max(b[1] as i64);
     let yb = (y0 + s as i64).min(b[3] as i64);
-    let z = v.z as f64;
+    let z = if st.key.depth_func.is_some() { fb.depth_value(v.z as f64) } else { 0 };
+    let color = v.color.map(|c| c * 255.0);
+    let mut out = Gatherer::new(simd);
     for y in ya..yb {
         for x in xa..xb {
-            ops.fragment(fb, x as i32, y as i32, z, &v.color);
+            out.push(st, fb, fb.index(x as i32, y as i32), z, color, v.inv_w);
         }
     }
+    out.flush(st, fb);
 }
 
 /// The largest point size (GL_POINT_SIZE_RANGE's upper end).

@@ -1,13 +1,49 @@
-//! Deferred, binned rendering. Primitives in window coordinates are recorded
-//! with the fragment operations in force when they were drawn, and sorted
-//! into bands of framebuffer rows. At a flush (glFinish, glFlush,
-//! glReadPixels, the OSMesa buffer update, or a full queue) every band replays
-//! its commands in order: a band's rows stay in cache while all the
-//! primitives that touch it are shaded, and bands are shaded on several
-//! threads at once, each band by one thread, so no locking is needed.
+//! Deferred, binned rendering.
+//!
+//! Primitives in window coordinates are recorded with the fragment state in
+//! force when they were drawn, and sorted into bands of [`BAND_ROWS`]
+//! framebuffer rows. At a flush every band replays its commands in order: a
+//! band's rows stay in cache while all the primitives that touch it are
+//! shaded, and bands are shaded on several threads at once (a persistent,
+//! process-wide pool, see `pool.rs`), each band by one thread, so no locking
+//! is needed and the result does not depend on the thread count.
+//!
+//! # Rules
+//!
+//! * **State by index.** A batch holds a table of [`FragmentState`]s
+//!   (`Arc`s); each command refers to its state by a small index. The table
+//!   grows only when the state changes (a new `Arc` from the context's
+//!   derive step), never per primitive.
+//! * **Setup at binning.** A triangle's setup (edge functions, attribute
+//!   planes, bounding box; [`triangle::setup`]) is computed once, when it is
+//!   queued; bands only rasterize it.
+//! * **The framebuffer belongs to the queue until synced.** While a batch
+//!   is on the raster thread, the framebuffer's planes are *taken* (moved
+//!   into the job, leaving empty planes). Anything that reads or writes the
+//!   framebuffer outside the queue — glReadPixels, the OSMesa buffer
+//!   write-out and depth-buffer copy today; later glCopyPixels,
+//!   glCopyTexImage, glAccum, glDrawPixels — must go through
+//!   [`Context::fb_sync`] (or [`Queue::sync`]), which waits for the queue,
+//!   rasterizes what is left and returns the framebuffer. Shape queries
+//!   (width, bits) need no sync.
+//! * **What queued commands read is immutable.** A [`FragmentState`] is
+//!   never changed once made; a state change makes a new one. Data that
+//!   commands will read later (texture images, stipple patterns) must be
+//!   shared the same way — an `Arc` inside the state, replaced (copy on
+//!   write) when the application changes it — or the context must sync
+//!   before changing it.
+//!
+//! With more than one thread, a full batch is handed to the context's raster
+//! thread together with the framebuffer's planes, while the caller goes on
+//! recording the next batch: vertex processing and rasterization overlap. At
+//! most one batch is in flight.
 
-use super::{iceil, ifloor, line, point, triangle, FragmentOps, Target, WinVertex};
+use super::fragment::FragmentState;
+use super::simd::{dispatch, Kernel, Level, Simd};
+use super::{iceil, ifloor, line, point, pool, triangle, Target, WinVertex};
+use crate::context::Context;
 use crate::framebuffer::Framebuffer;
+use std::sync::Arc;
 
 /// Rows of one band.
 pub const BAND_ROWS: i32 = 32;
@@ -21,11 +57,8 @@ const MIN_PARALLEL_ENTRIES: usize = 64;
 #[derive(Clone, Debug)]
 #[allow(missing_docs)]
 pub enum Prim {
-    /// A triangle, smooth or with a flat colour.
-    Triangle {
-        v: [WinVertex; 3],
-        flat: Option<[f32; 4]>,
-    },
+    /// A set-up triangle.
+    Triangle(triangle::Setup),
     /// A line segment of a width, smooth or with a flat colour.
     Line {
         a: WinVertex,
@@ -44,79 +77,61 @@ pub enum Prim {
     },
 }
 
-/// A primitive and the fragment operations it is drawn with.
+/// A primitive and the index of its fragment state in the batch's table.
 #[derive(Clone, Debug)]
 pub struct Command {
     /// What to draw.
     pub prim: Prim,
-    /// How its fragments are processed; `bounds` limits what it may touch.
-    pub ops: FragmentOps,
+    /// Index into [`Batch::states`].
+    pub state: u32,
 }
 
 impl Command {
     /// The window rows `[y0, y1)` the command may touch.
-    fn rows(&self) -> (i32, i32) {
-        let b = self.ops.bounds;
+    fn rows(&self, st: &FragmentState) -> (i32, i32) {
+        let b = st.bounds;
         let span = |lo: f32, hi: f32, pad: f32| {
             let lo = ifloor(lo - pad).clamp(-1 << 30, 1 << 30) as i32;
             let hi = iceil(hi + pad).clamp(-1 << 30, 1 << 30) as i32 + 1;
             (lo.max(b[1]), hi.min(b[3]))
         };
-        let minmax = |ys: &[f32]| {
-            let lo = ys.iter().copied().fold(f32::INFINITY, f32::min);
-            let hi = ys.iter().copied().fold(f32::NEG_INFINITY, f32::max);
-            (lo, hi)
-        };
         match &self.prim {
-            Prim::Triangle { v, .. } => {
-                let (lo, hi) = minmax(&[v[0].y, v[1].y, v[2].y]);
-                span(lo, hi, 1.0)
-            }
+            Prim::Triangle(t) => t.rows(),
             Prim::Line { a, b, width, .. } => {
-                let (lo, hi) = minmax(&[a.y, b.y]);
+                let (lo, hi) = (a.y.min(b.y), a.y.max(b.y));
                 span(lo, hi, width.clamp(1.0, line::MAX_LINE_WIDTH) * 0.5 + 1.0)
             }
-            Prim::Point { v, size } => {
-                span(v.y, v.y, size.clamp(1.0, point::MAX_POINT_SIZE) * 0.5 + 1.0)
-            }
+            Prim::Point { v, size } => span(v.y, v.y, size.clamp(1.0, point::MAX_POINT_SIZE) * 0.5 + 1.0),
             Prim::Clear { .. } => (b[1], b[3]),
         }
     }
 
     /// Executes the command on one band.
-    fn run(&self, t: &mut Target) {
-        let ops = &self.ops;
+    #[inline(always)]
+    fn run<S: Simd>(&self, s: S, t: &mut Target, st: &FragmentState) {
         match &self.prim {
-            Prim::Triangle { v, flat } => triangle::draw(t, ops, [&v[0], &v[1], &v[2]], *flat),
-            Prim::Line { a, b, width, flat } => line::draw(t, ops, a, b, *width, *flat),
-            Prim::Point { v, size } => point::draw(t, ops, v, *size),
-            Prim::Clear {
-                color,
-                depth,
-                stencil,
-            } => clear(t, ops, *color, *depth, *stencil),
+            Prim::Triangle(tri) => triangle::draw(s, t, st, tri),
+            Prim::Line { a, b, width, flat } => line::draw(s, t, st, a, b, *width, *flat),
+            Prim::Point { v, size } => point::draw(s, t, st, v, *size),
+            Prim::Clear { color, depth, stencil } => clear(t, st, *color, *depth, *stencil),
         }
     }
 }
 
 /// Clears the part of `ops.bounds` inside the band.
-fn clear(
-    t: &mut Target,
-    ops: &FragmentOps,
-    color: Option<u32>,
-    depth: Option<u32>,
-    stencil: Option<u8>,
-) {
-    let o = t.clip(ops);
-    let b = o.bounds;
-    if o.is_empty() {
+///
+/// glClear is not a fragment operation (§4.2.3): only the scissor (in the
+/// bounds) and the write masks apply, so it fills the planes directly.
+fn clear(t: &mut Target, st: &FragmentState, color: Option<u32>, depth: Option<u32>, stencil: Option<u8>) {
+    let b = st.band_bounds(t);
+    if b[0] >= b[2] || b[1] >= b[3] {
         return;
     }
     let (x0, x1) = (b[0] as usize, b[2] as usize);
     for y in b[1]..b[3] {
         let row = t.index(0, y);
         if let Some(c) = color {
-            let m = o.color_mask;
+            let m = st.key.color_mask;
             let px = &mut t.color[row + x0..row + x1];
             if m == u32::MAX {
                 px.fill(c);
@@ -133,37 +148,67 @@ fn clear(
     }
 }
 
-/// The recorded commands and, for each band, the indices of those touching it.
+/// One batch of recorded work: the commands, the table of states they
+/// refer to, and for each band the indices of the commands touching it.
+#[derive(Debug, Default)]
+pub struct Batch {
+    cmds: Vec<Command>,
+    /// The fragment states of the batch; grows only when the state changes.
+    states: Vec<Arc<FragmentState>>,
+    bins: Vec<Vec<u32>>,
+}
+
+impl Batch {
+    fn clear(&mut self) {
+        self.cmds.clear();
+        self.states.clear();
+        self.bins.iter_mut().for_each(Vec::clear);
+    }
+
+    fn is_empty(&self) -> bool {
+        self.cmds.is_empty()
+    }
+
+    /// The index of `st` in the table, adding it if it is not the last one.
+    fn state_index(&mut self, st: &Arc<FragmentState>) -> u32 {
+        match self.states.last() {
+            Some(last) if Arc::ptr_eq(last, st) => {}
+            _ => self.states.push(st.clone()),
+        }
+        (self.states.len() - 1) as u32
+    }
+}
+
+/// The recorded batch, and the raster thread that takes full ones.
 ///
 /// With more than one thread, a full batch is handed to a raster thread of
 /// the queue's own, together with the framebuffer's planes, while the caller
 /// goes on recording the next batch: vertex processing and rasterization
 /// overlap. At most one batch is in flight; the planes come back before
-/// anything else touches them (the next hand-off, a flush, a discard).
+/// anything else touches them (the next hand-off, a sync, a discard).
 #[derive(Debug)]
 pub struct Queue {
-    cmds: Vec<Command>,
-    bins: Vec<Vec<u32>>,
+    batch: Batch,
     threads: usize,
     /// Set by every push: the image may have changed since `take_changed`.
     changed: bool,
     worker: Option<Worker>,
     /// A batch is being rasterized by the worker, which holds the planes.
     in_flight: bool,
-    /// The emptied vectors of the last batch, recorded into next.
-    spare: Option<(Vec<Command>, Vec<Vec<u32>>)>,
+    /// The emptied batch last rasterized by the worker, recorded into next.
+    spare: Option<Batch>,
 }
 
-/// A batch for the raster thread: commands, bins and the planes they draw on.
+/// A batch for the raster thread and the planes it draws on.
 struct Job {
-    cmds: Vec<Command>,
-    bins: Vec<Vec<u32>>,
+    batch: Batch,
     fb: Framebuffer,
 }
 
 /// The raster thread: it takes jobs, shades their bands (on up to the
-/// queue's thread count, so that a caller waiting at a flush leaves no core
-/// idle) and gives back the planes and the emptied vectors when a job is done.
+/// queue's thread count, with the worker pool, so that a caller waiting at a
+/// flush leaves no core idle) and gives back the planes and the emptied
+/// batch when a job is done.
 #[derive(Debug)]
 struct Worker {
     jobs: std::sync::mpsc::Sender<Job>,
@@ -172,7 +217,7 @@ struct Worker {
 
 impl std::fmt::Debug for Job {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Job({} commands)", self.cmds.len())
+        write!(f, "Job({} commands)", self.batch.cmds.len())
     }
 }
 
@@ -184,9 +229,8 @@ impl Worker {
             .name("swgl-raster".into())
             .spawn(move || {
                 for mut job in job_rx {
-                    replay(&job.cmds, &job.bins, threads, &mut job.fb);
-                    job.cmds.clear();
-                    job.bins.iter_mut().for_each(Vec::clear);
+                    replay(&job.batch, threads, &mut job.fb);
+                    job.batch.clear();
                     if done_tx.send(job).is_err() {
                         break;
                     }
@@ -215,15 +259,7 @@ fn thread_count() -> usize {
 impl Queue {
     /// An empty queue.
     pub fn new() -> Queue {
-        Queue {
-            cmds: Vec::new(),
-            bins: Vec::new(),
-            threads: thread_count(),
-            changed: false,
-            worker: None,
-            in_flight: false,
-            spare: None,
-        }
+        Queue { batch: Batch::default(), threads: thread_count(), changed: false, worker: None, in_flight: false, spare: None }
     }
 
     /// Sets the number of threads that rasterize (at least 1); the queue is
@@ -238,65 +274,74 @@ impl Queue {
         std::mem::take(&mut self.changed)
     }
 
-    /// Records a command for `fb`, flushing first when the queue is full.
-    pub fn push(&mut self, fb: &mut Framebuffer, cmd: Command) {
+    /// Records a command for `fb`, handing the batch off first when it is full.
+    fn push(&mut self, fb: &mut Framebuffer, st: &Arc<FragmentState>, prim: Prim) {
         self.changed = true;
         let bands = (fb.height.max(0) as u32).div_ceil(BAND_ROWS as u32) as usize;
-        if self.bins.len() != bands {
+        if self.batch.bins.len() != bands {
             self.flush(fb);
-            self.bins.resize_with(bands, Vec::new);
+            self.batch.bins.resize_with(bands, Vec::new);
         }
-        let (y0, y1) = cmd.rows();
-        if y0 >= y1 || cmd.ops.is_empty() {
-            return;
-        }
-        if self.cmds.len() >= MAX_QUEUED {
+        if self.batch.cmds.len() >= MAX_QUEUED {
             self.hand_off(fb);
         }
-        let idx = self.cmds.len() as u32;
-        self.cmds.push(cmd);
+        let state = self.batch.state_index(st);
+        let cmd = Command { prim, state };
+        let (y0, y1) = cmd.rows(st);
+        if y0 >= y1 {
+            return;
+        }
+        let idx = self.batch.cmds.len() as u32;
+        self.batch.cmds.push(cmd);
         for band in (y0 / BAND_ROWS) as usize..=((y1 - 1) / BAND_ROWS) as usize {
-            if let Some(bin) = self.bins.get_mut(band) {
+            if let Some(bin) = self.batch.bins.get_mut(band) {
                 bin.push(idx);
             }
         }
     }
 
-    /// Queues a triangle (the sink of primitive assembly).
-    pub fn triangle(&mut self, fb: &mut Framebuffer, ops: &FragmentOps, v: [WinVertex; 3], flat: Option<[f32; 4]>) {
-        self.push(fb, Command { prim: Prim::Triangle { v, flat }, ops: *ops });
+    /// Queues a triangle (the sink of primitive assembly); it is set up here, once.
+    pub fn triangle(&mut self, fb: &mut Framebuffer, ops: &Arc<FragmentState>, v: [WinVertex; 3], flat: Option<[f32; 4]>) {
+        if ops.is_empty() {
+            return;
+        }
+        if let Some(t) = triangle::setup([&v[0], &v[1], &v[2]], flat, ops.bounds) {
+            self.push(fb, ops, Prim::Triangle(t));
+        }
     }
 
     /// Queues a line segment of `width`.
-    pub fn line(&mut self, fb: &mut Framebuffer, ops: &FragmentOps, a: WinVertex, b: WinVertex, width: f32, flat: Option<[f32; 4]>) {
-        self.push(fb, Command { prim: Prim::Line { a, b, width, flat }, ops: *ops });
+    pub fn line(&mut self, fb: &mut Framebuffer, ops: &Arc<FragmentState>, a: WinVertex, b: WinVertex, width: f32, flat: Option<[f32; 4]>) {
+        if !ops.is_empty() {
+            self.push(fb, ops, Prim::Line { a, b, width, flat });
+        }
     }
 
     /// Queues a point of `size`.
-    pub fn point(&mut self, fb: &mut Framebuffer, ops: &FragmentOps, v: WinVertex, size: f32) {
-        self.push(fb, Command { prim: Prim::Point { v, size }, ops: *ops });
+    pub fn point(&mut self, fb: &mut Framebuffer, ops: &Arc<FragmentState>, v: WinVertex, size: f32) {
+        if !ops.is_empty() {
+            self.push(fb, ops, Prim::Point { v, size });
+        }
     }
 
-    /// Queues a clear of `ops.bounds` through `ops.color_mask`.
-    pub fn clear(&mut self, fb: &mut Framebuffer, ops: &FragmentOps, color: Option<u32>, depth: Option<u32>, stencil: Option<u8>) {
-        self.push(fb, Command { prim: Prim::Clear { color, depth, stencil }, ops: *ops });
+    /// Queues a clear of `ops.bounds` through the colour mask of `ops`.
+    pub fn clear(&mut self, fb: &mut Framebuffer, ops: &Arc<FragmentState>, color: Option<u32>, depth: Option<u32>, stencil: Option<u8>) {
+        let b = ops.bounds;
+        if b[0] < b[2] && b[1] < b[3] {
+            self.push(fb, ops, Prim::Clear { color, depth, stencil });
+        }
     }
 
     /// Drops every waiting command (the framebuffer they were for is going
     /// away); a batch in flight is waited for first, so its planes are back.
     pub fn discard(&mut self, fb: &mut Framebuffer) {
-        self.sync(fb);
-        self.clear_commands();
-    }
-
-    fn clear_commands(&mut self) {
-        self.cmds.clear();
-        self.bins.iter_mut().for_each(Vec::clear);
+        self.wait(fb);
+        self.batch.clear();
     }
 
     /// Waits for the batch in flight and puts its planes back into `fb`. If
     /// the raster thread died, the planes are lost: `fb` gets fresh ones.
-    fn sync(&mut self, fb: &mut Framebuffer) {
+    fn wait(&mut self, fb: &mut Framebuffer) {
         if !self.in_flight {
             return;
         }
@@ -304,7 +349,7 @@ impl Queue {
         match self.worker.as_ref().map(|w| w.done.recv()) {
             Some(Ok(job)) => {
                 fb.put_planes(job.fb);
-                self.spare = Some((job.cmds, job.bins));
+                self.spare = Some(job.batch);
             }
             _ => {
                 self.worker = None;
@@ -316,7 +361,7 @@ impl Queue {
     /// Hands the waiting commands to the raster thread and keeps recording;
     /// runs them here when there is no second thread.
     fn hand_off(&mut self, fb: &mut Framebuffer) {
-        self.sync(fb);
+        self.wait(fb);
         if self.threads < 2 {
             self.flush(fb);
             return;
@@ -328,17 +373,17 @@ impl Queue {
             self.flush(fb);
             return;
         };
-        let (cmds, mut bins) = self.spare.take().unwrap_or_default();
-        bins.resize_with(self.bins.len(), Vec::new);
-        let job = Job { cmds: std::mem::replace(&mut self.cmds, cmds), bins: std::mem::replace(&mut self.bins, bins), fb: fb.take_planes() };
+        let mut next = self.spare.take().unwrap_or_default();
+        next.bins.resize_with(self.batch.bins.len(), Vec::new);
+        let job = Job { batch: std::mem::replace(&mut self.batch, next), fb: fb.take_planes() };
         match worker.jobs.send(job) {
             Ok(()) => self.in_flight = true,
             Err(std::sync::mpsc::SendError(job)) => {
                 // The thread is gone: run the batch here.
                 self.worker = None;
                 fb.put_planes(job.fb);
-                self.cmds = job.cmds;
-                self.bins = job.bins;
+                let next = std::mem::replace(&mut self.batch, job.batch);
+                self.spare = Some(next);
                 self.flush(fb);
             }
         }
@@ -346,48 +391,76 @@ impl Queue {
 
     /// Executes every waiting command on `fb`, band by band.
     pub fn flush(&mut self, fb: &mut Framebuffer) {
-        self.sync(fb);
-        if self.cmds.is_empty() {
+        self.wait(fb);
+        if self.batch.is_empty() {
             return;
         }
         // The queue is emptied however the replay ends, a panic included.
-        struct Discard<'q>(&'q mut Queue);
+        struct Discard<'q>(&'q mut Batch);
         impl Drop for Discard<'_> {
             fn drop(&mut self) {
-                self.0.clear_commands();
+                self.0.clear();
             }
         }
-        let q = Discard(self);
-        q.0.replay(fb);
+        let threads = self.threads;
+        let b = Discard(&mut self.batch);
+        replay(b.0, threads, fb);
     }
 
-    /// Executes every waiting command on `fb`, band by band, on the queue's threads.
-    fn replay(&self, fb: &mut Framebuffer) {
-        replay(&self.cmds, &self.bins, self.threads, fb);
+    /// Waits for the queue, rasterizes everything recorded and returns the
+    /// framebuffer: the one way to read or write the planes outside the queue.
+    pub fn sync<'f>(&mut self, fb: &'f mut Framebuffer) -> &'f mut Framebuffer {
+        self.flush(fb);
+        fb
     }
 }
 
-/// Executes `cmds` (binned by `bins`) on `fb`, band by band, on up to `threads` threads.
-fn replay(cmds: &[Command], bins: &[Vec<u32>], threads: usize, fb: &mut Framebuffer) {
+impl Context {
+    /// The framebuffer with every command drawn so far rasterized: what
+    /// anything that reads or writes the planes outside the queue must use
+    /// (see the rules in [`crate::raster::queue`]).
+    pub fn fb_sync(&mut self) -> &mut Framebuffer {
+        self.queue.sync(&mut self.fb)
+    }
+}
+
+/// Shades the commands of one band with the SIMD implementation it runs on.
+struct BandKernel<'a, 'b> {
+    batch: &'a Batch,
+    bin: &'a [u32],
+    t: &'a mut Target<'b>,
+}
+
+impl Kernel for BandKernel<'_, '_> {
+    type Out = ();
+    #[inline(always)]
+    fn run<S: Simd>(self, s: S) {
+        let b = self.batch;
+        for &c in self.bin {
+            let cmd = &b.cmds[c as usize];
+            cmd.run(s, self.t, &b.states[cmd.state as usize]);
+        }
+    }
+}
+
+/// Executes `batch` on `fb`, band by band, on up to `threads` threads.
+fn replay(batch: &Batch, threads: usize, fb: &mut Framebuffer) {
     let width = fb.width as usize;
     let band_len = BAND_ROWS as usize * width;
     let (height, depth_max) = (fb.height, fb.depth_max);
-    let bands = bins.len();
-    // Starting threads costs tens of microseconds: small flushes (a program
-    // calling glFlush after every primitive) stay on this thread.
+    let bins = &batch.bins;
+    // Small flushes (a program calling glFlush after every primitive) stay on
+    // this thread: waking workers costs more than they save.
     let entries: usize = bins.iter().map(Vec::len).sum();
-    let threads = if entries < MIN_PARALLEL_ENTRIES {
-        1
-    } else {
-        threads
-    };
+    let threads = if entries < MIN_PARALLEL_ENTRIES { 1 } else { threads };
+    let level = Level::current();
     let mut depth = fb.depth.chunks_mut(band_len.max(1));
     let mut stencil = fb.stencil.chunks_mut(band_len.max(1));
-    let mut work: Vec<Vec<(Target, &[u32])>> = (0..threads).map(|_| Vec::new()).collect();
-    for (i, color) in fb.color.chunks_mut(band_len.max(1)).enumerate().take(bands) {
+    let mut jobs: Vec<Box<dyn FnOnce() + Send + '_>> = Vec::new();
+    for (i, color) in fb.color.chunks_mut(band_len.max(1)).enumerate().take(bins.len()) {
         let bin = bins[i].as_slice();
         let y0 = i as i32 * BAND_ROWS;
-        let t = Target {
+        let mut t = Target {
             color,
             depth: depth.next().unwrap_or_default(),
             stencil: stencil.next().unwrap_or_default(),
@@ -397,37 +470,8 @@ fn replay(cmds: &[Command], bins: &[Vec<u32>], threads: usize, fb: &mut Framebuf
             depth_max,
         };
         if !bin.is_empty() {
-            work[i % threads].push((t, bin));
+            jobs.push(Box::new(move || dispatch(level, BandKernel { batch, bin, t: &mut t })));
         }
     }
-    let run = |bands: Vec<(Target, &[u32])>| {
-        for (mut t, bin) in bands {
-            for &c in bin {
-                cmds[c as usize].run(&mut t);
-            }
-        }
-    };
-    let mut work = work.into_iter().filter(|w| !w.is_empty());
-    let first = work.next();
-    std::thread::scope(|s| {
-        let mut here = Vec::new();
-        for w in work {
-            // A thread the system refuses is run here instead.
-            let (tx, rx) = std::sync::mpsc::channel();
-            let spawned = std::thread::Builder::new().spawn_scoped(s, move || {
-                if let Ok(w) = rx.recv() {
-                    run(w);
-                }
-            });
-            match spawned {
-                Ok(_) => {
-                    let _ = tx.send(w);
-                }
-                Err(_) => here.push(w),
-            }
-        }
-        for w in first.into_iter().chain(here) {
-            run(w);
-        }
-    });
+    pool::run_all(threads, jobs);
 }

@@ -3,10 +3,15 @@
 //! edge belongs to the triangle only for left edges and bottom edges, so
 //! triangles that share an edge cover each pixel once. Colours are
 //! interpolated perspective-correctly, depth linearly in window space.
+//!
+//! [`setup`] (edge functions, attribute planes, bounding box) runs once per
+//! triangle, when it is queued; [`draw`] rasterizes a set-up triangle
+//! inside one band, emitting groups of 8 pixels of a row into the fragment
+//! pipeline.
 
-use super::{pack_color, rgba8, FragmentOps, Target, WinVertex};
-use crate::types::CompareFunc;
-use glam::Vec4;
+use super::fragment::{Addr, FragmentState, Group, Shade};
+use super::simd::Simd;
+use super::{Target, WinVertex};
 
 /// Sub-pixel bits of the fixed-point vertex positions.
 pub const SUBPIXEL_BITS: u32 = 8;
@@ -14,7 +19,7 @@ const ONE: i64 = 1 << SUBPIXEL_BITS;
 const HALF: i64 = ONE / 2;
 
 /// An attribute plane `a(x, y) = a0 + dx * (x - x0) + dy * (y - y0)`.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, Default)]
 struct Plane {
     a0: f32,
     dx: f32,
@@ -42,7 +47,7 @@ fn fixed(v: f32) -> i64 {
 }
 
 /// One edge function `E(px) = e_row + px * step_x` along a row, with the tie bias applied.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, Default)]
 struct Edge {
     /// Coefficient of y (per fixed-point unit).
     a: i64,
@@ -70,22 +75,48 @@ impl Edge {
     }
 }
 
-/// Rasterizes a triangle with smooth (per-vertex) or flat colour.
-pub fn draw(fb: &mut Target, ops: &FragmentOps, v: [&WinVertex; 3], flat: Option<[f32; 4]>) {
-    let ops = &fb.clip(ops);
-    if ops.is_empty() {
-        return;
+/// A triangle ready to rasterize: what [`setup`] computes once.
+#[derive(Clone, Debug)]
+pub struct Setup {
+    edges: [Edge; 3],
+    /// Pixel rectangle `[x0, x1) x [y0, y1)` of the bounding box of centres, clipped to the bounds.
+    x0: i64,
+    x1: i64,
+    y0: i64,
+    y1: i64,
+    /// Vertex 0 in pixel units (the origin of the planes).
+    ox: f32,
+    oy: f32,
+    /// Depth plane (z0, dz/dx, dz/dy) in window units, in f64.
+    zplane: (f64, f64, f64),
+    wplane: Plane,
+    affine: bool,
+    /// Colour planes, when not flat.
+    cplanes: Option<[Plane; 4]>,
+    /// The flat colour in [0, 255] scale.
+    flat: [f32; 4],
+}
+
+impl Setup {
+    /// Window rows `[y0, y1)` the triangle covers.
+    pub fn rows(&self) -> (i32, i32) {
+        (self.y0 as i32, self.y1 as i32)
     }
+}
+
+/// Sets up a triangle with smooth (per-vertex) or flat colour for the pixels
+/// of `bounds`; `None` when it covers no pixel centre there.
+pub fn setup(v: [&WinVertex; 3], flat: Option<[f32; 4]>, bounds: [i32; 4]) -> Option<Setup> {
     let mut p = [(0i64, 0i64); 3];
     for i in 0..3 {
         if !(v[i].x.is_finite() && v[i].y.is_finite()) {
-            return;
+            return None;
         }
         p[i] = (fixed(v[i].x), fixed(v[i].y));
     }
     let area = (p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[2].0 - p[0].0) * (p[1].1 - p[0].1);
     if area == 0 {
-        return;
+        return None;
     }
     let (v, p) = if area < 0 { ([v[0], v[2], v[1]], [p[0], p[2], p[1]]) } else { (v, p) };
     let area = area.abs();
@@ -95,13 +126,13 @@ pub fn draw(fb: &mut Target, ops: &FragmentOps, v: [&WinVertex; 3], flat: Option
     let maxx = p.iter().map(|q| q.0).max().unwrap_or(0);
     let miny = p.iter().map(|q| q.1).min().unwrap_or(0);
     let maxy = p.iter().map(|q| q.1).max().unwrap_or(0);
-    let b = ops.bounds;
+    let b = bounds;
     let x0 = ((minx - HALF) >> SUBPIXEL_BITS).max(b[0] as i64);
     let x1 = (((maxx - HALF) >> SUBPIXEL_BITS) + 1).min(b[2] as i64);
     let y0 = ((miny - HALF) >> SUBPIXEL_BITS).max(b[1] as i64);
     let y1 = (((maxy - HALF) >> SUBPIXEL_BITS) + 1).min(b[3] as i64);
     if x0 >= x1 || y0 >= y1 {
-        return;
+        return None;
     }
 
     let edges = [
@@ -141,17 +172,25 @@ pub fn draw(fb: &mut Target, ops: &FragmentOps, v: [&WinVertex; 3], flat: Option
             Plane::new(a, e1, e2, inv_area)
         })),
     };
-    let flat_rgba = flat.map(|c| rgba8(&c)).unwrap_or(0);
+    let flat = flat.unwrap_or([0.0; 4]).map(|c| c * 255.0);
+    Some(Setup { edges, x0, x1, y0, y1, ox, oy, zplane, wplane, affine, cplanes, flat })
+}
 
-    let width = fb.width;
-    let fb_max = fb.depth_max;
-    let zscale = fb_max as f64;
+/// Rasterizes the part of set-up triangle `tri` inside band `t` through the fragment pipeline of `st`.
+#[inline(always)]
+pub fn draw<S: Simd>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup) {
+    let (x0, x1) = (tri.x0, tri.x1);
+    let (y0, y1) = (tri.y0.max(t.y0 as i64), tri.y1.min(t.y1 as i64));
+    let width = t.width;
+    let zscale = t.depth_max as f64;
+    let zmax = t.depth_max;
+    let depth = st.key.depth_func.is_some();
     for py in y0..y1 {
         let cy = py * ONE + HALF;
         // Find the covered span [lo, hi) of this row.
         let mut lo = x0;
         let mut hi = x1;
-        for e in &edges {
+        for e in &tri.edges {
             let e_at_x0 = e.eval(x0 * ONE + HALF, cy);
             let step = e.b * ONE;
             if step == 0 {
@@ -177,194 +216,72 @@ pub fn draw(fb: &mut Target, ops: &FragmentOps, v: [&WinVertex; 3], flat: Option
         if lo >= hi {
             continue;
         }
-        let fy = (py as f32 + 0.5) - oy;
-        let fx0 = (lo as f32 + 0.5) - ox;
-        let row = (py as i32 - fb.y0) as usize * width;
-        let range = row + lo as usize..row + hi as usize;
-        let z = (zplane.0 + zplane.1 * fx0 as f64 + zplane.2 * fy as f64) * zscale;
-        let mut s = Span {
-            z,
-            dz: zplane.1 * zscale,
-            iw: wplane.at(fx0, fy),
-            diw: wplane.dx,
-            col: Vec4::ZERO,
-            dcol: Vec4::ZERO,
-            flat: flat_rgba,
-            depth_pass: ops.depth_func.map_or(0b111, depth_pass_bits),
-        };
-        if let Some(cp) = &cplanes {
-            s.col = Vec4::from_array(std::array::from_fn(|c| cp[c].at(fx0, fy))) * 255.0;
-            s.dcol = Vec4::from_array(std::array::from_fn(|c| cp[c].dx)) * 255.0;
-        }
-        let color = &mut fb.color[range.clone()];
-        let depth: &mut [u32] = if ops.depth_func.is_some() { &mut fb.depth[range] } else { &mut [] };
-        match (ops.depth_func, cplanes.is_some(), affine) {
-            (None, false, _) => span::<false, false, false>(color, depth, ops, fb_max, s),
-            (None, true, true) => span::<false, true, false>(color, depth, ops, fb_max, s),
-            (None, true, false) => span::<false, true, true>(color, depth, ops, fb_max, s),
-            (Some(_), false, _) => span::<true, false, false>(color, depth, ops, fb_max, s),
-            (Some(_), true, true) => span::<true, true, false>(color, depth, ops, fb_max, s),
-            (Some(_), true, false) => span::<true, true, true>(color, depth, ops, fb_max, s),
-        }
-    }
-}
-
-/// Interpolants at the start of a span and their steps along x.
-#[derive(Clone, Copy)]
-struct Span {
-    /// Depth in depth-buffer units.
-    z: f64,
-    dz: f64,
-    /// 1/w.
-    iw: f32,
-    diw: f32,
-    /// Colour scaled to [0, 255] (divided by w when perspective-correct).
-    col: Vec4,
-    dcol: Vec4,
-    /// The packed colour of flat shading.
-    flat: u32,
-    /// The depth function as a pass bit for less (bit 0), equal (1), greater (2).
-    depth_pass: u32,
-}
-
-/// The pass bits of a depth function (see `Span::depth_pass`).
-fn depth_pass_bits(f: CompareFunc) -> u32 {
-    match f {
-        CompareFunc::Never => 0b000,
-        CompareFunc::Less => 0b001,
-        CompareFunc::Equal => 0b010,
-        CompareFunc::Lequal => 0b011,
-        CompareFunc::Greater => 0b100,
-        CompareFunc::Notequal => 0b101,
-        CompareFunc::Gequal => 0b110,
-        CompareFunc::Always => 0b111,
-    }
-}
-
-/// Shades one span: depth test, colour, masked write. `DEPTH`: a depth test
-/// runs; `SMOOTH`: colours are interpolated; `PERSP`: divided by interpolated 1/w.
-/// Interpolants are evaluated as `start + i * step` (no accumulated drift), so
-/// the 4-pixel path and the scalar path give the same values.
-#[inline(always)]
-fn span<const DEPTH: bool, const SMOOTH: bool, const PERSP: bool>(
-    color: &mut [u32],
-    depth: &mut [u32],
-    ops: &FragmentOps,
-    zmax: u32,
-    s: Span,
-) {
-    let start = span4::<DEPTH, SMOOTH, PERSP>(color, depth, ops, zmax, &s);
-    let mask = ops.color_mask;
-    for i in start..color.len() {
-        let fi = i as f32;
-        let pass = if DEPTH {
-            let zv = ((s.z + i as f64 * s.dz + 0.5) as u32).min(zmax);
-            let d = &mut depth[i];
-            let ok = (s.depth_pass >> ((zv >= *d) as u32 + (zv > *d) as u32)) & 1 != 0;
-            if ok && ops.depth_write {
-                *d = zv;
+        let fy = (py as f32 + 0.5) - tri.oy;
+        let fx0 = (lo as f32 + 0.5) - tri.ox;
+        let row = (py as i32 - t.y0) as usize * width;
+        let z = (tri.zplane.0 + tri.zplane.1 * fx0 as f64 + tri.zplane.2 * fy as f64) * zscale;
+        let dz = tri.zplane.1 * zscale;
+        let n = (hi - lo) as usize;
+        // Interpolants at the span start and their steps; pixel i of the
+        // span gets start + i * step (no accumulated drift).
+        let mut sh = SpanShade { k: 0, iw: s.splat(tri.wplane.at(fx0, fy)), diw: s.splat(tri.wplane.dx), col: [s.splat(0.0); 4], dcol: [s.splat(0.0); 4], smooth: false, persp: false };
+        match &tri.cplanes {
+            Some(cp) => {
+                for c in 0..4 {
+                    sh.col[c] = s.splat(cp[c].at(fx0, fy) * 255.0);
+                    sh.dcol[c] = s.splat(cp[c].dx * 255.0);
+                }
+                sh.smooth = true;
+                sh.persp = !tri.affine;
             }
-            ok
+            None => {
+                for c in 0..4 {
+                    sh.col[c] = s.splat(tri.flat[c]);
+                }
+            }
+        }
+        let mut k = 0;
+        while k < n {
+            let cnt = (n - k).min(8);
+            let zl = if depth { s.depth_ramp(z, dz, k as i32, zmax) } else { s.splat_i(0) };
+            let mut g = Group::new(s, s.first(cnt), zl);
+            let at = Addr::Span { base: row + lo as usize + k, n: cnt };
+            sh.k = k as i32;
+            st.run(s, t, &at, &mut g, &sh);
+            k += 8;
+        }
+    }
+}
+
+/// The interpolants of one span of a triangle at its group starting at pixel `k`.
+struct SpanShade<S: Simd> {
+    k: i32,
+    iw: S::F,
+    diw: S::F,
+    /// Colour in [0, 255] scale (divided by w when perspective-correct) and its step.
+    col: [S::F; 4],
+    dcol: [S::F; 4],
+    smooth: bool,
+    persp: bool,
+}
+
+impl<S: Simd> Shade<S> for SpanShade<S> {
+    #[inline(always)]
+    fn shade(&self, s: S, g: &mut Group<S>) {
+        let i = s.index(self.k);
+        let w = self.iw + self.diw * i;
+        g.inv_w = w;
+        if self.smooth {
+            let (col, dcol) = (&self.col, &self.dcol);
+            let c = [col[0] + dcol[0] * i, col[1] + dcol[1] * i, col[2] + dcol[2] * i, col[3] + dcol[3] * i];
+            g.color = if self.persp {
+                let r = s.splat(1.0) / w;
+                [c[0] * r, c[1] * r, c[2] * r, c[3] * r]
+            } else {
+                c
+            };
         } else {
-            true
-        };
-        if pass {
-            let rgba = if SMOOTH { pack_color(pixel_color::<PERSP>(&s, fi)) } else { s.flat };
-            let dst = &mut color[i];
-            *dst = (*dst & !mask) | (rgba & mask);
+            g.color = self.col;
         }
     }
-}
-
-/// The colour of pixel `i` of a span, in [0, 255] scale.
-#[inline(always)]
-fn pixel_color<const PERSP: bool>(s: &Span, i: f32) -> Vec4 {
-    let c = s.col + s.dcol * i;
-    if PERSP {
-        c * (1.0 / (s.iw + s.diw * i))
-    } else {
-        c
-    }
-}
-
-/// Shades the span four pixels at a time with SSE2 (depth test, colour pack,
-/// masked writes); returns how many pixels it did (a multiple of 4).
-#[cfg(target_arch = "x86_64")]
-#[inline(always)]
-#[allow(unsafe_code)]
-fn span4<const DEPTH: bool, const SMOOTH: bool, const PERSP: bool>(
-    color: &mut [u32],
-    depth: &mut [u32],
-    ops: &FragmentOps,
-    zmax: u32,
-    s: &Span,
-) -> usize {
-    use std::arch::x86_64::*;
-    let n = color.len() & !3;
-    // Depth values are compared as signed 32-bit lanes.
-    if n == 0 || (DEPTH && (zmax > i32::MAX as u32 || depth.len() < n)) {
-        return 0;
-    }
-    let bit = |b: u32| if s.depth_pass & b != 0 { -1 } else { 0 };
-    // SAFETY: SSE2 is part of the x86_64 baseline. Every load and store is
-    // unaligned and covers exactly one 4-element chunk of `color` or `depth`,
-    // both at least `n` long (checked above), so no access leaves the slices.
-    unsafe {
-        let (m_lt, m_eq, m_gt) = (_mm_set1_epi32(bit(1)), _mm_set1_epi32(bit(2)), _mm_set1_epi32(bit(4)));
-        let zmaxv = _mm_set1_epi32(zmax as i32);
-        let cmask = _mm_set1_epi32(ops.color_mask as i32);
-        let flat = _mm_set1_epi32(s.flat as i32);
-        for k in (0..n).step_by(4) {
-            let pass = if DEPTH {
-                let z = |i: usize| s.z + i as f64 * s.dz + 0.5;
-                let zk = |j: usize| _mm_set_pd(z(k + j + 1), z(k + j));
-                let (z01, z23) = (zk(0), zk(2));
-                let mut zi = _mm_unpacklo_epi64(_mm_cvttpd_epi32(z01), _mm_cvttpd_epi32(z23));
-                // clamp to [0, zmax] (SSE2 has no 32-bit min/max)
-                zi = _mm_andnot_si128(_mm_srai_epi32(zi, 31), zi);
-                let over = _mm_cmpgt_epi32(zi, zmaxv);
-                zi = _mm_or_si128(_mm_and_si128(over, zmaxv), _mm_andnot_si128(over, zi));
-                let dp = depth.as_mut_ptr().add(k) as *mut __m128i;
-                let d = _mm_loadu_si128(dp);
-                let pass = _mm_or_si128(
-                    _mm_or_si128(_mm_and_si128(_mm_cmplt_epi32(zi, d), m_lt), _mm_and_si128(_mm_cmpeq_epi32(zi, d), m_eq)),
-                    _mm_and_si128(_mm_cmpgt_epi32(zi, d), m_gt),
-                );
-                if _mm_movemask_epi8(pass) == 0 {
-                    continue;
-                }
-                if ops.depth_write {
-                    _mm_storeu_si128(dp, _mm_or_si128(_mm_and_si128(pass, zi), _mm_andnot_si128(pass, d)));
-                }
-                pass
-            } else {
-                _mm_set1_epi32(-1)
-            };
-            let src = if SMOOTH {
-                let px = |j: usize| _mm_cvtps_epi32(pixel_color::<PERSP>(s, (k + j) as f32).clamp(Vec4::ZERO, Vec4::splat(255.0)).into());
-                let (p0, p1, p2, p3) = (px(0), px(1), px(2), px(3));
-                _mm_packus_epi16(_mm_packs_epi32(p0, p1), _mm_packs_epi32(p2, p3))
-            } else {
-                flat
-            };
-            let m = _mm_and_si128(cmask, pass);
-            let cp = color.as_mut_ptr().add(k) as *mut __m128i;
-            let dst = _mm_loadu_si128(cp);
-            _mm_storeu_si128(cp, _mm_or_si128(_mm_andnot_si128(m, dst), _mm_and_si128(src, m)));
-        }
-    }
-    n
-}
-
-/// Without SSE2 every pixel takes the scalar path.
-#[cfg(not(target_arch = "x86_64"))]
-#[inline(always)]
-fn span4<const DEPTH: bool, const SMOOTH: bool, const PERSP: bool>(
-    _color: &mut [u32],
-    _depth: &mut [u32],
-    _ops: &FragmentOps,
-    _zmax: u32,
-    _s: &Span,
-) -> usize {
-    0
 }

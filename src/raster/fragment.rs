@@ -1,0 +1,604 @@
+//! The fragment pipeline (OpenGL 1.5 §3.8–§4.1): the one place where
+//! fragments become framebuffer writes.
+//!
+//! Rasterizers (triangles, lines, points; later bitmaps and DrawPixels) emit
+//! [`Group`]s of up to 8 fragments — a coverage mask, the window depth (in
+//! depth-buffer units), 1/w and the attributes (today the primary colour,
+//! in [0, 255] scale; texture coordinates, secondary colour and fog
+//! coordinate will join it) — and hand each to [`FragmentState::run`]. The
+//! colour is computed lazily: the rasterizer passes a `shade` closure that
+//! fills it, which the pipeline calls at its place in the stage list, so
+//! fragments killed by an early depth test are never shaded.
+//!
+//! # Stage order
+//!
+//! The stages run in the order of the spec; those marked *(later)* do not
+//! exist yet and this is where they will go:
+//!
+//! 1. **shade**: interpolate the attributes (perspective-correct colour);
+//! 2. texturing *(later)* — may kill fragments (alpha from textures), so it
+//!    forbids early depth;
+//! 3. colour sum *(later)*, 4. fog *(later)*;
+//! 5. **coverage** and **scissor**: the rasterizers clip to
+//!    [`FragmentState::bounds`] (window ∩ scissor) and set the coverage mask;
+//! 6. **alpha test** (§4.1.4): the fragment's alpha, as a float, against the
+//!    reference (clamped to [0, 1] at glAlphaFunc time), as Mesa's softpipe
+//!    does (llvmpipe quantises both to 8 bits first; the spec says float);
+//! 7. stencil test *(later)*;
+//! 8. **depth test** (§4.1.6), with the depth write of passing fragments;
+//! 9. blending *(later)*, 10. dithering *(a no-op at 8 bits per channel,
+//!    as in Mesa)*, 11. logic op *(later)*;
+//! 12. **masks and store**: pack to RGBA8 (clamp, round to nearest even) and
+//!    write through the colour mask.
+//!
+//! Depth (and later stencil) runs *early*, before shading, when the key
+//! allows it: no alpha test (and, later, no texture kill), since only then
+//! the depth test sees exactly the fragments that would reach it.
+//!
+//! # Keys, state and pipelines
+//!
+//! [`FragmentKey`] (small, `Copy + Eq + Hash`) holds what changes code paths;
+//! it is derived once per state change, with strength reduction (a disabled
+//! or `ALWAYS` alpha test is no stage; a depth test that always passes and
+//! writes nothing is no stage). [`Pipeline::compile`] turns a key into the
+//! list of stages; keys whose pipeline is a common shape run a
+//! monomorphised fast path (see [`Fast`]; measured: the interpreted stage
+//! list costs ~10% on fill-bound scenes). The values the stages read (alpha
+//! reference; later fog colour, blend colour, stencil references, and
+//! texture images as `Arc`s) live in [`FragmentState`], shared as an
+//! `Arc` by every queued command drawn with it and immutable once made.
+//!
+//! **Adding a fragment operation** means: one [`Stage`] variant and its
+//! function here (in the order above), one field of [`FragmentKey`] that
+//! [`Pipeline::compile`] reads, one value in [`FragmentState`] if it needs
+//! one, and one setter in the context that sets them.
+//!
+//! All stage code is generic over [`Simd`] and compiled for each SIMD level
+//! (see [`super::simd`]); the levels give bit-identical results.
+
+use super::simd::Simd;
+use super::Target;
+use crate::types::CompareFunc;
+use std::sync::Arc;
+
+/// What changes the code path of the fragment operations.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct FragmentKey {
+    /// The depth comparison, `None` when no depth test runs (disabled, or no depth buffer).
+    pub depth_func: Option<CompareFunc>,
+    /// Whether passing fragments write the depth buffer.
+    pub depth_write: bool,
+    /// The alpha comparison, `None` when the alpha test is disabled.
+    pub alpha_func: Option<CompareFunc>,
+    /// Bytes of the colour pixel that are written (glColorMask ∩ the format).
+    pub color_mask: u32,
+}
+
+/// One operation of a compiled pipeline.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Stage {
+    /// Compute the attributes (the rasterizer's shade function).
+    Shade,
+    /// The alpha test with this function against [`FragmentState::alpha_ref`].
+    AlphaTest(CompareFunc),
+    /// The depth test with these pass bits (less, equal, greater) and write flag.
+    DepthTest {
+        /// Bit 0: pass when less, bit 1: when equal, bit 2: when greater.
+        pass: u8,
+        /// Write the depth of passing fragments.
+        write: bool,
+    },
+    /// Pack and store the colour through the colour mask.
+    Store,
+}
+
+/// The monomorphised fast paths (no alpha test; shade, optional early depth, store).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Fast {
+    /// Shade and store.
+    Plain,
+    /// Early depth test (writing or not), shade, store.
+    Depth,
+}
+
+/// The stages of a key, in order.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Pipeline {
+    stages: [Stage; 4],
+    len: u8,
+    /// The fast path that does exactly these stages, if there is one.
+    pub fast: Option<Fast>,
+    /// The stage list kills every fragment (a NEVER test) or writes nothing.
+    pub nothing: bool,
+    depth_pass: u8,
+    depth_write: bool,
+}
+
+/// The pass bits of a comparison: bit 0 less, bit 1 equal, bit 2 greater.
+pub fn pass_bits(f: CompareFunc) -> u8 {
+    match f {
+        CompareFunc::Never => 0b000,
+        CompareFunc::Less => 0b001,
+        CompareFunc::Equal => 0b010,
+        CompareFunc::Lequal => 0b011,
+        CompareFunc::Greater => 0b100,
+        CompareFunc::Notequal => 0b101,
+        CompareFunc::Gequal => 0b110,
+        CompareFunc::Always => 0b111,
+    }
+}
+
+impl Pipeline {
+    /// Compiles the stage list of `key` (strength-reduced).
+    pub fn compile(key: &FragmentKey) -> Pipeline {
+        let mut stages = [Stage::Store; 4];
+        let mut len = 0;
+        let mut push = |s: Stage| {
+            stages[len] = s;
+            len += 1;
+        };
+        let alpha = key.alpha_func.filter(|&f| f != CompareFunc::Always);
+        let depth = key.depth_func.map(pass_bits).filter(|&p| p != 0b111 || key.depth_write);
+        let never = alpha == Some(CompareFunc::Never) || depth == Some(0);
+        let depth_stage = depth.map(|pass| Stage::DepthTest { pass, write: key.depth_write });
+        // Early depth when nothing before it can kill a fragment.
+        let early = alpha.is_none();
+        if early {
+            depth_stage.into_iter().for_each(&mut push);
+        }
+        push(Stage::Shade);
+        if let Some(f) = alpha {
+            push(Stage::AlphaTest(f));
+        }
+        if !early {
+            depth_stage.into_iter().for_each(&mut push);
+        }
+        let writes_color = key.color_mask != 0;
+        if writes_color {
+            push(Stage::Store);
+        }
+        let fast = match (alpha, depth) {
+            (None, None) => Some(Fast::Plain),
+            (None, Some(_)) => Some(Fast::Depth),
+            _ => None,
+        };
+        // Without a colour write or a depth write, nothing is written.
+        let nothing = never || (!writes_color && !(depth.is_some() && key.depth_write));
+        Pipeline { stages, len: len as u8, fast, nothing, depth_pass: depth.unwrap_or(0b111), depth_write: depth.is_some() && key.depth_write }
+    }
+
+    /// The stages, in order.
+    pub fn stages(&self) -> &[Stage] {
+        &self.stages[..self.len as usize]
+    }
+}
+
+/// The fragment state of queued commands: the key, its compiled pipeline and
+/// the values the stages read. Immutable once made and shared as an `Arc`
+/// (later texture images will be `Arc`s in here, copy-on-write in the context).
+#[derive(Clone, Debug, PartialEq)]
+pub struct FragmentState {
+    /// The key the pipeline was compiled from.
+    pub key: FragmentKey,
+    /// Half-open window rectangle `[x0, y0, x1, y1)`: window ∩ scissor.
+    pub bounds: [i32; 4],
+    /// The alpha test reference, in [0, 255] scale (the [0, 1] value times 255).
+    pub alpha_ref: f32,
+    /// The compiled stages.
+    pub pipeline: Pipeline,
+}
+
+impl FragmentState {
+    /// The state for `key` with these values.
+    pub fn new(key: FragmentKey, bounds: [i32; 4], alpha_ref: f32) -> Arc<FragmentState> {
+        Arc::new(FragmentState { key, bounds, alpha_ref: alpha_ref * 255.0, pipeline: Pipeline::compile(&key) })
+    }
+
+    /// Whether no fragment can change the framebuffer (empty bounds, or a
+    /// pipeline that writes nothing).
+    pub fn is_empty(&self) -> bool {
+        self.bounds[0] >= self.bounds[2] || self.bounds[1] >= self.bounds[3] || self.pipeline.nothing
+    }
+
+    /// `bounds` limited to the rows of band `t`.
+    pub fn band_bounds(&self, t: &Target) -> [i32; 4] {
+        let b = self.bounds;
+        [b[0].max(0), b[1].max(t.y0), b[2].min(t.width as i32), b[3].min(t.y1)]
+    }
+
+    /// Runs the pipeline on group `g` at `at` of band `t`; `shade` fills the
+    /// group's attributes when the pipeline reaches its Shade stage.
+    #[inline(always)]
+    pub fn run<S: Simd>(&self, s: S, t: &mut Target, at: &Addr, g: &mut Group<S>, shade: &impl Shade<S>) {
+        let p = &self.pipeline;
+        match p.fast {
+            Some(Fast::Plain) => {
+                shade.shade(s, g);
+                store(s, t, at, g, self.key.color_mask);
+            }
+            Some(Fast::Depth) => {
+                if !depth_test(s, t, at, g, p.depth_pass, p.depth_write) {
+                    return;
+                }
+                if self.key.color_mask != 0 {
+                    shade.shade(s, g);
+                    store(s, t, at, g, self.key.color_mask);
+                }
+            }
+            None => self.run_stages(s, t, at, g, shade),
+        }
+    }
+
+    /// The general path: the stage list, interpreted.
+    #[inline(always)]
+    fn run_stages<S: Simd>(&self, s: S, t: &mut Target, at: &Addr, g: &mut Group<S>, shade: &impl Shade<S>) {
+        for st in self.pipeline.stages() {
+            match *st {
+                Stage::Shade => shade.shade(s, g),
+                Stage::AlphaTest(f) => {
+                    if !alpha_test(s, g, f, self.alpha_ref) {
+                        return;
+                    }
+                }
+                Stage::DepthTest { pass, write } => {
+                    if !depth_test(s, t, at, g, pass, write) {
+                        return;
+                    }
+                }
+                Stage::Store => store(s, t, at, g, self.key.color_mask),
+            }
+        }
+    }
+}
+
+/// Fills the attributes of a group: what a rasterizer gives the pipeline
+/// to call at its Shade stage (a trait, not a closure, so that it inlines
+/// into the SIMD entry point; see [`super::simd`]).
+pub trait Shade<S: Simd> {
+    /// Fills `g`'s attributes.
+    fn shade(&self, s: S, g: &mut Group<S>);
+}
+
+/// Up to 8 fragments of one primitive.
+#[derive(Clone, Copy, Debug)]
+pub struct Group<S: Simd> {
+    /// Coverage: lanes that hold a live fragment.
+    pub mask: S::I,
+    /// Window depth in depth-buffer units (set when the key has a depth test).
+    pub z: S::I,
+    /// 1/w (for texturing, later).
+    pub inv_w: S::F,
+    /// Primary colour R, G, B, A in [0, 255] scale.
+    pub color: [S::F; 4],
+}
+
+impl<S: Simd> Group<S> {
+    /// A group with coverage `mask` and depths `z`.
+    #[inline(always)]
+    pub fn new(s: S, mask: S::I, z: S::I) -> Group<S> {
+        let zero = s.splat(0.0);
+        Group { mask, z, inv_w: zero, color: [zero; 4] }
+    }
+}
+
+/// Where a group's lanes are in the band: `n` consecutive pixels from
+/// `base`, or `n` pixels at `idx`. Lanes `n..8` must be outside the mask.
+#[derive(Clone, Copy, Debug)]
+pub enum Addr {
+    /// Pixels `base..base + n` of the band's planes.
+    Span {
+        /// Index of the first pixel.
+        base: usize,
+        /// Number of lanes used (1..=8).
+        n: usize,
+    },
+    /// Pixels `idx[0..n]` (distinct) of the band's planes.
+    Gather {
+        /// Pixel indices.
+        idx: [u32; 8],
+        /// Number of lanes used (1..=8).
+        n: usize,
+    },
+}
+
+#[inline(always)]
+fn load<S: Simd>(s: S, plane: &[u32], at: &Addr) -> S::I {
+    match *at {
+        Addr::Span { base, n: 8 } => s.load(&plane[base..base + 8]),
+        Addr::Span { base, n } => {
+            let mut a = [0u32; 8];
+            a[..n].copy_from_slice(&plane[base..base + n]);
+            s.from_i(a)
+        }
+        Addr::Gather { idx, n } => {
+            let mut a = [0u32; 8];
+            for j in 0..n {
+                a[j] = plane[idx[j] as usize];
+            }
+            s.from_i(a)
+        }
+    }
+}
+
+#[inline(always)]
+fn store_lanes<S: Simd>(s: S, plane: &mut [u32], at: &Addr, v: S::I) {
+    match *at {
+        Addr::Span { base, n: 8 } => s.store(&mut plane[base..base + 8], v),
+        Addr::Span { base, n } => plane[base..base + n].copy_from_slice(&s.to_i(v)[..n]),
+        Addr::Gather { idx, n } => {
+            let a = s.to_i(v);
+            for j in 0..n {
+                plane[idx[j] as usize] = a[j];
+            }
+        }
+    }
+}
+
+/// The alpha test (§4.1.4); false when no fragment is left.
+#[inline(always)]
+fn alpha_test<S: Simd>(s: S, g: &mut Group<S>, f: CompareFunc, reference: f32) -> bool {
+    let (a, r) = (g.color[3], s.splat(reference));
+    let all = s.splat_i(u32::MAX);
+    let pass = match f {
+        CompareFunc::Never => s.splat_i(0),
+        CompareFunc::Less => s.lt(a, r),
+        CompareFunc::Equal => s.eq(a, r),
+        CompareFunc::Lequal => s.le(a, r),
+        CompareFunc::Greater => s.lt(r, a),
+        CompareFunc::Notequal => s.andnot(s.eq(a, r), all),
+        CompareFunc::Gequal => s.le(r, a),
+        CompareFunc::Always => all,
+    };
+    g.mask = g.mask & pass;
+    s.any(g.mask)
+}
+
+/// The depth test (§4.1.6) with its write; false when no fragment is left.
+#[inline(always)]
+fn depth_test<S: Simd>(s: S, t: &mut Target, at: &Addr, g: &mut Group<S>, pass: u8, write: bool) -> bool {
+    let d = load(s, t.depth, at);
+    let bit = |b: u8| s.splat_i(if pass & b != 0 { u32::MAX } else { 0 });
+    let p = (s.lt_u(g.z, d) & bit(1)) | (s.eq_i(g.z, d) & bit(2)) | (s.lt_u(d, g.z) & bit(4));
+    g.mask = g.mask & p;
+    if !s.any(g.mask) {
+        return false;
+    }
+    if write {
+        store_lanes(s, t.depth, at, s.select(g.mask, g.z, d));
+    }
+    true
+}
+
+/// Packs the colour to RGBA8 and writes it through `color_mask`.
+#[inline(always)]
+fn store<S: Simd>(s: S, t: &mut Target, at: &Addr, g: &Group<S>, color_mask: u32) {
+    let [r, gr, b, a] = g.color;
+    let (r, gr, b, a) = (s.round_u8(r), s.round_u8(gr), s.round_u8(b), s.round_u8(a));
+    let px = r | s.shl(gr, 8) | s.shl(b, 16) | s.shl(a, 24);
+    let m = g.mask & s.splat_i(color_mask);
+    let dst = load(s, t.color, at);
+    store_lanes(s, t.color, at, s.select(m, px, dst));
+}
+
+/// Collects single fragments (of lines and points) into gathered groups.
+pub struct Gatherer<S: Simd> {
+    s: S,
+    n: usize,
+    idx: [u32; 8],
+    z: [u32; 8],
+    color: [[f32; 8]; 4],
+    inv_w: [f32; 8],
+}
+
+impl<S: Simd> Gatherer<S> {
+    /// An empty collection.
+    #[inline(always)]
+    pub fn new(s: S) -> Gatherer<S> {
+        Gatherer { s, n: 0, idx: [0; 8], z: [0; 8], color: [[0.0; 8]; 4], inv_w: [0.0; 8] }
+    }
+
+    /// Adds the fragment at pixel `idx` of the band (distinct from those
+    /// collected since the last flush) with depth value `z`, colour
+    /// `color` in [0, 255] scale and 1/w `inv_w`.
+    #[inline(always)]
+    pub fn push(&mut self, st: &FragmentState, t: &mut Target, idx: usize, z: u32, color: [f32; 4], inv_w: f32) {
+        let j = self.n;
+        self.idx[j] = idx as u32;
+        self.z[j] = z;
+        for c in 0..4 {
+            self.color[c][j] = color[c];
+        }
+        self.inv_w[j] = inv_w;
+        self.n += 1;
+        if self.n == 8 {
+            self.flush(st, t);
+        }
+    }
+
+    /// Runs the collected fragments through the pipeline.
+    #[inline(always)]
+    pub fn flush(&mut self, st: &FragmentState, t: &mut Target) {
+        if self.n == 0 {
+            return;
+        }
+        let s = self.s;
+        let mut g = Group::new(s, s.first(self.n), s.from_i(self.z));
+        let at = Addr::Gather { idx: self.idx, n: self.n };
+        st.run(s, t, &at, &mut g, &*self);
+        self.n = 0;
+    }
+}
+
+impl<S: Simd> Shade<S> for Gatherer<S> {
+    #[inline(always)]
+    fn shade(&self, s: S, g: &mut Group<S>) {
+        let c = &self.color;
+        g.color = [s.from_f(c[0]), s.from_f(c[1]), s.from_f(c[2]), s.from_f(c[3])];
+        g.inv_w = s.from_f(self.inv_w);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::raster::simd::{dispatch, Kernel, Level};
+
+    /// xorshift, for reproducible random groups.
+    struct Rng(u32);
+    impl Rng {
+        fn next(&mut self) -> u32 {
+            let mut x = self.0;
+            x ^= x << 13;
+            x ^= x >> 17;
+            x ^= x << 5;
+            self.0 = x;
+            x
+        }
+        fn below(&mut self, n: u32) -> u32 {
+            self.next() % n
+        }
+        fn f(&mut self, lo: f32, hi: f32) -> f32 {
+            lo + (hi - lo) * (self.next() >> 8) as f32 / 16777216.0
+        }
+    }
+
+    const FUNCS: [CompareFunc; 8] = [
+        CompareFunc::Never,
+        CompareFunc::Less,
+        CompareFunc::Equal,
+        CompareFunc::Lequal,
+        CompareFunc::Greater,
+        CompareFunc::Notequal,
+        CompareFunc::Gequal,
+        CompareFunc::Always,
+    ];
+
+    /// One random case: a state, a group (span or gathered) and the planes.
+    struct Case {
+        st: Arc<FragmentState>,
+        color: Vec<u32>,
+        depth: Vec<u32>,
+        zmax: u32,
+        at: Addr,
+        cover: [bool; 8],
+        z0: f64,
+        dz: f64,
+        lanes_z: Option<[u32; 8]>,
+        col: [[f32; 8]; 4],
+        persp: Option<(f32, f32)>,
+    }
+
+    struct RunCase<'a>(&'a Case);
+    impl Kernel for RunCase<'_> {
+        type Out = (Vec<u32>, Vec<u32>);
+        fn run<S: Simd>(self, s: S) -> Self::Out {
+            let c = self.0;
+            let (mut color, mut depth) = (c.color.clone(), c.depth.clone());
+            let mut t = Target { color: &mut color, depth: &mut depth, stencil: &mut [], y0: 0, y1: 4, width: 16, depth_max: c.zmax };
+            let cover: [u32; 8] = c.cover.map(|b| if b { u32::MAX } else { 0 });
+            let z = match c.lanes_z {
+                Some(z) => s.from_i(z),
+                None => s.depth_ramp(c.z0, c.dz, 3, c.zmax),
+            };
+            let mut g = Group::new(s, s.from_i(cover), z);
+            c.st.run(s, &mut t, &c.at, &mut g, &TestShade(c.col, c.persp));
+            (color, depth)
+        }
+    }
+
+    struct TestShade([[f32; 8]; 4], Option<(f32, f32)>);
+    impl<S: Simd> Shade<S> for TestShade {
+        fn shade(&self, s: S, g: &mut Group<S>) {
+            let i = s.index(2);
+            for k in 0..4 {
+                let v = s.from_f(self.0[k]) + s.splat(1.5) * i;
+                g.color[k] = match self.1 {
+                    Some((iw, diw)) => v * (s.splat(1.0) / (s.splat(iw) + s.splat(diw) * i)),
+                    None => v,
+                };
+            }
+        }
+    }
+
+    fn random_case(r: &mut Rng) -> Case {
+        let zmax = [0xffff, 0xff_ffff, u32::MAX][r.below(3) as usize];
+        let key = FragmentKey {
+            depth_func: (r.below(4) != 0).then(|| FUNCS[r.below(8) as usize]),
+            depth_write: r.below(3) != 0,
+            alpha_func: (r.below(2) != 0).then(|| FUNCS[r.below(8) as usize]),
+            color_mask: [u32::MAX, 0, 0x00ff_ffff, 0xff00_ff00, r.next()][r.below(5) as usize],
+        };
+        let aref = [0.5, 0.0, 1.0, 128.0 / 255.0, r.f(0.0, 1.0)][r.below(5) as usize];
+        let st = FragmentState::new(key, [0, 0, 16, 4], aref);
+        let color: Vec<u32> = (0..64).map(|_| r.next()).collect();
+        // Depths near each other so that equal values occur.
+        let base = r.next() % zmax.max(1);
+        let depth: Vec<u32> = (0..64).map(|_| if r.below(4) == 0 { base } else { r.next() % (zmax / 2 + 1) + (zmax / 4) }).collect();
+        let n = 1 + r.below(8) as usize;
+        let at = if r.below(2) == 0 {
+            Addr::Span { base: r.below((64 - n) as u32 + 1) as usize, n }
+        } else {
+            let mut idx = [0u32; 8];
+            let mut used = [false; 64];
+            for slot in idx.iter_mut().take(n) {
+                let mut i = r.below(64) as usize;
+                while used[i] {
+                    i = (i + 1) % 64;
+                }
+                used[i] = true;
+                *slot = i as u32;
+            }
+            Addr::Gather { idx, n }
+        };
+        let mut cover = [false; 8];
+        for (j, c) in cover.iter_mut().enumerate().take(n) {
+            *c = r.below(5) != 0 || j == 0;
+        }
+        let lanes_z = (r.below(2) == 0).then(|| std::array::from_fn(|j| if r.below(3) == 0 { depth[j * 7 % 64] } else { base.wrapping_add(r.below(3)).wrapping_sub(1) }));
+        // Colours around the [0, 255] edges and the alpha reference, NaN sometimes.
+        let col = std::array::from_fn(|_| {
+            std::array::from_fn(|_| match r.below(8) {
+                0 => aref * 255.0,
+                1 => f32::NAN,
+                2 => r.f(-20.0, 0.0),
+                3 => r.f(250.0, 280.0),
+                4 => r.below(256) as f32 + 0.5,
+                _ => r.f(0.0, 255.0),
+            })
+        });
+        let persp = (r.below(2) == 0).then(|| (r.f(0.2, 2.0), r.f(-0.05, 0.05)));
+        Case { st, color, depth, zmax, at, cover, z0: r.f(-0.1, 1.1) as f64 * zmax as f64, dz: r.f(-1e5, 1e5) as f64, lanes_z, col, persp }
+    }
+
+    #[test]
+    fn every_simd_level_matches_scalar() {
+        let levels = Level::available();
+        assert!(levels.contains(&Level::Scalar));
+        let mut r = Rng(0x9e37_79b9);
+        for _ in 0..20000 {
+            let case = random_case(&mut r);
+            let want = dispatch(Level::Scalar, RunCase(&case));
+            for &l in &levels[1..] {
+                let got = dispatch(l, RunCase(&case));
+                assert_eq!(got, want, "{l:?} differs from scalar for {:?} at {:?}", case.st.key, case.at);
+            }
+        }
+    }
+
+    #[test]
+    fn strength_reduction() {
+        let k = FragmentKey { depth_func: Some(CompareFunc::Always), depth_write: false, alpha_func: Some(CompareFunc::Always), color_mask: u32::MAX };
+        let p = Pipeline::compile(&k);
+        assert_eq!(p.stages(), &[Stage::Shade, Stage::Store]);
+        assert_eq!(p.fast, Some(Fast::Plain));
+        let k = FragmentKey { depth_func: Some(CompareFunc::Less), depth_write: true, alpha_func: Some(CompareFunc::Greater), color_mask: u32::MAX };
+        assert_eq!(
+            Pipeline::compile(&k).stages(),
+            &[Stage::Shade, Stage::AlphaTest(CompareFunc::Greater), Stage::DepthTest { pass: 1, write: true }, Stage::Store]
+        );
+        let k = FragmentKey { alpha_func: None, ..k };
+        assert_eq!(Pipeline::compile(&k).stages(), &[Stage::DepthTest { pass: 1, write: true }, Stage::Shade, Stage::Store]);
+        let k = FragmentKey { alpha_func: Some(CompareFunc::Never), ..k };
+        assert!(Pipeline::compile(&k).nothing);
+    }
+}

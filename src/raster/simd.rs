@@ -1,0 +1,730 @@
+//! The SIMD layer of the fragment pipeline: lanes of 8 `f32` ([`Simd::F`])
+//! and 8 `u32` ([`Simd::I`], also used as lane masks: all ones or zero), with
+//! three implementations that give bit-identical results:
+//!
+//! * [`Scalar`]: plain arrays, the reference the tests compare against;
+//! * [`Sse2`]: two 4-lane SSE2 registers (the x86_64 baseline);
+//! * [`Avx2`]: one 8-lane AVX2 register, chosen at run time.
+//!
+//! Code that uses lanes is generic over [`Simd`] and `#[inline(always)]`
+//! all the way down — no closures or `array::map` in it, since a closure is
+//! a function of its own that does not inherit the target features and
+//! would call the intrinsics out of line; it
+//! is instantiated once per implementation inside the entry points of
+//! [`dispatch`], which is called once per band batch. AVX2 code only runs
+//! inside a `#[target_feature(enable = "avx2,fma")]` function, entered after
+//! `is_x86_feature_detected!`: a value of type [`Avx2`] (a token) exists only
+//! when the CPU has AVX2 and FMA, and lane values are made only through a
+//! token, so every lane value proves its instructions are available.
+//!
+//! Semantics every implementation follows (so that they agree bit for bit):
+//! `min`/`max` are SSE's `minps`/`maxps` (`a < b ? a : b`, `a > b ? a : b`;
+//! with a NaN the second operand); [`Simd::round_u8`] clamps to [0, 255] that
+//! way and rounds to nearest, ties to even; no operation fuses a multiply and
+//! an add. `SWGL_SIMD=scalar|sse2|avx2` overrides the choice (a level the CPU
+//! lacks falls back to the best one it has).
+
+use std::ops::{Add, BitAnd, BitOr, Div, Mul, Sub};
+
+/// A SIMD implementation: a zero-sized token whose methods make and combine lanes.
+pub trait Simd: Copy + 'static {
+    /// 8 lanes of `f32`.
+    type F: Copy + Add<Output = Self::F> + Sub<Output = Self::F> + Mul<Output = Self::F> + Div<Output = Self::F>;
+    /// 8 lanes of `u32`; masks are all ones (true) or zero (false).
+    type I: Copy + BitAnd<Output = Self::I> + BitOr<Output = Self::I>;
+
+    /// Every lane `v`.
+    fn splat(self, v: f32) -> Self::F;
+    /// Every lane `v`.
+    fn splat_i(self, v: u32) -> Self::I;
+    /// Lanes `k, k + 1, …, k + 7` as `f32` (exact for |k| < 2^24).
+    fn index(self, k: i32) -> Self::F;
+    /// Lane j is true when `j < n`.
+    fn first(self, n: usize) -> Self::I;
+    /// Lanes from an array.
+    fn from_f(self, v: [f32; 8]) -> Self::F;
+    /// Lanes from an array.
+    fn from_i(self, v: [u32; 8]) -> Self::I;
+    /// The lanes as an array.
+    fn to_i(self, v: Self::I) -> [u32; 8];
+    /// The lanes as an array.
+    fn to_f(self, v: Self::F) -> [f32; 8];
+    /// Loads 8 lanes from `s[0..8]` (`s` must hold 8).
+    fn load(self, s: &[u32]) -> Self::I;
+    /// Stores 8 lanes into `s[0..8]` (`s` must hold 8).
+    fn store(self, s: &mut [u32], v: Self::I);
+
+    /// `a < b ? a : b` per lane (minps).
+    fn min(self, a: Self::F, b: Self::F) -> Self::F;
+    /// `a > b ? a : b` per lane (maxps).
+    fn max(self, a: Self::F, b: Self::F) -> Self::F;
+    /// Compares lanes: `a < b`.
+    fn lt(self, a: Self::F, b: Self::F) -> Self::I;
+    /// Compares lanes: `a <= b`.
+    fn le(self, a: Self::F, b: Self::F) -> Self::I;
+    /// Compares lanes: `a == b`.
+    fn eq(self, a: Self::F, b: Self::F) -> Self::I;
+    /// Clamps to [0, 255] (NaN gives 0) and rounds to nearest, ties to even.
+    fn round_u8(self, v: Self::F) -> Self::I;
+
+    /// `!a & b` per bit.
+    fn andnot(self, a: Self::I, b: Self::I) -> Self::I;
+    /// Per lane `a == b`.
+    fn eq_i(self, a: Self::I, b: Self::I) -> Self::I;
+    /// Per lane `a < b` as unsigned.
+    fn lt_u(self, a: Self::I, b: Self::I) -> Self::I;
+    /// Shifts every lane left by `n` bits.
+    fn shl(self, a: Self::I, n: u32) -> Self::I;
+    /// Whether any lane has a bit set.
+    fn any(self, m: Self::I) -> bool;
+    /// `m ? a : b` per bit.
+    #[inline(always)]
+    fn select(self, m: Self::I, a: Self::I, b: Self::I) -> Self::I {
+        (m & a) | self.andnot(m, b)
+    }
+
+    /// Depth values of lanes `k..k + 8` of a span: lane j is
+    /// `z0 + (k + j) * dz + 0.5` in `f64`, clamped to [0, zmax] (NaN: 0) and
+    /// truncated.
+    fn depth_ramp(self, z0: f64, dz: f64, k: i32, zmax: u32) -> Self::I;
+}
+
+/// The reference value of one depth lane (see [`Simd::depth_ramp`]).
+#[inline(always)]
+pub fn depth_lane(z0: f64, dz: f64, i: i32, zmax: u32) -> u32 {
+    let v = z0 + i as f64 * dz + 0.5;
+    let v = if v > 0.0 { v } else { 0.0 };
+    let m = zmax as f64;
+    (if v < m { v } else { m }) as u32
+}
+
+/// The SIMD level used for rendering.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Level {
+    /// [`Scalar`].
+    Scalar,
+    /// [`Sse2`].
+    Sse2,
+    /// [`Avx2`].
+    Avx2,
+}
+
+impl Level {
+    /// The levels this CPU can run, best last.
+    pub fn available() -> Vec<Level> {
+        let mut v = vec![Level::Scalar];
+        #[cfg(target_arch = "x86_64")]
+        {
+            v.push(Level::Sse2);
+            if Avx2::detect().is_some() {
+                v.push(Level::Avx2);
+            }
+        }
+        v
+    }
+
+    /// The level in use: the best available, or `SWGL_SIMD` if the CPU has it
+    /// (read once per process).
+    pub fn current() -> Level {
+        static LEVEL: std::sync::OnceLock<Level> = std::sync::OnceLock::new();
+        *LEVEL.get_or_init(|| {
+            let avail = Level::available();
+            let best = *avail.last().unwrap_or(&Level::Scalar);
+            let want = match std::env::var("SWGL_SIMD").ok().as_deref().map(str::trim) {
+                Some("scalar") => Level::Scalar,
+                Some("sse2") => Level::Sse2,
+                Some("avx2") => Level::Avx2,
+                _ => best,
+            };
+            if avail.contains(&want) {
+                want
+            } else {
+                best
+            }
+        })
+    }
+}
+
+/// Code generic over the SIMD implementation, run by [`dispatch`].
+pub trait Kernel {
+    /// What the kernel returns.
+    type Out;
+    /// Runs with the implementation `s`.
+    fn run<S: Simd>(self, s: S) -> Self::Out;
+}
+
+/// Runs `k` with the implementation of `level` (the best available if the
+/// CPU lacks it), its code compiled for that level's instructions.
+pub fn dispatch<K: Kernel>(level: Level, k: K) -> K::Out {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if level == Level::Avx2 {
+            if let Some(t) = Avx2::detect() {
+                return t.vectorize(k);
+            }
+        }
+        if level != Level::Scalar {
+            return k.run(Sse2(()));
+        }
+    }
+    let _ = level;
+    k.run(Scalar)
+}
+
+// ----- scalar -----------------------------------------------------------------
+
+/// The reference implementation: arrays of 8.
+#[derive(Clone, Copy, Debug)]
+pub struct Scalar;
+
+/// 8 `f32` lanes of [`Scalar`].
+#[derive(Clone, Copy, Debug)]
+pub struct SF([f32; 8]);
+/// 8 `u32` lanes of [`Scalar`].
+#[derive(Clone, Copy, Debug)]
+pub struct SI([u32; 8]);
+
+macro_rules! scalar_op {
+    ($t:ident, $tr:ident, $f:ident, $op:tt) => {
+        impl $tr for $t {
+            type Output = $t;
+            #[inline(always)]
+            fn $f(self, o: $t) -> $t {
+                $t(std::array::from_fn(|i| self.0[i] $op o.0[i]))
+            }
+        }
+    };
+}
+scalar_op!(SF, Add, add, +);
+scalar_op!(SF, Sub, sub, -);
+scalar_op!(SF, Mul, mul, *);
+scalar_op!(SF, Div, div, /);
+scalar_op!(SI, BitAnd, bitand, &);
+scalar_op!(SI, BitOr, bitor, |);
+
+#[inline(always)]
+fn mask(b: bool) -> u32 {
+    if b {
+        u32::MAX
+    } else {
+        0
+    }
+}
+
+impl Simd for Scalar {
+    type F = SF;
+    type I = SI;
+    #[inline(always)]
+    fn splat(self, v: f32) -> SF {
+        SF([v; 8])
+    }
+    #[inline(always)]
+    fn splat_i(self, v: u32) -> SI {
+        SI([v; 8])
+    }
+    #[inline(always)]
+    fn index(self, k: i32) -> SF {
+        SF(std::array::from_fn(|j| (k + j as i32) as f32))
+    }
+    #[inline(always)]
+    fn first(self, n: usize) -> SI {
+        SI(std::array::from_fn(|j| mask(j < n)))
+    }
+    #[inline(always)]
+    fn from_f(self, v: [f32; 8]) -> SF {
+        SF(v)
+    }
+    #[inline(always)]
+    fn from_i(self, v: [u32; 8]) -> SI {
+        SI(v)
+    }
+    #[inline(always)]
+    fn to_i(self, v: SI) -> [u32; 8] {
+        v.0
+    }
+    #[inline(always)]
+    fn to_f(self, v: SF) -> [f32; 8] {
+        v.0
+    }
+    #[inline(always)]
+    fn load(self, s: &[u32]) -> SI {
+        SI(std::array::from_fn(|j| s[j]))
+    }
+    #[inline(always)]
+    fn store(self, s: &mut [u32], v: SI) {
+        s[..8].copy_from_slice(&v.0);
+    }
+    #[inline(always)]
+    fn min(self, a: SF, b: SF) -> SF {
+        SF(std::array::from_fn(|i| if a.0[i] < b.0[i] { a.0[i] } else { b.0[i] }))
+    }
+    #[inline(always)]
+    fn max(self, a: SF, b: SF) -> SF {
+        SF(std::array::from_fn(|i| if a.0[i] > b.0[i] { a.0[i] } else { b.0[i] }))
+    }
+    #[inline(always)]
+    fn lt(self, a: SF, b: SF) -> SI {
+        SI(std::array::from_fn(|i| mask(a.0[i] < b.0[i])))
+    }
+    #[inline(always)]
+    fn le(self, a: SF, b: SF) -> SI {
+        SI(std::array::from_fn(|i| mask(a.0[i] <= b.0[i])))
+    }
+    #[inline(always)]
+    fn eq(self, a: SF, b: SF) -> SI {
+        SI(std::array::from_fn(|i| mask(a.0[i] == b.0[i])))
+    }
+    #[inline(always)]
+    fn round_u8(self, v: SF) -> SI {
+        // Adding and removing 2^23 leaves the value rounded to nearest, ties
+        // to even (what cvtps2dq does in the default rounding mode).
+        const MAGIC: f32 = 8_388_608.0;
+        SI(std::array::from_fn(|i| {
+            let x = v.0[i];
+            let x = if x > 0.0 { x } else { 0.0 };
+            let x = if x < 255.0 { x } else { 255.0 };
+            ((x + MAGIC) - MAGIC) as u32
+        }))
+    }
+    #[inline(always)]
+    fn andnot(self, a: SI, b: SI) -> SI {
+        SI(std::array::from_fn(|i| !a.0[i] & b.0[i]))
+    }
+    #[inline(always)]
+    fn eq_i(self, a: SI, b: SI) -> SI {
+        SI(std::array::from_fn(|i| mask(a.0[i] == b.0[i])))
+    }
+    #[inline(always)]
+    fn lt_u(self, a: SI, b: SI) -> SI {
+        SI(std::array::from_fn(|i| mask(a.0[i] < b.0[i])))
+    }
+    #[inline(always)]
+    fn shl(self, a: SI, n: u32) -> SI {
+        SI(a.0.map(|v| v << n))
+    }
+    #[inline(always)]
+    fn any(self, m: SI) -> bool {
+        m.0.iter().any(|&v| v != 0)
+    }
+    #[inline(always)]
+    fn depth_ramp(self, z0: f64, dz: f64, k: i32, zmax: u32) -> SI {
+        SI(std::array::from_fn(|j| depth_lane(z0, dz, k + j as i32, zmax)))
+    }
+}
+
+// ----- SSE2 and AVX2 ----------------------------------------------------------
+
+#[cfg(target_arch = "x86_64")]
+pub use x86::{Avx2, Sse2};
+
+#[cfg(target_arch = "x86_64")]
+#[allow(unsafe_code)]
+mod x86 {
+    use super::{depth_lane, Kernel, Simd};
+    use std::arch::x86_64::*;
+    use std::ops::{Add, BitAnd, BitOr, Div, Mul, Sub};
+
+    /// SSE2, part of every x86_64 CPU: 8 lanes as two 4-lane registers.
+    #[derive(Clone, Copy, Debug)]
+    pub struct Sse2(pub(super) ());
+
+    /// 8 `f32` lanes of [`Sse2`].
+    #[derive(Clone, Copy, Debug)]
+    pub struct XF([__m128; 2]);
+    /// 8 `u32` lanes of [`Sse2`].
+    #[derive(Clone, Copy, Debug)]
+    pub struct XI([__m128i; 2]);
+
+    // SAFETY (for every `unsafe` block of the SSE2 implementation): SSE2 is
+    // part of the x86_64 baseline, so its intrinsics are always available;
+    // they operate on registers, except loads and stores, whose bounds are
+    // checked before the access.
+    macro_rules! sse_op {
+        ($t:ident, $tr:ident, $f:ident, $intr:ident) => {
+            impl $tr for $t {
+                type Output = $t;
+                #[inline(always)]
+                fn $f(self, o: $t) -> $t {
+                    // SAFETY: see above: SSE2 is baseline, registers only.
+                    unsafe { $t([$intr(self.0[0], o.0[0]), $intr(self.0[1], o.0[1])]) }
+                }
+            }
+        };
+    }
+    sse_op!(XF, Add, add, _mm_add_ps);
+    sse_op!(XF, Sub, sub, _mm_sub_ps);
+    sse_op!(XF, Mul, mul, _mm_mul_ps);
+    sse_op!(XF, Div, div, _mm_div_ps);
+    sse_op!(XI, BitAnd, bitand, _mm_and_si128);
+    sse_op!(XI, BitOr, bitor, _mm_or_si128);
+
+    #[inline(always)]
+    fn f2(a: XF, b: XF, f: impl Fn(__m128, __m128) -> __m128) -> XF {
+        XF([f(a.0[0], b.0[0]), f(a.0[1], b.0[1])])
+    }
+    #[inline(always)]
+    fn fi(a: XF, b: XF, f: impl Fn(__m128, __m128) -> __m128) -> XI {
+        // SAFETY: SSE2 is baseline; the cast only reinterprets a register.
+        unsafe { XI([_mm_castps_si128(f(a.0[0], b.0[0])), _mm_castps_si128(f(a.0[1], b.0[1]))]) }
+    }
+    #[inline(always)]
+    fn i2(a: XI, b: XI, f: impl Fn(__m128i, __m128i) -> __m128i) -> XI {
+        XI([f(a.0[0], b.0[0]), f(a.0[1], b.0[1])])
+    }
+
+    impl Simd for Sse2 {
+        type F = XF;
+        type I = XI;
+        #[inline(always)]
+        fn splat(self, v: f32) -> XF {
+            // SAFETY: SSE2 is baseline, registers only.
+            unsafe { XF([_mm_set1_ps(v); 2]) }
+        }
+        #[inline(always)]
+        fn splat_i(self, v: u32) -> XI {
+            // SAFETY: SSE2 is baseline, registers only.
+            unsafe { XI([_mm_set1_epi32(v as i32); 2]) }
+        }
+        #[inline(always)]
+        fn index(self, k: i32) -> XF {
+            // SAFETY: SSE2 is baseline, registers only.
+            unsafe {
+                let b = _mm_add_epi32(_mm_set1_epi32(k), _mm_setr_epi32(0, 1, 2, 3));
+                XF([_mm_cvtepi32_ps(b), _mm_cvtepi32_ps(_mm_add_epi32(b, _mm_set1_epi32(4)))])
+            }
+        }
+        #[inline(always)]
+        fn first(self, n: usize) -> XI {
+            let n = n.min(8) as i32;
+            // SAFETY: SSE2 is baseline, registers only.
+            unsafe {
+                let nv = _mm_set1_epi32(n);
+                XI([_mm_cmpgt_epi32(nv, _mm_setr_epi32(0, 1, 2, 3)), _mm_cmpgt_epi32(nv, _mm_setr_epi32(4, 5, 6, 7))])
+            }
+        }
+        #[inline(always)]
+        fn from_f(self, v: [f32; 8]) -> XF {
+            // SAFETY: SSE2 is baseline; unaligned loads of 4 floats at
+            // offsets 0 and 4 of an 8-element array.
+            unsafe { XF([_mm_loadu_ps(v.as_ptr()), _mm_loadu_ps(v.as_ptr().add(4))]) }
+        }
+        #[inline(always)]
+        fn from_i(self, v: [u32; 8]) -> XI {
+            self.load(&v)
+        }
+        #[inline(always)]
+        fn to_i(self, v: XI) -> [u32; 8] {
+            let mut a = [0u32; 8];
+            self.store(&mut a, v);
+            a
+        }
+        #[inline(always)]
+        fn to_f(self, v: XF) -> [f32; 8] {
+            let mut a = [0f32; 8];
+            // SAFETY: SSE2 is baseline; unaligned stores of 4 floats at
+            // offsets 0 and 4 of an 8-element array.
+            unsafe {
+                _mm_storeu_ps(a.as_mut_ptr(), v.0[0]);
+                _mm_storeu_ps(a.as_mut_ptr().add(4), v.0[1]);
+            }
+            a
+        }
+        #[inline(always)]
+        fn load(self, s: &[u32]) -> XI {
+            let s = &s[..8];
+            // SAFETY: SSE2 is baseline; `s` holds 8 elements (checked by the
+            // slice above), the loads read elements 0..4 and 4..8.
+            unsafe {
+                let p = s.as_ptr() as *const __m128i;
+                XI([_mm_loadu_si128(p), _mm_loadu_si128(p.add(1))])
+            }
+        }
+        #[inline(always)]
+        fn store(self, s: &mut [u32], v: XI) {
+            let s = &mut s[..8];
+            // SAFETY: SSE2 is baseline; `s` holds 8 elements (checked by the
+            // slice above), the stores write elements 0..4 and 4..8.
+            unsafe {
+                let p = s.as_mut_ptr() as *mut __m128i;
+                _mm_storeu_si128(p, v.0[0]);
+                _mm_storeu_si128(p.add(1), v.0[1]);
+            }
+        }
+        #[inline(always)]
+        fn min(self, a: XF, b: XF) -> XF {
+            // SAFETY: SSE2 is baseline, registers only.
+            f2(a, b, |x, y| unsafe { _mm_min_ps(x, y) })
+        }
+        #[inline(always)]
+        fn max(self, a: XF, b: XF) -> XF {
+            // SAFETY: SSE2 is baseline, registers only.
+            f2(a, b, |x, y| unsafe { _mm_max_ps(x, y) })
+        }
+        #[inline(always)]
+        fn lt(self, a: XF, b: XF) -> XI {
+            // SAFETY: SSE2 is baseline, registers only.
+            fi(a, b, |x, y| unsafe { _mm_cmplt_ps(x, y) })
+        }
+        #[inline(always)]
+        fn le(self, a: XF, b: XF) -> XI {
+            // SAFETY: SSE2 is baseline, registers only.
+            fi(a, b, |x, y| unsafe { _mm_cmple_ps(x, y) })
+        }
+        #[inline(always)]
+        fn eq(self, a: XF, b: XF) -> XI {
+            // SAFETY: SSE2 is baseline, registers only.
+            fi(a, b, |x, y| unsafe { _mm_cmpeq_ps(x, y) })
+        }
+        #[inline(always)]
+        fn round_u8(self, v: XF) -> XI {
+            // SAFETY: SSE2 is baseline, registers only. cvtps2dq rounds to
+            // nearest even in the default MXCSR mode, which Rust never changes.
+            unsafe {
+                let r = |x: __m128| _mm_cvtps_epi32(_mm_min_ps(_mm_max_ps(x, _mm_setzero_ps()), _mm_set1_ps(255.0)));
+                XI([r(v.0[0]), r(v.0[1])])
+            }
+        }
+        #[inline(always)]
+        fn andnot(self, a: XI, b: XI) -> XI {
+            // SAFETY: SSE2 is baseline, registers only.
+            i2(a, b, |x, y| unsafe { _mm_andnot_si128(x, y) })
+        }
+        #[inline(always)]
+        fn eq_i(self, a: XI, b: XI) -> XI {
+            // SAFETY: SSE2 is baseline, registers only.
+            i2(a, b, |x, y| unsafe { _mm_cmpeq_epi32(x, y) })
+        }
+        #[inline(always)]
+        fn lt_u(self, a: XI, b: XI) -> XI {
+            // SAFETY: SSE2 is baseline, registers only.
+            i2(a, b, |x, y| unsafe {
+                let bias = _mm_set1_epi32(i32::MIN);
+                _mm_cmplt_epi32(_mm_xor_si128(x, bias), _mm_xor_si128(y, bias))
+            })
+        }
+        #[inline(always)]
+        fn shl(self, a: XI, n: u32) -> XI {
+            // SAFETY: SSE2 is baseline, registers only.
+            unsafe {
+                let c = _mm_cvtsi32_si128(n as i32);
+                XI([_mm_sll_epi32(a.0[0], c), _mm_sll_epi32(a.0[1], c)])
+            }
+        }
+        #[inline(always)]
+        fn any(self, m: XI) -> bool {
+            // SAFETY: SSE2 is baseline, registers only.
+            unsafe { _mm_movemask_epi8(_mm_or_si128(m.0[0], m.0[1])) != 0 }
+        }
+        #[inline(always)]
+        fn depth_ramp(self, z0: f64, dz: f64, k: i32, zmax: u32) -> XI {
+            if zmax > i32::MAX as u32 {
+                return self.from_i(std::array::from_fn(|j| depth_lane(z0, dz, k + j as i32, zmax)));
+            }
+            // SAFETY: SSE2 is baseline, registers only. After the clamp to
+            // [0, zmax] every value fits cvttpd2dq's signed 32-bit range.
+            unsafe {
+                let (zv, dzv, half) = (_mm_set1_pd(z0), _mm_set1_pd(dz), _mm_set1_pd(0.5));
+                let (lo, hi) = (_mm_setzero_pd(), _mm_set1_pd(zmax as f64));
+                let q = |i: i32| {
+                    let idx = _mm_cvtepi32_pd(_mm_setr_epi32(i, i + 1, 0, 0));
+                    let v = _mm_add_pd(_mm_add_pd(zv, _mm_mul_pd(idx, dzv)), half);
+                    _mm_cvttpd_epi32(_mm_min_pd(_mm_max_pd(v, lo), hi))
+                };
+                XI([_mm_unpacklo_epi64(q(k), q(k + 2)), _mm_unpacklo_epi64(q(k + 4), q(k + 6))])
+            }
+        }
+    }
+
+    /// AVX2 (with FMA): 8 lanes in one register. Only [`Avx2::detect`] makes one.
+    #[derive(Clone, Copy, Debug)]
+    pub struct Avx2(());
+
+    impl Avx2 {
+        /// The token, if this CPU has AVX2 and FMA.
+        pub fn detect() -> Option<Avx2> {
+            (is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma")).then_some(Avx2(()))
+        }
+
+        /// Runs `k` compiled for AVX2 and FMA.
+        #[inline]
+        pub fn vectorize<K: Kernel>(self, k: K) -> K::Out {
+            #[target_feature(enable = "avx2,fma")]
+            unsafe fn run<K: Kernel>(t: Avx2, k: K) -> K::Out {
+                k.run(t)
+            }
+            // SAFETY: an `Avx2` value exists only when `detect` found AVX2 and FMA.
+            unsafe { run(self, k) }
+        }
+    }
+
+    /// 8 `f32` lanes of [`Avx2`].
+    #[derive(Clone, Copy, Debug)]
+    pub struct YF(__m256);
+    /// 8 `u32` lanes of [`Avx2`].
+    #[derive(Clone, Copy, Debug)]
+    pub struct YI(__m256i);
+
+    // SAFETY (for every `unsafe` block of the AVX2 implementation): lane
+    // values of `Avx2` are only made by methods of an `Avx2` token, which
+    // exists only on CPUs with AVX2 and FMA (see `Avx2::detect`), so the
+    // intrinsics are available; they operate on registers, except loads and
+    // stores, whose bounds are checked before the access.
+    macro_rules! avx_op {
+        ($t:ident, $tr:ident, $f:ident, $intr:ident) => {
+            impl $tr for $t {
+                type Output = $t;
+                #[inline(always)]
+                fn $f(self, o: $t) -> $t {
+                    // SAFETY: see above: the lanes prove AVX2 is present.
+                    unsafe { $t($intr(self.0, o.0)) }
+                }
+            }
+        };
+    }
+    avx_op!(YF, Add, add, _mm256_add_ps);
+    avx_op!(YF, Sub, sub, _mm256_sub_ps);
+    avx_op!(YF, Mul, mul, _mm256_mul_ps);
+    avx_op!(YF, Div, div, _mm256_div_ps);
+    avx_op!(YI, BitAnd, bitand, _mm256_and_si256);
+    avx_op!(YI, BitOr, bitor, _mm256_or_si256);
+
+    impl Simd for Avx2 {
+        type F = YF;
+        type I = YI;
+        #[inline(always)]
+        fn splat(self, v: f32) -> YF {
+            // SAFETY: the token proves AVX2; registers only.
+            unsafe { YF(_mm256_set1_ps(v)) }
+        }
+        #[inline(always)]
+        fn splat_i(self, v: u32) -> YI {
+            // SAFETY: the token proves AVX2; registers only.
+            unsafe { YI(_mm256_set1_epi32(v as i32)) }
+        }
+        #[inline(always)]
+        fn index(self, k: i32) -> YF {
+            // SAFETY: the token proves AVX2; registers only.
+            unsafe { YF(_mm256_cvtepi32_ps(_mm256_add_epi32(_mm256_set1_epi32(k), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7)))) }
+        }
+        #[inline(always)]
+        fn first(self, n: usize) -> YI {
+            let n = n.min(8) as i32;
+            // SAFETY: the token proves AVX2; registers only.
+            unsafe { YI(_mm256_cmpgt_epi32(_mm256_set1_epi32(n), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7))) }
+        }
+        #[inline(always)]
+        fn from_f(self, v: [f32; 8]) -> YF {
+            // SAFETY: the token proves AVX2; an unaligned load of the 8-element array.
+            unsafe { YF(_mm256_loadu_ps(v.as_ptr())) }
+        }
+        #[inline(always)]
+        fn from_i(self, v: [u32; 8]) -> YI {
+            self.load(&v)
+        }
+        #[inline(always)]
+        fn to_i(self, v: YI) -> [u32; 8] {
+            let mut a = [0u32; 8];
+            self.store(&mut a, v);
+            a
+        }
+        #[inline(always)]
+        fn to_f(self, v: YF) -> [f32; 8] {
+            let mut a = [0f32; 8];
+            // SAFETY: the token proves AVX2; an unaligned store into the 8-element array.
+            unsafe { _mm256_storeu_ps(a.as_mut_ptr(), v.0) };
+            a
+        }
+        #[inline(always)]
+        fn load(self, s: &[u32]) -> YI {
+            let s = &s[..8];
+            // SAFETY: the token proves AVX2; `s` holds 8 elements (checked above).
+            unsafe { YI(_mm256_loadu_si256(s.as_ptr() as *const __m256i)) }
+        }
+        #[inline(always)]
+        fn store(self, s: &mut [u32], v: YI) {
+            let s = &mut s[..8];
+            // SAFETY: the token proves AVX2; `s` holds 8 elements (checked above).
+            unsafe { _mm256_storeu_si256(s.as_mut_ptr() as *mut __m256i, v.0) }
+        }
+        #[inline(always)]
+        fn min(self, a: YF, b: YF) -> YF {
+            // SAFETY: the token proves AVX2; registers only.
+            unsafe { YF(_mm256_min_ps(a.0, b.0)) }
+        }
+        #[inline(always)]
+        fn max(self, a: YF, b: YF) -> YF {
+            // SAFETY: the token proves AVX2; registers only.
+            unsafe { YF(_mm256_max_ps(a.0, b.0)) }
+        }
+        #[inline(always)]
+        fn lt(self, a: YF, b: YF) -> YI {
+            // SAFETY: the token proves AVX2; registers only.
+            unsafe { YI(_mm256_castps_si256(_mm256_cmp_ps::<_CMP_LT_OQ>(a.0, b.0))) }
+        }
+        #[inline(always)]
+        fn le(self, a: YF, b: YF) -> YI {
+            // SAFETY: the token proves AVX2; registers only.
+            unsafe { YI(_mm256_castps_si256(_mm256_cmp_ps::<_CMP_LE_OQ>(a.0, b.0))) }
+        }
+        #[inline(always)]
+        fn eq(self, a: YF, b: YF) -> YI {
+            // SAFETY: the token proves AVX2; registers only.
+            unsafe { YI(_mm256_castps_si256(_mm256_cmp_ps::<_CMP_EQ_OQ>(a.0, b.0))) }
+        }
+        #[inline(always)]
+        fn round_u8(self, v: YF) -> YI {
+            // SAFETY: the token proves AVX2; registers only. cvtps2dq rounds
+            // to nearest even in the default MXCSR mode.
+            unsafe { YI(_mm256_cvtps_epi32(_mm256_min_ps(_mm256_max_ps(v.0, _mm256_setzero_ps()), _mm256_set1_ps(255.0)))) }
+        }
+        #[inline(always)]
+        fn andnot(self, a: YI, b: YI) -> YI {
+            // SAFETY: the token proves AVX2; registers only.
+            unsafe { YI(_mm256_andnot_si256(a.0, b.0)) }
+        }
+        #[inline(always)]
+        fn eq_i(self, a: YI, b: YI) -> YI {
+            // SAFETY: the token proves AVX2; registers only.
+            unsafe { YI(_mm256_cmpeq_epi32(a.0, b.0)) }
+        }
+        #[inline(always)]
+        fn lt_u(self, a: YI, b: YI) -> YI {
+            // SAFETY: the token proves AVX2; registers only. a < b unsigned
+            // exactly when a != b and min(a, b) == a.
+            unsafe {
+                let ne = _mm256_xor_si256(_mm256_cmpeq_epi32(a.0, b.0), _mm256_set1_epi32(-1));
+                YI(_mm256_and_si256(ne, _mm256_cmpeq_epi32(_mm256_min_epu32(a.0, b.0), a.0)))
+            }
+        }
+        #[inline(always)]
+        fn shl(self, a: YI, n: u32) -> YI {
+            // SAFETY: the token proves AVX2; registers only.
+            unsafe { YI(_mm256_sll_epi32(a.0, _mm_cvtsi32_si128(n as i32))) }
+        }
+        #[inline(always)]
+        fn any(self, m: YI) -> bool {
+            // SAFETY: the token proves AVX2; registers only.
+            unsafe { _mm256_testz_si256(m.0, m.0) == 0 }
+        }
+        #[inline(always)]
+        fn depth_ramp(self, z0: f64, dz: f64, k: i32, zmax: u32) -> YI {
+            if zmax > i32::MAX as u32 {
+                return self.from_i(std::array::from_fn(|j| depth_lane(z0, dz, k + j as i32, zmax)));
+            }
+            // SAFETY: the token proves AVX2; registers only. After the clamp
+            // to [0, zmax] every value fits cvttpd2dq's signed 32-bit range.
+            // Multiply and add stay separate (no FMA), as in the scalar path.
+            unsafe {
+                let (zv, dzv, half) = (_mm256_set1_pd(z0), _mm256_set1_pd(dz), _mm256_set1_pd(0.5));
+                let (lo, hi) = (_mm256_setzero_pd(), _mm256_set1_pd(zmax as f64));
+                let i0 = _mm_add_epi32(_mm_set1_epi32(k), _mm_setr_epi32(0, 1, 2, 3));
+                let i1 = _mm_add_epi32(i0, _mm_set1_epi32(4));
+                let v0 = _mm256_add_pd(_mm256_add_pd(zv, _mm256_mul_pd(_mm256_cvtepi32_pd(i0), dzv)), half);
+                let v1 = _mm256_add_pd(_mm256_add_pd(zv, _mm256_mul_pd(_mm256_cvtepi32_pd(i1), dzv)), half);
+                let q0 = _mm256_cvttpd_epi32(_mm256_min_pd(_mm256_max_pd(v0, lo), hi));
+                let q1 = _mm256_cvttpd_epi32(_mm256_min_pd(_mm256_max_pd(v1, lo), hi));
+                YI(_mm256_set_m128i(q1, q0))
+            }
+        }
+    }
+}
