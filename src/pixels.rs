@@ -270,10 +270,9 @@ impl Context {
             self.record_error(GlError::InvalidOperation);
             return;
         }
-        self.flush();
         let comps = format_components(format).unwrap_or(&[]);
         let swap = self.pixel_store.pack.swap_bytes;
-        let fb = &self.fb;
+        let fb = &*self.fb_sync();
         let fast = format == GL_RGBA && ty == GL_UNSIGNED_BYTE;
         for row in 0..h {
             let wy = y as i64 + row as i64;

@@ -85,7 +85,7 @@ impl OsContext {
     /// Converts the context's colour plane into the caller's buffer, if
     /// anything changed since the last time.
     pub(crate) fn write_out(&mut self) {
-        self.ctx.flush();
+        self.ctx.fb_sync();
         self.stale |= self.ctx.queue.take_changed();
         if self.buffer.is_null() || !self.stale {
             return;
@@ -95,6 +95,7 @@ impl OsContext {
         // SAFETY: OSMesaMakeCurrent's contract: the caller's buffer holds at least
         // `height` rows of `row_length` (or width) pixels of the format.
         let buf = unsafe { std::slice::from_raw_parts_mut(self.buffer, len) };
+        // Synced by the fb_sync above; nothing was queued since.
         let fb = &self.ctx.fb;
         let w = self.width.min(fb.width) as usize;
         for y in 0..self.height.min(fb.height) {
@@ -157,7 +158,7 @@ fn create(format: u32, depth: i32, stencil: i32, accum: i32) -> *mut OsContext {
     let stencil_bits = if stencil > 0 { 8 } else { 0 };
     let accum_bits = if accum > 0 { 16 } else { 0 };
     let mut ctx = Context::with_buffers(0, 0, depth_bits, stencil_bits, accum_bits);
-    ctx.fb.set_color_bits(match format {
+    ctx.fb_sync().set_color_bits(match format {
         OSMESA_RGB | OSMESA_BGR => [8, 8, 8, 0],
         OSMESA_RGB_565 => [5, 6, 5, 0],
         _ => [8; 4],
@@ -433,14 +434,13 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
         }
         // SAFETY: c is a live handle, not in use on another thread.
         let os = unsafe { &mut *c };
-        os.ctx.flush();
-        if !os.ctx.fb.has_depth() {
+        let fb = &*os.ctx.fb_sync();
+        if !fb.has_depth() {
             out(0, 0, 0, std::ptr::null_mut());
             return GL_FALSE as u8;
         }
         // Mesa's layouts: 16-bit values, or 24-bit depth with the stencil value
         // in the top byte. The copy stays valid until the next call.
-        let fb = &os.ctx.fb;
         os.depth_copy.clear();
         let bytes = if os.depth_bits == 16 {
             os.depth_copy.extend(fb.depth.iter().flat_map(|&d| (d as u16).to_ne_bytes()));
