@@ -304,10 +304,14 @@ pub enum Addr {
 #[inline(always)]
 fn load<S: Simd>(s: S, plane: &[u32], at: &Addr) -> S::I {
     match *at {
-        Addr::Span { base, n: 8 } => s.load(&plane[base..base + 8]),
+        // A short span inside the band still loads 8 lanes (the lanes past
+        // the span are outside the mask and are stored back unchanged).
+        Addr::Span { base, .. } if base + 8 <= plane.len() => s.load(&plane[base..base + 8]),
         Addr::Span { base, n } => {
             let mut a = [0u32; 8];
-            a[..n].copy_from_slice(&plane[base..base + n]);
+            for j in 0..n {
+                a[j] = plane[base + j];
+            }
             s.from_i(a)
         }
         Addr::Gather { idx, n } => {
@@ -320,11 +324,17 @@ fn load<S: Simd>(s: S, plane: &[u32], at: &Addr) -> S::I {
     }
 }
 
+/// Stores lanes loaded by [`load`] and changed only inside the group's mask.
 #[inline(always)]
 fn store_lanes<S: Simd>(s: S, plane: &mut [u32], at: &Addr, v: S::I) {
     match *at {
-        Addr::Span { base, n: 8 } => s.store(&mut plane[base..base + 8], v),
-        Addr::Span { base, n } => plane[base..base + n].copy_from_slice(&s.to_i(v)[..n]),
+        Addr::Span { base, .. } if base + 8 <= plane.len() => s.store(&mut plane[base..base + 8], v),
+        Addr::Span { base, n } => {
+            let a = s.to_i(v);
+            for j in 0..n {
+                plane[base + j] = a[j];
+            }
+        }
         Addr::Gather { idx, n } => {
             let a = s.to_i(v);
             for j in 0..n {
