@@ -41,9 +41,12 @@
 //! it is derived once per state change, with strength reduction (a disabled
 //! or `ALWAYS` alpha test is no stage; a depth test that always passes and
 //! writes nothing is no stage). [`Pipeline::compile`] turns a key into the
-//! list of stages; keys whose pipeline is a common shape run a
-//! monomorphised fast path (see [`Fast`]; measured: the interpreted stage
-//! list costs ~10% on fill-bound scenes). The values the stages read (alpha
+//! list of stages; keys whose pipeline is a common shape run it as
+//! straight-line code instead of interpreting the list (see [`Fast`];
+//! measured on this project's 2-core VM, one thread: the interpreted list
+//! takes ~40% more CPU time on `benches/scenes/fillrate.c`, ~8% more on
+//! `midtris.c`). The interpreted list is the general path and the
+//! reference for new stages; a fast path must equal it (the tests run both). The values the stages read (alpha
 //! reference; later fog colour, blend colour, stencil references, and
 //! texture images as `Arc`s) live in [`FragmentState`], shared as an
 //! `Arc` by every queued command drawn with it and immutable once made.
@@ -92,13 +95,19 @@ pub enum Stage {
     Store,
 }
 
-/// The monomorphised fast paths (no alpha test; shade, optional early depth, store).
+/// The fixed stage sequences compiled as straight-line code (the general
+/// path interprets the stage list).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Fast {
     /// Shade and store.
     Plain,
-    /// Early depth test (writing or not), shade, store.
+    /// Early depth test (writing or not), shade, store (if the colour mask writes).
     Depth,
+    /// Shade, alpha test, late depth test (if any), store (if the colour mask writes).
+    Alpha {
+        /// A depth test runs.
+        depth: bool,
+    },
 }
 
 /// The stages of a key, in order.
@@ -110,6 +119,7 @@ pub struct Pipeline {
     pub fast: Option<Fast>,
     /// The stage list kills every fragment (a NEVER test) or writes nothing.
     pub nothing: bool,
+    alpha_func: CompareFunc,
     depth_pass: u8,
     depth_write: bool,
 }
@@ -160,11 +170,11 @@ impl Pipeline {
         let fast = match (alpha, depth) {
             (None, None) => Some(Fast::Plain),
             (None, Some(_)) => Some(Fast::Depth),
-            _ => None,
+            (Some(_), d) => Some(Fast::Alpha { depth: d.is_some() }),
         };
         // Without a colour write or a depth write, nothing is written.
         let nothing = never || (!writes_color && !(depth.is_some() && key.depth_write));
-        Pipeline { stages, len: len as u8, fast, nothing, depth_pass: depth.unwrap_or(0b111), depth_write: depth.is_some() && key.depth_write }
+        Pipeline { stages, len: len as u8, fast, nothing, alpha_func: alpha.unwrap_or(CompareFunc::Always), depth_pass: depth.unwrap_or(0b111), depth_write: depth.is_some() && key.depth_write }
     }
 
     /// The stages, in order.
@@ -222,6 +232,18 @@ impl FragmentState {
                 }
                 if self.key.color_mask != 0 {
                     shade.shade(s, g);
+                    store(s, t, at, g, self.key.color_mask);
+                }
+            }
+            Some(Fast::Alpha { depth }) => {
+                shade.shade(s, g);
+                if !alpha_test(s, g, p.alpha_func, self.alpha_ref) {
+                    return;
+                }
+                if depth && !depth_test(s, t, at, g, p.depth_pass, p.depth_write) {
+                    return;
+                }
+                if self.key.color_mask != 0 {
                     store(s, t, at, g, self.key.color_mask);
                 }
             }
@@ -498,7 +520,8 @@ mod tests {
         persp: Option<(f32, f32)>,
     }
 
-    struct RunCase<'a>(&'a Case);
+    /// A case run by the fast path of its key (false) or the interpreted stage list (true).
+    struct RunCase<'a>(&'a Case, bool);
     impl Kernel for RunCase<'_> {
         type Out = (Vec<u32>, Vec<u32>);
         fn run<S: Simd>(self, s: S) -> Self::Out {
@@ -511,7 +534,11 @@ mod tests {
                 None => s.depth_ramp(c.z0, c.dz, 3, c.zmax),
             };
             let mut g = Group::new(s, s.from_i(cover), z);
-            c.st.run(s, &mut t, &c.at, &mut g, &TestShade(c.col, c.persp));
+            if self.1 {
+                c.st.run_stages(s, &mut t, &c.at, &mut g, &TestShade(c.col, c.persp));
+            } else {
+                c.st.run(s, &mut t, &c.at, &mut g, &TestShade(c.col, c.persp));
+            }
             (color, depth)
         }
     }
@@ -580,6 +607,10 @@ mod tests {
         Case { st, color, depth, zmax, at, cover, z0: r.f(-0.1, 1.1) as f64 * zmax as f64, dz: r.f(-1e5, 1e5) as f64, lanes_z, col, persp }
     }
 
+    /// Random fragment groups (coverage, depths, colours, depth functions and
+    /// writes, alpha functions and references, colour masks, span and
+    /// gathered addressing) through every SIMD level, by the fast paths and
+    /// the stage list: all must give the scalar stage list's result bit for bit.
     #[test]
     fn every_simd_level_matches_scalar() {
         let levels = Level::available();
@@ -587,10 +618,12 @@ mod tests {
         let mut r = Rng(0x9e37_79b9);
         for _ in 0..20000 {
             let case = random_case(&mut r);
-            let want = dispatch(Level::Scalar, RunCase(&case));
-            for &l in &levels[1..] {
-                let got = dispatch(l, RunCase(&case));
-                assert_eq!(got, want, "{l:?} differs from scalar for {:?} at {:?}", case.st.key, case.at);
+            let want = dispatch(Level::Scalar, RunCase(&case, true));
+            for &l in &levels {
+                for general in [false, true] {
+                    let got = dispatch(l, RunCase(&case, general));
+                    assert_eq!(got, want, "{l:?} (general: {general}) differs from the scalar stage list for {:?} at {:?}", case.st.key, case.at);
+                }
             }
         }
     }
