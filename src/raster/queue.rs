@@ -190,6 +190,8 @@ impl Batch {
 pub struct Queue {
     batch: Batch,
     threads: usize,
+    /// The SIMD implementation bands are shaded with.
+    level: Level,
     /// Set by every push: the image may have changed since `take_changed`.
     changed: bool,
     worker: Option<Worker>,
@@ -222,14 +224,14 @@ impl std::fmt::Debug for Job {
 }
 
 impl Worker {
-    fn start(threads: usize) -> Option<Worker> {
+    fn start(threads: usize, level: Level) -> Option<Worker> {
         let (jobs, job_rx) = std::sync::mpsc::channel::<Job>();
         let (done_tx, done) = std::sync::mpsc::channel::<Job>();
         std::thread::Builder::new()
             .name("swgl-raster".into())
             .spawn(move || {
                 for mut job in job_rx {
-                    replay(&job.batch, threads, &mut job.fb);
+                    replay(&job.batch, threads, level, &mut job.fb);
                     job.batch.clear();
                     if done_tx.send(job).is_err() {
                         break;
@@ -259,7 +261,7 @@ fn thread_count() -> usize {
 impl Queue {
     /// An empty queue.
     pub fn new() -> Queue {
-        Queue { batch: Batch::default(), threads: thread_count(), changed: false, worker: None, in_flight: false, spare: None }
+        Queue { batch: Batch::default(), threads: thread_count(), level: Level::current(), changed: false, worker: None, in_flight: false, spare: None }
     }
 
     /// Sets the number of threads that rasterize (at least 1); the queue is
@@ -367,7 +369,7 @@ impl Queue {
             return;
         }
         if self.worker.is_none() {
-            self.worker = Worker::start(self.threads);
+            self.worker = Worker::start(self.threads, self.level);
         }
         let Some(worker) = &self.worker else {
             self.flush(fb);
@@ -402,9 +404,9 @@ impl Queue {
                 self.0.clear();
             }
         }
-        let threads = self.threads;
+        let (threads, level) = (self.threads, self.level);
         let b = Discard(&mut self.batch);
-        replay(b.0, threads, fb);
+        replay(b.0, threads, level, fb);
     }
 
     /// Waits for the queue, rasterizes everything recorded and returns the
@@ -443,8 +445,9 @@ impl Kernel for BandKernel<'_, '_> {
     }
 }
 
-/// Executes `batch` on `fb`, band by band, on up to `threads` threads.
-fn replay(batch: &Batch, threads: usize, fb: &mut Framebuffer) {
+/// Executes `batch` on `fb`, band by band, on up to `threads` threads, with
+/// the SIMD implementation of `level`.
+fn replay(batch: &Batch, threads: usize, level: Level, fb: &mut Framebuffer) {
     let width = fb.width as usize;
     let band_len = BAND_ROWS as usize * width;
     let (height, depth_max) = (fb.height, fb.depth_max);
@@ -453,7 +456,6 @@ fn replay(batch: &Batch, threads: usize, fb: &mut Framebuffer) {
     // this thread: waking workers costs more than they save.
     let entries: usize = bins.iter().map(Vec::len).sum();
     let threads = if entries < MIN_PARALLEL_ENTRIES { 1 } else { threads };
-    let level = Level::current();
     let mut depth = fb.depth.chunks_mut(band_len.max(1));
     let mut stencil = fb.stencil.chunks_mut(band_len.max(1));
     let mut jobs: Vec<Box<dyn FnOnce() + Send + '_>> = Vec::new();
@@ -474,4 +476,83 @@ fn replay(batch: &Batch, threads: usize, fb: &mut Framebuffer) {
         }
     }
     pool::run_all(threads, jobs);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::raster::FragmentKey;
+    use crate::types::CompareFunc;
+
+    /// Random triangles, lines, points and clears under random fragment
+    /// states, rendered with every SIMD level and 1 or 3 threads: every
+    /// image (colour and depth) must equal the scalar single-threaded one.
+    #[test]
+    fn every_simd_level_renders_the_same_scene() {
+        let mut seed = 0x2545_f491u32;
+        let mut rnd = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            seed
+        };
+        let funcs = [CompareFunc::Never, CompareFunc::Less, CompareFunc::Equal, CompareFunc::Lequal, CompareFunc::Greater, CompareFunc::Notequal, CompareFunc::Gequal, CompareFunc::Always];
+        let (w, h) = (97, 75);
+        let mut states = Vec::new();
+        for i in 0..24 {
+            let key = FragmentKey {
+                depth_func: (i % 5 != 0).then(|| funcs[rnd() as usize % 8]),
+                depth_write: rnd() % 3 != 0,
+                alpha_func: (i % 2 == 0).then(|| funcs[rnd() as usize % 8]),
+                color_mask: [u32::MAX, 0x00ff_ffff, 0xff00_00ff][rnd() as usize % 3],
+            };
+            let b = if rnd() % 3 == 0 { [5, 7, 80, 60] } else { [0, 0, w, h] };
+            states.push(FragmentState::new(key, b, (rnd() % 256) as f32 / 255.0));
+        }
+        let mut f = |lo: f32, hi: f32| lo + (hi - lo) * (rnd() >> 8) as f32 / 16777216.0;
+        let vert = |f: &mut dyn FnMut(f32, f32) -> f32| WinVertex {
+            x: f(-10.0, w as f32 + 10.0),
+            y: f(-10.0, h as f32 + 10.0),
+            z: f(0.0, 1.0),
+            inv_w: f(0.3, 2.0),
+            color: [f(0.0, 1.0), f(0.0, 1.0), f(0.0, 1.0), f(0.0, 1.0)],
+        };
+        let mut prims = Vec::new();
+        // More than MAX_QUEUED commands, so that a batch goes to the raster thread.
+        for i in 0..4500 {
+            let st = states[i % states.len()].clone();
+            let p = match i % 7 {
+                0..=3 => {
+                    let v = [vert(&mut f), vert(&mut f), vert(&mut f)];
+                    let flat = (i % 11 == 0).then_some([0.25, 0.5, 0.75, 0.6]);
+                    triangle::setup(v.each_ref(), flat, st.bounds).map(Prim::Triangle)
+                }
+                4 | 5 => Some(Prim::Line { a: vert(&mut f), b: vert(&mut f), width: [1.0, 2.0, 5.0][i % 3], flat: None }),
+                _ => Some(Prim::Point { v: vert(&mut f), size: [1.0, 3.0, 4.0][i % 3] }),
+            };
+            prims.push((st, p));
+        }
+        let render = |level: Level, threads: usize| {
+            let mut fb = Framebuffer::new(w, h, 24, 8, 0);
+            let mut q = Queue::new();
+            q.level = level;
+            q.threads = threads;
+            let clear = FragmentState::new(FragmentKey { depth_func: None, depth_write: false, alpha_func: None, color_mask: u32::MAX }, [0, 0, w, h], 0.0);
+            q.clear(&mut fb, &clear, Some(0x1020_3040), Some(0x80_0000), None);
+            for (st, p) in &prims {
+                if let Some(p) = p {
+                    q.push(&mut fb, st, p.clone());
+                }
+            }
+            q.flush(&mut fb);
+            (fb.color, fb.depth)
+        };
+        let want = render(Level::Scalar, 1);
+        assert!(want.0.iter().filter(|&&c| c != 0x1020_3040).count() > 1000, "the scene draws something");
+        for level in Level::available() {
+            for threads in [1, 3] {
+                assert!(render(level, threads) == want, "{level:?} with {threads} threads differs from scalar");
+            }
+        }
+    }
 }
