@@ -17,7 +17,6 @@ pub mod triangle;
 pub use fragment::{FragmentKey, FragmentState};
 
 use crate::framebuffer::Framebuffer;
-use glam::Vec4;
 
 /// A band of framebuffer rows `[y0, y1)` that one rasterizer call may write:
 /// the whole window, or one band of the binned renderer (see [`queue`]).
@@ -95,40 +94,27 @@ pub fn iceil(v: f32) -> i64 {
     i + ((i as f32) < v) as i64
 }
 
-/// Converts a float colour to the packed 8-bit pixel.
+/// Converts a float colour in [0, 1] to the packed 8-bit pixel: clamped,
+/// rounded to nearest with ties to even (as Mesa's drivers convert, and as
+/// the fragment pipeline's store stage does).
 #[inline(always)]
 pub fn rgba8(c: &[f32; 4]) -> u32 {
-    pack_color(Vec4::from_array(*c) * 255.0)
-}
-
-/// Packs a colour in [0, 255] scale to RGBA8: clamped, rounded to nearest
-/// with ties to even (as Mesa's drivers convert).
-#[inline(always)]
-#[allow(unsafe_code)]
-pub fn pack_color(c: Vec4) -> u32 {
-    #[cfg(target_arch = "x86_64")]
-    {
-        use std::arch::x86_64::*;
-        // SAFETY: SSE2 is part of the x86_64 baseline, so these intrinsics are
-        // always available; they only operate on registers.
-        unsafe {
-            let v: __m128 = c.into();
-            let v = _mm_min_ps(_mm_max_ps(v, _mm_setzero_ps()), _mm_set1_ps(255.0));
-            let i = _mm_cvtps_epi32(v);
-            let p = _mm_packs_epi32(i, i);
-            _mm_cvtsi128_si32(_mm_packus_epi16(p, p)) as u32
-        }
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
-        use crate::framebuffer::round255;
-        u32::from_le_bytes([round255(c.x), round255(c.y), round255(c.z), round255(c.w)])
-    }
+    use crate::framebuffer::round255;
+    u32::from_le_bytes([round255(c[0] * 255.0), round255(c[1] * 255.0), round255(c[2] * 255.0), round255(c[3] * 255.0)])
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn rgba8_clamps_and_rounds_ties_to_even() {
+        assert_eq!(rgba8(&[0.0, 1.0, 2.0, -1.0]), 0x00ff_ff00);
+        assert_eq!(rgba8(&[f32::NAN, 0.0, 0.0, 0.0]), 0);
+        assert_eq!(crate::framebuffer::round255(126.5), 126);
+        assert_eq!(crate::framebuffer::round255(127.5), 128);
+        assert_eq!(rgba8(&[0.5, 0.25, 0.75, 1.0]), u32::from_le_bytes([128, 64, 191, 255]));
+    }
 
     #[test]
     fn integer_floor_and_ceil_match_std() {
