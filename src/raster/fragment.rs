@@ -29,7 +29,7 @@
 //! 9. blending *(later)*, 10. dithering *(a no-op at 8 bits per channel,
 //!    as in Mesa)*, 11. logic op *(later)*;
 //! 12. **masks and store**: pack to RGBA8 (clamp, round to nearest even) and
-//!    write through the colour mask.
+//!     write through the colour mask.
 //!
 //! Depth (and later stencil) runs *early*, before shading, when the key
 //! allows it: no alpha test (and, later, no texture kill), since only then
@@ -41,7 +41,10 @@
 //! it is derived once per state change, with strength reduction (a disabled
 //! or `ALWAYS` alpha test is no stage; a depth test that always passes and
 //! writes nothing is no stage). [`Pipeline::compile`] turns a key into the
-//! list of stages; keys whose pipeline is a common shape run it as
+//! list of stages (once per state change: the context keeps the
+//! `Arc<FragmentState>` in its derived state until a setter marks it stale,
+//! so every primitive drawn until then shares it — compiling is a few dozen
+//! instructions, less than a lookup in a cache by key); keys whose pipeline is a common shape run it as
 //! straight-line code instead of interpreting the list (see [`Fast`];
 //! measured on this project's 2-core VM, one thread: the interpreted list
 //! takes ~40% more CPU time on `benches/scenes/fillrate.c`, ~8% more on
@@ -173,8 +176,9 @@ impl Pipeline {
             (Some(_), d) => Some(Fast::Alpha { depth: d.is_some() }),
         };
         // Without a colour write or a depth write, nothing is written.
-        let nothing = never || (!writes_color && !(depth.is_some() && key.depth_write));
-        Pipeline { stages, len: len as u8, fast, nothing, alpha_func: alpha.unwrap_or(CompareFunc::Always), depth_pass: depth.unwrap_or(0b111), depth_write: depth.is_some() && key.depth_write }
+        let depth_write = depth.is_some() && key.depth_write;
+        let nothing = never || (!writes_color && !depth_write);
+        Pipeline { stages, len: len as u8, fast, nothing, alpha_func: alpha.unwrap_or(CompareFunc::Always), depth_pass: depth.unwrap_or(0b111), depth_write }
     }
 
     /// The stages, in order.
@@ -323,6 +327,8 @@ pub enum Addr {
     },
 }
 
+// Lane-by-lane copies of at most 8 elements, not memcpy calls.
+#[allow(clippy::manual_memcpy)]
 #[inline(always)]
 fn load<S: Simd>(s: S, plane: &[u32], at: &Addr) -> S::I {
     match *at {
@@ -334,19 +340,20 @@ fn load<S: Simd>(s: S, plane: &[u32], at: &Addr) -> S::I {
             for j in 0..n {
                 a[j] = plane[base + j];
             }
-            s.from_i(a)
+            s.set_i(a)
         }
         Addr::Gather { idx, n } => {
             let mut a = [0u32; 8];
             for j in 0..n {
                 a[j] = plane[idx[j] as usize];
             }
-            s.from_i(a)
+            s.set_i(a)
         }
     }
 }
 
 /// Stores lanes loaded by [`load`] and changed only inside the group's mask.
+#[allow(clippy::manual_memcpy)]
 #[inline(always)]
 fn store_lanes<S: Simd>(s: S, plane: &mut [u32], at: &Addr, v: S::I) {
     match *at {
@@ -437,8 +444,8 @@ impl<S: Simd> Gatherer<S> {
         let j = self.n;
         self.idx[j] = idx as u32;
         self.z[j] = z;
-        for c in 0..4 {
-            self.color[c][j] = color[c];
+        for (lanes, c) in self.color.iter_mut().zip(color) {
+            lanes[j] = c;
         }
         self.inv_w[j] = inv_w;
         self.n += 1;
@@ -454,7 +461,7 @@ impl<S: Simd> Gatherer<S> {
             return;
         }
         let s = self.s;
-        let mut g = Group::new(s, s.first(self.n), s.from_i(self.z));
+        let mut g = Group::new(s, s.first(self.n), s.set_i(self.z));
         let at = Addr::Gather { idx: self.idx, n: self.n };
         st.run(s, t, &at, &mut g, &*self);
         self.n = 0;
@@ -465,8 +472,8 @@ impl<S: Simd> Shade<S> for Gatherer<S> {
     #[inline(always)]
     fn shade(&self, s: S, g: &mut Group<S>) {
         let c = &self.color;
-        g.color = [s.from_f(c[0]), s.from_f(c[1]), s.from_f(c[2]), s.from_f(c[3])];
-        g.inv_w = s.from_f(self.inv_w);
+        g.color = [s.set_f(c[0]), s.set_f(c[1]), s.set_f(c[2]), s.set_f(c[3])];
+        g.inv_w = s.set_f(self.inv_w);
     }
 }
 
@@ -530,10 +537,10 @@ mod tests {
             let mut t = Target { color: &mut color, depth: &mut depth, stencil: &mut [], y0: 0, y1: 4, width: 16, depth_max: c.zmax };
             let cover: [u32; 8] = c.cover.map(|b| if b { u32::MAX } else { 0 });
             let z = match c.lanes_z {
-                Some(z) => s.from_i(z),
+                Some(z) => s.set_i(z),
                 None => s.depth_ramp(c.z0, c.dz, 3, c.zmax),
             };
-            let mut g = Group::new(s, s.from_i(cover), z);
+            let mut g = Group::new(s, s.set_i(cover), z);
             if self.1 {
                 c.st.run_stages(s, &mut t, &c.at, &mut g, &TestShade(c.col, c.persp));
             } else {
@@ -548,7 +555,7 @@ mod tests {
         fn shade(&self, s: S, g: &mut Group<S>) {
             let i = s.index(2);
             for k in 0..4 {
-                let v = s.from_f(self.0[k]) + s.splat(1.5) * i;
+                let v = s.set_f(self.0[k]) + s.splat(1.5) * i;
                 g.color[k] = match self.1 {
                     Some((iw, diw)) => v * (s.splat(1.0) / (s.splat(iw) + s.splat(diw) * i)),
                     None => v,

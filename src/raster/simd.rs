@@ -42,9 +42,9 @@ pub trait Simd: Copy + 'static {
     /// Lane j is true when `j < n`.
     fn first(self, n: usize) -> Self::I;
     /// Lanes from an array.
-    fn from_f(self, v: [f32; 8]) -> Self::F;
+    fn set_f(self, v: [f32; 8]) -> Self::F;
     /// Lanes from an array.
-    fn from_i(self, v: [u32; 8]) -> Self::I;
+    fn set_i(self, v: [u32; 8]) -> Self::I;
     /// The lanes as an array.
     fn to_i(self, v: Self::I) -> [u32; 8];
     /// The lanes as an array.
@@ -231,11 +231,11 @@ impl Simd for Scalar {
         SI(std::array::from_fn(|j| mask(j < n)))
     }
     #[inline(always)]
-    fn from_f(self, v: [f32; 8]) -> SF {
+    fn set_f(self, v: [f32; 8]) -> SF {
         SF(v)
     }
     #[inline(always)]
-    fn from_i(self, v: [u32; 8]) -> SI {
+    fn set_i(self, v: [u32; 8]) -> SI {
         SI(v)
     }
     #[inline(always)]
@@ -403,13 +403,13 @@ mod x86 {
             }
         }
         #[inline(always)]
-        fn from_f(self, v: [f32; 8]) -> XF {
+        fn set_f(self, v: [f32; 8]) -> XF {
             // SAFETY: SSE2 is baseline; unaligned loads of 4 floats at
             // offsets 0 and 4 of an 8-element array.
             unsafe { XF([_mm_loadu_ps(v.as_ptr()), _mm_loadu_ps(v.as_ptr().add(4))]) }
         }
         #[inline(always)]
-        fn from_i(self, v: [u32; 8]) -> XI {
+        fn set_i(self, v: [u32; 8]) -> XI {
             self.load(&v)
         }
         #[inline(always)]
@@ -518,7 +518,7 @@ mod x86 {
         #[inline(always)]
         fn depth_ramp(self, z0: f64, dz: f64, k: i32, zmax: u32) -> XI {
             if zmax > i32::MAX as u32 {
-                return self.from_i(std::array::from_fn(|j| depth_lane(z0, dz, k + j as i32, zmax)));
+                return self.set_i(std::array::from_fn(|j| depth_lane(z0, dz, k + j as i32, zmax)));
             }
             // SAFETY: SSE2 is baseline, registers only. After the clamp to
             // [0, zmax] every value fits cvttpd2dq's signed 32-bit range.
@@ -613,12 +613,12 @@ mod x86 {
             unsafe { YI(_mm256_cmpgt_epi32(_mm256_set1_epi32(n), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7))) }
         }
         #[inline(always)]
-        fn from_f(self, v: [f32; 8]) -> YF {
+        fn set_f(self, v: [f32; 8]) -> YF {
             // SAFETY: the token proves AVX2; an unaligned load of the 8-element array.
             unsafe { YF(_mm256_loadu_ps(v.as_ptr())) }
         }
         #[inline(always)]
-        fn from_i(self, v: [u32; 8]) -> YI {
+        fn set_i(self, v: [u32; 8]) -> YI {
             self.load(&v)
         }
         #[inline(always)]
@@ -709,7 +709,7 @@ mod x86 {
         #[inline(always)]
         fn depth_ramp(self, z0: f64, dz: f64, k: i32, zmax: u32) -> YI {
             if zmax > i32::MAX as u32 {
-                return self.from_i(std::array::from_fn(|j| depth_lane(z0, dz, k + j as i32, zmax)));
+                return self.set_i(std::array::from_fn(|j| depth_lane(z0, dz, k + j as i32, zmax)));
             }
             // SAFETY: the token proves AVX2; registers only. After the clamp
             // to [0, zmax] every value fits cvttpd2dq's signed 32-bit range.

@@ -179,7 +179,9 @@ pub fn setup(v: [&WinVertex; 3], flat: Option<[f32; 4]>, bounds: [i32; 4]) -> Op
 /// Rasterizes the part of set-up triangle `tri` inside band `t` through the fragment pipeline of `st`.
 #[inline(always)]
 pub fn draw<S: Simd>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup) {
-    let (x0, x1) = (tri.x0, tri.x1);
+    // The bounding box was clipped to the state's bounds at setup; the band
+    // clips it again (rows, and columns in case the state is older than the window).
+    let (x0, x1) = (tri.x0.max(0), tri.x1.min(t.width as i64));
     let (y0, y1) = (tri.y0.max(t.y0 as i64), tri.y1.min(t.y1 as i64));
     let width = t.width;
     let zscale = t.depth_max as f64;
@@ -227,9 +229,9 @@ pub fn draw<S: Simd>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup) {
         let mut sh = SpanShade { k: 0, iw: s.splat(tri.wplane.at(fx0, fy)), diw: s.splat(tri.wplane.dx), col: [s.splat(0.0); 4], dcol: [s.splat(0.0); 4], smooth: false, persp: false };
         match &tri.cplanes {
             Some(cp) => {
-                for c in 0..4 {
-                    sh.col[c] = s.splat(cp[c].at(fx0, fy) * 255.0);
-                    sh.dcol[c] = s.splat(cp[c].dx * 255.0);
+                for (c, p) in cp.iter().enumerate() {
+                    sh.col[c] = s.splat(p.at(fx0, fy) * 255.0);
+                    sh.dcol[c] = s.splat(p.dx * 255.0);
                 }
                 sh.smooth = true;
                 sh.persp = !tri.affine;
