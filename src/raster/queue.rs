@@ -39,7 +39,7 @@
 //! most one batch is in flight.
 
 use super::fragment::FragmentState;
-use super::simd::{dispatch, Kernel, Level, Simd};
+use super::simd::{dispatch, prefetch, Kernel, Level, Simd};
 use super::{iceil, ifloor, line, point, pool, triangle, Target, WinVertex};
 use crate::context::Context;
 use crate::framebuffer::Framebuffer;
@@ -438,7 +438,14 @@ impl Kernel for BandKernel<'_, '_> {
     #[inline(always)]
     fn run<S: Simd>(self, s: S) {
         let b = self.batch;
-        for &c in self.bin {
+        for (i, &c) in self.bin.iter().enumerate() {
+            // The commands of a band are scattered over the batch: fetch the
+            // one after next while this one is shaded.
+            if let Some(&n) = self.bin.get(i + 2) {
+                if let Some(next) = b.cmds.get(n as usize) {
+                    prefetch(next);
+                }
+            }
             let cmd = &b.cmds[c as usize];
             cmd.run(s, self.t, &b.states[cmd.state as usize]);
         }

@@ -98,6 +98,16 @@ pub fn depth_lane(z0: f64, dz: f64, i: i32, zmax: u32) -> u32 {
     (if v < m { v } else { m }) as u32
 }
 
+/// Asks the CPU to bring the cache lines of `*r` closer (a hint; no effect
+/// on results).
+#[inline(always)]
+pub fn prefetch<T>(r: &T) {
+    #[cfg(target_arch = "x86_64")]
+    x86::prefetch(r as *const T as *const i8, std::mem::size_of::<T>());
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = r;
+}
+
 /// The SIMD level used for rendering.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Level {
@@ -323,6 +333,19 @@ mod x86 {
     use super::{depth_lane, Kernel, Simd};
     use std::arch::x86_64::*;
     use std::ops::{Add, BitAnd, BitOr, Div, Mul, Sub};
+
+    /// Prefetches the cache lines of `len` bytes at `p`.
+    #[inline(always)]
+    pub(super) fn prefetch(p: *const i8, len: usize) {
+        let mut off = 0;
+        while off < len {
+            // SAFETY: SSE is part of the x86_64 baseline; a prefetch is a
+            // hint that never faults or reads memory architecturally, and
+            // `wrapping_add` computes the address without a dereference.
+            unsafe { _mm_prefetch::<_MM_HINT_T0>(p.wrapping_add(off)) };
+            off += 64;
+        }
+    }
 
     /// SSE2, part of every x86_64 CPU: 8 lanes as two 4-lane registers.
     #[derive(Clone, Copy, Debug)]

@@ -49,10 +49,10 @@ fn fixed(v: f32) -> i64 {
 /// One edge function `E(px) = e_row + px * step_x` along a row, with the tie bias applied.
 #[derive(Clone, Copy, Debug, Default)]
 struct Edge {
-    /// Coefficient of y (per fixed-point unit).
-    a: i64,
+    /// Coefficient of y (per fixed-point unit; |a| < 2^30 as positions are clamped to ±2^28).
+    a: i32,
     /// Coefficient of x.
-    b: i64,
+    b: i32,
     /// Constant term, including the tie bias.
     c: i64,
 }
@@ -67,11 +67,11 @@ impl Edge {
         // also matches both Mesa drivers for edges a hair from a centre.
         let owns = dy < 0 || (dy == 0 && dx > 0);
         let bias = if owns { 0 } else { -1 };
-        Edge { a: dx, b: -dy, c: -dx * y0 + dy * x0 + bias }
+        Edge { a: dx as i32, b: -dy as i32, c: -dx * y0 + dy * x0 + bias }
     }
     #[inline(always)]
     fn eval(&self, x: i64, y: i64) -> i64 {
-        self.a * y + self.b * x + self.c
+        self.a as i64 * y + self.b as i64 * x + self.c
     }
 }
 
@@ -80,10 +80,10 @@ impl Edge {
 pub struct Setup {
     edges: [Edge; 3],
     /// Pixel rectangle `[x0, x1) x [y0, y1)` of the bounding box of centres, clipped to the bounds.
-    x0: i64,
-    x1: i64,
-    y0: i64,
-    y1: i64,
+    x0: i32,
+    x1: i32,
+    y0: i32,
+    y1: i32,
     /// Vertex 0 in pixel units (the origin of the planes).
     ox: f32,
     oy: f32,
@@ -91,16 +91,17 @@ pub struct Setup {
     zplane: (f64, f64, f64),
     wplane: Plane,
     affine: bool,
-    /// Colour planes, when not flat.
-    cplanes: Option<[Plane; 4]>,
-    /// The flat colour in [0, 255] scale.
-    flat: [f32; 4],
+    /// Colour planes (divided by w when perspective-correct); a flat
+    /// colour is in their `a0`.
+    cplanes: [Plane; 4],
+    /// The colour is interpolated (else flat).
+    smooth: bool,
 }
 
 impl Setup {
     /// Window rows `[y0, y1)` the triangle covers.
     pub fn rows(&self) -> (i32, i32) {
-        (self.y0 as i32, self.y1 as i32)
+        (self.y0, self.y1)
     }
 }
 
@@ -161,19 +162,19 @@ pub fn setup(v: [&WinVertex; 3], flat: Option<[f32; 4]>, bounds: [i32; 4]) -> Op
     let wplane = Plane::new(w, e1, e2, inv_area);
     // A triangle of one colour is shaded flat: exact, and cheaper.
     let flat = flat.or_else(|| (v[0].color == v[1].color && v[1].color == v[2].color).then_some(v[0].color));
-    let cplanes: Option<[Plane; 4]> = match flat {
-        Some(_) => None,
-        None => Some(std::array::from_fn(|c| {
+    let cplanes: [Plane; 4] = match flat {
+        Some(f) => f.map(|a0| Plane { a0, dx: 0.0, dy: 0.0 }),
+        None => std::array::from_fn(|c| {
             let a = if affine {
                 [v[0].color[c], v[1].color[c], v[2].color[c]]
             } else {
                 [v[0].color[c] * w[0], v[1].color[c] * w[1], v[2].color[c] * w[2]]
             };
             Plane::new(a, e1, e2, inv_area)
-        })),
+        }),
     };
-    let flat = flat.unwrap_or([0.0; 4]).map(|c| c * 255.0);
-    Some(Setup { edges, x0, x1, y0, y1, ox, oy, zplane, wplane, affine, cplanes, flat })
+    let (x0, x1, y0, y1) = (x0 as i32, x1 as i32, y0 as i32, y1 as i32);
+    Some(Setup { edges, x0, x1, y0, y1, ox, oy, zplane, wplane, affine, cplanes, smooth: flat.is_none() })
 }
 
 /// Rasterizes the part of set-up triangle `tri` inside band `t` through the fragment pipeline of `st`.
@@ -181,8 +182,8 @@ pub fn setup(v: [&WinVertex; 3], flat: Option<[f32; 4]>, bounds: [i32; 4]) -> Op
 pub fn draw<S: Simd>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup) {
     // The bounding box was clipped to the state's bounds at setup; the band
     // clips it again (rows, and columns in case the state is older than the window).
-    let (x0, x1) = (tri.x0.max(0), tri.x1.min(t.width as i64));
-    let (y0, y1) = (tri.y0.max(t.y0 as i64), tri.y1.min(t.y1 as i64));
+    let (x0, x1) = (tri.x0.max(0) as i64, tri.x1.min(t.width as i32) as i64);
+    let (y0, y1) = (tri.y0.max(t.y0) as i64, tri.y1.min(t.y1) as i64);
     let width = t.width;
     let zscale = t.depth_max as f64;
     let zmax = t.depth_max;
@@ -194,7 +195,7 @@ pub fn draw<S: Simd>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup) {
         let mut hi = x1;
         for e in &tri.edges {
             let e_at_x0 = e.eval(x0 * ONE + HALF, cy);
-            let step = e.b * ONE;
+            let step = e.b as i64 * ONE;
             if step == 0 {
                 if e_at_x0 < 0 {
                     hi = lo;
@@ -227,19 +228,16 @@ pub fn draw<S: Simd>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup) {
         // Interpolants at the span start and their steps; pixel i of the
         // span gets start + i * step (no accumulated drift).
         let mut sh = SpanShade { k: 0, iw: s.splat(tri.wplane.at(fx0, fy)), diw: s.splat(tri.wplane.dx), col: [s.splat(0.0); 4], dcol: [s.splat(0.0); 4], smooth: false, persp: false };
-        match &tri.cplanes {
-            Some(cp) => {
-                for (c, p) in cp.iter().enumerate() {
-                    sh.col[c] = s.splat(p.at(fx0, fy) * 255.0);
-                    sh.dcol[c] = s.splat(p.dx * 255.0);
-                }
-                sh.smooth = true;
-                sh.persp = !tri.affine;
+        if tri.smooth {
+            for (c, p) in tri.cplanes.iter().enumerate() {
+                sh.col[c] = s.splat(p.at(fx0, fy) * 255.0);
+                sh.dcol[c] = s.splat(p.dx * 255.0);
             }
-            None => {
-                for c in 0..4 {
-                    sh.col[c] = s.splat(tri.flat[c]);
-                }
+            sh.smooth = true;
+            sh.persp = !tri.affine;
+        } else {
+            for (c, p) in tri.cplanes.iter().enumerate() {
+                sh.col[c] = s.splat(p.a0 * 255.0);
             }
         }
         let mut k = 0;
