@@ -700,7 +700,8 @@ impl Context {
             .then(|| fb.depth_value(self.st.depth.clear));
         let stencil = (mask & GL_STENCIL_BUFFER_BIT != 0 && fb.has_stencil()).then_some((self.st.stencil.clear & 0xff) as u8);
         let key = FragmentKey { depth_func: None, depth_write: false, alpha_func: None, color_mask: self.color_mask_bits() };
-        let ops = FragmentState::new(key, self.draw_bounds(), 0.0);
+        let bounds = self.draw_bounds();
+        let ops = self.queue.fragment_state(key, bounds, 0.0);
         self.queue.clear(&mut self.fb, &ops, color, depth, stencil);
     }
 
@@ -731,7 +732,8 @@ impl Context {
                 alpha_func: c.alpha_test.then_some(c.alpha_func),
                 color_mask: self.color_mask_bits(),
             };
-            let ops = FragmentState::new(key, self.draw_bounds(), c.alpha_ref);
+            let bounds = self.draw_bounds();
+            let ops = self.queue.fragment_state(key, bounds, c.alpha_ref);
             let half_w = v.width as f32 * 0.5;
             let half_h = v.height as f32 * 0.5;
             let (n, f) = (v.near as f32, v.far as f32);

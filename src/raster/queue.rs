@@ -38,7 +38,7 @@
 //! recording the next batch: vertex processing and rasterization overlap. At
 //! most one batch is in flight.
 
-use super::fragment::FragmentState;
+use super::fragment::{FragmentKey, FragmentState};
 use super::simd::{dispatch, prefetch, Kernel, Level, Simd};
 use super::{iceil, ifloor, line, point, pool, triangle, Target, WinVertex};
 use crate::context::Context;
@@ -192,6 +192,8 @@ pub struct Queue {
     threads: usize,
     /// The SIMD implementation bands are shaded with.
     level: Level,
+    /// The last state made by [`Queue::fragment_state`].
+    last_state: Option<Arc<FragmentState>>,
     /// Set by every push: the image may have changed since `take_changed`.
     changed: bool,
     worker: Option<Worker>,
@@ -261,7 +263,7 @@ fn thread_count() -> usize {
 impl Queue {
     /// An empty queue.
     pub fn new() -> Queue {
-        Queue { batch: Batch::default(), threads: thread_count(), level: Level::current(), changed: false, worker: None, in_flight: false, spare: None }
+        Queue { batch: Batch::default(), threads: thread_count(), level: Level::current(), last_state: None, changed: false, worker: None, in_flight: false, spare: None }
     }
 
     /// Sets the number of threads that rasterize (at least 1); the queue is
@@ -269,6 +271,20 @@ impl Queue {
     pub fn set_threads(&mut self, fb: &mut Framebuffer, n: usize) {
         self.flush(fb);
         self.threads = n.clamp(1, 64);
+    }
+
+    /// The fragment state for these values: the previous one if it is
+    /// equal (a matrix change re-derives the context's state but leaves the
+    /// fragment state as it was, so the batch's table does not grow).
+    pub fn fragment_state(&mut self, key: FragmentKey, bounds: [i32; 4], alpha_ref: f32) -> Arc<FragmentState> {
+        let st = FragmentState::new(key, bounds, alpha_ref);
+        match &self.last_state {
+            Some(last) if **last == *st => last.clone(),
+            _ => {
+                self.last_state = Some(st.clone());
+                st
+            }
+        }
     }
 
     /// Whether anything was drawn since the last call (and resets the flag).
@@ -488,7 +504,6 @@ fn replay(batch: &Batch, threads: usize, level: Level, fb: &mut Framebuffer) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::raster::FragmentKey;
     use crate::types::CompareFunc;
 
     /// Random triangles, lines, points and clears under random fragment
@@ -555,6 +570,11 @@ mod tests {
             (fb.color, fb.depth)
         };
         let want = render(Level::Scalar, 1);
+        let mut q = Queue::new();
+        let k = FragmentKey { depth_func: None, depth_write: false, alpha_func: None, color_mask: u32::MAX };
+        let a = q.fragment_state(k, [0, 0, 4, 4], 0.5);
+        assert!(Arc::ptr_eq(&a, &q.fragment_state(k, [0, 0, 4, 4], 0.5)), "an equal state is shared");
+        assert!(!Arc::ptr_eq(&a, &q.fragment_state(k, [0, 0, 4, 4], 0.25)));
         assert!(want.0.iter().filter(|&&c| c != 0x1020_3040).count() > 1000, "the scene draws something");
         for level in Level::available() {
             for threads in [1, 3] {
