@@ -6,8 +6,8 @@
 //! depth-buffer units), 1/w and the attributes (today the primary colour,
 //! in [0, 255] scale; texture coordinates, secondary colour and fog
 //! coordinate will join it) — and hand each to [`FragmentState::run`]. The
-//! colour is computed lazily: the rasterizer passes a `shade` closure that
-//! fills it, which the pipeline calls at its place in the stage list, so
+//! attributes are computed lazily: the rasterizer passes a [`Shade`] that
+//! fills them, which the pipeline calls at its place in the stage list, so
 //! fragments killed by an early depth test are never shaded.
 //!
 //! # Stage order
@@ -22,8 +22,11 @@
 //! 5. **coverage** and **scissor**: the rasterizers clip to
 //!    [`FragmentState::bounds`] (window ∩ scissor) and set the coverage mask;
 //! 6. **alpha test** (§4.1.4): the fragment's alpha, as a float, against the
-//!    reference (clamped to [0, 1] at glAlphaFunc time), as Mesa's softpipe
-//!    does (llvmpipe quantises both to 8 bits first; the spec says float);
+//!    reference, which glAlphaFunc clamps to [0, 1]. Mesa's two drivers
+//!    each deviate from that once (measured with a C probe): softpipe
+//!    compares in float but against the unclamped reference, llvmpipe
+//!    clamps but rounds alpha and reference to 8 bits first (reference 0.5
+//!    and alpha 128/255: GREATER in softpipe and here, EQUAL in llvmpipe);
 //! 7. stencil test *(later)*;
 //! 8. **depth test** (§4.1.6), with the depth write of passing fragments;
 //! 9. blending *(later)*, 10. dithering *(a no-op at 8 bits per channel,
@@ -41,23 +44,31 @@
 //! it is derived once per state change, with strength reduction (a disabled
 //! or `ALWAYS` alpha test is no stage; a depth test that always passes and
 //! writes nothing is no stage). [`Pipeline::compile`] turns a key into the
-//! list of stages (once per state change: the context keeps the
+//! list of stages, once per state change: the context keeps the
 //! `Arc<FragmentState>` in its derived state until a setter marks it stale,
-//! so every primitive drawn until then shares it — compiling is a few dozen
-//! instructions, less than a lookup in a cache by key); keys whose pipeline is a common shape run it as
-//! straight-line code instead of interpreting the list (see [`Fast`];
-//! measured on this project's 2-core VM, one thread: the interpreted list
-//! takes ~40% more CPU time on `benches/scenes/fillrate.c`, ~8% more on
-//! `midtris.c`). The interpreted list is the general path and the
-//! reference for new stages; a fast path must equal it (the tests run both). The values the stages read (alpha
-//! reference; later fog colour, blend colour, stencil references, and
-//! texture images as `Arc`s) live in [`FragmentState`], shared as an
-//! `Arc` by every queued command drawn with it and immutable once made.
+//! and the queue hands out the previous `Arc` again when the new state is
+//! equal (`Queue::fragment_state`), so every primitive drawn until the
+//! fragment state really changes shares one (compiling is a few dozen
+//! instructions, cheaper than a lookup in a cache by key).
+//!
+//! Keys whose pipeline has a common shape run it as straight-line code
+//! instead of interpreting the list (see [`Fast`]). Measured on this
+//! project's 2-core VM, one thread: the interpreted list takes ~40% more CPU
+//! time on `benches/scenes/fillrate.c`, ~8% more on `midtris.c`, ~20% more
+//! on `foliage.c`. The interpreted list is the general path and the
+//! reference for new stages; a fast path must give its results (the tests
+//! run both).
+//!
+//! The values the stages read (alpha reference; later fog colour, blend
+//! colour, stencil references, and texture images as `Arc`s) live in
+//! [`FragmentState`], shared as an `Arc` by every queued command drawn with
+//! it and immutable once made.
 //!
 //! **Adding a fragment operation** means: one [`Stage`] variant and its
 //! function here (in the order above), one field of [`FragmentKey`] that
 //! [`Pipeline::compile`] reads, one value in [`FragmentState`] if it needs
-//! one, and one setter in the context that sets them.
+//! one, and one setter in the context that sets them (plus, if measurement
+//! says it pays, a [`Fast`] shape that includes it).
 //!
 //! All stage code is generic over [`Simd`] and compiled for each SIMD level
 //! (see [`super::simd`]); the levels give bit-identical results.

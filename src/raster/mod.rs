@@ -1,7 +1,7 @@
 //! Rasterization (OpenGL 1.5 §3) and the per-fragment operations (§4.1).
 //!
 //! Primitives arrive in window coordinates as [`WinVertex`] and are queued
-//! ([`queue`]); [`triangle`], [`line`] and [`point`] turn them into groups
+//! ([`queue`]); [`triangle`], [`line`](mod@line) and [`point`] turn them into groups
 //! of fragments that go through the one fragment pipeline
 //! ([`fragment`], compiled per [`fragment::FragmentKey`], running on the
 //! SIMD layer [`simd`]) and land in the [`Framebuffer`].

@@ -12,8 +12,9 @@
 //!
 //! * **State by index.** A batch holds a table of [`FragmentState`]s
 //!   (`Arc`s); each command refers to its state by a small index. The table
-//!   grows only when the state changes (a new `Arc` from the context's
-//!   derive step), never per primitive.
+//!   grows only when the fragment state changes (a new `Arc`; the context
+//!   gets its states from [`Queue::fragment_state`], which returns the
+//!   previous `Arc` for an equal state), never per primitive.
 //! * **Setup at binning.** A triangle's setup (edge functions, attribute
 //!   planes, bounding box; [`triangle::setup`]) is computed once, when it is
 //!   queued; bands only rasterize it.
@@ -25,7 +26,10 @@
 //!   glCopyTexImage, glAccum, glDrawPixels — must go through
 //!   [`Context::fb_sync`] (or [`Queue::sync`]), which waits for the queue,
 //!   rasterizes what is left and returns the framebuffer. Shape queries
-//!   (width, bits) need no sync.
+//!   (width, bits) need no sync. (The rule is not enforced by the types:
+//!   the planes are public fields that tests read after `Context::framebuffer`,
+//!   which syncs. Reading them unsynced sees empty planes while a batch is
+//!   in flight, and indexing them panics, which the C layer catches.)
 //! * **What queued commands read is immutable.** A [`FragmentState`] is
 //!   never changed once made; a state change makes a new one. Data that
 //!   commands will read later (texture images, stipple patterns) must be
@@ -82,7 +86,7 @@ pub enum Prim {
 pub struct Command {
     /// What to draw.
     pub prim: Prim,
-    /// Index into [`Batch::states`].
+    /// Index into the batch's table of states.
     pub state: u32,
 }
 

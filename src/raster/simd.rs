@@ -9,9 +9,10 @@
 //! Code that uses lanes is generic over [`Simd`] and `#[inline(always)]`
 //! all the way down — no closures or `array::map` in it, since a closure is
 //! a function of its own that does not inherit the target features and
-//! would call the intrinsics out of line; it
-//! is instantiated once per implementation inside the entry points of
-//! [`dispatch`], which is called once per band batch. AVX2 code only runs
+//! would call the intrinsics out of line (use a trait with an inline
+//! method instead, like `fragment::Shade`). It is instantiated once per
+//! implementation inside the entry points of [`dispatch`], which the queue
+//! calls once per band of a batch. AVX2 code only runs
 //! inside a `#[target_feature(enable = "avx2,fma")]` function, entered after
 //! `is_x86_feature_detected!`: a value of type [`Avx2`] (a token) exists only
 //! when the CPU has AVX2 and FMA, and lane values are made only through a
@@ -21,7 +22,8 @@
 //! `min`/`max` are SSE's `minps`/`maxps` (`a < b ? a : b`, `a > b ? a : b`;
 //! with a NaN the second operand); [`Simd::round_u8`] clamps to [0, 255] that
 //! way and rounds to nearest, ties to even; no operation fuses a multiply and
-//! an add. `SWGL_SIMD=scalar|sse2|avx2` overrides the choice (a level the CPU
+//! an add (FMA is enabled with AVX2 but deliberately unused, so that AVX2
+//! equals the scalar path). `SWGL_SIMD=scalar|sse2|avx2` overrides the choice (a level the CPU
 //! lacks falls back to the best one it has).
 
 use std::ops::{Add, BitAnd, BitOr, Div, Mul, Sub};
