@@ -10,7 +10,7 @@
 //! pipeline.
 
 use super::fragment::{Addr, FragmentState, Group, Shade};
-use super::simd::Simd;
+use super::simd::{prefetch, Simd};
 use super::{Target, WinVertex};
 
 /// Sub-pixel bits of the fixed-point vertex positions.
@@ -222,6 +222,12 @@ pub fn draw<S: Simd>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup) {
         let fy = (py as f32 + 0.5) - tri.oy;
         let fx0 = (lo as f32 + 0.5) - tri.ox;
         let row = (py as i32 - t.y0) as usize * width;
+        // The next row's span starts near this one's: ask for its pixels now.
+        let next = row + width + lo as usize;
+        if let (Some(d), Some(c)) = (t.depth.get(next), t.color.get(next)) {
+            prefetch(d);
+            prefetch(c);
+        }
         let z = (tri.zplane.0 + tri.zplane.1 * fx0 as f64 + tri.zplane.2 * fy as f64) * zscale;
         let dz = tri.zplane.1 * zscale;
         let n = (hi - lo) as usize;
