@@ -6,7 +6,7 @@
 //! perspective-correctly.
 
 use super::fragment::{FragmentState, Gatherer};
-use super::simd::Simd;
+use super::simd::{prefetch, Simd};
 use super::{iceil, ifloor, Target, WinVertex};
 
 /// The largest line width (GL_LINE_WIDTH_RANGE's upper end).
@@ -84,6 +84,15 @@ pub fn draw<S: Simd>(s: S, fb: &mut Target, st: &FragmentState, a: &WinVertex, b
     macro_rules! emit {
         ($i:expr, $c:expr) => {
             if let Some((k0, k1, zv, color, iw)) = $c {
+                // Ask for the pixels two columns ahead (a row apart each for y-major lines).
+                let (x, y) = if x_major { ($i + 2 * step, k0) } else { (k0, $i + 2 * step) };
+                if x >= 0 && y >= fb.y0 as i64 && (x as usize) < fb.width {
+                    let ahead = fb.index(x as i32, y as i32);
+                    if let (Some(d), Some(c)) = (fb.depth.get(ahead), fb.color.get(ahead)) {
+                        prefetch(d);
+                        prefetch(c);
+                    }
+                }
                 for k in k0..k1 {
                     let (x, y) = if x_major { ($i, k) } else { (k, $i) };
                     out.push(st, fb, fb.index(x as i32, y as i32), zv, color, iw);
