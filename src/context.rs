@@ -8,7 +8,7 @@ use crate::enums::*;
 use crate::error::GlError;
 use crate::framebuffer::Framebuffer;
 use crate::raster::queue::Queue;
-use crate::raster::FragmentOps;
+use crate::raster::{FragmentKey, FragmentState};
 use crate::state::attrib::{AttribFrame, ClientFrame};
 use crate::state::*;
 use crate::types::*;
@@ -26,7 +26,7 @@ pub(crate) struct Derived {
     pub mvp: Mat4,
     pub planes: Planes,
     pub need_eye: bool,
-    pub ops: FragmentOps,
+    pub ops: std::sync::Arc<FragmentState>,
     /// Viewport transform: window = ndc * scale + offset.
     pub vp_scale: [f32; 3],
     pub vp_offset: [f32; 3],
@@ -100,7 +100,7 @@ impl Context {
                 mvp: Mat4::IDENTITY,
                 planes: Planes::default(),
                 need_eye: false,
-                ops: FragmentOps { depth_func: None, depth_write: false, color_mask: 0, bounds: [0; 4] },
+                ops: FragmentState::new(FragmentKey { depth_func: None, depth_write: false, alpha_func: None, color_mask: 0 }, [0; 4], 0.0),
                 vp_scale: [0.0; 3],
                 vp_offset: [0.0; 3],
             },
@@ -817,6 +817,18 @@ impl Context {
         }
     }
 
+    /// glAlphaFunc; the reference is clamped to [0, 1].
+    pub fn alpha_func(&mut self, func: CompareFunc, r: f32) {
+        if self.save(|| Cmd::AlphaFunc(func, r)) {
+            return;
+        }
+        if self.outside() {
+            let r = if r.is_nan() { 0.0 } else { r.clamp(0.0, 1.0) };
+            self.set(Dirty::FRAGMENT, |g| &mut g.color.alpha_func, func);
+            self.set(Dirty::FRAGMENT, |g| &mut g.color.alpha_ref, r);
+        }
+    }
+
     /// glColorMask.
     pub fn color_mask(&mut self, r: bool, g: bool, b: bool, a: bool) {
         if self.save(|| Cmd::ColorMask([r, g, b, a])) {
@@ -874,7 +886,9 @@ impl Context {
         let depth = (mask & GL_DEPTH_BUFFER_BIT != 0 && self.st.depth.mask && fb.has_depth())
             .then(|| fb.depth_value(self.st.depth.clear));
         let stencil = (mask & GL_STENCIL_BUFFER_BIT != 0 && fb.has_stencil()).then_some((self.st.stencil.clear & 0xff) as u8);
-        let ops = FragmentOps { depth_func: None, depth_write: false, color_mask: self.color_mask_bits(), bounds: self.draw_bounds() };
+        let key = FragmentKey { depth_func: None, depth_write: false, alpha_func: None, color_mask: self.color_mask_bits() };
+        let bounds = self.draw_bounds();
+        let ops = self.queue.fragment_state(key, bounds, 0.0);
         self.queue.clear(&mut self.fb, &ops, color, depth, stencil);
     }
 
@@ -979,13 +993,16 @@ impl Context {
         if dirty.any(Dirty::FRAGMENT | Dirty::FRAMEBUFFER) {
             let depth_present = self.fb.has_depth();
             let d = &self.st.depth;
+            let c = &self.st.color;
             let test = self.st.caps.has(Cap::DepthTest) && depth_present;
-            self.derived.ops = FragmentOps {
+            let key = FragmentKey {
                 depth_func: if test { Some(d.func) } else { None },
                 depth_write: test && d.mask,
+                alpha_func: self.st.caps.has(Cap::AlphaTest).then_some(c.alpha_func),
                 color_mask: self.color_mask_bits(),
-                bounds: self.draw_bounds(),
             };
+            let (bounds, alpha_ref) = (self.draw_bounds(), c.alpha_ref);
+            self.derived.ops = self.queue.fragment_state(key, bounds, alpha_ref);
         }
         &self.derived
     }
