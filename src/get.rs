@@ -146,6 +146,8 @@ impl Context {
             GL_DEPTH_CLEAR_VALUE => Values::norm(&[st.depth.clear]),
             GL_COLOR_CLEAR_VALUE => Values::norm(&st.color.clear.map(|c| c as f64)),
             GL_COLOR_WRITEMASK => Values::bool(&st.color.mask),
+            GL_ALPHA_TEST_FUNC => e(st.color.alpha_func.to_gl()),
+            GL_ALPHA_TEST_REF => Values::norm(&[st.color.alpha_ref as f64]),
             GL_SCISSOR_BOX => {
                 let s = &st.scissor;
                 Values::int(&[s.x as i64, s.y as i64, s.width as i64, s.height as i64])

@@ -15,12 +15,6 @@ pub extern "C" fn glAccum(op: u32, value: f32) {
     static WARNED: AtomicBool = AtomicBool::new(false);
     not_implemented("glAccum", &WARNED, &[])
 }
-/// `glAlphaFunc`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glAlphaFunc(func: u32, ref_: f32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glAlphaFunc", &WARNED, &[])
-}
 /// `glBitmap`: not implemented yet; records GL_INVALID_OPERATION.
 #[no_mangle]
 pub extern "C" fn glBitmap(width: i32, height: i32, xorig: f32, yorig: f32, xmove: f32, ymove: f32, bitmap: *const c_void) {

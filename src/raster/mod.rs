@@ -1,17 +1,22 @@
 //! Rasterization (OpenGL 1.5 §3) and the per-fragment operations (§4.1).
 //!
-//! Primitives arrive in window coordinates as [`WinVertex`]; [`triangle`],
-//! [`line`] and [`point`] turn them into fragments that go through the
-//! fragment operations prepared in a [`FragmentOps`] (scissor, depth test,
-//! masks) and land in the [`Framebuffer`].
+//! Primitives arrive in window coordinates as [`WinVertex`] and are queued
+//! ([`queue`]); [`triangle`], [`line`](mod@line) and [`point`] turn them into groups
+//! of fragments that go through the one fragment pipeline
+//! ([`fragment`], compiled per [`fragment::FragmentKey`], running on the
+//! SIMD layer [`simd`]) and land in the [`Framebuffer`].
 
+pub mod fragment;
 pub mod line;
 pub mod point;
+mod pool;
 pub mod queue;
+pub mod simd;
 pub mod triangle;
 
+pub use fragment::{FragmentKey, FragmentState};
+
 use crate::framebuffer::Framebuffer;
-use glam::Vec4;
 
 /// A band of framebuffer rows `[y0, y1)` that one rasterizer call may write:
 /// the whole window, or one band of the binned renderer (see [`queue`]).
@@ -57,18 +62,7 @@ impl<'a> Target<'a> {
     pub fn depth_value(&self, z: f64) -> u32 {
         crate::framebuffer::depth_value(z, self.depth_max)
     }
-
-    /// `ops` with its bounds limited to this band.
-    pub fn clip(&self, ops: &FragmentOps) -> FragmentOps {
-        let mut o = *ops;
-        o.bounds[0] = o.bounds[0].max(0);
-        o.bounds[1] = o.bounds[1].max(self.y0);
-        o.bounds[2] = o.bounds[2].min(self.width as i32);
-        o.bounds[3] = o.bounds[3].min(self.y1);
-        o
-    }
 }
-use crate::types::CompareFunc;
 
 /// A vertex in window coordinates, ready for rasterization.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -83,50 +77,6 @@ pub struct WinVertex {
     pub inv_w: f32,
     /// Primary colour, RGBA in [0, 1].
     pub color: [f32; 4],
-}
-
-/// The fragment operations for one draw, derived from state once per primitive batch.
-#[derive(Clone, Copy, Debug)]
-pub struct FragmentOps {
-    /// Depth comparison, `None` when no test runs (disabled, or no depth buffer).
-    pub depth_func: Option<CompareFunc>,
-    /// Whether passing fragments write the depth buffer.
-    pub depth_write: bool,
-    /// Bytes of the colour pixel that are written (glColorMask).
-    pub color_mask: u32,
-    /// Half-open window rectangle `[x0, y0, x1, y1)`: window ∩ scissor.
-    pub bounds: [i32; 4],
-}
-
-impl FragmentOps {
-    /// Whether no fragment can change the framebuffer (empty bounds).
-    pub fn is_empty(&self) -> bool {
-        self.bounds[0] >= self.bounds[2] || self.bounds[1] >= self.bounds[3]
-    }
-
-    /// Processes one fragment at window pixel (x, y), which must lie inside `bounds`.
-    #[inline(always)]
-    pub fn fragment(&self, fb: &mut Target, x: i32, y: i32, z: f64, color: &[f32; 4]) {
-        let idx = fb.index(x, y);
-        if let Some(func) = self.depth_func {
-            let zv = fb.depth_value(z);
-            if !func.test(zv, fb.depth[idx]) {
-                return;
-            }
-            if self.depth_write {
-                fb.depth[idx] = zv;
-            }
-        }
-        self.write_color(fb, idx, rgba8(color));
-    }
-
-    /// Writes a colour through the colour mask.
-    #[inline(always)]
-    pub fn write_color(&self, fb: &mut Target, idx: usize, c: u32) {
-        let m = self.color_mask;
-        let dst = &mut fb.color[idx];
-        *dst = (*dst & !m) | (c & m);
-    }
 }
 
 /// `floor` as an integer without a libm call (x86_64's baseline has no
@@ -144,42 +94,27 @@ pub fn iceil(v: f32) -> i64 {
     i + ((i as f32) < v) as i64
 }
 
-/// Converts a float colour to the packed 8-bit pixel.
+/// Converts a float colour in [0, 1] to the packed 8-bit pixel: clamped,
+/// rounded to nearest with ties to even (as Mesa's drivers convert, and as
+/// the fragment pipeline's store stage does).
 #[inline(always)]
 pub fn rgba8(c: &[f32; 4]) -> u32 {
-    pack_color(Vec4::from_array(*c) * 255.0)
+    use crate::framebuffer::round255;
+    u32::from_le_bytes([round255(c[0] * 255.0), round255(c[1] * 255.0), round255(c[2] * 255.0), round255(c[3] * 255.0)])
 }
-
-/// Packs a colour in [0, 255] scale to RGBA8: clamped, rounded to nearest
-/// with ties to even (as Mesa's drivers convert).
-#[inline(always)]
-#[allow(unsafe_code)]
-pub fn pack_color(c: Vec4) -> u32 {
-    #[cfg(target_arch = "x86_64")]
-    {
-        use std::arch::x86_64::*;
-        // SAFETY: SSE2 is part of the x86_64 baseline, so these intrinsics are
-        // always available; they only operate on registers.
-        unsafe {
-            let v: __m128 = c.into();
-            let v = _mm_min_ps(_mm_max_ps(v, _mm_setzero_ps()), _mm_set1_ps(255.0));
-            let i = _mm_cvtps_epi32(v);
-            let p = _mm_packs_epi32(i, i);
-            _mm_cvtsi128_si32(_mm_packus_epi16(p, p)) as u32
-        }
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
-        use crate::framebuffer::round255;
-        u32::from_le_bytes([round255(c.x), round255(c.y), round255(c.z), round255(c.w)])
-    }
-}
-
-
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn rgba8_clamps_and_rounds_ties_to_even() {
+        assert_eq!(rgba8(&[0.0, 1.0, 2.0, -1.0]), 0x00ff_ff00);
+        assert_eq!(rgba8(&[f32::NAN, 0.0, 0.0, 0.0]), 0);
+        assert_eq!(crate::framebuffer::round255(126.5), 126);
+        assert_eq!(crate::framebuffer::round255(127.5), 128);
+        assert_eq!(rgba8(&[0.5, 0.25, 0.75, 1.0]), u32::from_le_bytes([128, 64, 191, 255]));
+    }
 
     #[test]
     fn integer_floor_and_ceil_match_std() {

@@ -166,6 +166,10 @@ pub struct Depth {
 pub struct ColorBuffer {
     pub clear: [f32; 4],
     pub mask: [bool; 4],
+    /// glAlphaFunc's function.
+    pub alpha_func: CompareFunc,
+    /// glAlphaFunc's reference, clamped to [0, 1].
+    pub alpha_ref: f32,
 }
 
 /// Scissor box (GL_SCISSOR_BIT).
@@ -268,7 +272,7 @@ impl State {
                 transform: Transform { matrix_mode: MatrixMode::Modelview, clip_planes: [[0.0; 4]; MAX_CLIP_PLANES] },
                 viewport: Viewport { x: 0, y: 0, width, height, near: 0.0, far: 1.0 },
                 depth: Depth { func: CompareFunc::Less, mask: true, clear: 1.0 },
-                color: ColorBuffer { clear: [0.0; 4], mask: [true; 4] },
+                color: ColorBuffer { clear: [0.0; 4], mask: [true; 4], alpha_func: CompareFunc::Always, alpha_ref: 0.0 },
                 scissor: Scissor { x: 0, y: 0, width, height },
                 stencil: Stencil { clear: 0 },
                 hints: Hints {
