@@ -6,6 +6,15 @@
 //! mode; primitives go to the raster queue. A primitive whose vertices are all
 //! inside every clip plane takes the window coordinates computed for the
 //! batch; one that needs clipping is clipped as [`ClipVertex`]es.
+//!
+//! Where later stages plug in: lighting, texture coordinate generation, the
+//! texture matrices and fog coordinates are further passes of
+//! `process_batch` over the whole batch. Two-sided lighting computes a front
+//! and a back colour per vertex there; the choice between them is made in
+//! `tri` / `triangle_prim`, which know the facing of each polygon before it
+//! goes to the sink (also for polygons drawn as lines or points). Feedback
+//! and selection replace the sink: `point_prim`, `line_prim` and the two
+//! triangle paths are the only places that hand primitives to the queue.
 
 use super::Carry;
 use crate::clip::ClipVertex;
