@@ -385,7 +385,7 @@ impl Context {
             return;
         }
         if self.outside() {
-            self.set(Dirty::default(), |g| &mut g.transform.matrix_mode, mode);
+            self.set(Dirty::TRANSFORM, |g| &mut g.transform.matrix_mode, mode);
         }
     }
 
@@ -663,13 +663,7 @@ impl Context {
             return;
         }
         self.st.caps.set(c, on);
-        self.mark(match c.group() {
-            GL_TRANSFORM_BIT => Dirty::TRANSFORM,
-            GL_DEPTH_BUFFER_BIT | GL_COLOR_BUFFER_BIT | GL_SCISSOR_BIT | GL_STENCIL_BUFFER_BIT => Dirty::FRAGMENT,
-            GL_POLYGON_BIT | GL_POINT_BIT | GL_LINE_BIT => Dirty::RASTER,
-            // Capabilities whose features do not exist yet change nothing drawn.
-            _ => Dirty::default(),
-        });
+        self.mark(Dirty::group(c.group()));
     }
 
     /// glIsEnabled with a raw GLenum: capabilities and client arrays.
@@ -700,7 +694,7 @@ impl Context {
         if !(size > 0.0) {
             return self.reject(GlError::InvalidValue);
         }
-        self.set(Dirty::RASTER, |g| &mut g.point.size, size);
+        self.set(Dirty::POINT, |g| &mut g.point.size, size);
         Ok(())
     }
 
@@ -715,7 +709,7 @@ impl Context {
         if !(width > 0.0) {
             return self.reject(GlError::InvalidValue);
         }
-        self.set(Dirty::RASTER, |g| &mut g.line.width, width);
+        self.set(Dirty::LINE, |g| &mut g.line.width, width);
         Ok(())
     }
 
@@ -728,10 +722,10 @@ impl Context {
             return;
         }
         if face != Face::Back {
-            self.set(Dirty::RASTER, |g| &mut g.polygon.mode_front, mode);
+            self.set(Dirty::POLYGON, |g| &mut g.polygon.mode_front, mode);
         }
         if face != Face::Front {
-            self.set(Dirty::RASTER, |g| &mut g.polygon.mode_back, mode);
+            self.set(Dirty::POLYGON, |g| &mut g.polygon.mode_back, mode);
         }
     }
 
@@ -741,7 +735,7 @@ impl Context {
             return;
         }
         if self.outside() {
-            self.set(Dirty::RASTER, |g| &mut g.polygon.cull_face, face);
+            self.set(Dirty::POLYGON, |g| &mut g.polygon.cull_face, face);
         }
     }
 
@@ -751,7 +745,7 @@ impl Context {
             return;
         }
         if self.outside() {
-            self.set(Dirty::RASTER, |g| &mut g.polygon.front_face, dir);
+            self.set(Dirty::POLYGON, |g| &mut g.polygon.front_face, dir);
         }
     }
 
@@ -761,7 +755,7 @@ impl Context {
             return;
         }
         if self.outside() {
-            self.set(Dirty::RASTER, |g| &mut g.lighting.shade_model, model);
+            self.set(Dirty::LIGHTING, |g| &mut g.lighting.shade_model, model);
         }
     }
 
@@ -781,8 +775,10 @@ impl Context {
             GL_POLYGON_SMOOTH_HINT => h.polygon_smooth = mode,
             GL_FOG_HINT => h.fog = mode,
             GL_GENERATE_MIPMAP_HINT => h.generate_mipmap = mode,
-            _ => self.record_error(GlError::InvalidEnum),
+            GL_TEXTURE_COMPRESSION_HINT => h.texture_compression = mode,
+            _ => return self.record_error(GlError::InvalidEnum),
         }
+        self.mark(Dirty::HINT);
     }
 
     // ----- per-fragment state ---------------------------------------------
@@ -793,7 +789,7 @@ impl Context {
             return;
         }
         if self.outside() {
-            self.set(Dirty::FRAGMENT, |g| &mut g.depth.func, func);
+            self.set(Dirty::DEPTH, |g| &mut g.depth.func, func);
         }
     }
 
@@ -803,7 +799,7 @@ impl Context {
             return;
         }
         if self.outside() {
-            self.set(Dirty::FRAGMENT, |g| &mut g.depth.mask, on);
+            self.set(Dirty::DEPTH, |g| &mut g.depth.mask, on);
         }
     }
 
@@ -814,7 +810,7 @@ impl Context {
         }
         if self.outside() {
             let d = if d.is_nan() { 0.0 } else { d.clamp(0.0, 1.0) };
-            self.set(Dirty::default(), |g| &mut g.depth.clear, d);
+            self.set(Dirty::DEPTH, |g| &mut g.depth.clear, d);
         }
     }
 
@@ -825,7 +821,7 @@ impl Context {
         }
         if self.outside() {
             let c = |v: f32| if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) };
-            self.set(Dirty::default(), |gr| &mut gr.color.clear, [c(r), c(g), c(b), c(a)]);
+            self.set(Dirty::COLOR, |gr| &mut gr.color.clear, [c(r), c(g), c(b), c(a)]);
         }
     }
 
@@ -835,7 +831,7 @@ impl Context {
             return;
         }
         if self.outside() {
-            self.set(Dirty::default(), |g| &mut g.stencil.clear, s);
+            self.set(Dirty::STENCIL, |g| &mut g.stencil.clear, s);
         }
     }
 
@@ -846,8 +842,8 @@ impl Context {
         }
         if self.outside() {
             let r = if r.is_nan() { 0.0 } else { r.clamp(0.0, 1.0) };
-            self.set(Dirty::FRAGMENT, |g| &mut g.color.alpha_func, func);
-            self.set(Dirty::FRAGMENT, |g| &mut g.color.alpha_ref, r);
+            self.set(Dirty::COLOR, |g| &mut g.color.alpha_func, func);
+            self.set(Dirty::COLOR, |g| &mut g.color.alpha_ref, r);
         }
     }
 
@@ -857,7 +853,7 @@ impl Context {
             return;
         }
         if self.outside() {
-            self.set(Dirty::FRAGMENT, |gr| &mut gr.color.mask, [r, g, b, a]);
+            self.set(Dirty::COLOR, |gr| &mut gr.color.mask, [r, g, b, a]);
         }
     }
 
@@ -872,7 +868,7 @@ impl Context {
         if w < 0 || h < 0 {
             return self.reject(GlError::InvalidValue);
         }
-        self.set(Dirty::FRAGMENT, |g| &mut g.scissor, Scissor { x, y, width: w, height: h });
+        self.set(Dirty::SCISSOR, |g| &mut g.scissor, Scissor { x, y, width: w, height: h });
         Ok(())
     }
 

@@ -242,7 +242,7 @@ impl Context {
             return;
         }
         if self.outside() {
-            self.st.list.base = base;
+            self.set(crate::state::Dirty::LIST, |g| &mut g.list.base, base);
         }
     }
 

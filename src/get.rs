@@ -159,6 +159,7 @@ impl Context {
             GL_POLYGON_SMOOTH_HINT => e(st.hints.polygon_smooth.to_gl()),
             GL_FOG_HINT => e(st.hints.fog.to_gl()),
             GL_GENERATE_MIPMAP_HINT => e(st.hints.generate_mipmap.to_gl()),
+            GL_TEXTURE_COMPRESSION_HINT => e(st.hints.texture_compression.to_gl()),
             GL_RED_BITS => Values::int(&[self.fb.color_bits[0] as i64]),
             GL_GREEN_BITS => Values::int(&[self.fb.color_bits[1] as i64]),
             GL_BLUE_BITS => Values::int(&[self.fb.color_bits[2] as i64]),

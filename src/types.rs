@@ -158,6 +158,8 @@ gl_enum!(
         Fog = GL_FOG_HINT,
         /// GL_GENERATE_MIPMAP_HINT
         GenerateMipmap = GL_GENERATE_MIPMAP_HINT,
+        /// GL_TEXTURE_COMPRESSION_HINT
+        TextureCompression = GL_TEXTURE_COMPRESSION_HINT,
     }
 );
 

@@ -434,8 +434,15 @@ fn run_one_inner(
     }
     let mut run = Command::new(&exe);
     run.arg(&out).current_dir(&work);
-    if let Against::Mesa { driver } = against {
-        run.env("GALLIUM_DRIVER", driver).env("LP_NUM_THREADS", "1");
+    match against {
+        Against::Mesa { driver } => {
+            run.env("GALLIUM_DRIVER", driver).env("LP_NUM_THREADS", "1");
+        }
+        // Cargo's LD_LIBRARY_PATH for tests lists target/<profile>/, whose
+        // libswgl.so may be older than deps/'s, and it outranks the rpath.
+        Against::Swgl { lib_dir } => {
+            run.env("LD_LIBRARY_PATH", lib_dir);
+        }
     }
     let mut failures = Vec::new();
     if let Err(e) = run_with_timeout(run, RUN_TIMEOUT) {

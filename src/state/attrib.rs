@@ -3,7 +3,7 @@
 //! the groups its mask named, and of the enables those of the named groups
 //! (all of them for GL_ENABLE_BIT). Matrix stacks are not part of any group.
 
-use super::{Caps, Dirty, Groups};
+use super::{caps, Caps, Dirty, Groups};
 use crate::enums::*;
 
 /// GL_MAX_ATTRIB_STACK_DEPTH.
@@ -24,31 +24,33 @@ pub struct AttribFrame {
 pub fn restore(now: &mut Groups, saved: &Groups, mask: u32) -> Dirty {
     let mut dirty = Dirty::default();
     macro_rules! group {
-        ($bit:expr, $field:ident, $d:expr) => {
+        ($bit:expr, $field:ident) => {
             if mask & $bit != 0 && now.$field != saved.$field {
                 now.$field = saved.$field.clone();
-                dirty |= $d;
+                dirty |= Dirty::group($bit);
             }
         };
     }
-    group!(GL_CURRENT_BIT, current, Dirty::default());
-    group!(GL_POINT_BIT, point, Dirty::RASTER);
-    group!(GL_LINE_BIT, line, Dirty::RASTER);
-    group!(GL_POLYGON_BIT, polygon, Dirty::RASTER);
-    group!(GL_LIGHTING_BIT, lighting, Dirty::RASTER);
-    group!(GL_TRANSFORM_BIT, transform, Dirty::TRANSFORM);
-    group!(GL_VIEWPORT_BIT, viewport, Dirty::VIEWPORT);
-    group!(GL_DEPTH_BUFFER_BIT, depth, Dirty::FRAGMENT);
-    group!(GL_COLOR_BUFFER_BIT, color, Dirty::FRAGMENT);
-    group!(GL_SCISSOR_BIT, scissor, Dirty::FRAGMENT);
-    group!(GL_STENCIL_BUFFER_BIT, stencil, Dirty::FRAGMENT);
-    group!(GL_HINT_BIT, hints, Dirty::default());
-    group!(GL_LIST_BIT, list, Dirty::default());
+    group!(GL_CURRENT_BIT, current);
+    group!(GL_POINT_BIT, point);
+    group!(GL_LINE_BIT, line);
+    group!(GL_POLYGON_BIT, polygon);
+    group!(GL_LIGHTING_BIT, lighting);
+    group!(GL_TRANSFORM_BIT, transform);
+    group!(GL_VIEWPORT_BIT, viewport);
+    group!(GL_DEPTH_BUFFER_BIT, depth);
+    group!(GL_COLOR_BUFFER_BIT, color);
+    group!(GL_SCISSOR_BIT, scissor);
+    group!(GL_STENCIL_BUFFER_BIT, stencil);
+    group!(GL_HINT_BIT, hints);
+    group!(GL_LIST_BIT, list);
     let caps_mask = Caps::mask_for(mask);
     let before = now.caps;
     now.caps.restore(saved.caps, caps_mask);
-    if now.caps != before {
-        dirty |= Dirty::TRANSFORM | Dirty::FRAGMENT | Dirty::RASTER;
+    for &c in caps::ALL_CAPS {
+        if now.caps.has(c) != before.has(c) {
+            dirty |= Dirty::group(c.group());
+        }
     }
     dirty
 }

@@ -11,6 +11,7 @@ pub mod caps;
 
 pub use caps::{Cap, Caps};
 
+use crate::enums::*;
 use crate::types::*;
 use glam::Mat4;
 
@@ -26,24 +27,51 @@ pub const MAX_TEXTURE_DEPTH: usize = 32;
 pub const MAX_VIEWPORT: i32 = 16384;
 
 /// Dirty bits: which state groups changed since derived state was computed.
+/// Each glPushAttrib group's dirty bit is its attribute bit
+/// (`Dirty(GL_DEPTH_BUFFER_BIT)` …); the matrix stacks and the framebuffer
+/// size, which belong to no group, have bits of their own.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub struct Dirty(pub u32);
 
 impl Dirty {
-    /// The matrix stacks.
-    pub const MATRIX: Dirty = Dirty(1 << 0);
-    /// GL_TRANSFORM_BIT (clip planes, normalize).
-    pub const TRANSFORM: Dirty = Dirty(1 << 1);
+    /// GL_POINT_BIT.
+    pub const POINT: Dirty = Dirty(GL_POINT_BIT);
+    /// GL_LINE_BIT.
+    pub const LINE: Dirty = Dirty(GL_LINE_BIT);
+    /// GL_POLYGON_BIT.
+    pub const POLYGON: Dirty = Dirty(GL_POLYGON_BIT);
+    /// GL_LIGHTING_BIT.
+    pub const LIGHTING: Dirty = Dirty(GL_LIGHTING_BIT);
+    /// GL_DEPTH_BUFFER_BIT.
+    pub const DEPTH: Dirty = Dirty(GL_DEPTH_BUFFER_BIT);
+    /// GL_STENCIL_BUFFER_BIT.
+    pub const STENCIL: Dirty = Dirty(GL_STENCIL_BUFFER_BIT);
     /// GL_VIEWPORT_BIT.
-    pub const VIEWPORT: Dirty = Dirty(1 << 2);
-    /// Fragment state: depth, colour buffer, scissor, stencil groups and their enables.
-    pub const FRAGMENT: Dirty = Dirty(1 << 3);
-    /// Rasterization state read per primitive (point, line, polygon, shading).
-    pub const RASTER: Dirty = Dirty(1 << 4);
+    pub const VIEWPORT: Dirty = Dirty(GL_VIEWPORT_BIT);
+    /// GL_TRANSFORM_BIT (clip planes, normalize).
+    pub const TRANSFORM: Dirty = Dirty(GL_TRANSFORM_BIT);
+    /// GL_COLOR_BUFFER_BIT.
+    pub const COLOR: Dirty = Dirty(GL_COLOR_BUFFER_BIT);
+    /// GL_HINT_BIT.
+    pub const HINT: Dirty = Dirty(GL_HINT_BIT);
+    /// GL_LIST_BIT.
+    pub const LIST: Dirty = Dirty(GL_LIST_BIT);
+    /// GL_SCISSOR_BIT.
+    pub const SCISSOR: Dirty = Dirty(GL_SCISSOR_BIT);
+    /// The matrix stacks.
+    pub const MATRIX: Dirty = Dirty(1 << 30);
     /// The framebuffer changed size.
-    pub const FRAMEBUFFER: Dirty = Dirty(1 << 5);
+    pub const FRAMEBUFFER: Dirty = Dirty(1 << 31);
+    /// The groups the fragment state is derived from.
+    pub const FRAGMENT: Dirty = Dirty(GL_DEPTH_BUFFER_BIT | GL_COLOR_BUFFER_BIT | GL_SCISSOR_BIT | GL_STENCIL_BUFFER_BIT);
     /// Everything.
     pub const ALL: Dirty = Dirty(u32::MAX);
+
+    /// The dirty bit of the glPushAttrib group `bit`.
+    #[inline]
+    pub fn group(bit: u32) -> Dirty {
+        Dirty(bit)
+    }
 
     /// Whether any bit of `o` is set.
     #[inline(always)]
@@ -196,6 +224,7 @@ pub struct Hints {
     pub polygon_smooth: HintMode,
     pub fog: HintMode,
     pub generate_mipmap: HintMode,
+    pub texture_compression: HintMode,
 }
 
 /// GL_LIST_BIT.
@@ -282,6 +311,7 @@ impl State {
                     polygon_smooth: HintMode::DontCare,
                     fog: HintMode::DontCare,
                     generate_mipmap: HintMode::DontCare,
+                    texture_compression: HintMode::DontCare,
                 },
                 list: ListGroup { base: 0 },
                 caps: Caps::default(),
