@@ -35,6 +35,9 @@ pub enum Cmd {
     Index(f32),
     EdgeFlag(bool),
     Rect([f32; 4]),
+    /// glBegin … glEnd holding only attribute and vertex calls, compiled
+    /// into a batch; the mask says which attributes it sets.
+    Prims(PrimitiveMode, Arc<Batch>, u8),
     /// glDrawArrays / glDrawElements, dereferenced.
     Draw(PrimitiveMode, Arc<Batch>),
     Enable(u32, bool),
@@ -92,6 +95,59 @@ pub struct Lists {
     pub depth: u32,
 }
 
+/// Replaces each glBegin … glEnd run of attribute and vertex calls by one
+/// [`Cmd::Prims`], so that replaying it appends vertices in bulk. A run in
+/// which an attribute is first set after a vertex (those vertices take the
+/// current value at execution time) stays as it is.
+fn compact(cmds: Vec<Cmd>) -> Vec<Cmd> {
+    use crate::vertex::batch::attr_bits::*;
+    let mut out = Vec::with_capacity(cmds.len());
+    let mut i = 0;
+    while i < cmds.len() {
+        if let Cmd::Begin(mode) = cmds[i] {
+            let mut b = Batch::default();
+            let mut touched = 0u8;
+            let mut j = i + 1;
+            let ok = loop {
+                let n = b.len();
+                macro_rules! set {
+                    ($bit:expr, $f:ident, $v:expr) => {{
+                        if touched & $bit == 0 {
+                            if n > 0 {
+                                break false;
+                            }
+                            touched |= $bit;
+                            b.$f.reset($v);
+                        } else {
+                            b.$f.set($v, n);
+                        }
+                    }};
+                }
+                match cmds.get(j) {
+                    Some(Cmd::Vertex(v)) => b.push(*v),
+                    Some(Cmd::Color(c)) => set!(COLOR, color, *c),
+                    Some(Cmd::SecondaryColor(c)) => set!(SECONDARY, secondary, *c),
+                    Some(Cmd::Normal(v)) => set!(NORMAL, normal, *v),
+                    Some(Cmd::TexCoord(t)) => set!(TEX, tex, *t),
+                    Some(Cmd::FogCoord(f)) => set!(FOG, fog, *f),
+                    Some(Cmd::EdgeFlag(e)) => set!(EDGE, edge, *e),
+                    Some(Cmd::End) => break true,
+                    _ => break false,
+                }
+                j += 1;
+            };
+            if ok && b.len() > 0 {
+                out.push(Cmd::Prims(mode, Arc::new(b), touched));
+                i = j + 1;
+                continue;
+            }
+        }
+        out.push(cmds[i].clone());
+        i += 1;
+    }
+    out
+}
+
 impl Context {
     /// Records `cmd` into the list being compiled; returns true when the
     /// command must not execute now (GL_COMPILE). Commands run by an
@@ -129,6 +185,7 @@ impl Context {
             Cmd::EdgeFlag(f) => self.edge_flag(*f),
             Cmd::Rect(r) => self.rect(r[0], r[1], r[2], r[3]),
             Cmd::Draw(m, b) => self.draw_batch(*m, b),
+            Cmd::Prims(m, b, touched) => self.draw_compiled(*m, b, *touched),
             Cmd::Enable(cap, on) => self.set_enabled(*cap, *on),
             Cmd::MatrixMode(m) => self.matrix_mode(*m),
             Cmd::LoadIdentity => self.load_identity(),
@@ -201,7 +258,7 @@ impl Context {
         }
         match self.lists.compiling.take() {
             Some((name, _, cmds)) => {
-                self.lists.defs.insert(name, Arc::new(cmds));
+                self.lists.defs.insert(name, Arc::new(compact(cmds)));
                 Ok(())
             }
             None => self.reject(GlError::InvalidOperation),

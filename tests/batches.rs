@@ -2,7 +2,8 @@
 //! glBegin/glEnd, glDrawArrays and glDrawElements draw exactly what one
 //! batch holding the whole primitive draws (strip parity, fan centres, loop
 //! closing, quad-strip pairs, leftover vertices, flat shading, culling,
-//! clipping and polygon modes).
+//! clipping and polygon modes), and so does a display list replaying the
+//! glBegin/glEnd calls in bulk.
 
 use swgl::enums::*;
 use swgl::{ArrayPointer, ArrayView, ClientArrays, Context, Face, FrontFace, PolygonMode, PrimitiveMode, ShadeModel};
@@ -62,6 +63,19 @@ fn render(limit: usize, mode: PrimitiveMode, n: usize, how: usize, variant: usiz
             }
             prim.end();
         }
+        3 => {
+            ctx.new_list(1, swgl::ListMode::Compile).unwrap();
+            {
+                let mut prim = ctx.begin(mode);
+                for i in 0..n {
+                    prim.color4f(c[i][0], c[i][1], c[i][2], c[i][3]);
+                    prim.vertex4f(v[i][0], v[i][1], v[i][2], v[i][3]);
+                }
+                prim.end();
+            }
+            ctx.end_list().unwrap();
+            ctx.call_list(1);
+        }
         _ => {
             let vb: Vec<u8> = v.iter().flatten().flat_map(|f| f.to_ne_bytes()).collect();
             let cb: Vec<u8> = c.iter().flatten().flat_map(|f| f.to_ne_bytes()).collect();
@@ -90,7 +104,7 @@ fn any_batch_size_draws_the_same() {
         for n in [0usize, 1, 2, 3, 4, 5, 9, 10, 11, 31, 64, 203] {
             for variant in 0..5 {
                 let whole = render(1 << 20, mode, n, 0, variant);
-                for how in 0..3 {
+                for how in 0..4 {
                     for limit in [4, 5, 6, 7, 8, 13, 1 << 20] {
                         let got = render(limit, mode, n, how, variant);
                         assert!(got == whole, "{mode:?}: {n} vertices, batches of {limit}, source {how}, variant {variant}");
@@ -139,4 +153,64 @@ fn indexed_vertices_are_shared() {
     }
     prim.end();
     assert!(a.read_rgba8() == b.read_rgba8());
+}
+
+/// Immediate calls of one primitive, as a closure over the guard.
+fn attribute_script(p: &mut swgl::Primitive<'_>, late_tex: bool) {
+    p.normal3f(0.0, 0.0, 1.0);
+    p.color4f(1.0, 0.0, 0.0, 1.0);
+    for i in 0..40 {
+        let a = i as f32 * 0.3;
+        if i == 17 {
+            p.color4f(0.0, 1.0, 0.5, 1.0);
+        }
+        if late_tex && i == 5 {
+            p.tex_coord4f(0.5, 0.5, 0.0, 1.0);
+        }
+        p.edge_flag(i % 3 != 0);
+        p.vertex4f(a.cos() * 0.8, a.sin() * 0.8, 0.0, 1.0);
+    }
+    p.color4f(0.2, 0.3, 0.4, 1.0);
+}
+
+#[test]
+fn lists_replay_primitives_like_the_calls() {
+    for late_tex in [false, true] {
+        for mode in MODES {
+            for pm in [PolygonMode::Fill, PolygonMode::Line] {
+                let run = |listed: bool| {
+                    let mut ctx = Context::new(64, 64);
+                    ctx.set_threads(1);
+                    ctx.set_batch_limit(7);
+                    ctx.polygon_mode(Face::FrontAndBack, pm);
+                    ctx.color4f(0.9, 0.9, 0.1, 1.0);
+                    if listed {
+                        ctx.new_list(3, swgl::ListMode::Compile).unwrap();
+                    }
+                    {
+                        let mut p = ctx.begin(mode);
+                        attribute_script(&mut p, late_tex);
+                        p.end();
+                    }
+                    if listed {
+                        ctx.end_list().unwrap();
+                        ctx.color4f(0.9, 0.9, 0.1, 1.0);
+                        ctx.call_list(3);
+                    }
+                    let cur: Vec<f64> = ["color", "tex"]
+                        .iter()
+                        .flat_map(|w| {
+                            let pname = if *w == "color" { GL_CURRENT_COLOR } else { GL_CURRENT_TEXTURE_COORDS };
+                            ctx.get(pname).map(|v| v.as_f64().to_vec()).unwrap_or_default()
+                        })
+                        .collect();
+                    (ctx.read_rgba8(), cur)
+                };
+                let (img_a, cur_a) = run(false);
+                let (img_b, cur_b) = run(true);
+                assert!(img_a == img_b, "{mode:?} {pm:?} late_tex {late_tex}: the list draws otherwise");
+                assert_eq!(cur_a, cur_b, "{mode:?}: current values after the list");
+            }
+        }
+    }
 }

@@ -69,6 +69,36 @@ impl<T: Copy + PartialEq> Attr<T> {
         }
     }
 
+    /// Appends the values of `src`'s vertices `range` after this batch's
+    /// first `n` vertices.
+    pub fn append(&mut self, src: &Attr<T>, range: std::ops::Range<usize>, n: usize) {
+        if !src.varying {
+            self.set(src.value, n);
+            self.extend_const(range.len());
+            return;
+        }
+        if !self.varying {
+            self.data.clear();
+            self.data.resize(n, self.value);
+            self.varying = true;
+        }
+        if let Some(vals) = src.data.get(range) {
+            self.data.extend_from_slice(vals);
+            if let Some(&last) = vals.last() {
+                self.value = last;
+            }
+        }
+    }
+
+    /// Appends `count` vertices that take the current value.
+    #[inline]
+    pub fn extend_const(&mut self, count: usize) {
+        if self.varying {
+            let v = self.value;
+            self.data.extend(std::iter::repeat(v).take(count));
+        }
+    }
+
     /// Keeps only the vertices `keep` (in that order) at the start.
     pub fn keep(&mut self, keep: &[usize]) {
         if self.varying {
@@ -77,6 +107,22 @@ impl<T: Copy + PartialEq> Attr<T> {
             self.data.extend_from_slice(&vals);
         }
     }
+}
+
+/// Bits of [`Batch::touched`]-style attribute masks.
+pub mod attr_bits {
+    /// Primary colour.
+    pub const COLOR: u8 = 1;
+    /// Secondary colour.
+    pub const SECONDARY: u8 = 2;
+    /// Normal.
+    pub const NORMAL: u8 = 4;
+    /// Texture coordinates.
+    pub const TEX: u8 = 8;
+    /// Fog coordinate.
+    pub const FOG: u8 = 16;
+    /// Edge flag.
+    pub const EDGE: u8 = 32;
 }
 
 /// Vertices in object coordinates with their attributes, as sent.

@@ -255,6 +255,68 @@ impl Context {
         });
     }
 
+    /// Replays a primitive compiled into a display list (glBegin, attribute
+    /// and vertex calls, glEnd): the vertices are appended to the batch in
+    /// bulk. `touched` says which attributes the list sets (each before its
+    /// first vertex); the others take the current values, and the touched
+    /// ones stay current afterwards, as the calls would leave them.
+    pub(crate) fn draw_compiled(&mut self, mode: PrimitiveMode, b: &Batch, touched: u8) {
+        use batch::attr_bits::*;
+        self.begin_raw(mode);
+        let n = b.len();
+        let mut k = 0;
+        while k < n {
+            let Some(imm) = self.imm.as_ref() else { break };
+            let open_mode = imm.mode;
+            let m = self.batch.len();
+            let end = if open_mode == PrimitiveMode::Polygon { n } else { (k + self.batch_limit.saturating_sub(m).max(1)).min(n) };
+            let dst = &mut self.batch;
+            dst.obj.extend_from_slice(&b.obj[k..end]);
+            macro_rules! attr {
+                ($bit:expr, $f:ident) => {
+                    if touched & $bit != 0 {
+                        dst.$f.append(&b.$f, k..end, m);
+                    } else {
+                        dst.$f.extend_const(end - k);
+                    }
+                };
+            }
+            attr!(COLOR, color);
+            attr!(SECONDARY, secondary);
+            attr!(NORMAL, normal);
+            attr!(TEX, tex);
+            attr!(FOG, fog);
+            attr!(EDGE, edge);
+            if let Some(imm) = self.imm.as_mut() {
+                imm.count += end - k;
+            }
+            k = end;
+            if self.batch.len() >= self.batch_limit && open_mode != PrimitiveMode::Polygon {
+                self.continue_batch();
+            }
+        }
+        let cur = &mut self.st.current;
+        if touched & COLOR != 0 {
+            cur.color = b.color.value;
+        }
+        if touched & SECONDARY != 0 {
+            cur.secondary_color = b.secondary.value;
+        }
+        if touched & NORMAL != 0 {
+            cur.normal = b.normal.value;
+        }
+        if touched & TEX != 0 {
+            cur.tex_coord = b.tex.value;
+        }
+        if touched & FOG != 0 {
+            cur.fog_coord = b.fog.value;
+        }
+        if touched & EDGE != 0 {
+            cur.edge_flag = b.edge.value;
+        }
+        self.end_raw();
+    }
+
     /// glDrawElements / glDrawRangeElements over `indices` (already widened
     /// to u32) and arrays bounded to the largest index + 1. Each distinct
     /// vertex of a batch is fetched and transformed once.
