@@ -19,6 +19,8 @@ use std::sync::Arc;
 
 /// GL_MAX_LIST_NESTING.
 pub const MAX_LIST_NESTING: u32 = 64;
+/// The most names one glGenLists hands out (more is GL_OUT_OF_MEMORY).
+pub const MAX_GEN_LISTS: u32 = 1 << 24;
 
 /// One listable command with its arguments.
 #[derive(Clone, Debug)]
@@ -38,8 +40,9 @@ pub enum Cmd {
     /// glBegin … glEnd holding only attribute and vertex calls, compiled
     /// into a batch; the mask says which attributes it sets.
     Prims(PrimitiveMode, Arc<Batch>, u8),
-    /// glDrawArrays / glDrawElements, dereferenced.
-    Draw(PrimitiveMode, Arc<Batch>),
+    /// glDrawArrays / glDrawElements, dereferenced; the mask says which
+    /// attributes came from enabled arrays.
+    Draw(PrimitiveMode, Arc<Batch>, u8),
     Enable(u32, bool),
     MatrixMode(MatrixMode),
     LoadIdentity,
@@ -93,6 +96,9 @@ pub struct Lists {
     pub compiling: Option<(u32, bool, Vec<Cmd>)>,
     /// Lists executing (nesting depth).
     pub depth: u32,
+    /// Commands made of other commands (glRect, glCallLists) that have
+    /// recorded themselves and now execute their parts unrecorded.
+    pub quiet: u32,
 }
 
 /// Replaces each glBegin … glEnd run of attribute and vertex calls by one
@@ -155,7 +161,7 @@ impl Context {
     #[inline(always)]
     pub(crate) fn save(&mut self, cmd: impl FnOnce() -> Cmd) -> bool {
         match &mut self.lists.compiling {
-            Some((_, execute, cmds)) if self.lists.depth == 0 => {
+            Some((_, execute, cmds)) if self.lists.depth == 0 && self.lists.quiet == 0 => {
                 cmds.push(cmd());
                 !*execute
             }
@@ -166,7 +172,23 @@ impl Context {
     /// Whether a display list is being compiled (by the caller, not by an executing list).
     #[inline]
     pub(crate) fn compiling(&self) -> bool {
-        self.lists.compiling.is_some() && self.lists.depth == 0
+        self.lists.compiling.is_some() && self.lists.depth == 0 && self.lists.quiet == 0
+    }
+
+    /// Runs the parts of a command that has recorded itself, unrecorded.
+    pub(crate) fn unrecorded<R>(&mut self, f: impl FnOnce(&mut Self) -> R) -> R {
+        self.lists.quiet += 1;
+        let r = f(self);
+        self.lists.quiet -= 1;
+        r
+    }
+
+    /// Brings the vertex and list state back to rest after a panic was
+    /// caught at the C boundary.
+    pub(crate) fn recover_after_panic(&mut self) {
+        self.lists.depth = 0;
+        self.lists.quiet = 0;
+        self.imm = None;
     }
 
     /// Executes one recorded command (errors are recorded on the context;
@@ -184,8 +206,8 @@ impl Context {
             Cmd::Index(i) => self.index(*i),
             Cmd::EdgeFlag(f) => self.edge_flag(*f),
             Cmd::Rect(r) => self.rect(r[0], r[1], r[2], r[3]),
-            Cmd::Draw(m, b) => self.draw_batch(*m, b),
-            Cmd::Prims(m, b, touched) => self.draw_compiled(*m, b, *touched),
+            Cmd::Draw(m, b, touched) => self.draw_batch(*m, b, *touched),
+            Cmd::Prims(m, b, touched) => self.draw_compiled(*m, b, *touched, true),
             Cmd::Enable(cap, on) => self.set_enabled(*cap, *on),
             Cmd::MatrixMode(m) => self.matrix_mode(*m),
             Cmd::LoadIdentity => self.load_identity(),
@@ -287,10 +309,14 @@ impl Context {
         if self.save(|| Cmd::CallLists(names.into())) {
             return;
         }
-        for &n in names {
-            let base = self.st.list.base;
-            self.call_list(base.wrapping_add(n));
-        }
+        // The base in force when glCallLists starts applies to every name,
+        // even if a called list changes it.
+        let base = self.st.list.base;
+        self.unrecorded(|c| {
+            for &n in names {
+                c.call_list(base.wrapping_add(n));
+            }
+        });
     }
 
     /// glListBase.
@@ -317,12 +343,19 @@ impl Context {
             return 0;
         }
         let r = range as u32;
+        // Every name holds an entry: a range beyond what memory can hold is
+        // GL_OUT_OF_MEMORY, not an abort.
+        if r > MAX_GEN_LISTS || self.lists.defs.try_reserve(r as usize).is_err() {
+            self.record_error_why(GlError::OutOfMemory, || format!("glGenLists: {r} names"));
+            return 0;
+        }
+        let empty: Arc<Vec<Cmd>> = Arc::new(Vec::new());
         // After the largest name in use, as Mesa allocates (names freed by
         // glDeleteLists are not handed out again while higher ones are free).
         let max = self.lists.defs.keys().copied().max().unwrap_or(0);
         if let Some(last) = max.checked_add(r) {
             for n in max + 1..=last {
-                self.lists.defs.insert(n, Arc::new(Vec::new()));
+                self.lists.defs.insert(n, empty.clone());
             }
             return max + 1;
         }
@@ -334,12 +367,16 @@ impl Context {
             };
             for n in first..=last {
                 if self.lists.defs.contains_key(&n) {
-                    first = n + 1;
+                    let Some(next) = n.checked_add(1) else {
+                        self.record_error(GlError::OutOfMemory);
+                        return 0;
+                    };
+                    first = next;
                     continue 'search;
                 }
             }
             for n in first..=last {
-                self.lists.defs.insert(n, Arc::new(Vec::new()));
+                self.lists.defs.insert(n, empty.clone());
             }
             return first;
         }

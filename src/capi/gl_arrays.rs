@@ -80,13 +80,14 @@ pub unsafe extern "C" fn glGetPointerv(pname: GLenum, params: *mut *mut c_void) 
     }
 }
 
-/// One enabled array bounded to `n` elements; `Err` for a NULL pointer or a
-/// span beyond the address space.
+/// Elements `first .. first + n` of one enabled array as a slice (element
+/// `first` becomes element 0); `Err` for a NULL pointer or a span beyond the
+/// address space.
 ///
 /// # Safety
 /// The caller of the GL draw guarantees that the enabled arrays hold the
 /// elements the draw reads.
-unsafe fn view<'a>(p: &ArrayPointer, n: usize) -> Result<Option<ArrayView<'a>>, GlError> {
+unsafe fn view<'a>(p: &ArrayPointer, first: usize, n: usize) -> Result<Option<ArrayView<'a>>, GlError> {
     if !p.enabled {
         return Ok(None);
     }
@@ -94,31 +95,40 @@ unsafe fn view<'a>(p: &ArrayPointer, n: usize) -> Result<Option<ArrayView<'a>>, 
         return Err(GlError::InvalidOperation);
     }
     let len = p.span(n).ok_or(GlError::InvalidValue)?;
-    if p.ptr.checked_add(len).is_none() || len > isize::MAX as usize {
+    let start = first.checked_mul(p.step()).and_then(|o| p.ptr.checked_add(o)).ok_or(GlError::InvalidValue)?;
+    if start.checked_add(len).is_none() || len > isize::MAX as usize {
         return Err(GlError::InvalidValue);
     }
-    // SAFETY: a non-null client address holding `len` bytes for the `n`
-    // elements the draw reads, by the GL contract; `len` fits the address space.
-    Ok(Some(ArrayView::new(unsafe { std::slice::from_raw_parts(p.ptr as *const u8, len) }, p)))
+    // SAFETY: the client memory of elements `first .. first + n`, which the
+    // draw reads, by the GL contract; the range fits the address space.
+    Ok(Some(ArrayView::new(unsafe { std::slice::from_raw_parts(start as *const u8, len) }, p)))
 }
 
-/// The enabled arrays of the current context bounded to `n` elements.
+/// Elements `first .. first + n` of the enabled arrays of the current context.
 ///
 /// # Safety
 /// As [`view`].
-unsafe fn bounded<'a>(c: &Context, n: usize) -> Result<ClientArrays<'a>, GlError> {
+unsafe fn bounded<'a>(c: &Context, first: usize, n: usize) -> Result<ClientArrays<'a>, GlError> {
     let s = c.array_state();
     // SAFETY: as this function's contract.
     unsafe {
         Ok(ClientArrays {
-            vertex: view(&s.vertex, n)?,
-            normal: view(&s.normal, n)?,
-            color: view(&s.color, n)?,
-            secondary_color: view(&s.secondary_color, n)?,
-            fog_coord: view(&s.fog_coord, n)?,
-            tex_coord: view(&s.tex_coord, n)?,
-            edge_flag: view(&s.edge_flag, n)?,
+            vertex: view(&s.vertex, first, n)?,
+            normal: view(&s.normal, first, n)?,
+            color: view(&s.color, first, n)?,
+            secondary_color: view(&s.secondary_color, first, n)?,
+            fog_coord: view(&s.fog_coord, first, n)?,
+            tex_coord: view(&s.tex_coord, first, n)?,
+            edge_flag: view(&s.edge_flag, first, n)?,
         })
+    }
+}
+
+/// Records a value error of a draw, or, while a list is compiled, defers it
+/// to the list's execution (as Mesa does).
+fn draw_error(c: &mut Context, e: GlError, why: &str) {
+    if !c.deferred_error(e) {
+        c.gl_error(e, why);
     }
 }
 
@@ -133,18 +143,20 @@ fn draw_mode(c: &mut Context, mode: GLenum) -> Option<PrimitiveMode> {
 pub extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
     gl(|c| {
         if count < 0 {
-            c.gl_error(GlError::InvalidValue, "glDrawArrays: negative count");
-            return;
+            return draw_error(c, GlError::InvalidValue, "glDrawArrays: negative count");
         }
         let Some(m) = draw_mode(c, mode) else { return };
         if first < 0 {
-            c.gl_error(GlError::InvalidValue, "glDrawArrays: negative first");
+            return draw_error(c, GlError::InvalidValue, "glDrawArrays: negative first");
+        }
+        if count == 0 {
+            // Nothing is read: no array is checked.
+            let _ = c.outside();
             return;
         }
-        let n = first as usize + count as usize;
-        // SAFETY: the arrays hold `first + count` elements, by the GL contract.
-        match unsafe { bounded(c, n) } {
-            Ok(a) => c.draw_arrays(m, first, count, &a).unwrap_or(()),
+        // SAFETY: the arrays hold elements `first .. first + count`, by the GL contract.
+        match unsafe { bounded(c, first as usize, count as usize) } {
+            Ok(a) => c.draw_arrays(m, 0, count, &a).unwrap_or(()),
             Err(e) => c.gl_error(e, "glDrawArrays: an enabled array has a NULL pointer or an impossible size"),
         }
     });
@@ -189,8 +201,7 @@ unsafe fn read_indices(ty: GLenum, count: usize, p: *const c_void) -> Option<Vec
 /// `indices` holds `count` indices of `ty`, and the arrays every element they name.
 unsafe fn draw_elements(c: &mut Context, name: &str, mode: GLenum, count: GLsizei, ty: GLenum, indices: *const c_void, range: Option<(u32, u32)>) {
     if count < 0 {
-        c.gl_error(GlError::InvalidValue, &format!("{name}: negative count"));
-        return;
+        return draw_error(c, GlError::InvalidValue, &format!("{name}: negative count"));
     }
     let Some(m) = draw_mode(c, mode) else { return };
     if !matches!(ty, GL_UNSIGNED_BYTE | GL_UNSIGNED_SHORT | GL_UNSIGNED_INT) {
@@ -201,18 +212,21 @@ unsafe fn draw_elements(c: &mut Context, name: &str, mode: GLenum, count: GLsize
     }
     if let Some((start, end)) = range {
         if end < start {
-            c.gl_error(GlError::InvalidValue, &format!("{name}: end < start"));
-            return;
+            return draw_error(c, GlError::InvalidValue, &format!("{name}: end < start"));
         }
     }
     if count == 0 || indices.is_null() {
         return;
     }
     // SAFETY: `indices` holds `count` indices of `ty`, by this function's contract.
-    let Some(idx) = (unsafe { read_indices(ty, count as usize, indices) }) else { return };
-    let n = idx.iter().copied().max().map_or(0, |m| m as usize + 1);
+    let Some(mut idx) = (unsafe { read_indices(ty, count as usize, indices) }) else { return };
+    // The arrays are bounded to the elements min ..= max the indices name,
+    // and the indices rebased to min.
+    let lo = idx.iter().copied().min().unwrap_or(0);
+    let hi = idx.iter().copied().max().unwrap_or(0);
+    idx.iter_mut().for_each(|i| *i -= lo);
     // SAFETY: the arrays hold every element the indices name, by contract.
-    match unsafe { bounded(c, n) } {
+    match unsafe { bounded(c, lo as usize, (hi - lo) as usize + 1) } {
         Ok(a) => c.draw_elements(m, &idx, &a),
         Err(e) => c.gl_error(e, &format!("{name}: an enabled array has a NULL pointer or an impossible size")),
     }
@@ -266,8 +280,8 @@ pub extern "C" fn glArrayElement(i: GLint) {
             return;
         }
         // SAFETY: the arrays hold element `i`, by the GL contract.
-        match unsafe { bounded(c, i as usize + 1) } {
-            Ok(a) => c.array_element(i as usize, &a),
+        match unsafe { bounded(c, i as usize, 1) } {
+            Ok(a) => c.array_element(0, &a),
             Err(e) => c.gl_error(e, "glArrayElement: an enabled array has a NULL pointer or an impossible size"),
         }
     });

@@ -59,6 +59,7 @@ pub(crate) fn with_current_as<R>(entry: &'static str, f: impl FnOnce(&mut Contex
         Ok(r) => Some(r),
         Err(payload) => {
             report_panic(entry, &*payload, " (recorded as GL_OUT_OF_MEMORY)");
+            os.ctx.recover_after_panic();
             os.ctx.record_error_why(crate::GlError::OutOfMemory, || "a panic was caught".into());
             None
         }

@@ -348,6 +348,25 @@ pub struct ClientArrays<'a> {
 }
 
 impl ClientArrays<'_> {
+    /// The attributes these arrays give (bits of `batch::attr_bits`).
+    pub fn attributes(&self) -> u8 {
+        use super::batch::attr_bits::*;
+        let mut m = 0;
+        for (on, bit) in [
+            (self.color.is_some(), COLOR),
+            (self.secondary_color.is_some(), SECONDARY),
+            (self.normal.is_some(), NORMAL),
+            (self.tex_coord.is_some(), TEX),
+            (self.fog_coord.is_some(), FOG),
+            (self.edge_flag.is_some(), EDGE),
+        ] {
+            if on {
+                m |= bit;
+            }
+        }
+        m
+    }
+
     /// Appends array element `i` to `b` (§2.8: the arrays enabled give the
     /// attributes, the others keep the batch's values).
     #[inline]

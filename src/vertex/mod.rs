@@ -171,12 +171,14 @@ impl Context {
         if !self.outside() {
             return;
         }
-        self.begin_raw(PrimitiveMode::Polygon);
-        self.vertex2f(x1, y1);
-        self.vertex2f(x2, y1);
-        self.vertex2f(x2, y2);
-        self.vertex2f(x1, y2);
-        self.end_raw();
+        self.unrecorded(|c| {
+            c.begin_raw(PrimitiveMode::Polygon);
+            c.vertex2f(x1, y1);
+            c.vertex2f(x2, y1);
+            c.vertex2f(x2, y2);
+            c.vertex2f(x1, y2);
+            c.end_raw();
+        });
     }
 
     // ----- vertex arrays (§2.8) ----------------------------------------------
@@ -206,7 +208,8 @@ impl Context {
             for i in first..first + count {
                 arrays.fetch(&mut b, i);
             }
-            let executes = self.save(|| crate::dlist::Cmd::Draw(mode, std::sync::Arc::new(b)));
+            let touched = arrays.attributes();
+            let executes = self.save(|| crate::dlist::Cmd::Draw(mode, std::sync::Arc::new(b), touched));
             if executes {
                 return Ok(());
             }
@@ -237,30 +240,23 @@ impl Context {
         }
     }
 
-    /// Draws a recorded batch (a display list's glDrawArrays / glDrawElements).
-    pub(crate) fn draw_batch(&mut self, mode: PrimitiveMode, b: &Batch) {
+    /// Draws a recorded batch (a display list's glDrawArrays /
+    /// glDrawElements): the attributes in `touched` came from enabled arrays;
+    /// the others take the current values when the list executes.
+    pub(crate) fn draw_batch(&mut self, mode: PrimitiveMode, b: &Batch, touched: u8) {
         if !self.outside() {
             return;
         }
-        let n = b.len();
-        self.draw_from(mode, n, |dst, k| {
-            let m = dst.len();
-            dst.color.set(b.color.get(k), m);
-            dst.secondary.set(b.secondary.get(k), m);
-            dst.normal.set(b.normal.get(k), m);
-            dst.tex.set(b.tex.get(k), m);
-            dst.fog.set(b.fog.get(k), m);
-            dst.edge.set(b.edge.get(k), m);
-            dst.push(b.obj[k]);
-        });
+        self.draw_compiled(mode, b, touched, false);
     }
 
     /// Replays a primitive compiled into a display list (glBegin, attribute
     /// and vertex calls, glEnd): the vertices are appended to the batch in
     /// bulk. `touched` says which attributes the list sets (each before its
     /// first vertex); the others take the current values, and the touched
-    /// ones stay current afterwards, as the calls would leave them.
-    pub(crate) fn draw_compiled(&mut self, mode: PrimitiveMode, b: &Batch, touched: u8) {
+    /// ones stay current afterwards (with `set_current`), as the calls would
+    /// leave them.
+    pub(crate) fn draw_compiled(&mut self, mode: PrimitiveMode, b: &Batch, touched: u8, set_current: bool) {
         use batch::attr_bits::*;
         self.begin_raw(mode);
         let n = b.len();
@@ -296,6 +292,7 @@ impl Context {
             }
         }
         let cur = &mut self.st.current;
+        let touched = if set_current { touched } else { 0 };
         if touched & COLOR != 0 {
             cur.color = b.color.value;
         }
@@ -333,7 +330,8 @@ impl Context {
             for &i in indices {
                 arrays.fetch(&mut b, i as usize);
             }
-            if self.save(|| crate::dlist::Cmd::Draw(mode, std::sync::Arc::new(b))) {
+            let touched = arrays.attributes();
+            if self.save(|| crate::dlist::Cmd::Draw(mode, std::sync::Arc::new(b), touched)) {
                 return;
             }
         }
