@@ -142,7 +142,7 @@ fn compact(cmds: Vec<Cmd>) -> Vec<Cmd> {
                 }
                 j += 1;
             };
-            if ok && b.len() > 0 {
+            if ok && !b.is_empty() {
                 out.push(Cmd::Prims(mode, Arc::new(b), touched));
                 i = j + 1;
                 continue;
@@ -360,25 +360,27 @@ impl Context {
             return max + 1;
         }
         let mut first = 1u32;
-        'search: loop {
+        loop {
             let Some(last) = first.checked_add(r - 1) else {
                 self.record_error(GlError::OutOfMemory);
                 return 0;
             };
-            for n in first..=last {
-                if self.lists.defs.contains_key(&n) {
-                    let Some(next) = n.checked_add(1) else {
+            // The last name in use in the window: the next window starts after it.
+            match (first..=last).rev().find(|n| self.lists.defs.contains_key(n)) {
+                Some(used) => match used.checked_add(1) {
+                    Some(next) => first = next,
+                    None => {
                         self.record_error(GlError::OutOfMemory);
                         return 0;
-                    };
-                    first = next;
-                    continue 'search;
+                    }
+                },
+                None => {
+                    for n in first..=last {
+                        self.lists.defs.insert(n, empty.clone());
+                    }
+                    return first;
                 }
             }
-            for n in first..=last {
-                self.lists.defs.insert(n, empty.clone());
-            }
-            return first;
         }
     }
 
@@ -414,5 +416,26 @@ impl Context {
             Some((n, e, _)) => (*n, if *e { GL_COMPILE_AND_EXECUTE } else { GL_COMPILE }),
             None => (0, 0),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::enums::*;
+    use crate::{Context, GlError};
+
+    #[test]
+    fn gen_lists_after_the_largest_name_then_in_holes_and_bounded() {
+        let mut c = Context::new(4, 4);
+        assert_eq!(c.gen_lists(3), 1);
+        c.new_list_raw(u32::MAX, GL_COMPILE);
+        let _ = c.end_list();
+        // No room after u32::MAX: the first free run from 1 on.
+        assert_eq!(c.gen_lists(2), 4);
+        assert_eq!(c.get_error(), None);
+        assert_eq!(c.gen_lists(1 << 25), 0);
+        assert_eq!(c.get_error(), Some(GlError::OutOfMemory));
+        assert_eq!(c.gen_lists(-1), 0);
+        assert_eq!(c.get_error(), Some(GlError::InvalidValue));
     }
 }

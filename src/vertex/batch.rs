@@ -95,7 +95,7 @@ impl<T: Copy + PartialEq> Attr<T> {
     pub fn extend_const(&mut self, count: usize) {
         if self.varying {
             let v = self.value;
-            self.data.extend(std::iter::repeat(v).take(count));
+            self.data.extend(std::iter::repeat_n(v, count));
         }
     }
 
@@ -160,6 +160,12 @@ impl Batch {
     #[inline(always)]
     pub fn len(&self) -> usize {
         self.obj.len()
+    }
+
+    /// Whether the batch holds no vertex.
+    #[inline(always)]
+    pub fn is_empty(&self) -> bool {
+        self.obj.is_empty()
     }
 
     /// Appends a vertex with the attributes' current values.

@@ -138,7 +138,7 @@ impl Context {
     /// Processes the batch and assembles its primitives; `elts` (if any)
     /// gives the order of its vertices.
     fn run_batch(&mut self, mode: PrimitiveMode, count: usize, carry: Carry, at_end: bool, elts: Option<&[u32]>) {
-        if self.batch.len() == 0 {
+        if self.batch.is_empty() {
             return;
         }
         self.process_batch();
