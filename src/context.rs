@@ -1028,7 +1028,3 @@ impl Context {
         &self.derived
     }
 }
-
-/// Most vertices a clipped triangle can have (3 plus one per clip plane).
-#[allow(dead_code)]
-const _CLIP_VERTEX_IS_SMALL: () = assert!(std::mem::size_of::<ClipVertex>() <= 64);

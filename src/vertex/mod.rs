@@ -87,8 +87,7 @@ impl Context {
             return;
         }
         self.derive();
-        let cur = self.st.current.clone();
-        self.batch.reset(&cur);
+        self.batch.reset(&self.st.current);
         self.imm = Some(Immediate { mode, count: 0, carry: Carry::default() });
     }
 
@@ -222,8 +221,7 @@ impl Context {
     /// of `mode`, in batches.
     pub(crate) fn draw_from(&mut self, mode: PrimitiveMode, count: usize, mut fetch: impl FnMut(&mut Batch, usize)) {
         self.derive();
-        let cur = self.st.current.clone();
-        self.batch.reset(&cur);
+        self.batch.reset(&self.st.current);
         self.imm = Some(Immediate { mode, count: 0, carry: Carry::default() });
         for k in 0..count {
             fetch(&mut self.batch, k);
@@ -350,8 +348,7 @@ impl Context {
             // Distinct vertices of this batch, fetched once each.
             let lo = *elts.iter().min().unwrap_or(&0);
             let hi = *elts.iter().max().unwrap_or(&0);
-            let cur = self.st.current.clone();
-            self.batch.reset(&cur);
+            self.batch.reset(&self.st.current);
             local.clear();
             if (hi - lo) as usize <= 2 * elts.len() {
                 let mut map = vec![u32::MAX; (hi - lo) as usize + 1];
