@@ -456,3 +456,87 @@ fn headers_compile_as_c_and_cxx() {
         failures.join("\n")
     );
 }
+
+/// A loader header in the style glad generates: its own include guard
+/// `__gl_h_`, the GL types, `APIENTRY`/`APIENTRYP`/`GLAPI`, but no
+/// `GLAPIENTRY` / `GLAPIENTRYP`.
+const GLAD_LIKE: &str = r#"
+#ifndef __glad_like_h_
+#define __glad_like_h_
+#ifdef __gl_h_
+#error OpenGL header already included
+#endif
+#define __gl_h_
+#ifndef APIENTRY
+#define APIENTRY
+#endif
+#ifndef APIENTRYP
+#define APIENTRYP APIENTRY *
+#endif
+#ifndef GLAPI
+#define GLAPI extern
+#endif
+typedef unsigned int GLenum;
+typedef unsigned char GLboolean;
+typedef unsigned int GLbitfield;
+typedef void GLvoid;
+typedef signed char GLbyte;
+typedef short GLshort;
+typedef int GLint;
+typedef int GLsizei;
+typedef unsigned char GLubyte;
+typedef unsigned short GLushort;
+typedef unsigned int GLuint;
+typedef float GLfloat;
+typedef float GLclampf;
+typedef double GLdouble;
+typedef double GLclampd;
+#define GL_FALSE 0
+#define GL_TRUE 1
+#define GL_RGBA 0x1908
+#define GL_UNSIGNED_BYTE 0x1401
+typedef void (APIENTRYP PFNGLCLEARPROC)(GLbitfield mask);
+GLAPI PFNGLCLEARPROC glad_glClear;
+#define glClear glad_glClear
+#endif
+"#;
+
+#[test]
+fn headers_compile_after_another_loaders_gl_h() {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("headers-after-loader");
+    std::fs::create_dir_all(&dir).expect("create temp dir");
+    std::fs::write(dir.join("glad_like.h"), GLAD_LIKE).expect("write loader header");
+    let body = "int main(void) { GLUquadric *q = gluNewQuadric(); OSMesaContext c = OSMesaGetCurrentContext(); (void)c; gluDeleteQuadric(q); return GLU_TRUE + OSMESA_RGBA; }\n";
+    let mut cases = vec![("glad", format!("#include \"glad_like.h\"\n#include <GL/glu.h>\n#include <GL/osmesa.h>\n{body}"))];
+    if Path::new("/usr/include/GL/gl.h").is_file() {
+        cases.push((
+            "mesa",
+            // Mesa's gl.h includes <GL/glext.h> itself (ours, by the -I order);
+            // GL_GLEXT_LEGACY keeps it out: glext.h after a GL 1.3 gl.h does
+            // not stand alone yet (issue 11).
+            format!("#define GL_GLEXT_LEGACY 1\n#include </usr/include/GL/gl.h>\n#include <GL/glu.h>\n#include <GL/osmesa.h>\n{body}"),
+        ));
+    } else {
+        eprintln!("note: no Mesa gl.h; headers not compiled after it");
+    }
+    let mut failures = Vec::new();
+    for (name, src_text) in cases {
+        let src = dir.join(format!("{name}.c"));
+        std::fs::write(&src, src_text).expect("write C source");
+        let out = Command::new("cc")
+            .args(["-x", "c", "-std=c99", "-Wall", "-Werror", "-c"])
+            .arg("-I")
+            .arg(&dir)
+            .arg("-I")
+            .arg(ours_dir())
+            .arg(&src)
+            .arg("-o")
+            .arg(dir.join(format!("{name}.o")))
+            .output()
+            .expect("run compiler");
+        if !out.status.success() {
+            failures.push(format!("after {name}'s gl.h:\n{}", String::from_utf8_lossy(&out.stderr)));
+        }
+    }
+    assert!(failures.is_empty(), "headers do not stand alone:\n{}", failures.join("\n"));
+}

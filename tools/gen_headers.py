@@ -252,6 +252,40 @@ def write(path, lines):
     print("wrote", os.path.relpath(path, ROOT))
 
 
+# The macros every header uses in its declarations, each defined only if not
+# yet defined. gl.h defines them; glu.h and glext.h repeat the block so that
+# they compile after another loader's gl.h (glad, GLEW), whose include guard
+# keeps ours out and which may not define them all.
+CALLING_CONVENTION = [
+    "#ifndef GLAPIENTRY",
+    "#  if defined(_WIN32) && !defined(__CYGWIN__)",
+    "#    define GLAPIENTRY __stdcall",
+    "#  else",
+    "#    define GLAPIENTRY",
+    "#  endif",
+    "#endif",
+    "",
+    "#ifndef GLAPI",
+    "#  if defined(__GNUC__) && __GNUC__ >= 4",
+    "#    define GLAPI __attribute__((visibility(\"default\")))",
+    "#  else",
+    "#    define GLAPI extern",
+    "#  endif",
+    "#endif",
+    "",
+    "#ifndef APIENTRY",
+    "#define APIENTRY GLAPIENTRY",
+    "#endif",
+    "#ifndef APIENTRYP",
+    "#define APIENTRYP APIENTRY *",
+    "#endif",
+    "#ifndef GLAPIENTRYP",
+    "#define GLAPIENTRYP GLAPIENTRY *",
+    "#endif",
+]
+
+
+
 def gen_gl_h(versions, multitex, seen):
     L = []
     L += ["/*",
@@ -269,31 +303,7 @@ def gen_gl_h(versions, multitex, seen):
           "",
           banner("Calling convention and visibility"),
           "",
-          "#ifndef GLAPIENTRY",
-          "#  if defined(_WIN32) && !defined(__CYGWIN__)",
-          "#    define GLAPIENTRY __stdcall",
-          "#  else",
-          "#    define GLAPIENTRY",
-          "#  endif",
-          "#endif",
-          "",
-          "#ifndef GLAPI",
-          "#  if defined(__GNUC__) && __GNUC__ >= 4",
-          "#    define GLAPI __attribute__((visibility(\"default\")))",
-          "#  else",
-          "#    define GLAPI extern",
-          "#  endif",
-          "#endif",
-          "",
-          "#ifndef APIENTRY",
-          "#define APIENTRY GLAPIENTRY",
-          "#endif",
-          "#ifndef APIENTRYP",
-          "#define APIENTRYP APIENTRY *",
-          "#endif",
-          "#ifndef GLAPIENTRYP",
-          "#define GLAPIENTRYP GLAPIENTRY *",
-          "#endif",
+          *CALLING_CONVENTION,
           "",
           "#ifdef __cplusplus",
           "extern \"C\" {",
@@ -395,6 +405,9 @@ def gen_glext_h(versions, exts, glext_version, seen):
          "#define __gl_glext_h_ 1",
          "",
          "#include <GL/gl.h>",
+         "",
+         *CALLING_CONVENTION,
+         "",
          "/* Mesa's glext.h brings in <stdint.h> (through khrplatform.h); programs rely on it. */",
          "#include <stdint.h>",
          "",
@@ -453,6 +466,8 @@ def gen_glu_h(facts):
          "#define __glu_h__",
          "",
          "#include <GL/gl.h>",
+         "",
+         *CALLING_CONVENTION,
          "",
          "#ifdef __cplusplus",
          "extern \"C\" {",

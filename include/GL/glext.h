@@ -12,6 +12,33 @@
 #define __gl_glext_h_ 1
 
 #include <GL/gl.h>
+
+#ifndef GLAPIENTRY
+#  if defined(_WIN32) && !defined(__CYGWIN__)
+#    define GLAPIENTRY __stdcall
+#  else
+#    define GLAPIENTRY
+#  endif
+#endif
+
+#ifndef GLAPI
+#  if defined(__GNUC__) && __GNUC__ >= 4
+#    define GLAPI __attribute__((visibility("default")))
+#  else
+#    define GLAPI extern
+#  endif
+#endif
+
+#ifndef APIENTRY
+#define APIENTRY GLAPIENTRY
+#endif
+#ifndef APIENTRYP
+#define APIENTRYP APIENTRY *
+#endif
+#ifndef GLAPIENTRYP
+#define GLAPIENTRYP GLAPIENTRY *
+#endif
+
 /* Mesa's glext.h brings in <stdint.h> (through khrplatform.h); programs rely on it. */
 #include <stdint.h>
 

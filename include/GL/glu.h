@@ -12,6 +12,32 @@
 
 #include <GL/gl.h>
 
+#ifndef GLAPIENTRY
+#  if defined(_WIN32) && !defined(__CYGWIN__)
+#    define GLAPIENTRY __stdcall
+#  else
+#    define GLAPIENTRY
+#  endif
+#endif
+
+#ifndef GLAPI
+#  if defined(__GNUC__) && __GNUC__ >= 4
+#    define GLAPI __attribute__((visibility("default")))
+#  else
+#    define GLAPI extern
+#  endif
+#endif
+
+#ifndef APIENTRY
+#define APIENTRY GLAPIENTRY
+#endif
+#ifndef APIENTRYP
+#define APIENTRYP APIENTRY *
+#endif
+#ifndef GLAPIENTRYP
+#define GLAPIENTRYP GLAPIENTRY *
+#endif
+
 #ifdef __cplusplus
 extern "C" {
 #endif

@@ -12,6 +12,23 @@
 
 #include <GL/gl.h>
 
+/* The macros of the declarations below, in case another loader's gl.h (whose
+ * include guard keeps ours out) did not define them. */
+#ifndef GLAPIENTRY
+#  if defined(_WIN32) && !defined(__CYGWIN__)
+#    define GLAPIENTRY __stdcall
+#  else
+#    define GLAPIENTRY
+#  endif
+#endif
+#ifndef GLAPI
+#  if defined(__GNUC__) && __GNUC__ >= 4
+#    define GLAPI __attribute__((visibility("default")))
+#  else
+#    define GLAPI extern
+#  endif
+#endif
+
 #ifdef __cplusplus
 extern "C" {
 #endif
