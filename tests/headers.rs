@@ -40,9 +40,37 @@ fn mesa_dir() -> PathBuf {
         .unwrap_or_else(|| PathBuf::from("/usr/include/GL"))
 }
 
+/// One of our headers. glext.h's blocks for an older gl.h (`#ifndef
+/// GL_VERSION_1_x` … `#endif /* GL_VERSION_1_x */`, which repeat what our
+/// gl.h declares and are skipped after it) are left out, so that each
+/// declaration is seen once; `headers_compile_after_another_loaders_gl_h`
+/// compiles them.
 fn read_ours(name: &str) -> String {
     let p = ours_dir().join("GL").join(name);
-    std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("cannot read {}: {e}", p.display()))
+    let text = std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("cannot read {}: {e}", p.display()));
+    if name != "glext.h" {
+        return text;
+    }
+    let mut out = String::new();
+    let mut skip: Option<String> = None;
+    for line in text.lines() {
+        match &skip {
+            Some(end) => {
+                if line == end {
+                    skip = None;
+                }
+            }
+            None => {
+                if let Some(v) = line.strip_prefix("#ifndef GL_VERSION_1_") {
+                    skip = Some(format!("#endif /* GL_VERSION_1_{v} */"));
+                } else {
+                    out.push_str(line);
+                    out.push('\n');
+                }
+            }
+        }
+    }
+    out
 }
 
 fn read_mesa(name: &str) -> Option<String> {
@@ -511,10 +539,12 @@ fn headers_compile_after_another_loaders_gl_h() {
     if Path::new("/usr/include/GL/gl.h").is_file() {
         cases.push((
             "mesa",
-            // Mesa's gl.h includes <GL/glext.h> itself (ours, by the -I order);
-            // GL_GLEXT_LEGACY keeps it out: glext.h after a GL 1.3 gl.h does
-            // not stand alone yet (issue 11).
-            format!("#define GL_GLEXT_LEGACY 1\n#include </usr/include/GL/gl.h>\n#include <GL/glu.h>\n#include <GL/osmesa.h>\n{body}"),
+            // Mesa's gl.h (OpenGL 1.3) includes <GL/glext.h> itself, ours by
+            // the -I order, which then brings the 1.4 and 1.5 declarations.
+            format!(
+                "#define GL_GLEXT_PROTOTYPES 1\n#include </usr/include/GL/gl.h>\n#include <GL/glu.h>\n#include <GL/glext.h>\n#include <GL/osmesa.h>\n\
+                 void use15(void);\nvoid use15(void) {{ GLsizeiptr n = 4; glBufferData(GL_ARRAY_BUFFER, n, 0, GL_STATIC_DRAW); glWindowPos2i(0, 0); }}\n{body}"
+            ),
         ));
     } else {
         eprintln!("note: no Mesa gl.h; headers not compiled after it");

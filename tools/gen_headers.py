@@ -417,6 +417,27 @@ def gen_glext_h(versions, exts, glext_version, seen):
          "",
          "#define GL_GLEXT_VERSION %s" % glext_version,
          ""]
+    # After a gl.h of an older version (Mesa's is 1.3, Windows' 1.1), the
+    # versions it lacks, as Mesa's glext.h declares them; after ours they are
+    # all defined already and these blocks are skipped.
+    for key, title in (("1.2", "OpenGL 1.2"), ("1.3", "OpenGL 1.3"), ("1.4", "OpenGL 1.4"), ("1.5", "OpenGL 1.5")):
+        macro = "GL_VERSION_%s" % key.replace(".", "_")
+        L += [banner(title + " for an older gl.h"), "", "#ifndef " + macro, "#define %s 1" % macro]
+        if key == "1.5":
+            L += ["#if defined(_WIN64)",
+                  "typedef signed long long int GLintptr;",
+                  "typedef signed long long int GLsizeiptr;",
+                  "#else",
+                  "typedef signed long int GLintptr;",
+                  "typedef signed long int GLsizeiptr;",
+                  "#endif"]
+        L += token_lines(versions[key]["tokens"])
+        protos = sorted(versions[key]["protos"], key=lambda p: p[1])
+        if key in ("1.2", "1.3"):
+            L += [pfn_line(p) for p in pfns_for(protos)]
+        L += ["#ifdef GL_GLEXT_PROTOTYPES"]
+        L += [proto_line(p) for p in protos]
+        L += ["#endif", "#endif /* %s */" % macro, ""]
     for key, title in (("1.4", "OpenGL 1.4"), ("1.5", "OpenGL 1.5")):
         protos = sorted(versions[key]["protos"], key=lambda p: p[1])
         L += [banner("Pointer types for the %s functions" % title), ""]

@@ -48,6 +48,590 @@ extern "C" {
 
 #define GL_GLEXT_VERSION 20220530
 
+/* ---- OpenGL 1.2 for an older gl.h ---------------------------------------------------- */
+
+#ifndef GL_VERSION_1_2
+#define GL_VERSION_1_2 1
+#define GL_SMOOTH_POINT_SIZE_RANGE                   0x0B12
+#define GL_SMOOTH_POINT_SIZE_GRANULARITY             0x0B13
+#define GL_SMOOTH_LINE_WIDTH_RANGE                   0x0B22
+#define GL_SMOOTH_LINE_WIDTH_GRANULARITY             0x0B23
+#define GL_CONSTANT_COLOR                            0x8001
+#define GL_ONE_MINUS_CONSTANT_COLOR                  0x8002
+#define GL_CONSTANT_ALPHA                            0x8003
+#define GL_ONE_MINUS_CONSTANT_ALPHA                  0x8004
+#define GL_BLEND_COLOR                               0x8005
+#define GL_FUNC_ADD                                  0x8006
+#define GL_MIN                                       0x8007
+#define GL_MAX                                       0x8008
+#define GL_BLEND_EQUATION                            0x8009
+#define GL_FUNC_SUBTRACT                             0x800A
+#define GL_FUNC_REVERSE_SUBTRACT                     0x800B
+#define GL_CONVOLUTION_1D                            0x8010
+#define GL_CONVOLUTION_2D                            0x8011
+#define GL_SEPARABLE_2D                              0x8012
+#define GL_CONVOLUTION_BORDER_MODE                   0x8013
+#define GL_CONVOLUTION_FILTER_SCALE                  0x8014
+#define GL_CONVOLUTION_FILTER_BIAS                   0x8015
+#define GL_REDUCE                                    0x8016
+#define GL_CONVOLUTION_FORMAT                        0x8017
+#define GL_CONVOLUTION_WIDTH                         0x8018
+#define GL_CONVOLUTION_HEIGHT                        0x8019
+#define GL_MAX_CONVOLUTION_WIDTH                     0x801A
+#define GL_MAX_CONVOLUTION_HEIGHT                    0x801B
+#define GL_POST_CONVOLUTION_RED_SCALE                0x801C
+#define GL_POST_CONVOLUTION_GREEN_SCALE              0x801D
+#define GL_POST_CONVOLUTION_BLUE_SCALE               0x801E
+#define GL_POST_CONVOLUTION_ALPHA_SCALE              0x801F
+#define GL_POST_CONVOLUTION_RED_BIAS                 0x8020
+#define GL_POST_CONVOLUTION_GREEN_BIAS               0x8021
+#define GL_POST_CONVOLUTION_BLUE_BIAS                0x8022
+#define GL_POST_CONVOLUTION_ALPHA_BIAS               0x8023
+#define GL_HISTOGRAM                                 0x8024
+#define GL_PROXY_HISTOGRAM                           0x8025
+#define GL_HISTOGRAM_WIDTH                           0x8026
+#define GL_HISTOGRAM_FORMAT                          0x8027
+#define GL_HISTOGRAM_RED_SIZE                        0x8028
+#define GL_HISTOGRAM_GREEN_SIZE                      0x8029
+#define GL_HISTOGRAM_BLUE_SIZE                       0x802A
+#define GL_HISTOGRAM_ALPHA_SIZE                      0x802B
+#define GL_HISTOGRAM_LUMINANCE_SIZE                  0x802C
+#define GL_HISTOGRAM_SINK                            0x802D
+#define GL_MINMAX                                    0x802E
+#define GL_MINMAX_FORMAT                             0x802F
+#define GL_MINMAX_SINK                               0x8030
+#define GL_TABLE_TOO_LARGE                           0x8031
+#define GL_UNSIGNED_BYTE_3_3_2                       0x8032
+#define GL_UNSIGNED_SHORT_4_4_4_4                    0x8033
+#define GL_UNSIGNED_SHORT_5_5_5_1                    0x8034
+#define GL_UNSIGNED_INT_8_8_8_8                      0x8035
+#define GL_UNSIGNED_INT_10_10_10_2                   0x8036
+#define GL_RESCALE_NORMAL                            0x803A
+#define GL_TEXTURE_BINDING_3D                        0x806A
+#define GL_PACK_SKIP_IMAGES                          0x806B
+#define GL_PACK_IMAGE_HEIGHT                         0x806C
+#define GL_UNPACK_SKIP_IMAGES                        0x806D
+#define GL_UNPACK_IMAGE_HEIGHT                       0x806E
+#define GL_TEXTURE_3D                                0x806F
+#define GL_PROXY_TEXTURE_3D                          0x8070
+#define GL_TEXTURE_DEPTH                             0x8071
+#define GL_TEXTURE_WRAP_R                            0x8072
+#define GL_MAX_3D_TEXTURE_SIZE                       0x8073
+#define GL_COLOR_MATRIX                              0x80B1
+#define GL_COLOR_MATRIX_STACK_DEPTH                  0x80B2
+#define GL_MAX_COLOR_MATRIX_STACK_DEPTH              0x80B3
+#define GL_POST_COLOR_MATRIX_RED_SCALE               0x80B4
+#define GL_POST_COLOR_MATRIX_GREEN_SCALE             0x80B5
+#define GL_POST_COLOR_MATRIX_BLUE_SCALE              0x80B6
+#define GL_POST_COLOR_MATRIX_ALPHA_SCALE             0x80B7
+#define GL_POST_COLOR_MATRIX_RED_BIAS                0x80B8
+#define GL_POST_COLOR_MATRIX_GREEN_BIAS              0x80B9
+#define GL_POST_COLOR_MATRIX_BLUE_BIAS               0x80BA
+#define GL_POST_COLOR_MATRIX_ALPHA_BIAS              0x80BB
+#define GL_COLOR_TABLE                               0x80D0
+#define GL_POST_CONVOLUTION_COLOR_TABLE              0x80D1
+#define GL_POST_COLOR_MATRIX_COLOR_TABLE             0x80D2
+#define GL_PROXY_COLOR_TABLE                         0x80D3
+#define GL_PROXY_POST_CONVOLUTION_COLOR_TABLE        0x80D4
+#define GL_PROXY_POST_COLOR_MATRIX_COLOR_TABLE       0x80D5
+#define GL_COLOR_TABLE_SCALE                         0x80D6
+#define GL_COLOR_TABLE_BIAS                          0x80D7
+#define GL_COLOR_TABLE_FORMAT                        0x80D8
+#define GL_COLOR_TABLE_WIDTH                         0x80D9
+#define GL_COLOR_TABLE_RED_SIZE                      0x80DA
+#define GL_COLOR_TABLE_GREEN_SIZE                    0x80DB
+#define GL_COLOR_TABLE_BLUE_SIZE                     0x80DC
+#define GL_COLOR_TABLE_ALPHA_SIZE                    0x80DD
+#define GL_COLOR_TABLE_LUMINANCE_SIZE                0x80DE
+#define GL_COLOR_TABLE_INTENSITY_SIZE                0x80DF
+#define GL_BGR                                       0x80E0
+#define GL_BGRA                                      0x80E1
+#define GL_MAX_ELEMENTS_VERTICES                     0x80E8
+#define GL_MAX_ELEMENTS_INDICES                      0x80E9
+#define GL_CLAMP_TO_EDGE                             0x812F
+#define GL_TEXTURE_MIN_LOD                           0x813A
+#define GL_TEXTURE_MAX_LOD                           0x813B
+#define GL_TEXTURE_BASE_LEVEL                        0x813C
+#define GL_TEXTURE_MAX_LEVEL                         0x813D
+#define GL_CONSTANT_BORDER                           0x8151
+#define GL_REPLICATE_BORDER                          0x8153
+#define GL_CONVOLUTION_BORDER_COLOR                  0x8154
+#define GL_LIGHT_MODEL_COLOR_CONTROL                 0x81F8
+#define GL_SINGLE_COLOR                              0x81F9
+#define GL_SEPARATE_SPECULAR_COLOR                   0x81FA
+#define GL_UNSIGNED_BYTE_2_3_3_REV                   0x8362
+#define GL_UNSIGNED_SHORT_5_6_5                      0x8363
+#define GL_UNSIGNED_SHORT_5_6_5_REV                  0x8364
+#define GL_UNSIGNED_SHORT_4_4_4_4_REV                0x8365
+#define GL_UNSIGNED_SHORT_1_5_5_5_REV                0x8366
+#define GL_UNSIGNED_INT_8_8_8_8_REV                  0x8367
+#define GL_UNSIGNED_INT_2_10_10_10_REV               0x8368
+#define GL_ALIASED_POINT_SIZE_RANGE                  0x846D
+#define GL_ALIASED_LINE_WIDTH_RANGE                  0x846E
+typedef void (APIENTRYP PFNGLBLENDCOLORPROC)(GLfloat red, GLfloat green, GLfloat blue, GLfloat alpha);
+typedef void (APIENTRYP PFNGLBLENDEQUATIONPROC)(GLenum mode);
+typedef void (APIENTRYP PFNGLCOLORSUBTABLEPROC)(GLenum target, GLsizei start, GLsizei count, GLenum format, GLenum type, const void *data);
+typedef void (APIENTRYP PFNGLCOLORTABLEPROC)(GLenum target, GLenum internalformat, GLsizei width, GLenum format, GLenum type, const void *table);
+typedef void (APIENTRYP PFNGLCOLORTABLEPARAMETERFVPROC)(GLenum target, GLenum pname, const GLfloat *params);
+typedef void (APIENTRYP PFNGLCOLORTABLEPARAMETERIVPROC)(GLenum target, GLenum pname, const GLint *params);
+typedef void (APIENTRYP PFNGLCONVOLUTIONFILTER1DPROC)(GLenum target, GLenum internalformat, GLsizei width, GLenum format, GLenum type, const void *image);
+typedef void (APIENTRYP PFNGLCONVOLUTIONFILTER2DPROC)(GLenum target, GLenum internalformat, GLsizei width, GLsizei height, GLenum format, GLenum type, const void *image);
+typedef void (APIENTRYP PFNGLCONVOLUTIONPARAMETERFPROC)(GLenum target, GLenum pname, GLfloat params);
+typedef void (APIENTRYP PFNGLCONVOLUTIONPARAMETERFVPROC)(GLenum target, GLenum pname, const GLfloat *params);
+typedef void (APIENTRYP PFNGLCONVOLUTIONPARAMETERIPROC)(GLenum target, GLenum pname, GLint params);
+typedef void (APIENTRYP PFNGLCONVOLUTIONPARAMETERIVPROC)(GLenum target, GLenum pname, const GLint *params);
+typedef void (APIENTRYP PFNGLCOPYCOLORSUBTABLEPROC)(GLenum target, GLsizei start, GLint x, GLint y, GLsizei width);
+typedef void (APIENTRYP PFNGLCOPYCOLORTABLEPROC)(GLenum target, GLenum internalformat, GLint x, GLint y, GLsizei width);
+typedef void (APIENTRYP PFNGLCOPYCONVOLUTIONFILTER1DPROC)(GLenum target, GLenum internalformat, GLint x, GLint y, GLsizei width);
+typedef void (APIENTRYP PFNGLCOPYCONVOLUTIONFILTER2DPROC)(GLenum target, GLenum internalformat, GLint x, GLint y, GLsizei width, GLsizei height);
+typedef void (APIENTRYP PFNGLCOPYTEXSUBIMAGE3DPROC)(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLint x, GLint y, GLsizei width, GLsizei height);
+typedef void (APIENTRYP PFNGLDRAWRANGEELEMENTSPROC)(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type, const GLvoid *indices);
+typedef void (APIENTRYP PFNGLGETCOLORTABLEPROC)(GLenum target, GLenum format, GLenum type, void *table);
+typedef void (APIENTRYP PFNGLGETCOLORTABLEPARAMETERFVPROC)(GLenum target, GLenum pname, GLfloat *params);
+typedef void (APIENTRYP PFNGLGETCOLORTABLEPARAMETERIVPROC)(GLenum target, GLenum pname, GLint *params);
+typedef void (APIENTRYP PFNGLGETCONVOLUTIONFILTERPROC)(GLenum target, GLenum format, GLenum type, void *image);
+typedef void (APIENTRYP PFNGLGETCONVOLUTIONPARAMETERFVPROC)(GLenum target, GLenum pname, GLfloat *params);
+typedef void (APIENTRYP PFNGLGETCONVOLUTIONPARAMETERIVPROC)(GLenum target, GLenum pname, GLint *params);
+typedef void (APIENTRYP PFNGLGETHISTOGRAMPROC)(GLenum target, GLboolean reset, GLenum format, GLenum type, void *values);
+typedef void (APIENTRYP PFNGLGETHISTOGRAMPARAMETERFVPROC)(GLenum target, GLenum pname, GLfloat *params);
+typedef void (APIENTRYP PFNGLGETHISTOGRAMPARAMETERIVPROC)(GLenum target, GLenum pname, GLint *params);
+typedef void (APIENTRYP PFNGLGETMINMAXPROC)(GLenum target, GLboolean reset, GLenum format, GLenum type, void *values);
+typedef void (APIENTRYP PFNGLGETMINMAXPARAMETERFVPROC)(GLenum target, GLenum pname, GLfloat *params);
+typedef void (APIENTRYP PFNGLGETMINMAXPARAMETERIVPROC)(GLenum target, GLenum pname, GLint *params);
+typedef void (APIENTRYP PFNGLGETSEPARABLEFILTERPROC)(GLenum target, GLenum format, GLenum type, void *row, void *column, void *span);
+typedef void (APIENTRYP PFNGLHISTOGRAMPROC)(GLenum target, GLsizei width, GLenum internalformat, GLboolean sink);
+typedef void (APIENTRYP PFNGLMINMAXPROC)(GLenum target, GLenum internalformat, GLboolean sink);
+typedef void (APIENTRYP PFNGLRESETHISTOGRAMPROC)(GLenum target);
+typedef void (APIENTRYP PFNGLRESETMINMAXPROC)(GLenum target);
+typedef void (APIENTRYP PFNGLSEPARABLEFILTER2DPROC)(GLenum target, GLenum internalformat, GLsizei width, GLsizei height, GLenum format, GLenum type, const void *row, const void *column);
+typedef void (APIENTRYP PFNGLTEXIMAGE3DPROC)(GLenum target, GLint level, GLint internalformat, GLsizei width, GLsizei height, GLsizei depth, GLint border, GLenum format, GLenum type, const GLvoid *pixels);
+typedef void (APIENTRYP PFNGLTEXSUBIMAGE3DPROC)(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLsizei width, GLsizei height, GLsizei depth, GLenum format, GLenum type, const GLvoid *pixels);
+#ifdef GL_GLEXT_PROTOTYPES
+GLAPI void GLAPIENTRY glBlendColor(GLclampf red, GLclampf green, GLclampf blue, GLclampf alpha);
+GLAPI void GLAPIENTRY glBlendEquation(GLenum mode);
+GLAPI void GLAPIENTRY glColorSubTable(GLenum target, GLsizei start, GLsizei count, GLenum format, GLenum type, const GLvoid *data);
+GLAPI void GLAPIENTRY glColorTable(GLenum target, GLenum internalformat, GLsizei width, GLenum format, GLenum type, const GLvoid *table);
+GLAPI void GLAPIENTRY glColorTableParameterfv(GLenum target, GLenum pname, const GLfloat *params);
+GLAPI void GLAPIENTRY glColorTableParameteriv(GLenum target, GLenum pname, const GLint *params);
+GLAPI void GLAPIENTRY glConvolutionFilter1D(GLenum target, GLenum internalformat, GLsizei width, GLenum format, GLenum type, const GLvoid *image);
+GLAPI void GLAPIENTRY glConvolutionFilter2D(GLenum target, GLenum internalformat, GLsizei width, GLsizei height, GLenum format, GLenum type, const GLvoid *image);
+GLAPI void GLAPIENTRY glConvolutionParameterf(GLenum target, GLenum pname, GLfloat params);
+GLAPI void GLAPIENTRY glConvolutionParameterfv(GLenum target, GLenum pname, const GLfloat *params);
+GLAPI void GLAPIENTRY glConvolutionParameteri(GLenum target, GLenum pname, GLint params);
+GLAPI void GLAPIENTRY glConvolutionParameteriv(GLenum target, GLenum pname, const GLint *params);
+GLAPI void GLAPIENTRY glCopyColorSubTable(GLenum target, GLsizei start, GLint x, GLint y, GLsizei width);
+GLAPI void GLAPIENTRY glCopyColorTable(GLenum target, GLenum internalformat, GLint x, GLint y, GLsizei width);
+GLAPI void GLAPIENTRY glCopyConvolutionFilter1D(GLenum target, GLenum internalformat, GLint x, GLint y, GLsizei width);
+GLAPI void GLAPIENTRY glCopyConvolutionFilter2D(GLenum target, GLenum internalformat, GLint x, GLint y, GLsizei width, GLsizei height);
+GLAPI void GLAPIENTRY glCopyTexSubImage3D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLint x, GLint y, GLsizei width, GLsizei height);
+GLAPI void GLAPIENTRY glDrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type, const GLvoid *indices);
+GLAPI void GLAPIENTRY glGetColorTable(GLenum target, GLenum format, GLenum type, GLvoid *table);
+GLAPI void GLAPIENTRY glGetColorTableParameterfv(GLenum target, GLenum pname, GLfloat *params);
+GLAPI void GLAPIENTRY glGetColorTableParameteriv(GLenum target, GLenum pname, GLint *params);
+GLAPI void GLAPIENTRY glGetConvolutionFilter(GLenum target, GLenum format, GLenum type, GLvoid *image);
+GLAPI void GLAPIENTRY glGetConvolutionParameterfv(GLenum target, GLenum pname, GLfloat *params);
+GLAPI void GLAPIENTRY glGetConvolutionParameteriv(GLenum target, GLenum pname, GLint *params);
+GLAPI void GLAPIENTRY glGetHistogram(GLenum target, GLboolean reset, GLenum format, GLenum type, GLvoid *values);
+GLAPI void GLAPIENTRY glGetHistogramParameterfv(GLenum target, GLenum pname, GLfloat *params);
+GLAPI void GLAPIENTRY glGetHistogramParameteriv(GLenum target, GLenum pname, GLint *params);
+GLAPI void GLAPIENTRY glGetMinmax(GLenum target, GLboolean reset, GLenum format, GLenum types, GLvoid *values);
+GLAPI void GLAPIENTRY glGetMinmaxParameterfv(GLenum target, GLenum pname, GLfloat *params);
+GLAPI void GLAPIENTRY glGetMinmaxParameteriv(GLenum target, GLenum pname, GLint *params);
+GLAPI void GLAPIENTRY glGetSeparableFilter(GLenum target, GLenum format, GLenum type, GLvoid *row, GLvoid *column, GLvoid *span);
+GLAPI void GLAPIENTRY glHistogram(GLenum target, GLsizei width, GLenum internalformat, GLboolean sink);
+GLAPI void GLAPIENTRY glMinmax(GLenum target, GLenum internalformat, GLboolean sink);
+GLAPI void GLAPIENTRY glResetHistogram(GLenum target);
+GLAPI void GLAPIENTRY glResetMinmax(GLenum target);
+GLAPI void GLAPIENTRY glSeparableFilter2D(GLenum target, GLenum internalformat, GLsizei width, GLsizei height, GLenum format, GLenum type, const GLvoid *row, const GLvoid *column);
+GLAPI void GLAPIENTRY glTexImage3D(GLenum target, GLint level, GLint internalFormat, GLsizei width, GLsizei height, GLsizei depth, GLint border, GLenum format, GLenum type, const GLvoid *pixels);
+GLAPI void GLAPIENTRY glTexSubImage3D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLsizei width, GLsizei height, GLsizei depth, GLenum format, GLenum type, const GLvoid *pixels);
+#endif
+#endif /* GL_VERSION_1_2 */
+
+/* ---- OpenGL 1.3 for an older gl.h ---------------------------------------------------- */
+
+#ifndef GL_VERSION_1_3
+#define GL_VERSION_1_3 1
+#define GL_MULTISAMPLE_BIT                           0x20000000
+
+#define GL_MULTISAMPLE                               0x809D
+#define GL_SAMPLE_ALPHA_TO_COVERAGE                  0x809E
+#define GL_SAMPLE_ALPHA_TO_ONE                       0x809F
+#define GL_SAMPLE_COVERAGE                           0x80A0
+#define GL_SAMPLE_BUFFERS                            0x80A8
+#define GL_SAMPLES                                   0x80A9
+#define GL_SAMPLE_COVERAGE_VALUE                     0x80AA
+#define GL_SAMPLE_COVERAGE_INVERT                    0x80AB
+#define GL_CLAMP_TO_BORDER                           0x812D
+#define GL_TEXTURE0                                  0x84C0
+#define GL_TEXTURE1                                  0x84C1
+#define GL_TEXTURE2                                  0x84C2
+#define GL_TEXTURE3                                  0x84C3
+#define GL_TEXTURE4                                  0x84C4
+#define GL_TEXTURE5                                  0x84C5
+#define GL_TEXTURE6                                  0x84C6
+#define GL_TEXTURE7                                  0x84C7
+#define GL_TEXTURE8                                  0x84C8
+#define GL_TEXTURE9                                  0x84C9
+#define GL_TEXTURE10                                 0x84CA
+#define GL_TEXTURE11                                 0x84CB
+#define GL_TEXTURE12                                 0x84CC
+#define GL_TEXTURE13                                 0x84CD
+#define GL_TEXTURE14                                 0x84CE
+#define GL_TEXTURE15                                 0x84CF
+#define GL_TEXTURE16                                 0x84D0
+#define GL_TEXTURE17                                 0x84D1
+#define GL_TEXTURE18                                 0x84D2
+#define GL_TEXTURE19                                 0x84D3
+#define GL_TEXTURE20                                 0x84D4
+#define GL_TEXTURE21                                 0x84D5
+#define GL_TEXTURE22                                 0x84D6
+#define GL_TEXTURE23                                 0x84D7
+#define GL_TEXTURE24                                 0x84D8
+#define GL_TEXTURE25                                 0x84D9
+#define GL_TEXTURE26                                 0x84DA
+#define GL_TEXTURE27                                 0x84DB
+#define GL_TEXTURE28                                 0x84DC
+#define GL_TEXTURE29                                 0x84DD
+#define GL_TEXTURE30                                 0x84DE
+#define GL_TEXTURE31                                 0x84DF
+#define GL_ACTIVE_TEXTURE                            0x84E0
+#define GL_CLIENT_ACTIVE_TEXTURE                     0x84E1
+#define GL_MAX_TEXTURE_UNITS                         0x84E2
+#define GL_TRANSPOSE_MODELVIEW_MATRIX                0x84E3
+#define GL_TRANSPOSE_PROJECTION_MATRIX               0x84E4
+#define GL_TRANSPOSE_TEXTURE_MATRIX                  0x84E5
+#define GL_TRANSPOSE_COLOR_MATRIX                    0x84E6
+#define GL_SUBTRACT                                  0x84E7
+#define GL_COMPRESSED_ALPHA                          0x84E9
+#define GL_COMPRESSED_LUMINANCE                      0x84EA
+#define GL_COMPRESSED_LUMINANCE_ALPHA                0x84EB
+#define GL_COMPRESSED_INTENSITY                      0x84EC
+#define GL_COMPRESSED_RGB                            0x84ED
+#define GL_COMPRESSED_RGBA                           0x84EE
+#define GL_TEXTURE_COMPRESSION_HINT                  0x84EF
+#define GL_NORMAL_MAP                                0x8511
+#define GL_REFLECTION_MAP                            0x8512
+#define GL_TEXTURE_CUBE_MAP                          0x8513
+#define GL_TEXTURE_BINDING_CUBE_MAP                  0x8514
+#define GL_TEXTURE_CUBE_MAP_POSITIVE_X               0x8515
+#define GL_TEXTURE_CUBE_MAP_NEGATIVE_X               0x8516
+#define GL_TEXTURE_CUBE_MAP_POSITIVE_Y               0x8517
+#define GL_TEXTURE_CUBE_MAP_NEGATIVE_Y               0x8518
+#define GL_TEXTURE_CUBE_MAP_POSITIVE_Z               0x8519
+#define GL_TEXTURE_CUBE_MAP_NEGATIVE_Z               0x851A
+#define GL_PROXY_TEXTURE_CUBE_MAP                    0x851B
+#define GL_MAX_CUBE_MAP_TEXTURE_SIZE                 0x851C
+#define GL_COMBINE                                   0x8570
+#define GL_COMBINE_RGB                               0x8571
+#define GL_COMBINE_ALPHA                             0x8572
+#define GL_RGB_SCALE                                 0x8573
+#define GL_ADD_SIGNED                                0x8574
+#define GL_INTERPOLATE                               0x8575
+#define GL_CONSTANT                                  0x8576
+#define GL_PRIMARY_COLOR                             0x8577
+#define GL_PREVIOUS                                  0x8578
+#define GL_SOURCE0_RGB                               0x8580
+#define GL_SOURCE1_RGB                               0x8581
+#define GL_SOURCE2_RGB                               0x8582
+#define GL_SOURCE0_ALPHA                             0x8588
+#define GL_SOURCE1_ALPHA                             0x8589
+#define GL_SOURCE2_ALPHA                             0x858A
+#define GL_OPERAND0_RGB                              0x8590
+#define GL_OPERAND1_RGB                              0x8591
+#define GL_OPERAND2_RGB                              0x8592
+#define GL_OPERAND0_ALPHA                            0x8598
+#define GL_OPERAND1_ALPHA                            0x8599
+#define GL_OPERAND2_ALPHA                            0x859A
+#define GL_TEXTURE_COMPRESSED_IMAGE_SIZE             0x86A0
+#define GL_TEXTURE_COMPRESSED                        0x86A1
+#define GL_NUM_COMPRESSED_TEXTURE_FORMATS            0x86A2
+#define GL_COMPRESSED_TEXTURE_FORMATS                0x86A3
+#define GL_DOT3_RGB                                  0x86AE
+#define GL_DOT3_RGBA                                 0x86AF
+typedef void (APIENTRYP PFNGLACTIVETEXTUREPROC)(GLenum texture);
+typedef void (APIENTRYP PFNGLCLIENTACTIVETEXTUREPROC)(GLenum texture);
+typedef void (APIENTRYP PFNGLCOMPRESSEDTEXIMAGE1DPROC)(GLenum target, GLint level, GLenum internalformat, GLsizei width, GLint border, GLsizei imageSize, const GLvoid *data);
+typedef void (APIENTRYP PFNGLCOMPRESSEDTEXIMAGE2DPROC)(GLenum target, GLint level, GLenum internalformat, GLsizei width, GLsizei height, GLint border, GLsizei imageSize, const GLvoid *data);
+typedef void (APIENTRYP PFNGLCOMPRESSEDTEXIMAGE3DPROC)(GLenum target, GLint level, GLenum internalformat, GLsizei width, GLsizei height, GLsizei depth, GLint border, GLsizei imageSize, const GLvoid *data);
+typedef void (APIENTRYP PFNGLCOMPRESSEDTEXSUBIMAGE1DPROC)(GLenum target, GLint level, GLint xoffset, GLsizei width, GLenum format, GLsizei imageSize, const GLvoid *data);
+typedef void (APIENTRYP PFNGLCOMPRESSEDTEXSUBIMAGE2DPROC)(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLsizei width, GLsizei height, GLenum format, GLsizei imageSize, const GLvoid *data);
+typedef void (APIENTRYP PFNGLCOMPRESSEDTEXSUBIMAGE3DPROC)(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLsizei width, GLsizei height, GLsizei depth, GLenum format, GLsizei imageSize, const GLvoid *data);
+typedef void (APIENTRYP PFNGLGETCOMPRESSEDTEXIMAGEPROC)(GLenum target, GLint level, GLvoid *img);
+typedef void (APIENTRYP PFNGLLOADTRANSPOSEMATRIXDPROC)(const GLdouble *m);
+typedef void (APIENTRYP PFNGLLOADTRANSPOSEMATRIXFPROC)(const GLfloat *m);
+typedef void (APIENTRYP PFNGLMULTTRANSPOSEMATRIXDPROC)(const GLdouble *m);
+typedef void (APIENTRYP PFNGLMULTTRANSPOSEMATRIXFPROC)(const GLfloat *m);
+typedef void (APIENTRYP PFNGLMULTITEXCOORD1DPROC)(GLenum target, GLdouble s);
+typedef void (APIENTRYP PFNGLMULTITEXCOORD1DVPROC)(GLenum target, const GLdouble *v);
+typedef void (APIENTRYP PFNGLMULTITEXCOORD1FPROC)(GLenum target, GLfloat s);
+typedef void (APIENTRYP PFNGLMULTITEXCOORD1FVPROC)(GLenum target, const GLfloat *v);
+typedef void (APIENTRYP PFNGLMULTITEXCOORD1IPROC)(GLenum target, GLint s);
+typedef void (APIENTRYP PFNGLMULTITEXCOORD1IVPROC)(GLenum target, const GLint *v);
+typedef void (APIENTRYP PFNGLMULTITEXCOORD1SPROC)(GLenum target, GLshort s);
+typedef void (APIENTRYP PFNGLMULTITEXCOORD1SVPROC)(GLenum target, const GLshort *v);
+typedef void (APIENTRYP PFNGLMULTITEXCOORD2DPROC)(GLenum target, GLdouble s, GLdouble t);
+typedef void (APIENTRYP PFNGLMULTITEXCOORD2DVPROC)(GLenum target, const GLdouble *v);
+typedef void (APIENTRYP PFNGLMULTITEXCOORD2FPROC)(GLenum target, GLfloat s, GLfloat t);
+typedef void (APIENTRYP PFNGLMULTITEXCOORD2FVPROC)(GLenum target, const GLfloat *v);
+typedef void (APIENTRYP PFNGLMULTITEXCOORD2IPROC)(GLenum target, GLint s, GLint t);
+typedef void (APIENTRYP PFNGLMULTITEXCOORD2IVPROC)(GLenum target, const GLint *v);
+typedef void (APIENTRYP PFNGLMULTITEXCOORD2SPROC)(GLenum target, GLshort s, GLshort t);
+typedef void (APIENTRYP PFNGLMULTITEXCOORD2SVPROC)(GLenum target, const GLshort *v);
+typedef void (APIENTRYP PFNGLMULTITEXCOORD3DPROC)(GLenum target, GLdouble s, GLdouble t, GLdouble r);
+typedef void (APIENTRYP PFNGLMULTITEXCOORD3DVPROC)(GLenum target, const GLdouble *v);
+typedef void (APIENTRYP PFNGLMULTITEXCOORD3FPROC)(GLenum target, GLfloat s, GLfloat t, GLfloat r);
+typedef void (APIENTRYP PFNGLMULTITEXCOORD3FVPROC)(GLenum target, const GLfloat *v);
+typedef void (APIENTRYP PFNGLMULTITEXCOORD3IPROC)(GLenum target, GLint s, GLint t, GLint r);
+typedef void (APIENTRYP PFNGLMULTITEXCOORD3IVPROC)(GLenum target, const GLint *v);
+typedef void (APIENTRYP PFNGLMULTITEXCOORD3SPROC)(GLenum target, GLshort s, GLshort t, GLshort r);
+typedef void (APIENTRYP PFNGLMULTITEXCOORD3SVPROC)(GLenum target, const GLshort *v);
+typedef void (APIENTRYP PFNGLMULTITEXCOORD4DPROC)(GLenum target, GLdouble s, GLdouble t, GLdouble r, GLdouble q);
+typedef void (APIENTRYP PFNGLMULTITEXCOORD4DVPROC)(GLenum target, const GLdouble *v);
+typedef void (APIENTRYP PFNGLMULTITEXCOORD4FPROC)(GLenum target, GLfloat s, GLfloat t, GLfloat r, GLfloat q);
+typedef void (APIENTRYP PFNGLMULTITEXCOORD4FVPROC)(GLenum target, const GLfloat *v);
+typedef void (APIENTRYP PFNGLMULTITEXCOORD4IPROC)(GLenum target, GLint s, GLint t, GLint r, GLint q);
+typedef void (APIENTRYP PFNGLMULTITEXCOORD4IVPROC)(GLenum target, const GLint *v);
+typedef void (APIENTRYP PFNGLMULTITEXCOORD4SPROC)(GLenum target, GLshort s, GLshort t, GLshort r, GLshort q);
+typedef void (APIENTRYP PFNGLMULTITEXCOORD4SVPROC)(GLenum target, const GLshort *v);
+typedef void (APIENTRYP PFNGLSAMPLECOVERAGEPROC)(GLclampf value, GLboolean invert);
+#ifdef GL_GLEXT_PROTOTYPES
+GLAPI void GLAPIENTRY glActiveTexture(GLenum texture);
+GLAPI void GLAPIENTRY glClientActiveTexture(GLenum texture);
+GLAPI void GLAPIENTRY glCompressedTexImage1D(GLenum target, GLint level, GLenum internalformat, GLsizei width, GLint border, GLsizei imageSize, const GLvoid *data);
+GLAPI void GLAPIENTRY glCompressedTexImage2D(GLenum target, GLint level, GLenum internalformat, GLsizei width, GLsizei height, GLint border, GLsizei imageSize, const GLvoid *data);
+GLAPI void GLAPIENTRY glCompressedTexImage3D(GLenum target, GLint level, GLenum internalformat, GLsizei width, GLsizei height, GLsizei depth, GLint border, GLsizei imageSize, const GLvoid *data);
+GLAPI void GLAPIENTRY glCompressedTexSubImage1D(GLenum target, GLint level, GLint xoffset, GLsizei width, GLenum format, GLsizei imageSize, const GLvoid *data);
+GLAPI void GLAPIENTRY glCompressedTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLsizei width, GLsizei height, GLenum format, GLsizei imageSize, const GLvoid *data);
+GLAPI void GLAPIENTRY glCompressedTexSubImage3D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLsizei width, GLsizei height, GLsizei depth, GLenum format, GLsizei imageSize, const GLvoid *data);
+GLAPI void GLAPIENTRY glGetCompressedTexImage(GLenum target, GLint lod, GLvoid *img);
+GLAPI void GLAPIENTRY glLoadTransposeMatrixd(const GLdouble m[16]);
+GLAPI void GLAPIENTRY glLoadTransposeMatrixf(const GLfloat m[16]);
+GLAPI void GLAPIENTRY glMultTransposeMatrixd(const GLdouble m[16]);
+GLAPI void GLAPIENTRY glMultTransposeMatrixf(const GLfloat m[16]);
+GLAPI void GLAPIENTRY glMultiTexCoord1d(GLenum target, GLdouble s);
+GLAPI void GLAPIENTRY glMultiTexCoord1dv(GLenum target, const GLdouble *v);
+GLAPI void GLAPIENTRY glMultiTexCoord1f(GLenum target, GLfloat s);
+GLAPI void GLAPIENTRY glMultiTexCoord1fv(GLenum target, const GLfloat *v);
+GLAPI void GLAPIENTRY glMultiTexCoord1i(GLenum target, GLint s);
+GLAPI void GLAPIENTRY glMultiTexCoord1iv(GLenum target, const GLint *v);
+GLAPI void GLAPIENTRY glMultiTexCoord1s(GLenum target, GLshort s);
+GLAPI void GLAPIENTRY glMultiTexCoord1sv(GLenum target, const GLshort *v);
+GLAPI void GLAPIENTRY glMultiTexCoord2d(GLenum target, GLdouble s, GLdouble t);
+GLAPI void GLAPIENTRY glMultiTexCoord2dv(GLenum target, const GLdouble *v);
+GLAPI void GLAPIENTRY glMultiTexCoord2f(GLenum target, GLfloat s, GLfloat t);
+GLAPI void GLAPIENTRY glMultiTexCoord2fv(GLenum target, const GLfloat *v);
+GLAPI void GLAPIENTRY glMultiTexCoord2i(GLenum target, GLint s, GLint t);
+GLAPI void GLAPIENTRY glMultiTexCoord2iv(GLenum target, const GLint *v);
+GLAPI void GLAPIENTRY glMultiTexCoord2s(GLenum target, GLshort s, GLshort t);
+GLAPI void GLAPIENTRY glMultiTexCoord2sv(GLenum target, const GLshort *v);
+GLAPI void GLAPIENTRY glMultiTexCoord3d(GLenum target, GLdouble s, GLdouble t, GLdouble r);
+GLAPI void GLAPIENTRY glMultiTexCoord3dv(GLenum target, const GLdouble *v);
+GLAPI void GLAPIENTRY glMultiTexCoord3f(GLenum target, GLfloat s, GLfloat t, GLfloat r);
+GLAPI void GLAPIENTRY glMultiTexCoord3fv(GLenum target, const GLfloat *v);
+GLAPI void GLAPIENTRY glMultiTexCoord3i(GLenum target, GLint s, GLint t, GLint r);
+GLAPI void GLAPIENTRY glMultiTexCoord3iv(GLenum target, const GLint *v);
+GLAPI void GLAPIENTRY glMultiTexCoord3s(GLenum target, GLshort s, GLshort t, GLshort r);
+GLAPI void GLAPIENTRY glMultiTexCoord3sv(GLenum target, const GLshort *v);
+GLAPI void GLAPIENTRY glMultiTexCoord4d(GLenum target, GLdouble s, GLdouble t, GLdouble r, GLdouble q);
+GLAPI void GLAPIENTRY glMultiTexCoord4dv(GLenum target, const GLdouble *v);
+GLAPI void GLAPIENTRY glMultiTexCoord4f(GLenum target, GLfloat s, GLfloat t, GLfloat r, GLfloat q);
+GLAPI void GLAPIENTRY glMultiTexCoord4fv(GLenum target, const GLfloat *v);
+GLAPI void GLAPIENTRY glMultiTexCoord4i(GLenum target, GLint s, GLint t, GLint r, GLint q);
+GLAPI void GLAPIENTRY glMultiTexCoord4iv(GLenum target, const GLint *v);
+GLAPI void GLAPIENTRY glMultiTexCoord4s(GLenum target, GLshort s, GLshort t, GLshort r, GLshort q);
+GLAPI void GLAPIENTRY glMultiTexCoord4sv(GLenum target, const GLshort *v);
+GLAPI void GLAPIENTRY glSampleCoverage(GLclampf value, GLboolean invert);
+#endif
+#endif /* GL_VERSION_1_3 */
+
+/* ---- OpenGL 1.4 for an older gl.h ---------------------------------------------------- */
+
+#ifndef GL_VERSION_1_4
+#define GL_VERSION_1_4 1
+#define GL_CONSTANT_COLOR                            0x8001
+#define GL_ONE_MINUS_CONSTANT_COLOR                  0x8002
+#define GL_CONSTANT_ALPHA                            0x8003
+#define GL_ONE_MINUS_CONSTANT_ALPHA                  0x8004
+#define GL_BLEND_COLOR                               0x8005
+#define GL_FUNC_ADD                                  0x8006
+#define GL_MIN                                       0x8007
+#define GL_MAX                                       0x8008
+#define GL_BLEND_EQUATION                            0x8009
+#define GL_FUNC_SUBTRACT                             0x800A
+#define GL_FUNC_REVERSE_SUBTRACT                     0x800B
+#define GL_BLEND_DST_RGB                             0x80C8
+#define GL_BLEND_SRC_RGB                             0x80C9
+#define GL_BLEND_DST_ALPHA                           0x80CA
+#define GL_BLEND_SRC_ALPHA                           0x80CB
+#define GL_POINT_SIZE_MIN                            0x8126
+#define GL_POINT_SIZE_MAX                            0x8127
+#define GL_POINT_FADE_THRESHOLD_SIZE                 0x8128
+#define GL_POINT_DISTANCE_ATTENUATION                0x8129
+#define GL_GENERATE_MIPMAP                           0x8191
+#define GL_GENERATE_MIPMAP_HINT                      0x8192
+#define GL_DEPTH_COMPONENT16                         0x81A5
+#define GL_DEPTH_COMPONENT24                         0x81A6
+#define GL_DEPTH_COMPONENT32                         0x81A7
+#define GL_MIRRORED_REPEAT                           0x8370
+#define GL_FOG_COORDINATE_SOURCE                     0x8450
+#define GL_FOG_COORDINATE                            0x8451
+#define GL_FRAGMENT_DEPTH                            0x8452
+#define GL_CURRENT_FOG_COORDINATE                    0x8453
+#define GL_FOG_COORDINATE_ARRAY_TYPE                 0x8454
+#define GL_FOG_COORDINATE_ARRAY_STRIDE               0x8455
+#define GL_FOG_COORDINATE_ARRAY_POINTER              0x8456
+#define GL_FOG_COORDINATE_ARRAY                      0x8457
+#define GL_COLOR_SUM                                 0x8458
+#define GL_CURRENT_SECONDARY_COLOR                   0x8459
+#define GL_SECONDARY_COLOR_ARRAY_SIZE                0x845A
+#define GL_SECONDARY_COLOR_ARRAY_TYPE                0x845B
+#define GL_SECONDARY_COLOR_ARRAY_STRIDE              0x845C
+#define GL_SECONDARY_COLOR_ARRAY_POINTER             0x845D
+#define GL_SECONDARY_COLOR_ARRAY                     0x845E
+#define GL_MAX_TEXTURE_LOD_BIAS                      0x84FD
+#define GL_TEXTURE_FILTER_CONTROL                    0x8500
+#define GL_TEXTURE_LOD_BIAS                          0x8501
+#define GL_INCR_WRAP                                 0x8507
+#define GL_DECR_WRAP                                 0x8508
+#define GL_TEXTURE_DEPTH_SIZE                        0x884A
+#define GL_DEPTH_TEXTURE_MODE                        0x884B
+#define GL_TEXTURE_COMPARE_MODE                      0x884C
+#define GL_TEXTURE_COMPARE_FUNC                      0x884D
+#define GL_COMPARE_R_TO_TEXTURE                      0x884E
+#ifdef GL_GLEXT_PROTOTYPES
+GLAPI void GLAPIENTRY glBlendFuncSeparate(GLenum sfactorRGB, GLenum dfactorRGB, GLenum sfactorAlpha, GLenum dfactorAlpha);
+GLAPI void GLAPIENTRY glFogCoordPointer(GLenum type, GLsizei stride, const void *pointer);
+GLAPI void GLAPIENTRY glFogCoordd(GLdouble coord);
+GLAPI void GLAPIENTRY glFogCoorddv(const GLdouble *coord);
+GLAPI void GLAPIENTRY glFogCoordf(GLfloat coord);
+GLAPI void GLAPIENTRY glFogCoordfv(const GLfloat *coord);
+GLAPI void GLAPIENTRY glMultiDrawArrays(GLenum mode, const GLint *first, const GLsizei *count, GLsizei drawcount);
+GLAPI void GLAPIENTRY glMultiDrawElements(GLenum mode, const GLsizei *count, GLenum type, const void *const *indices, GLsizei drawcount);
+GLAPI void GLAPIENTRY glPointParameterf(GLenum pname, GLfloat param);
+GLAPI void GLAPIENTRY glPointParameterfv(GLenum pname, const GLfloat *params);
+GLAPI void GLAPIENTRY glPointParameteri(GLenum pname, GLint param);
+GLAPI void GLAPIENTRY glPointParameteriv(GLenum pname, const GLint *params);
+GLAPI void GLAPIENTRY glSecondaryColor3b(GLbyte red, GLbyte green, GLbyte blue);
+GLAPI void GLAPIENTRY glSecondaryColor3bv(const GLbyte *v);
+GLAPI void GLAPIENTRY glSecondaryColor3d(GLdouble red, GLdouble green, GLdouble blue);
+GLAPI void GLAPIENTRY glSecondaryColor3dv(const GLdouble *v);
+GLAPI void GLAPIENTRY glSecondaryColor3f(GLfloat red, GLfloat green, GLfloat blue);
+GLAPI void GLAPIENTRY glSecondaryColor3fv(const GLfloat *v);
+GLAPI void GLAPIENTRY glSecondaryColor3i(GLint red, GLint green, GLint blue);
+GLAPI void GLAPIENTRY glSecondaryColor3iv(const GLint *v);
+GLAPI void GLAPIENTRY glSecondaryColor3s(GLshort red, GLshort green, GLshort blue);
+GLAPI void GLAPIENTRY glSecondaryColor3sv(const GLshort *v);
+GLAPI void GLAPIENTRY glSecondaryColor3ub(GLubyte red, GLubyte green, GLubyte blue);
+GLAPI void GLAPIENTRY glSecondaryColor3ubv(const GLubyte *v);
+GLAPI void GLAPIENTRY glSecondaryColor3ui(GLuint red, GLuint green, GLuint blue);
+GLAPI void GLAPIENTRY glSecondaryColor3uiv(const GLuint *v);
+GLAPI void GLAPIENTRY glSecondaryColor3us(GLushort red, GLushort green, GLushort blue);
+GLAPI void GLAPIENTRY glSecondaryColor3usv(const GLushort *v);
+GLAPI void GLAPIENTRY glSecondaryColorPointer(GLint size, GLenum type, GLsizei stride, const void *pointer);
+GLAPI void GLAPIENTRY glWindowPos2d(GLdouble x, GLdouble y);
+GLAPI void GLAPIENTRY glWindowPos2dv(const GLdouble *v);
+GLAPI void GLAPIENTRY glWindowPos2f(GLfloat x, GLfloat y);
+GLAPI void GLAPIENTRY glWindowPos2fv(const GLfloat *v);
+GLAPI void GLAPIENTRY glWindowPos2i(GLint x, GLint y);
+GLAPI void GLAPIENTRY glWindowPos2iv(const GLint *v);
+GLAPI void GLAPIENTRY glWindowPos2s(GLshort x, GLshort y);
+GLAPI void GLAPIENTRY glWindowPos2sv(const GLshort *v);
+GLAPI void GLAPIENTRY glWindowPos3d(GLdouble x, GLdouble y, GLdouble z);
+GLAPI void GLAPIENTRY glWindowPos3dv(const GLdouble *v);
+GLAPI void GLAPIENTRY glWindowPos3f(GLfloat x, GLfloat y, GLfloat z);
+GLAPI void GLAPIENTRY glWindowPos3fv(const GLfloat *v);
+GLAPI void GLAPIENTRY glWindowPos3i(GLint x, GLint y, GLint z);
+GLAPI void GLAPIENTRY glWindowPos3iv(const GLint *v);
+GLAPI void GLAPIENTRY glWindowPos3s(GLshort x, GLshort y, GLshort z);
+GLAPI void GLAPIENTRY glWindowPos3sv(const GLshort *v);
+#endif
+#endif /* GL_VERSION_1_4 */
+
+/* ---- OpenGL 1.5 for an older gl.h ---------------------------------------------------- */
+
+#ifndef GL_VERSION_1_5
+#define GL_VERSION_1_5 1
+#if defined(_WIN64)
+typedef signed long long int GLintptr;
+typedef signed long long int GLsizeiptr;
+#else
+typedef signed long int GLintptr;
+typedef signed long int GLsizeiptr;
+#endif
+#define GL_FOG_COORD_SRC                             0x8450
+#define GL_FOG_COORD                                 0x8451
+#define GL_CURRENT_FOG_COORD                         0x8453
+#define GL_FOG_COORD_ARRAY_TYPE                      0x8454
+#define GL_FOG_COORD_ARRAY_STRIDE                    0x8455
+#define GL_FOG_COORD_ARRAY_POINTER                   0x8456
+#define GL_FOG_COORD_ARRAY                           0x8457
+#define GL_SRC0_RGB                                  0x8580
+#define GL_SRC1_RGB                                  0x8581
+#define GL_SRC2_RGB                                  0x8582
+#define GL_SRC0_ALPHA                                0x8588
+#define GL_SRC1_ALPHA                                0x8589
+#define GL_SRC2_ALPHA                                0x858A
+#define GL_BUFFER_SIZE                               0x8764
+#define GL_BUFFER_USAGE                              0x8765
+#define GL_QUERY_COUNTER_BITS                        0x8864
+#define GL_CURRENT_QUERY                             0x8865
+#define GL_QUERY_RESULT                              0x8866
+#define GL_QUERY_RESULT_AVAILABLE                    0x8867
+#define GL_ARRAY_BUFFER                              0x8892
+#define GL_ELEMENT_ARRAY_BUFFER                      0x8893
+#define GL_ARRAY_BUFFER_BINDING                      0x8894
+#define GL_ELEMENT_ARRAY_BUFFER_BINDING              0x8895
+#define GL_VERTEX_ARRAY_BUFFER_BINDING               0x8896
+#define GL_NORMAL_ARRAY_BUFFER_BINDING               0x8897
+#define GL_COLOR_ARRAY_BUFFER_BINDING                0x8898
+#define GL_INDEX_ARRAY_BUFFER_BINDING                0x8899
+#define GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING        0x889A
+#define GL_EDGE_FLAG_ARRAY_BUFFER_BINDING            0x889B
+#define GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING      0x889C
+#define GL_FOG_COORDINATE_ARRAY_BUFFER_BINDING       0x889D
+#define GL_FOG_COORD_ARRAY_BUFFER_BINDING            0x889D
+#define GL_WEIGHT_ARRAY_BUFFER_BINDING               0x889E
+#define GL_VERTEX_ATTRIB_ARRAY_BUFFER_BINDING        0x889F
+#define GL_READ_ONLY                                 0x88B8
+#define GL_WRITE_ONLY                                0x88B9
+#define GL_READ_WRITE                                0x88BA
+#define GL_BUFFER_ACCESS                             0x88BB
+#define GL_BUFFER_MAPPED                             0x88BC
+#define GL_BUFFER_MAP_POINTER                        0x88BD
+#define GL_STREAM_DRAW                               0x88E0
+#define GL_STREAM_READ                               0x88E1
+#define GL_STREAM_COPY                               0x88E2
+#define GL_STATIC_DRAW                               0x88E4
+#define GL_STATIC_READ                               0x88E5
+#define GL_STATIC_COPY                               0x88E6
+#define GL_DYNAMIC_DRAW                              0x88E8
+#define GL_DYNAMIC_READ                              0x88E9
+#define GL_DYNAMIC_COPY                              0x88EA
+#define GL_SAMPLES_PASSED                            0x8914
+#ifdef GL_GLEXT_PROTOTYPES
+GLAPI void GLAPIENTRY glBeginQuery(GLenum target, GLuint id);
+GLAPI void GLAPIENTRY glBindBuffer(GLenum target, GLuint buffer);
+GLAPI void GLAPIENTRY glBufferData(GLenum target, GLsizeiptr size, const void *data, GLenum usage);
+GLAPI void GLAPIENTRY glBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, const void *data);
+GLAPI void GLAPIENTRY glDeleteBuffers(GLsizei n, const GLuint *buffers);
+GLAPI void GLAPIENTRY glDeleteQueries(GLsizei n, const GLuint *ids);
+GLAPI void GLAPIENTRY glEndQuery(GLenum target);
+GLAPI void GLAPIENTRY glGenBuffers(GLsizei n, GLuint *buffers);
+GLAPI void GLAPIENTRY glGenQueries(GLsizei n, GLuint *ids);
+GLAPI void GLAPIENTRY glGetBufferParameteriv(GLenum target, GLenum pname, GLint *params);
+GLAPI void GLAPIENTRY glGetBufferPointerv(GLenum target, GLenum pname, void **params);
+GLAPI void GLAPIENTRY glGetBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, void *data);
+GLAPI void GLAPIENTRY glGetQueryObjectiv(GLuint id, GLenum pname, GLint *params);
+GLAPI void GLAPIENTRY glGetQueryObjectuiv(GLuint id, GLenum pname, GLuint *params);
+GLAPI void GLAPIENTRY glGetQueryiv(GLenum target, GLenum pname, GLint *params);
+GLAPI GLboolean GLAPIENTRY glIsBuffer(GLuint buffer);
+GLAPI GLboolean GLAPIENTRY glIsQuery(GLuint id);
+GLAPI void * GLAPIENTRY glMapBuffer(GLenum target, GLenum access);
+GLAPI GLboolean GLAPIENTRY glUnmapBuffer(GLenum target);
+#endif
+#endif /* GL_VERSION_1_5 */
+
 /* ---- Pointer types for the OpenGL 1.4 functions -------------------------------------- */
 
 typedef void (APIENTRYP PFNGLBLENDFUNCSEPARATEPROC)(GLenum sfactorRGB, GLenum dfactorRGB, GLenum sfactorAlpha, GLenum dfactorAlpha);
