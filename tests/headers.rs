@@ -549,6 +549,11 @@ fn headers_compile_after_another_loaders_gl_h() {
     } else {
         eprintln!("note: no Mesa gl.h; headers not compiled after it");
     }
+    if Path::new("/usr/include/GL/glew.h").is_file() {
+        cases.push(("glew", format!("#include <GL/glew.h>\n#include <GL/glu.h>\n#include <GL/osmesa.h>\n{body}")));
+    } else {
+        eprintln!("note: no GLEW header (libglew-dev); headers not compiled after it");
+    }
     let mut failures = Vec::new();
     for (name, src_text) in cases {
         let src = dir.join(format!("{name}.c"));
