@@ -70,7 +70,7 @@ GLU_EXPORTED = [
     "gluGetString", "gluLookAt", "gluNewQuadric", "gluOrtho2D", "gluPartialDisk",
     "gluPerspective", "gluProject", "gluQuadricCallback", "gluQuadricDrawStyle",
     "gluQuadricNormals", "gluQuadricOrientation", "gluQuadricTexture", "gluSphere",
-    "gluUnProject",
+    "gluUnProject", "gluUnProject4", "gluPickMatrix",
 ]
 
 

@@ -339,6 +339,51 @@ pub unsafe extern "C" fn gluUnProject(
     c_int::from(unsafe { write3(obj, obj_x, obj_y, obj_z) })
 }
 
+/// gluUnProject4: GL_FALSE if the matrix is singular or any pointer is NULL.
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn gluUnProject4(
+    win_x: c_double,
+    win_y: c_double,
+    win_z: c_double,
+    clip_w: c_double,
+    model: *const c_double,
+    proj: *const c_double,
+    view: *const c_int,
+    near: c_double,
+    far: c_double,
+    obj_x: *mut c_double,
+    obj_y: *mut c_double,
+    obj_z: *mut c_double,
+    obj_w: *mut c_double,
+) -> c_int {
+    // SAFETY: the C caller passes 16/16/4-element arrays or NULL.
+    let Some((m, p, v)) = (unsafe { read_transform(model, proj, view) }) else { return 0 };
+    let mut obj = [0.0; 4];
+    if glu::unproject4([win_x, win_y, win_z, clip_w], &m, &p, &v, near, far, &mut obj) == glu::GL_FALSE {
+        return 0;
+    }
+    if obj_w.is_null() {
+        return 0;
+    }
+    // SAFETY: the C caller passes writable doubles or NULL (checked).
+    unsafe {
+        if !write3([obj[0], obj[1], obj[2]], obj_x, obj_y, obj_z) {
+            return 0;
+        }
+        obj_w.write_unaligned(obj[3]);
+    }
+    1
+}
+
+/// gluPickMatrix: nothing for a NULL viewport.
+#[no_mangle]
+pub unsafe extern "C" fn gluPickMatrix(x: c_double, y: c_double, delta_x: c_double, delta_y: c_double, viewport: *mut c_int) {
+    // SAFETY: the C caller passes a 4-element array or NULL.
+    let Some(v) = (unsafe { read_array::<i32, 4>(viewport) }) else { return };
+    on_context(|gl| glu::pick_matrix(gl, x, y, delta_x, delta_y, &v));
+}
+
 // ----- strings -----------------------------------------------------------
 
 fn c_str_ptr(s: Option<&'static CStr>) -> *const c_uchar {

@@ -223,6 +223,45 @@ pub fn unproject(
     GL_TRUE
 }
 
+/// `gluPickMatrix`: multiplies the current matrix by the one that maps the
+/// `dx` x `dy` region centred on window point (`x`, `y`) of `viewport` onto
+/// the whole viewport, as a translation then a scaling with single-precision
+/// arguments (glTranslatef, glScalef, as Mesa's GLU issues them). Nothing
+/// happens unless both sizes are positive.
+pub fn pick_matrix<S: GlSink + ?Sized>(gl: &mut S, x: f64, y: f64, dx: f64, dy: f64, viewport: &[i32; 4]) {
+    if !(dx > 0.0 && dy > 0.0) {
+        return;
+    }
+    let [vx, vy, vw, vh] = viewport.map(f64::from);
+    let f = |v: f64| f64::from(v as f32);
+    gl.translated(f((vw - 2.0 * (x - vx)) / dx), f((vh - 2.0 * (y - vy)) / dy), 0.0);
+    gl.scaled(f(vw / dx), f(vh / dy), 1.0);
+}
+
+/// `gluUnProject4`: window coordinates and clip w back to homogeneous object
+/// coordinates (not divided by w), with the depth range `near`..`far`.
+/// Returns `GL_FALSE` (and leaves `obj` alone) when `proj * model` is singular.
+#[allow(clippy::too_many_arguments)]
+pub fn unproject4(
+    win: [f64; 4],
+    model: &[f64; 16],
+    proj: &[f64; 16],
+    viewport: &[i32; 4],
+    near: f64,
+    far: f64,
+    obj: &mut [f64; 4],
+) -> u8 {
+    let Some(inv) = invert(&mul_mat(proj, model)) else {
+        return GL_FALSE;
+    };
+    let x = (win[0] - f64::from(viewport[0])) / f64::from(viewport[2]);
+    let y = (win[1] - f64::from(viewport[1])) / f64::from(viewport[3]);
+    let z = (win[2] - near) / (far - near);
+    let out = mul_vec(&inv, [x * 2.0 - 1.0, y * 2.0 - 1.0, z * 2.0 - 1.0, win[3]]);
+    *obj = out;
+    GL_TRUE
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -18,7 +18,7 @@ mod disk;
 mod sphere;
 mod strings;
 
-pub use matrix::{look_at, ortho_2d, perspective, project, unproject};
+pub use matrix::{look_at, ortho_2d, perspective, pick_matrix, project, unproject, unproject4};
 pub use quadric::{DrawStyle, ErrorCallback, Normals, Orientation, Quadric};
 pub use strings::{check_extension, error_string, get_string};
 
@@ -50,6 +50,15 @@ pub trait GlSink {
         if let Some(m) = matrix::ortho_matrix(left, right, bottom, top, near, far) {
             self.mult_matrixd(&m);
         }
+    }
+    /// `glScaled`. The default multiplies by a scaling matrix; a context
+    /// with its own `glScaled` should forward to it.
+    fn scaled(&mut self, x: f64, y: f64, z: f64) {
+        let mut m = matrix::IDENTITY;
+        m[0] = x;
+        m[5] = y;
+        m[10] = z;
+        self.mult_matrixd(&m);
     }
     /// `glTranslated`. The default multiplies by a translation matrix; a
     /// context with its own `glTranslated` should forward to it.
@@ -114,6 +123,9 @@ impl GlSink for crate::Context {
     }
     fn translated(&mut self, x: f64, y: f64, z: f64) {
         self.translate(x, y, z);
+    }
+    fn scaled(&mut self, x: f64, y: f64, z: f64) {
+        self.scale(x, y, z);
     }
 }
 
