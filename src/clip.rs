@@ -13,8 +13,14 @@ pub struct ClipVertex {
     pub clip: Vec4,
     /// Eye coordinates (only used by user clip planes).
     pub eye: Vec4,
-    /// Primary colour.
+    /// Primary colour (the front colour with two-sided lighting).
     pub color: [f32; 4],
+    /// The back colour of two-sided lighting.
+    pub back: [f32; 4],
+    /// Varyings (secondary colour, fog coordinate, eye normal and position).
+    pub var: crate::raster::Vary,
+    /// The back secondary colour of two-sided lighting.
+    pub back_sec: [f32; 3],
     /// Edge flag of the edge that starts at this vertex.
     pub edge: bool,
 }
@@ -26,6 +32,9 @@ impl ClipVertex {
             clip: self.clip + (b.clip - self.clip) * t,
             eye: self.eye + (b.eye - self.eye) * t,
             color: std::array::from_fn(|i| self.color[i] + (b.color[i] - self.color[i]) * t),
+            back: std::array::from_fn(|i| self.back[i] + (b.back[i] - self.back[i]) * t),
+            var: std::array::from_fn(|i| self.var[i] + (b.var[i] - self.var[i]) * t),
+            back_sec: std::array::from_fn(|i| self.back_sec[i] + (b.back_sec[i] - self.back_sec[i]) * t),
             edge: self.edge,
         }
     }
@@ -179,7 +188,7 @@ mod tests {
     use super::*;
 
     fn v(x: f32, y: f32, z: f32, w: f32) -> ClipVertex {
-        ClipVertex { clip: Vec4::new(x, y, z, w), eye: Vec4::new(x, y, z, w), color: [x, y, z, 1.0], edge: true }
+        ClipVertex { clip: Vec4::new(x, y, z, w), eye: Vec4::new(x, y, z, w), color: [x, y, z, 1.0], edge: true, ..Default::default() }
     }
 
     #[test]

@@ -25,7 +25,10 @@ pub(crate) struct Derived {
     pub projection: Mat4,
     pub mvp: Mat4,
     pub planes: Planes,
+    /// Eye coordinates are computed (user clip planes, lighting, fog).
     pub need_eye: bool,
+    /// The lighting, fog and colour-sum stages of the vertices.
+    pub stages: crate::vertex::process::VertexStages,
     pub ops: std::sync::Arc<FragmentState>,
     /// Viewport transform: window = ndc * scale + offset.
     pub vp_scale: [f32; 3],
@@ -110,7 +113,8 @@ impl Context {
                 mvp: Mat4::IDENTITY,
                 planes: Planes::default(),
                 need_eye: false,
-                ops: FragmentState::new(FragmentKey { depth_func: None, depth_write: false, alpha_func: None, color_mask: 0 }, [0; 4], 0.0),
+                stages: Default::default(),
+                ops: FragmentState::new(FragmentKey::none(), [0; 4], 0.0),
                 vp_scale: [0.0; 3],
                 vp_offset: [0.0; 3],
             },
@@ -302,6 +306,8 @@ impl Context {
         if self.imm.is_some() {
             let n = self.batch.len();
             self.batch.color.set(c, n);
+        } else {
+            self.track_color();
         }
     }
 
@@ -664,6 +670,10 @@ impl Context {
         }
         self.st.caps.set(c, on);
         self.mark(Dirty::group(c.group()));
+        if c == Cap::ColorMaterial && on {
+            // The tracked parameters take the current colour at once.
+            self.track_color();
+        }
     }
 
     /// glIsEnabled with a raw GLenum: capabilities and client arrays.
@@ -905,9 +915,9 @@ impl Context {
         let depth = (mask & GL_DEPTH_BUFFER_BIT != 0 && self.st.depth.mask && fb.has_depth())
             .then(|| fb.depth_value(self.st.depth.clear));
         let stencil = (mask & GL_STENCIL_BUFFER_BIT != 0 && fb.has_stencil()).then_some((self.st.stencil.clear & 0xff) as u8);
-        let key = FragmentKey { depth_func: None, depth_write: false, alpha_func: None, color_mask: self.color_mask_bits() };
+        let key = FragmentKey { color_mask: self.color_mask_bits(), ..FragmentKey::none() };
         let bounds = self.draw_bounds();
-        let ops = self.queue.fragment_state(key, bounds, 0.0);
+        let ops = self.queue.fragment_state(key, crate::raster::fragment::FragmentValues { bounds, ..Default::default() });
         self.queue.clear(&mut self.fb, &ops, color, depth, stencil);
     }
 
@@ -1001,7 +1011,10 @@ impl Context {
                 }
             }
             d.planes = Planes::with_user(&user[..n]);
-            d.need_eye = n > 0;
+        }
+        if dirty.any(Dirty::MATRIX | Dirty::TRANSFORM | Dirty::LIGHTING | Dirty::FOG) {
+            self.derived.stages = crate::vertex::process::VertexStages::new(&self.st, &self.derived.stages, dirty);
+            self.derived.need_eye = self.derived.planes.user_count > 0 || self.derived.stages.need_eye();
         }
         if dirty.any(Dirty::VIEWPORT) {
             let v = &self.st.viewport;
@@ -1011,19 +1024,31 @@ impl Context {
             self.derived.vp_scale = [half_w, half_h, (f - n) * 0.5];
             self.derived.vp_offset = [v.x as f32 + half_w, v.y as f32 + half_h, (n + f) * 0.5];
         }
-        if dirty.any(Dirty::FRAGMENT | Dirty::FRAMEBUFFER) {
+        if dirty.any(Dirty::FRAGMENT | Dirty::FRAMEBUFFER | Dirty::LIGHTING | Dirty::FOG) {
             let depth_present = self.fb.has_depth();
             let d = &self.st.depth;
             let c = &self.st.color;
             let test = self.st.caps.has(Cap::DepthTest) && depth_present;
+            let vs = &self.derived.stages;
             let key = FragmentKey {
                 depth_func: if test { Some(d.func) } else { None },
                 depth_write: test && d.mask,
                 alpha_func: self.st.caps.has(Cap::AlphaTest).then_some(c.alpha_func),
                 color_mask: self.color_mask_bits(),
+                layout: vs.layout,
+                phong: vs.phong,
+                color_sum: vs.layout.secondary,
+                fog: vs.layout.fog.then_some(self.st.fog.mode),
             };
-            let (bounds, alpha_ref) = (self.draw_bounds(), c.alpha_ref);
-            self.derived.ops = self.queue.fragment_state(key, bounds, alpha_ref);
+            let f = &self.st.fog;
+            let fog = crate::raster::fragment::FogParams {
+                color: [f.color[0].clamp(0.0, 1.0) * 255.0, f.color[1].clamp(0.0, 1.0) * 255.0, f.color[2].clamp(0.0, 1.0) * 255.0],
+                density: f.density,
+                end: f.end,
+                inv_range: if f.end != f.start { 1.0 / (f.end - f.start) } else { 0.0 },
+            };
+            let values = crate::raster::fragment::FragmentValues { bounds: self.draw_bounds(), alpha_ref: c.alpha_ref, fog, light: vs.phong.then(|| vs.light.clone()).flatten() };
+            self.derived.ops = self.queue.fragment_state(key, values);
         }
         &self.derived
     }

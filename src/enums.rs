@@ -932,3 +932,18 @@ pub const GL_EDGE_FLAG_ARRAY_COUNT_EXT: u32 = 0x808D;
 // GL_EXT_compiled_vertex_array.
 pub const GL_ARRAY_ELEMENT_LOCK_FIRST_EXT: u32 = 0x81A8;
 pub const GL_ARRAY_ELEMENT_LOCK_COUNT_EXT: u32 = 0x81A9;
+
+// GL_NV_fog_distance
+pub const GL_FOG_DISTANCE_MODE_NV: u32 = 0x855A;
+pub const GL_EYE_RADIAL_NV: u32 = 0x855B;
+pub const GL_EYE_PLANE_ABSOLUTE_NV: u32 = 0x855C;
+// GL_WIN_phong_shading
+pub const GL_PHONG_WIN: u32 = 0x80EA;
+pub const GL_PHONG_HINT_WIN: u32 = 0x80EB;
+// GL_SWGL_specular_vector (swgl's own: the specular form of per-fragment lighting)
+pub const GL_LIGHT_MODEL_SPECULAR_VECTOR_SWGL: u32 = 0x19A00;
+pub const GL_HALF_VECTOR_SWGL: u32 = 0x19A01;
+pub const GL_REFLECTION_VECTOR_SWGL: u32 = 0x19A02;
+// GL_NV_light_max_exponent
+pub const GL_MAX_SHININESS_NV: u32 = 0x8504;
+pub const GL_MAX_SPOT_EXPONENT_NV: u32 = 0x8505;

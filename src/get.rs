@@ -83,7 +83,8 @@ impl Values {
 /// or is not here; tools/abi-extensions.txt lists the same names so that
 /// tests/abi.rs and tests/extensions.rs require their entry points.
 pub(crate) const EXTENSIONS: &str = "GL_ARB_transpose_matrix GL_EXT_compiled_vertex_array GL_EXT_draw_range_elements \
-GL_EXT_multi_draw_arrays GL_EXT_vertex_array\0";
+GL_EXT_fog_coord GL_EXT_multi_draw_arrays GL_EXT_rescale_normal GL_EXT_secondary_color GL_EXT_separate_specular_color \
+GL_EXT_vertex_array GL_NV_fog_distance GL_NV_light_max_exponent GL_SWGL_specular_vector GL_WIN_phong_shading\0";
 
 impl Context {
     /// Looks up state `pname`; `None` (and GL_INVALID_ENUM) for unknown names.
@@ -233,6 +234,22 @@ impl Context {
             GL_CURRENT_SECONDARY_COLOR => Values::norm(&st.current.secondary_color.map(|c| c as f64)),
             GL_CURRENT_FOG_COORD => Values::float(&[st.current.fog_coord]),
             GL_CURRENT_INDEX => Values::float(&[st.current.index]),
+            GL_LIGHT_MODEL_AMBIENT => Values::norm(&st.lighting.model_ambient.map(|c| c as f64)),
+            GL_LIGHT_MODEL_LOCAL_VIEWER => Values::bool(&[st.lighting.local_viewer]),
+            GL_LIGHT_MODEL_TWO_SIDE => Values::bool(&[st.lighting.two_side]),
+            GL_LIGHT_MODEL_COLOR_CONTROL => e(if st.lighting.separate_specular { GL_SEPARATE_SPECULAR_COLOR } else { GL_SINGLE_COLOR }),
+            GL_LIGHT_MODEL_SPECULAR_VECTOR_SWGL => e(st.lighting.specular_vector.to_gl()),
+            GL_COLOR_MATERIAL_FACE => e(st.lighting.color_material_face.to_gl()),
+            GL_COLOR_MATERIAL_PARAMETER => e(st.lighting.color_material_mode.to_gl()),
+            GL_MAX_SHININESS_NV | GL_MAX_SPOT_EXPONENT_NV => Values::float(&[128.0]),
+            GL_FOG_MODE => e(st.fog.mode.to_gl()),
+            GL_FOG_DENSITY => Values::float(&[st.fog.density]),
+            GL_FOG_START => Values::float(&[st.fog.start]),
+            GL_FOG_END => Values::float(&[st.fog.end]),
+            GL_FOG_INDEX => Values::float(&[st.fog.index]),
+            GL_FOG_COLOR => Values::norm(&st.fog.color.map(|c| c as f64)),
+            GL_FOG_COORDINATE_SOURCE => e(st.fog.source.to_gl()),
+            GL_FOG_DISTANCE_MODE_NV => e(st.fog.distance.to_gl()),
             c if Cap::from_gl(c).is_some() => Values::bool(&[Cap::from_gl(c).is_some_and(|c| caps.has(c))]),
             p => return self.pixel_store_value(p).map(|v| Values::int(&[v as i64])),
         })

@@ -156,6 +156,7 @@ pub mod error;
 pub mod framebuffer;
 pub mod get;
 pub mod glu;
+pub mod lighting;
 #[doc(hidden)]
 #[allow(missing_docs)]
 pub mod pixels;

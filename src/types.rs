@@ -140,6 +140,69 @@ gl_enum!(
         Flat = GL_FLAT,
         /// GL_SMOOTH
         Smooth = GL_SMOOTH,
+        /// GL_PHONG_WIN (GL_WIN_phong_shading): lighting evaluated per fragment.
+        Phong = GL_PHONG_WIN,
+    }
+);
+
+gl_enum!(
+    /// The material parameter glColorMaterial makes track the current colour.
+    ColorMaterialMode {
+        /// GL_AMBIENT
+        Ambient = GL_AMBIENT,
+        /// GL_DIFFUSE
+        Diffuse = GL_DIFFUSE,
+        /// GL_SPECULAR
+        Specular = GL_SPECULAR,
+        /// GL_EMISSION
+        Emission = GL_EMISSION,
+        /// GL_AMBIENT_AND_DIFFUSE
+        AmbientAndDiffuse = GL_AMBIENT_AND_DIFFUSE,
+    }
+);
+
+gl_enum!(
+    /// Fog equations of GL_FOG_MODE (§3.10).
+    FogMode {
+        /// GL_LINEAR
+        Linear = GL_LINEAR,
+        /// GL_EXP
+        Exp = GL_EXP,
+        /// GL_EXP2
+        Exp2 = GL_EXP2,
+    }
+);
+
+gl_enum!(
+    /// Where the fog distance comes from (GL_FOG_COORDINATE_SOURCE).
+    FogSource {
+        /// GL_FRAGMENT_DEPTH: the eye distance of GL_FOG_DISTANCE_MODE_NV.
+        FragmentDepth = GL_FRAGMENT_DEPTH,
+        /// GL_FOG_COORDINATE: the vertices' fog coordinates.
+        FogCoordinate = GL_FOG_COORDINATE,
+    }
+);
+
+gl_enum!(
+    /// How the eye distance of fog is measured (GL_NV_fog_distance).
+    FogDistance {
+        /// GL_EYE_RADIAL_NV: the distance to the eye.
+        Radial = GL_EYE_RADIAL_NV,
+        /// GL_EYE_PLANE: the signed eye z.
+        Plane = GL_EYE_PLANE,
+        /// GL_EYE_PLANE_ABSOLUTE_NV: |eye z| (the default).
+        PlaneAbsolute = GL_EYE_PLANE_ABSOLUTE_NV,
+    }
+);
+
+gl_enum!(
+    /// The specular term of per-fragment (GL_PHONG_WIN) lighting
+    /// (GL_SWGL_specular_vector).
+    SpecularVector {
+        /// GL_HALF_VECTOR_SWGL: Blinn-Phong, (n·h)^s, as GL's vertex lighting.
+        Half = GL_HALF_VECTOR_SWGL,
+        /// GL_REFLECTION_VECTOR_SWGL: Phong, (r·v)^s with r the reflected light direction.
+        Reflection = GL_REFLECTION_VECTOR_SWGL,
     }
 );
 

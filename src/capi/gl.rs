@@ -120,6 +120,7 @@ color_family!(u8, glColor3ub, glColor3ubv, glColor4ub, glColor4ubv);
 color_family!(u16, glColor3us, glColor3usv, glColor4us, glColor4usv);
 color_family!(u32, glColor3ui, glColor3uiv, glColor4ui, glColor4uiv);
 
+
 attr!(glNormal3b, glNormal3bv, i8, [x, y, z], norm, |c, v| c.normal3f(v[0], v[1], v[2]));
 attr!(glNormal3s, glNormal3sv, i16, [x, y, z], norm, |c, v| c.normal3f(v[0], v[1], v[2]));
 attr!(glNormal3i, glNormal3iv, i32, [x, y, z], norm, |c, v| c.normal3f(v[0], v[1], v[2]));

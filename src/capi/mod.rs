@@ -10,6 +10,7 @@
 pub mod gl;
 pub mod gl_arrays;
 pub mod gl_ext;
+pub mod gl_light;
 pub mod glu;
 pub mod osmesa;
 pub mod pending;

@@ -39,12 +39,6 @@ pub extern "C" fn glClearIndex(c: f32) {
     static WARNED: AtomicBool = AtomicBool::new(false);
     not_implemented("glClearIndex", &WARNED, &[])
 }
-/// `glColorMaterial`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glColorMaterial(face: u32, mode: u32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glColorMaterial", &WARNED, &[])
-}
 /// `glCopyPixels`: not implemented yet; records GL_INVALID_OPERATION.
 #[no_mangle]
 pub extern "C" fn glCopyPixels(x: i32, y: i32, width: i32, height: i32, type_: u32) {
@@ -141,46 +135,6 @@ pub extern "C" fn glFeedbackBuffer(size: i32, type_: u32, buffer: *mut f32) {
     static WARNED: AtomicBool = AtomicBool::new(false);
     not_implemented("glFeedbackBuffer", &WARNED, &[])
 }
-/// `glFogf`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glFogf(pname: u32, param: f32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glFogf", &WARNED, &[])
-}
-/// `glFogfv`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glFogfv(pname: u32, params: *const c_void) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glFogfv", &WARNED, &[])
-}
-/// `glFogi`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glFogi(pname: u32, param: i32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glFogi", &WARNED, &[])
-}
-/// `glFogiv`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glFogiv(pname: u32, params: *const c_void) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glFogiv", &WARNED, &[])
-}
-/// `glGetLightfv`: not implemented yet; records GL_INVALID_OPERATION, writes zeros to `params`.
-#[no_mangle]
-pub unsafe extern "C" fn glGetLightfv(light: u32, pname: u32, params: *mut f32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    // SAFETY: the caller provides room for these values, by the function's contract.
-    let outs = unsafe { [Out::values(params, light_values(pname))] };
-    not_implemented("glGetLightfv", &WARNED, &outs)
-}
-/// `glGetLightiv`: not implemented yet; records GL_INVALID_OPERATION, writes zeros to `params`.
-#[no_mangle]
-pub unsafe extern "C" fn glGetLightiv(light: u32, pname: u32, params: *mut i32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    // SAFETY: the caller provides room for these values, by the function's contract.
-    let outs = unsafe { [Out::values(params, light_values(pname))] };
-    not_implemented("glGetLightiv", &WARNED, &outs)
-}
 /// `glGetMapdv`: not implemented yet; records GL_INVALID_OPERATION, writes zeros to `v`.
 #[no_mangle]
 pub unsafe extern "C" fn glGetMapdv(target: u32, query: u32, v: *mut f64) {
@@ -204,22 +158,6 @@ pub unsafe extern "C" fn glGetMapiv(target: u32, query: u32, v: *mut i32) {
     // SAFETY: the caller provides room for these values, by the function's contract.
     let outs = unsafe { [Out::values(v, map_values(target, query))] };
     not_implemented("glGetMapiv", &WARNED, &outs)
-}
-/// `glGetMaterialfv`: not implemented yet; records GL_INVALID_OPERATION, writes zeros to `params`.
-#[no_mangle]
-pub unsafe extern "C" fn glGetMaterialfv(face: u32, pname: u32, params: *mut f32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    // SAFETY: the caller provides room for these values, by the function's contract.
-    let outs = unsafe { [Out::values(params, material_values(pname))] };
-    not_implemented("glGetMaterialfv", &WARNED, &outs)
-}
-/// `glGetMaterialiv`: not implemented yet; records GL_INVALID_OPERATION, writes zeros to `params`.
-#[no_mangle]
-pub unsafe extern "C" fn glGetMaterialiv(face: u32, pname: u32, params: *mut i32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    // SAFETY: the caller provides room for these values, by the function's contract.
-    let outs = unsafe { [Out::values(params, material_values(pname))] };
-    not_implemented("glGetMaterialiv", &WARNED, &outs)
 }
 /// `glGetPixelMapfv`: not implemented yet; records GL_INVALID_OPERATION, writes zeros to `values`.
 #[no_mangle]
@@ -343,54 +281,6 @@ pub extern "C" fn glInitNames() {
     static WARNED: AtomicBool = AtomicBool::new(false);
     not_implemented("glInitNames", &WARNED, &[])
 }
-/// `glLightModelf`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glLightModelf(pname: u32, param: f32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glLightModelf", &WARNED, &[])
-}
-/// `glLightModelfv`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glLightModelfv(pname: u32, params: *const c_void) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glLightModelfv", &WARNED, &[])
-}
-/// `glLightModeli`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glLightModeli(pname: u32, param: i32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glLightModeli", &WARNED, &[])
-}
-/// `glLightModeliv`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glLightModeliv(pname: u32, params: *const c_void) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glLightModeliv", &WARNED, &[])
-}
-/// `glLightf`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glLightf(light: u32, pname: u32, param: f32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glLightf", &WARNED, &[])
-}
-/// `glLightfv`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glLightfv(light: u32, pname: u32, params: *const c_void) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glLightfv", &WARNED, &[])
-}
-/// `glLighti`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glLighti(light: u32, pname: u32, param: i32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glLighti", &WARNED, &[])
-}
-/// `glLightiv`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glLightiv(light: u32, pname: u32, params: *const c_void) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glLightiv", &WARNED, &[])
-}
 /// `glLineStipple`: not implemented yet; records GL_INVALID_OPERATION.
 #[no_mangle]
 pub extern "C" fn glLineStipple(factor: i32, pattern: u16) {
@@ -456,30 +346,6 @@ pub extern "C" fn glMapGrid2d(un: i32, u1: f64, u2: f64, vn: i32, v1: f64, v2: f
 pub extern "C" fn glMapGrid2f(un: i32, u1: f32, u2: f32, vn: i32, v1: f32, v2: f32) {
     static WARNED: AtomicBool = AtomicBool::new(false);
     not_implemented("glMapGrid2f", &WARNED, &[])
-}
-/// `glMaterialf`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glMaterialf(face: u32, pname: u32, param: f32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glMaterialf", &WARNED, &[])
-}
-/// `glMaterialfv`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glMaterialfv(face: u32, pname: u32, params: *const c_void) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glMaterialfv", &WARNED, &[])
-}
-/// `glMateriali`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glMateriali(face: u32, pname: u32, param: i32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glMateriali", &WARNED, &[])
-}
-/// `glMaterialiv`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glMaterialiv(face: u32, pname: u32, params: *const c_void) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glMaterialiv", &WARNED, &[])
 }
 /// `glPassThrough`: not implemented yet; records GL_INVALID_OPERATION.
 #[no_mangle]

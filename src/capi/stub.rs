@@ -130,26 +130,6 @@ pub(crate) fn not_implemented<R: Zero>(name: &'static str, warned: &AtomicBool, 
 
 // ----- how many values a query returns, per pname (0: unknown) --------------
 
-/// Values of a light parameter (`GetLight*`, table 2.10).
-pub(crate) fn light_values(pname: u32) -> usize {
-    match pname {
-        GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR | GL_POSITION => 4,
-        GL_SPOT_DIRECTION => 3,
-        GL_SPOT_EXPONENT | GL_SPOT_CUTOFF | GL_CONSTANT_ATTENUATION | GL_LINEAR_ATTENUATION | GL_QUADRATIC_ATTENUATION => 1,
-        _ => 0,
-    }
-}
-
-/// Values of a material parameter (`GetMaterial*`).
-pub(crate) fn material_values(pname: u32) -> usize {
-    match pname {
-        GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR | GL_EMISSION => 4,
-        GL_COLOR_INDEXES => 3,
-        GL_SHININESS => 1,
-        _ => 0,
-    }
-}
-
 /// Values of an evaluator map query (`GetMap*`): GL_ORDER and GL_DOMAIN have
 /// one and two per dimension; GL_COEFF depends on the map's order (unknown).
 pub(crate) fn map_values(target: u32, query: u32) -> usize {

@@ -74,8 +74,9 @@
 //! (see [`super::simd`]); the levels give bit-identical results.
 
 use super::simd::Simd;
-use super::Target;
-use crate::types::CompareFunc;
+use super::{Layout, Target, MAX_VARYINGS};
+use crate::lighting::eval::LightSetup;
+use crate::types::{CompareFunc, FogMode};
 use std::sync::Arc;
 
 /// What changes the code path of the fragment operations.
@@ -89,6 +90,22 @@ pub struct FragmentKey {
     pub alpha_func: Option<CompareFunc>,
     /// Bytes of the colour pixel that are written (glColorMask ∩ the format).
     pub color_mask: u32,
+    /// The varyings the rasterizers interpolate.
+    pub layout: Layout,
+    /// Per-fragment lighting (GL_PHONG_WIN) from the interpolated normal and
+    /// eye position, with [`FragmentState::light`].
+    pub phong: bool,
+    /// Colour sum: the secondary colour is added to the primary (§3.9).
+    pub color_sum: bool,
+    /// Fog with this equation (§3.10), from the interpolated fog coordinate.
+    pub fog: Option<FogMode>,
+}
+
+impl FragmentKey {
+    /// A key with no test, no fragment operation and nothing written.
+    pub fn none() -> FragmentKey {
+        FragmentKey { depth_func: None, depth_write: false, alpha_func: None, color_mask: 0, layout: Layout::default(), phong: false, color_sum: false, fog: None }
+    }
 }
 
 /// One operation of a compiled pipeline.
@@ -96,6 +113,13 @@ pub struct FragmentKey {
 pub enum Stage {
     /// Compute the attributes (the rasterizer's shade function).
     Shade,
+    /// Per-fragment lighting: primary (and secondary) colour from the
+    /// interpolated eye-space normal and position.
+    Light,
+    /// Colour sum: add the secondary colour's RGB.
+    ColorSum,
+    /// Blend the fog colour in by the fog factor of this equation.
+    Fog(FogMode),
     /// The alpha test with this function against [`FragmentState::alpha_ref`].
     AlphaTest(CompareFunc),
     /// The depth test with these pass bits (less, equal, greater) and write flag.
@@ -127,7 +151,7 @@ pub enum Fast {
 /// The stages of a key, in order.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Pipeline {
-    stages: [Stage; 4],
+    stages: [Stage; 7],
     len: u8,
     /// The fast path that does exactly these stages, if there is one.
     pub fast: Option<Fast>,
@@ -155,7 +179,7 @@ pub fn pass_bits(f: CompareFunc) -> u8 {
 impl Pipeline {
     /// Compiles the stage list of `key` (strength-reduced).
     pub fn compile(key: &FragmentKey) -> Pipeline {
-        let mut stages = [Stage::Store; 4];
+        let mut stages = [Stage::Store; 7];
         let mut len = 0;
         let mut push = |s: Stage| {
             stages[len] = s;
@@ -171,6 +195,16 @@ impl Pipeline {
             depth_stage.into_iter().for_each(&mut push);
         }
         push(Stage::Shade);
+        if key.phong {
+            push(Stage::Light);
+        }
+        if key.color_sum && key.layout.secondary {
+            push(Stage::ColorSum);
+        }
+        if let Some(m) = key.fog.filter(|_| key.layout.fog) {
+            push(Stage::Fog(m));
+        }
+        let colour_stages = key.phong || key.color_sum || key.fog.is_some();
         if let Some(f) = alpha {
             push(Stage::AlphaTest(f));
         }
@@ -182,6 +216,7 @@ impl Pipeline {
             push(Stage::Store);
         }
         let fast = match (alpha, depth) {
+            _ if colour_stages => None,
             (None, None) => Some(Fast::Plain),
             (None, Some(_)) => Some(Fast::Depth),
             (Some(_), d) => Some(Fast::Alpha { depth: d.is_some() }),
@@ -209,14 +244,51 @@ pub struct FragmentState {
     pub bounds: [i32; 4],
     /// The alpha test reference, in [0, 255] scale (the [0, 1] value times 255).
     pub alpha_ref: f32,
+    /// Fog: the colour RGB in [0, 255] scale and the equation's constants.
+    pub fog: FogParams,
+    /// The lights and materials of per-fragment lighting (with `key.phong`).
+    pub light: Option<Arc<LightSetup>>,
     /// The compiled stages.
     pub pipeline: Pipeline,
+}
+
+/// The values of the fog stage.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct FogParams {
+    /// The fog colour's RGB, in [0, 255] scale.
+    pub color: [f32; 3],
+    /// GL_FOG_DENSITY.
+    pub density: f32,
+    /// GL_FOG_END.
+    pub end: f32,
+    /// 1 / (end - start) of the linear equation.
+    pub inv_range: f32,
+}
+
+/// The values a fragment state is made of besides its key.
+#[derive(Clone, Debug, Default)]
+pub struct FragmentValues {
+    /// Window ∩ scissor, `[x0, y0, x1, y1)`.
+    pub bounds: [i32; 4],
+    /// The alpha reference in [0, 1].
+    pub alpha_ref: f32,
+    /// Fog values.
+    pub fog: FogParams,
+    /// Per-fragment lighting's lights and materials.
+    pub light: Option<Arc<LightSetup>>,
 }
 
 impl FragmentState {
     /// The state for `key` with these values.
     pub fn new(key: FragmentKey, bounds: [i32; 4], alpha_ref: f32) -> Arc<FragmentState> {
-        Arc::new(FragmentState { key, bounds, alpha_ref: alpha_ref * 255.0, pipeline: Pipeline::compile(&key) })
+        FragmentState::with(key, FragmentValues { bounds, alpha_ref, ..Default::default() })
+    }
+
+    /// The state for `key` with the values `v`.
+    pub fn with(key: FragmentKey, v: FragmentValues) -> Arc<FragmentState> {
+        let light = if key.phong { v.light } else { None };
+        let fog = if key.fog.is_some() { v.fog } else { FogParams::default() };
+        Arc::new(FragmentState { key, bounds: v.bounds, alpha_ref: v.alpha_ref * 255.0, fog, light, pipeline: Pipeline::compile(&key) })
     }
 
     /// Whether no fragment can change the framebuffer (empty bounds, or a
@@ -272,6 +344,13 @@ impl FragmentState {
         for st in self.pipeline.stages() {
             match *st {
                 Stage::Shade => shade.shade(s, g),
+                Stage::Light => {
+                    if let Some(l) = &self.light {
+                        light_stage(s, g, l, self.key.layout, self.key.color_sum);
+                    }
+                }
+                Stage::ColorSum => color_sum(s, g, self.key.layout.secondary_at()),
+                Stage::Fog(m) => fog_stage(s, g, m, &self.fog, self.key.layout.fog_at()),
                 Stage::AlphaTest(f) => {
                     if !alpha_test(s, g, f, self.alpha_ref) {
                         return;
@@ -307,6 +386,10 @@ pub struct Group<S: Simd> {
     pub inv_w: S::F,
     /// Primary colour R, G, B, A in [0, 255] scale.
     pub color: [S::F; 4],
+    /// The varyings of the key's layout (the secondary colour in [0, 1]).
+    pub var: [S::F; MAX_VARYINGS],
+    /// The fragments belong to a back-facing polygon.
+    pub back: bool,
 }
 
 impl<S: Simd> Group<S> {
@@ -314,7 +397,95 @@ impl<S: Simd> Group<S> {
     #[inline(always)]
     pub fn new(s: S, mask: S::I, z: S::I) -> Group<S> {
         let zero = s.splat(0.0);
-        Group { mask, z, inv_w: zero, color: [zero; 4] }
+        Group { mask, z, inv_w: zero, color: [zero; 4], var: [zero; MAX_VARYINGS], back: false }
+    }
+}
+
+/// The colour sum (§3.9): the secondary colour's RGB (in [0, 1], at `at`
+/// of the varyings) added to the primary's, clamped.
+#[inline(always)]
+fn color_sum<S: Simd>(s: S, g: &mut Group<S>, at: usize) {
+    let (k, top) = (s.splat(255.0), s.splat(255.0));
+    for c in 0..3 {
+        g.color[c] = s.min(g.color[c] + g.var[at + c] * k, top);
+    }
+}
+
+/// The fog factor of each lane for distance `c` (§3.10), clamped to [0, 1].
+/// Lane by lane in scalar code, so every SIMD level gives the same bits.
+#[inline(always)]
+pub fn fog_factor(mode: FogMode, p: &FogParams, c: f32) -> f32 {
+    let f = match mode {
+        FogMode::Linear => (p.end - c) * p.inv_range,
+        FogMode::Exp => (-(p.density * c)).exp(),
+        FogMode::Exp2 => {
+            let d = p.density * c;
+            (-(d * d)).exp()
+        }
+    };
+    if f > 0.0 {
+        f.min(1.0)
+    } else {
+        0.0
+    }
+}
+
+/// Fog (§3.10): C = f C + (1 - f) C_fog on RGB, with f from the fog
+/// coordinate at `at` of the varyings.
+#[inline(always)]
+fn fog_stage<S: Simd>(s: S, g: &mut Group<S>, mode: FogMode, p: &FogParams, at: usize) {
+    let f = match mode {
+        FogMode::Linear => {
+            // Straight SIMD: the same operations on every level.
+            let f = (s.splat(p.end) - g.var[at]) * s.splat(p.inv_range);
+            s.max(s.min(f, s.splat(1.0)), s.splat(0.0))
+        }
+        _ => {
+            let c = s.to_f(g.var[at]);
+            s.set_f(c.map(|c| fog_factor(mode, p, c)))
+        }
+    };
+    let one = s.splat(1.0);
+    for c in 0..3 {
+        g.color[c] = g.color[c] * f + s.splat(p.color[c]) * (one - f);
+    }
+}
+
+/// Per-fragment lighting (GL_PHONG_WIN): the lighting equation of the
+/// vertex stage, evaluated per lane from the interpolated normal and eye
+/// position (normalized here), and for colour material the interpolated
+/// colour. With a separate specular colour (and colour sum) the specular
+/// part goes to the secondary colour.
+#[inline(always)]
+fn light_stage<S: Simd>(s: S, g: &mut Group<S>, l: &LightSetup, layout: Layout, color_sum: bool) {
+    let at = layout.phong_at();
+    let lanes = |k: usize| s.to_f(g.var[at + k]);
+    let (nx, ny, nz, ex, ey, ez) = (lanes(0), lanes(1), lanes(2), lanes(3), lanes(4), lanes(5));
+    let col = [s.to_f(g.color[0]), s.to_f(g.color[1]), s.to_f(g.color[2]), s.to_f(g.color[3])];
+    let mut out = [[0.0f32; 8]; 4];
+    let mut sec = [[0.0f32; 8]; 3];
+    let face = g.back as usize;
+    let sign = if g.back { -1.0 } else { 1.0 };
+    for j in 0..8 {
+        let n = glam::Vec3::new(nx[j], ny[j], nz[j]) * sign;
+        let n = n.normalize_or_zero();
+        let e = glam::Vec3::new(ex[j], ey[j], ez[j]);
+        let c = [col[0][j] / 255.0, col[1][j] / 255.0, col[2][j] / 255.0, col[3][j] / 255.0];
+        let (p, sp) = l.eval(face, n, e, c);
+        for k in 0..4 {
+            out[k][j] = p[k].clamp(0.0, 1.0) * 255.0;
+        }
+        for k in 0..3 {
+            sec[k][j] = sp[k].clamp(0.0, 1.0);
+        }
+    }
+    for k in 0..4 {
+        g.color[k] = s.set_f(out[k]);
+    }
+    if color_sum && layout.secondary {
+        for k in 0..3 {
+            g.var[layout.secondary_at() + k] = s.set_f(sec[k]);
+        }
     }
 }
 
@@ -438,25 +609,33 @@ pub struct Gatherer<S: Simd> {
     z: [u32; 8],
     color: [[f32; 8]; 4],
     inv_w: [f32; 8],
+    /// Varyings collected (the first `nv`).
+    nv: usize,
+    var: [[f32; 8]; MAX_VARYINGS],
+    back: bool,
 }
 
 impl<S: Simd> Gatherer<S> {
-    /// An empty collection.
+    /// An empty collection for fragments with `nv` varyings of a primitive
+    /// facing back or not.
     #[inline(always)]
-    pub fn new(s: S) -> Gatherer<S> {
-        Gatherer { s, n: 0, idx: [0; 8], z: [0; 8], color: [[0.0; 8]; 4], inv_w: [0.0; 8] }
+    pub fn new(s: S, nv: usize, back: bool) -> Gatherer<S> {
+        Gatherer { s, n: 0, idx: [0; 8], z: [0; 8], color: [[0.0; 8]; 4], inv_w: [0.0; 8], nv: nv.min(MAX_VARYINGS), var: [[0.0; 8]; MAX_VARYINGS], back }
     }
 
     /// Adds the fragment at pixel `idx` of the band (distinct from those
     /// collected since the last flush) with depth value `z`, colour
-    /// `color` in [0, 255] scale and 1/w `inv_w`.
+    /// `color` in [0, 255] scale, 1/w `inv_w` and varyings `var`.
     #[inline(always)]
-    pub fn push(&mut self, st: &FragmentState, t: &mut Target, idx: usize, z: u32, color: [f32; 4], inv_w: f32) {
+    pub fn push(&mut self, st: &FragmentState, t: &mut Target, idx: usize, z: u32, color: [f32; 4], inv_w: f32, var: &[f32]) {
         let j = self.n;
         self.idx[j] = idx as u32;
         self.z[j] = z;
         for (lanes, c) in self.color.iter_mut().zip(color) {
             lanes[j] = c;
+        }
+        for (lanes, v) in self.var[..self.nv].iter_mut().zip(var) {
+            lanes[j] = *v;
         }
         self.inv_w[j] = inv_w;
         self.n += 1;
@@ -485,6 +664,10 @@ impl<S: Simd> Shade<S> for Gatherer<S> {
         let c = &self.color;
         g.color = [s.set_f(c[0]), s.set_f(c[1]), s.set_f(c[2]), s.set_f(c[3])];
         g.inv_w = s.set_f(self.inv_w);
+        for k in 0..self.nv {
+            g.var[k] = s.set_f(self.var[k]);
+        }
+        g.back = self.back;
     }
 }
 
@@ -582,6 +765,7 @@ mod tests {
             depth_write: r.below(3) != 0,
             alpha_func: (r.below(2) != 0).then(|| FUNCS[r.below(8) as usize]),
             color_mask: [u32::MAX, 0, 0x00ff_ffff, 0xff00_ff00, r.next()][r.below(5) as usize],
+            ..FragmentKey::none()
         };
         let aref = [0.5, 0.0, 1.0, 128.0 / 255.0, r.f(0.0, 1.0)][r.below(5) as usize];
         let st = FragmentState::new(key, [0, 0, 16, 4], aref);
@@ -648,11 +832,11 @@ mod tests {
 
     #[test]
     fn strength_reduction() {
-        let k = FragmentKey { depth_func: Some(CompareFunc::Always), depth_write: false, alpha_func: Some(CompareFunc::Always), color_mask: u32::MAX };
+        let k = FragmentKey { depth_func: Some(CompareFunc::Always), depth_write: false, alpha_func: Some(CompareFunc::Always), color_mask: u32::MAX, ..FragmentKey::none() };
         let p = Pipeline::compile(&k);
         assert_eq!(p.stages(), &[Stage::Shade, Stage::Store]);
         assert_eq!(p.fast, Some(Fast::Plain));
-        let k = FragmentKey { depth_func: Some(CompareFunc::Less), depth_write: true, alpha_func: Some(CompareFunc::Greater), color_mask: u32::MAX };
+        let k = FragmentKey { depth_func: Some(CompareFunc::Less), depth_write: true, alpha_func: Some(CompareFunc::Greater), color_mask: u32::MAX, ..FragmentKey::none() };
         assert_eq!(
             Pipeline::compile(&k).stages(),
             &[Stage::Shade, Stage::AlphaTest(CompareFunc::Greater), Stage::DepthTest { pass: 1, write: true }, Stage::Store]

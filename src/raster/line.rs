@@ -7,19 +7,23 @@
 
 use super::fragment::{FragmentState, Gatherer};
 use super::simd::{prefetch, Simd};
-use super::{iceil, ifloor, Target, WinVertex};
+use super::{iceil, ifloor, Target, WinVertex, MAX_VARYINGS};
 
 /// The largest line width (GL_LINE_WIDTH_RANGE's upper end).
 pub const MAX_LINE_WIDTH: f32 = 255.0;
 
-/// Rasterizes a line from `a` to `b` of (unrounded) `width`; `flat` gives the colour of flat shading.
+/// Rasterizes a line from `a` to `b` of (unrounded) `width`; `var` holds
+/// the varyings of `a` then those of `b` (the layout count each); `back`
+/// says it is the edge of a back-facing polygon.
 #[inline(always)]
-pub fn draw<S: Simd>(s: S, fb: &mut Target, st: &FragmentState, a: &WinVertex, b: &WinVertex, width: f32, flat: Option<[f32; 4]>) {
+pub fn draw<S: Simd>(s: S, fb: &mut Target, st: &FragmentState, a: &WinVertex, b: &WinVertex, width: f32, var: &[f32], back: bool) {
     let b_ = st.band_bounds(fb);
     if b_[0] >= b_[2] || b_[1] >= b_[3] {
         return;
     }
-    let mut out = Gatherer::new(s);
+    let nv = (var.len() / 2).min(MAX_VARYINGS);
+    let (va, vb) = (&var[..nv], &var[nv..2 * nv]);
+    let mut out = Gatherer::new(s, nv, back);
     let lim = 1.0e6f32;
     let (ax, ay, bx, by) = (a.x.clamp(-lim, lim), a.y.clamp(-lim, lim), b.x.clamp(-lim, lim), b.y.clamp(-lim, lim));
     if !(ax.is_finite() && ay.is_finite() && bx.is_finite() && by.is_finite()) {
@@ -58,7 +62,7 @@ pub fn draw<S: Simd>(s: S, fb: &mut Target, st: &FragmentState, a: &WinVertex, b
     // fragments are pushed into the pipeline by the caller, see `emit`.)
     let depth = st.key.depth_func.is_some();
     let depth_max = fb.depth_max;
-    let column = |i: i64, n: f32| -> Option<(i64, i64, u32, [f32; 4], f32)> {
+    let column = |i: i64, n: f32| -> Option<(i64, i64, u32, [f32; 4], f32, [f32; MAX_VARYINGS])> {
         if i < mlo as i64 || i >= mhi as i64 {
             return None;
         }
@@ -73,17 +77,18 @@ pub fn draw<S: Simd>(s: S, fb: &mut Target, st: &FragmentState, a: &WinVertex, b
         let iw = a.inv_w + (b.inv_w - a.inv_w) * t;
         let tp = if iw != 0.0 { t * b.inv_w / iw } else { t };
         let z = a.z as f64 + (b.z as f64 - a.z as f64) * t as f64;
-        let color: [f32; 4] = match flat {
-            Some(c) => c,
-            None => std::array::from_fn(|c| a.color[c] + (b.color[c] - a.color[c]) * tp),
-        };
+        let color: [f32; 4] = std::array::from_fn(|c| a.color[c] + (b.color[c] - a.color[c]) * tp);
         let zv = if depth { crate::framebuffer::depth_value(z, depth_max) } else { 0 };
         let color = [color[0] * 255.0, color[1] * 255.0, color[2] * 255.0, color[3] * 255.0];
-        Some((k0, k1, zv, color, iw))
+        let mut v = [0.0; MAX_VARYINGS];
+        for k in 0..nv {
+            v[k] = va[k] + (vb[k] - va[k]) * tp;
+        }
+        Some((k0, k1, zv, color, iw, v))
     };
     macro_rules! emit {
         ($i:expr, $c:expr) => {
-            if let Some((k0, k1, zv, color, iw)) = $c {
+            if let Some((k0, k1, zv, color, iw, v)) = $c {
                 // Ask for the pixels two columns ahead (a row apart each for y-major lines).
                 let (x, y) = if x_major { ($i + 2 * step, k0) } else { (k0, $i + 2 * step) };
                 if x >= 0 && y >= fb.y0 as i64 && (x as usize) < fb.width {
@@ -95,7 +100,7 @@ pub fn draw<S: Simd>(s: S, fb: &mut Target, st: &FragmentState, a: &WinVertex, b
                 }
                 for k in k0..k1 {
                     let (x, y) = if x_major { ($i, k) } else { (k, $i) };
-                    out.push(st, fb, fb.index(x as i32, y as i32), zv, color, iw);
+                    out.push(st, fb, fb.index(x as i32, y as i32), zv, color, iw, &v[..nv]);
                 }
             }
         };

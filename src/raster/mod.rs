@@ -79,6 +79,52 @@ pub struct WinVertex {
     pub color: [f32; 4],
 }
 
+/// Most attribute values besides the primary colour that a vertex carries
+/// to the fragments (see [`Layout`]).
+pub const MAX_VARYINGS: usize = 10;
+
+/// The values of a vertex's varyings, in the order of a [`Layout`].
+pub type Vary = [f32; MAX_VARYINGS];
+
+/// Which attributes besides position, 1/w and the primary colour are
+/// interpolated over primitives, and where each sits in a [`Vary`]: the
+/// secondary colour RGB (colour sum), the fog coordinate (fog), and the
+/// eye-space normal and position (per-fragment lighting), in that order,
+/// each present only when a fragment stage reads it. Part of the
+/// [`FragmentKey`]; the vertex stages fill exactly these.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Layout {
+    /// Secondary colour RGB.
+    pub secondary: bool,
+    /// Fog coordinate (the distance fog is computed from).
+    pub fog: bool,
+    /// Eye-space normal (3) and position (3), for GL_PHONG_WIN.
+    pub phong: bool,
+}
+
+impl Layout {
+    /// Number of values.
+    #[inline(always)]
+    pub fn count(self) -> usize {
+        3 * self.secondary as usize + self.fog as usize + 6 * self.phong as usize
+    }
+    /// Index of the secondary colour's red.
+    #[inline(always)]
+    pub fn secondary_at(self) -> usize {
+        0
+    }
+    /// Index of the fog coordinate.
+    #[inline(always)]
+    pub fn fog_at(self) -> usize {
+        3 * self.secondary as usize
+    }
+    /// Index of the normal's x (the eye position follows it).
+    #[inline(always)]
+    pub fn phong_at(self) -> usize {
+        3 * self.secondary as usize + self.fog as usize
+    }
+}
+
 /// `floor` as an integer without a libm call (x86_64's baseline has no
 /// rounding instruction). Values beyond ±2^62 saturate; NaN gives 0.
 #[inline(always)]

@@ -42,9 +42,9 @@
 //! recording the next batch: vertex processing and rasterization overlap. At
 //! most one batch is in flight.
 
-use super::fragment::{FragmentKey, FragmentState};
+use super::fragment::{FragmentKey, FragmentState, FragmentValues};
 use super::simd::{dispatch, prefetch, Kernel, Level, Simd};
-use super::{iceil, ifloor, line, point, pool, triangle, Target, WinVertex};
+use super::{iceil, ifloor, line, point, pool, triangle, Target, Vary, WinVertex};
 use crate::context::Context;
 use crate::framebuffer::Framebuffer;
 use std::sync::Arc;
@@ -54,6 +54,8 @@ pub const BAND_ROWS: i32 = 32;
 /// A queue this long is handed to the raster thread (or flushed) before it
 /// takes more commands.
 const MAX_QUEUED: usize = 4096;
+/// Nor more varying values than this.
+const MAX_ARENA: usize = 1 << 20;
 /// Flushes with fewer (command, band) pairs than this run on the calling thread.
 const MIN_PARALLEL_ENTRIES: usize = 64;
 
@@ -63,15 +65,17 @@ const MIN_PARALLEL_ENTRIES: usize = 64;
 pub enum Prim {
     /// A set-up triangle.
     Triangle(triangle::Setup),
-    /// A line segment of a width, smooth or with a flat colour.
+    /// A line segment of a width; its varyings (a's, then b's) are at
+    /// `var` in the batch's arena.
     Line {
         a: WinVertex,
         b: WinVertex,
         width: f32,
-        flat: Option<[f32; 4]>,
+        var: u32,
+        back: bool,
     },
-    /// A point of a size.
-    Point { v: WinVertex, size: f32 },
+    /// A point of a size; its varyings are at `var` in the arena.
+    Point { v: WinVertex, size: f32, var: u32, back: bool },
     /// glClear of the bounds: the packed colour (written through the colour
     /// mask), the depth value and the stencil value, where present.
     Clear {
@@ -105,18 +109,20 @@ impl Command {
                 let (lo, hi) = (a.y.min(b.y), a.y.max(b.y));
                 span(lo, hi, width.clamp(1.0, line::MAX_LINE_WIDTH) * 0.5 + 1.0)
             }
-            Prim::Point { v, size } => span(v.y, v.y, size.clamp(1.0, point::MAX_POINT_SIZE) * 0.5 + 1.0),
+            Prim::Point { v, size, .. } => span(v.y, v.y, size.clamp(1.0, point::MAX_POINT_SIZE) * 0.5 + 1.0),
             Prim::Clear { .. } => (b[1], b[3]),
         }
     }
 
-    /// Executes the command on one band.
+    /// Executes the command on one band; `arena` holds the varyings.
     #[inline(always)]
-    fn run<S: Simd>(&self, s: S, t: &mut Target, st: &FragmentState) {
+    fn run<S: Simd>(&self, s: S, t: &mut Target, st: &FragmentState, arena: &[f32]) {
+        let nv = st.key.layout.count();
+        let vars = |at: u32, n: usize| arena.get(at as usize..at as usize + n).unwrap_or(&[]);
         match &self.prim {
-            Prim::Triangle(tri) => triangle::draw(s, t, st, tri),
-            Prim::Line { a, b, width, flat } => line::draw(s, t, st, a, b, *width, *flat),
-            Prim::Point { v, size } => point::draw(s, t, st, v, *size),
+            Prim::Triangle(tri) => triangle::draw(s, t, st, tri, arena),
+            Prim::Line { a, b, width, var, back } => line::draw(s, t, st, a, b, *width, vars(*var, 2 * nv), *back),
+            Prim::Point { v, size, var, back } => point::draw(s, t, st, v, *size, vars(*var, nv), *back),
             Prim::Clear { color, depth, stencil } => clear(t, st, *color, *depth, *stencil),
         }
     }
@@ -160,12 +166,16 @@ pub struct Batch {
     /// The fragment states of the batch; grows only when the state changes.
     states: Vec<Arc<FragmentState>>,
     bins: Vec<Vec<u32>>,
+    /// The commands' varyings: triangle planes (a0, dx, dy per value),
+    /// line end point and point values.
+    arena: Vec<f32>,
 }
 
 impl Batch {
     fn clear(&mut self) {
         self.cmds.clear();
         self.states.clear();
+        self.arena.clear();
         self.bins.iter_mut().for_each(Vec::clear);
     }
 
@@ -280,8 +290,8 @@ impl Queue {
     /// The fragment state for these values: the previous one if it is
     /// equal (a matrix change re-derives the context's state but leaves the
     /// fragment state as it was, so the batch's table does not grow).
-    pub fn fragment_state(&mut self, key: FragmentKey, bounds: [i32; 4], alpha_ref: f32) -> Arc<FragmentState> {
-        let st = FragmentState::new(key, bounds, alpha_ref);
+    pub fn fragment_state(&mut self, key: FragmentKey, values: FragmentValues) -> Arc<FragmentState> {
+        let st = FragmentState::with(key, values);
         match &self.last_state {
             Some(last) if **last == *st => last.clone(),
             _ => {
@@ -297,16 +307,10 @@ impl Queue {
     }
 
     /// Records a command for `fb`, handing the batch off first when it is full.
-    fn push(&mut self, fb: &mut Framebuffer, st: &Arc<FragmentState>, prim: Prim) {
+    /// The caller has made room first ([`Queue::make_room`]), before
+    /// putting the command's varyings into the arena.
+    fn push(&mut self, _fb: &mut Framebuffer, st: &Arc<FragmentState>, prim: Prim) {
         self.changed = true;
-        let bands = (fb.height.max(0) as u32).div_ceil(BAND_ROWS as u32) as usize;
-        if self.batch.bins.len() != bands {
-            self.flush(fb);
-            self.batch.bins.resize_with(bands, Vec::new);
-        }
-        if self.batch.cmds.len() >= MAX_QUEUED {
-            self.hand_off(fb);
-        }
         let state = self.batch.state_index(st);
         let cmd = Command { prim, state };
         let (y0, y1) = cmd.rows(st);
@@ -322,27 +326,57 @@ impl Queue {
         }
     }
 
-    /// Queues a triangle (the sink of primitive assembly); it is set up here, once.
-    pub fn triangle(&mut self, fb: &mut Framebuffer, ops: &Arc<FragmentState>, v: [WinVertex; 3], flat: Option<[f32; 4]>) {
+    /// Queues a triangle (the sink of primitive assembly) with the
+    /// varyings `var` of its vertices; it is set up here, once. `back`: it
+    /// faces back.
+    pub fn triangle(&mut self, fb: &mut Framebuffer, ops: &Arc<FragmentState>, v: [WinVertex; 3], var: [&Vary; 3], back: bool) {
         if ops.is_empty() {
             return;
         }
-        if let Some(t) = triangle::setup([&v[0], &v[1], &v[2]], flat, ops.bounds) {
-            self.push(fb, ops, Prim::Triangle(t));
+        self.make_room(fb);
+        let nv = ops.key.layout.count();
+        let mark = self.batch.arena.len();
+        match triangle::setup([&v[0], &v[1], &v[2]], var, nv, back, ops.bounds, &mut self.batch.arena) {
+            Some(t) => self.push(fb, ops, Prim::Triangle(t)),
+            None => self.batch.arena.truncate(mark),
         }
     }
 
-    /// Queues a line segment of `width`.
-    pub fn line(&mut self, fb: &mut Framebuffer, ops: &Arc<FragmentState>, a: WinVertex, b: WinVertex, width: f32, flat: Option<[f32; 4]>) {
+    /// Queues a line segment of `width` with the varyings of its ends.
+    pub fn line(&mut self, fb: &mut Framebuffer, ops: &Arc<FragmentState>, a: WinVertex, b: WinVertex, var: [&Vary; 2], width: f32, back: bool) {
         if !ops.is_empty() {
-            self.push(fb, ops, Prim::Line { a, b, width, flat });
+            self.make_room(fb);
+            let nv = ops.key.layout.count();
+            let at = self.batch.arena.len() as u32;
+            self.batch.arena.extend_from_slice(&var[0][..nv]);
+            self.batch.arena.extend_from_slice(&var[1][..nv]);
+            self.push(fb, ops, Prim::Line { a, b, width, var: at, back });
         }
     }
 
-    /// Queues a point of `size`.
-    pub fn point(&mut self, fb: &mut Framebuffer, ops: &Arc<FragmentState>, v: WinVertex, size: f32) {
+    /// Queues a point of `size` with its varyings.
+    pub fn point(&mut self, fb: &mut Framebuffer, ops: &Arc<FragmentState>, v: WinVertex, var: &Vary, size: f32, back: bool) {
         if !ops.is_empty() {
-            self.push(fb, ops, Prim::Point { v, size });
+            self.make_room(fb);
+            let nv = ops.key.layout.count();
+            let at = self.batch.arena.len() as u32;
+            self.batch.arena.extend_from_slice(&var[..nv]);
+            self.push(fb, ops, Prim::Point { v, size, var: at, back });
+        }
+    }
+
+    /// Makes the batch ready for one more command: bins for the
+    /// framebuffer's height (flushing what was recorded for another size)
+    /// and room (handing a full batch off). Before a command's varyings go
+    /// into the arena.
+    fn make_room(&mut self, fb: &mut Framebuffer) {
+        let bands = (fb.height.max(0) as u32).div_ceil(BAND_ROWS as u32) as usize;
+        if self.batch.bins.len() != bands {
+            self.flush(fb);
+            self.batch.bins.resize_with(bands, Vec::new);
+        }
+        if self.batch.cmds.len() >= MAX_QUEUED || self.batch.arena.len() >= MAX_ARENA {
+            self.hand_off(fb);
         }
     }
 
@@ -350,6 +384,7 @@ impl Queue {
     pub fn clear(&mut self, fb: &mut Framebuffer, ops: &Arc<FragmentState>, color: Option<u32>, depth: Option<u32>, stencil: Option<u8>) {
         let b = ops.bounds;
         if b[0] < b[2] && b[1] < b[3] {
+            self.make_room(fb);
             self.push(fb, ops, Prim::Clear { color, depth, stencil });
         }
     }
@@ -467,7 +502,7 @@ impl Kernel for BandKernel<'_, '_> {
                 }
             }
             let cmd = &b.cmds[c as usize];
-            cmd.run(s, self.t, &b.states[cmd.state as usize]);
+            cmd.run(s, self.t, &b.states[cmd.state as usize], &b.arena);
         }
     }
 }
@@ -508,7 +543,7 @@ fn replay(batch: &Batch, threads: usize, level: Level, fb: &mut Framebuffer) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::types::CompareFunc;
+    use crate::types::{CompareFunc, FogMode};
 
     /// Random triangles, lines, points and clears under random fragment
     /// states, rendered with every SIMD level and 1 or 3 threads: every
@@ -531,9 +566,17 @@ mod tests {
                 depth_write: rnd() % 3 != 0,
                 alpha_func: (i % 2 == 0).then(|| funcs[rnd() as usize % 8]),
                 color_mask: [u32::MAX, 0x00ff_ffff, 0xff00_00ff][rnd() as usize % 3],
+                ..FragmentKey::none()
+            };
+            // Some states sum a secondary colour and fog (each equation).
+            let key = match i % 4 {
+                1 => FragmentKey { layout: crate::raster::Layout { secondary: true, fog: true, phong: false }, color_sum: true, fog: Some([FogMode::Linear, FogMode::Exp, FogMode::Exp2][rnd() as usize % 3]), ..key },
+                3 => FragmentKey { layout: crate::raster::Layout { secondary: false, fog: true, phong: false }, fog: Some(FogMode::Exp), ..key },
+                _ => key,
             };
             let b = if rnd() % 3 == 0 { [5, 7, 80, 60] } else { [0, 0, w, h] };
-            states.push(FragmentState::new(key, b, (rnd() % 256) as f32 / 255.0));
+            let fog = super::super::fragment::FogParams { color: [200.0, 100.0, 50.0], density: 1.3, end: 1.5, inv_range: 1.0 / 1.4 };
+            states.push(FragmentState::with(key, FragmentValues { bounds: b, alpha_ref: (rnd() % 256) as f32 / 255.0, fog, light: None }));
         }
         let mut f = |lo: f32, hi: f32| lo + (hi - lo) * (rnd() >> 8) as f32 / 16777216.0;
         let vert = |f: &mut dyn FnMut(f32, f32) -> f32| WinVertex {
@@ -543,18 +586,26 @@ mod tests {
             inv_w: f(0.3, 2.0),
             color: [f(0.0, 1.0), f(0.0, 1.0), f(0.0, 1.0), f(0.0, 1.0)],
         };
+        enum In {
+            Tri([WinVertex; 3], [Vary; 3]),
+            Line(WinVertex, WinVertex, [Vary; 2], f32),
+            Point(WinVertex, Vary, f32),
+        }
         let mut prims = Vec::new();
+        let mut vary = |f: &mut dyn FnMut(f32, f32) -> f32| -> Vary { std::array::from_fn(|_| f(-0.2, 1.6)) };
         // More than MAX_QUEUED commands, so that a batch goes to the raster thread.
         for i in 0..4500 {
             let st = states[i % states.len()].clone();
             let p = match i % 7 {
                 0..=3 => {
-                    let v = [vert(&mut f), vert(&mut f), vert(&mut f)];
-                    let flat = (i % 11 == 0).then_some([0.25, 0.5, 0.75, 0.6]);
-                    triangle::setup(v.each_ref(), flat, st.bounds).map(Prim::Triangle)
+                    let mut v = [vert(&mut f), vert(&mut f), vert(&mut f)];
+                    if i % 11 == 0 {
+                        v.iter_mut().for_each(|v| v.color = [0.25, 0.5, 0.75, 0.6]);
+                    }
+                    In::Tri(v, [vary(&mut f), vary(&mut f), vary(&mut f)])
                 }
-                4 | 5 => Some(Prim::Line { a: vert(&mut f), b: vert(&mut f), width: [1.0, 2.0, 5.0][i % 3], flat: None }),
-                _ => Some(Prim::Point { v: vert(&mut f), size: [1.0, 3.0, 4.0][i % 3] }),
+                4 | 5 => In::Line(vert(&mut f), vert(&mut f), [vary(&mut f), vary(&mut f)], [1.0, 2.0, 5.0][i % 3]),
+                _ => In::Point(vert(&mut f), vary(&mut f), [1.0, 3.0, 4.0][i % 3]),
             };
             prims.push((st, p));
         }
@@ -563,11 +614,13 @@ mod tests {
             let mut q = Queue::new();
             q.level = level;
             q.threads = threads;
-            let clear = FragmentState::new(FragmentKey { depth_func: None, depth_write: false, alpha_func: None, color_mask: u32::MAX }, [0, 0, w, h], 0.0);
+            let clear = FragmentState::new(FragmentKey { color_mask: u32::MAX, ..FragmentKey::none() }, [0, 0, w, h], 0.0);
             q.clear(&mut fb, &clear, Some(0x1020_3040), Some(0x80_0000), None);
             for (st, p) in &prims {
-                if let Some(p) = p {
-                    q.push(&mut fb, st, p.clone());
+                match p {
+                    In::Tri(v, var) => q.triangle(&mut fb, st, *v, var.each_ref(), false),
+                    In::Line(a, b, var, width) => q.line(&mut fb, st, *a, *b, var.each_ref(), *width, false),
+                    In::Point(v, var, size) => q.point(&mut fb, st, *v, var, *size, false),
                 }
             }
             q.flush(&mut fb);
@@ -575,10 +628,10 @@ mod tests {
         };
         let want = render(Level::Scalar, 1);
         let mut q = Queue::new();
-        let k = FragmentKey { depth_func: None, depth_write: false, alpha_func: None, color_mask: u32::MAX };
-        let a = q.fragment_state(k, [0, 0, 4, 4], 0.5);
-        assert!(Arc::ptr_eq(&a, &q.fragment_state(k, [0, 0, 4, 4], 0.5)), "an equal state is shared");
-        assert!(!Arc::ptr_eq(&a, &q.fragment_state(k, [0, 0, 4, 4], 0.25)));
+        let k = FragmentKey { color_mask: u32::MAX, ..FragmentKey::none() };
+        let a = q.fragment_state(k, FragmentValues { bounds: [0, 0, 4, 4], alpha_ref: 0.5, ..Default::default() });
+        assert!(Arc::ptr_eq(&a, &q.fragment_state(k, FragmentValues { bounds: [0, 0, 4, 4], alpha_ref: 0.5, ..Default::default() })), "an equal state is shared");
+        assert!(!Arc::ptr_eq(&a, &q.fragment_state(k, FragmentValues { bounds: [0, 0, 4, 4], alpha_ref: 0.25, ..Default::default() })));
         assert!(want.0.iter().filter(|&&c| c != 0x1020_3040).count() > 1000, "the scene draws something");
         for level in Level::available() {
             for threads in [1, 3] {

@@ -11,7 +11,7 @@
 
 use super::fragment::{Addr, FragmentState, Group, Shade};
 use super::simd::{prefetch, Simd};
-use super::{Target, WinVertex};
+use super::{Target, Vary, WinVertex, MAX_VARYINGS};
 
 /// Sub-pixel bits of the fixed-point vertex positions.
 pub const SUBPIXEL_BITS: u32 = 8;
@@ -96,6 +96,12 @@ pub struct Setup {
     cplanes: [Plane; 4],
     /// The colour is interpolated (else flat).
     smooth: bool,
+    /// Offset of the varyings' planes (a0, dx, dy each, divided by w when
+    /// perspective-correct) in the queue's arena; their number is the
+    /// fragment state's layout count.
+    var: u32,
+    /// The triangle faces back (two-sided per-fragment lighting).
+    back: bool,
 }
 
 impl Setup {
@@ -105,9 +111,11 @@ impl Setup {
     }
 }
 
-/// Sets up a triangle with smooth (per-vertex) or flat colour for the pixels
-/// of `bounds`; `None` when it covers no pixel centre there.
-pub fn setup(v: [&WinVertex; 3], flat: Option<[f32; 4]>, bounds: [i32; 4]) -> Option<Setup> {
+/// Sets up a triangle for the pixels of `bounds`; `None` when it covers no
+/// pixel centre there. A triangle whose vertices have one colour is shaded
+/// flat (flat shading gives all three the provoking vertex's colour). The
+/// first `nv` values of the varyings `var` get planes, appended to `arena`.
+pub fn setup(v: [&WinVertex; 3], var: [&Vary; 3], nv: usize, back: bool, bounds: [i32; 4], arena: &mut Vec<f32>) -> Option<Setup> {
     let mut p = [(0i64, 0i64); 3];
     for i in 0..3 {
         if !(v[i].x.is_finite() && v[i].y.is_finite()) {
@@ -119,7 +127,7 @@ pub fn setup(v: [&WinVertex; 3], flat: Option<[f32; 4]>, bounds: [i32; 4]) -> Op
     if area == 0 {
         return None;
     }
-    let (v, p) = if area < 0 { ([v[0], v[2], v[1]], [p[0], p[2], p[1]]) } else { (v, p) };
+    let (v, var, p) = if area < 0 { ([v[0], v[2], v[1]], [var[0], var[2], var[1]], [p[0], p[2], p[1]]) } else { (v, var, p) };
     let area = area.abs();
 
     // Bounding box of pixel centres, clipped to the fragment bounds.
@@ -161,7 +169,7 @@ pub fn setup(v: [&WinVertex; 3], flat: Option<[f32; 4]>, bounds: [i32; 4]) -> Op
     let affine = w[0] == w[1] && w[1] == w[2];
     let wplane = Plane::new(w, e1, e2, inv_area);
     // A triangle of one colour is shaded flat: exact, and cheaper.
-    let flat = flat.or_else(|| (v[0].color == v[1].color && v[1].color == v[2].color).then_some(v[0].color));
+    let flat = (v[0].color == v[1].color && v[1].color == v[2].color).then_some(v[0].color);
     let cplanes: [Plane; 4] = match flat {
         Some(f) => f.map(|a0| Plane { a0, dx: 0.0, dy: 0.0 }),
         None => std::array::from_fn(|c| {
@@ -173,13 +181,22 @@ pub fn setup(v: [&WinVertex; 3], flat: Option<[f32; 4]>, bounds: [i32; 4]) -> Op
             Plane::new(a, e1, e2, inv_area)
         }),
     };
+    let at = arena.len() as u32;
+    for k in 0..nv.min(MAX_VARYINGS) {
+        let a = if affine { [var[0][k], var[1][k], var[2][k]] } else { [var[0][k] * w[0], var[1][k] * w[1], var[2][k] * w[2]] };
+        let pl = Plane::new(a, e1, e2, inv_area);
+        arena.extend_from_slice(&[pl.a0, pl.dx, pl.dy]);
+    }
     let (x0, x1, y0, y1) = (x0 as i32, x1 as i32, y0 as i32, y1 as i32);
-    Some(Setup { edges, x0, x1, y0, y1, ox, oy, zplane, wplane, affine, cplanes, smooth: flat.is_none() })
+    Some(Setup { edges, x0, x1, y0, y1, ox, oy, zplane, wplane, affine, cplanes, smooth: flat.is_none(), var: at, back })
 }
 
 /// Rasterizes the part of set-up triangle `tri` inside band `t` through the fragment pipeline of `st`.
 #[inline(always)]
-pub fn draw<S: Simd>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup) {
+pub fn draw<S: Simd>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup, arena: &[f32]) {
+    let nv = st.key.layout.count();
+    let vplanes = arena.get(tri.var as usize..tri.var as usize + 3 * nv).unwrap_or(&[]);
+    let nv = vplanes.len() / 3;
     // The bounding box was clipped to the state's bounds at setup; the band
     // clips it again (rows, and columns in case the state is older than the window).
     let (x0, x1) = (tri.x0.max(0) as i64, tri.x1.min(t.width as i32) as i64);
@@ -233,14 +250,19 @@ pub fn draw<S: Simd>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup) {
         let n = (hi - lo) as usize;
         // Interpolants at the span start and their steps; pixel i of the
         // span gets start + i * step (no accumulated drift).
-        let mut sh = SpanShade { k: 0, iw: s.splat(tri.wplane.at(fx0, fy)), diw: s.splat(tri.wplane.dx), col: [s.splat(0.0); 4], dcol: [s.splat(0.0); 4], smooth: false, persp: false };
+        let zero = s.splat(0.0);
+        let mut sh = SpanShade { k: 0, iw: s.splat(tri.wplane.at(fx0, fy)), diw: s.splat(tri.wplane.dx), col: [zero; 4], dcol: [zero; 4], smooth: false, persp: !tri.affine, nv, var: [zero; MAX_VARYINGS], dvar: [zero; MAX_VARYINGS], back: tri.back };
+        for k in 0..nv {
+            let (a0, dx, dy) = (vplanes[3 * k], vplanes[3 * k + 1], vplanes[3 * k + 2]);
+            sh.var[k] = s.splat(a0 + dx * fx0 + dy * fy);
+            sh.dvar[k] = s.splat(dx);
+        }
         if tri.smooth {
             for (c, p) in tri.cplanes.iter().enumerate() {
                 sh.col[c] = s.splat(p.at(fx0, fy) * 255.0);
                 sh.dcol[c] = s.splat(p.dx * 255.0);
             }
             sh.smooth = true;
-            sh.persp = !tri.affine;
         } else {
             for (c, p) in tri.cplanes.iter().enumerate() {
                 sh.col[c] = s.splat(p.a0 * 255.0);
@@ -268,7 +290,13 @@ struct SpanShade<S: Simd> {
     col: [S::F; 4],
     dcol: [S::F; 4],
     smooth: bool,
+    /// Attributes are divided by w (perspective-correct).
     persp: bool,
+    /// Varyings: how many, their values at the span start and their steps.
+    nv: usize,
+    var: [S::F; MAX_VARYINGS],
+    dvar: [S::F; MAX_VARYINGS],
+    back: bool,
 }
 
 impl<S: Simd> Shade<S> for SpanShade<S> {
@@ -277,17 +305,18 @@ impl<S: Simd> Shade<S> for SpanShade<S> {
         let i = s.index(self.k);
         let w = self.iw + self.diw * i;
         g.inv_w = w;
+        let r = if self.persp && (self.smooth || self.nv > 0) { s.splat(1.0) / w } else { s.splat(1.0) };
         if self.smooth {
             let (col, dcol) = (&self.col, &self.dcol);
             let c = [col[0] + dcol[0] * i, col[1] + dcol[1] * i, col[2] + dcol[2] * i, col[3] + dcol[3] * i];
-            g.color = if self.persp {
-                let r = s.splat(1.0) / w;
-                [c[0] * r, c[1] * r, c[2] * r, c[3] * r]
-            } else {
-                c
-            };
+            g.color = if self.persp { [c[0] * r, c[1] * r, c[2] * r, c[3] * r] } else { c };
         } else {
             g.color = self.col;
         }
+        for k in 0..self.nv {
+            let v = self.var[k] + self.dvar[k] * i;
+            g.var[k] = if self.persp { v * r } else { v };
+        }
+        g.back = self.back;
     }
 }

@@ -36,6 +36,7 @@ pub fn restore(now: &mut Groups, saved: &Groups, mask: u32) -> Dirty {
     group!(GL_LINE_BIT, line);
     group!(GL_POLYGON_BIT, polygon);
     group!(GL_LIGHTING_BIT, lighting);
+    group!(GL_FOG_BIT, fog);
     group!(GL_TRANSFORM_BIT, transform);
     group!(GL_VIEWPORT_BIT, viewport);
     group!(GL_DEPTH_BUFFER_BIT, depth);

@@ -42,6 +42,9 @@ impl Dirty {
     pub const POLYGON: Dirty = Dirty(GL_POLYGON_BIT);
     /// GL_LIGHTING_BIT.
     pub const LIGHTING: Dirty = Dirty(GL_LIGHTING_BIT);
+    /// GL_FOG_BIT.
+    pub const FOG: Dirty = Dirty(GL_FOG_BIT);
+
     /// GL_DEPTH_BUFFER_BIT.
     pub const DEPTH: Dirty = Dirty(GL_DEPTH_BUFFER_BIT);
     /// GL_STENCIL_BUFFER_BIT.
@@ -175,10 +178,97 @@ pub struct Polygon {
     pub front_face: FrontFace,
 }
 
-/// GL_LIGHTING_BIT (the shading model so far; lights and materials come with lighting).
+/// Number of lights (GL_MAX_LIGHTS).
+pub const MAX_LIGHTS: usize = 8;
+
+/// One light source (§2.14.1, table 6.12), in eye coordinates.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Light {
+    pub ambient: [f32; 4],
+    pub diffuse: [f32; 4],
+    pub specular: [f32; 4],
+    /// Position (w = 0: a direction), transformed by the modelview matrix of glLight.
+    pub position: [f32; 4],
+    /// Spot direction, transformed by the upper 3x3 of that modelview matrix.
+    pub spot_direction: [f32; 3],
+    pub spot_exponent: f32,
+    pub spot_cutoff: f32,
+    /// Constant, linear and quadratic attenuation.
+    pub attenuation: [f32; 3],
+}
+
+impl Light {
+    /// The initial state of light `i` (LIGHT0's diffuse and specular are white).
+    pub fn initial(i: usize) -> Light {
+        let white = if i == 0 { [1.0; 4] } else { [0.0, 0.0, 0.0, 1.0] };
+        Light {
+            ambient: [0.0, 0.0, 0.0, 1.0],
+            diffuse: white,
+            specular: white,
+            position: [0.0, 0.0, 1.0, 0.0],
+            spot_direction: [0.0, 0.0, -1.0],
+            spot_exponent: 0.0,
+            spot_cutoff: 180.0,
+            attenuation: [1.0, 0.0, 0.0],
+        }
+    }
+}
+
+/// The material of one face (table 6.11).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Material {
+    pub ambient: [f32; 4],
+    pub diffuse: [f32; 4],
+    pub specular: [f32; 4],
+    pub emission: [f32; 4],
+    pub shininess: f32,
+    /// GL_COLOR_INDEXES (ambient, diffuse, specular), kept for queries.
+    pub indexes: [f32; 3],
+}
+
+impl Default for Material {
+    fn default() -> Material {
+        Material {
+            ambient: [0.2, 0.2, 0.2, 1.0],
+            diffuse: [0.8, 0.8, 0.8, 1.0],
+            specular: [0.0, 0.0, 0.0, 1.0],
+            emission: [0.0, 0.0, 0.0, 1.0],
+            shininess: 0.0,
+            indexes: [0.0, 1.0, 1.0],
+        }
+    }
+}
+
+/// GL_LIGHTING_BIT: shading model, lights, light model, materials and
+/// colour material (the enables are in [`Caps`]).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Lighting {
     pub shade_model: ShadeModel,
+    pub lights: [Light; MAX_LIGHTS],
+    pub model_ambient: [f32; 4],
+    pub local_viewer: bool,
+    pub two_side: bool,
+    /// GL_LIGHT_MODEL_COLOR_CONTROL is GL_SEPARATE_SPECULAR_COLOR.
+    pub separate_specular: bool,
+    /// The specular form of per-fragment lighting (GL_SWGL_specular_vector).
+    pub specular_vector: SpecularVector,
+    /// Front and back materials.
+    pub materials: [Material; 2],
+    pub color_material_face: Face,
+    pub color_material_mode: ColorMaterialMode,
+}
+
+/// GL_FOG_BIT (GL_FOG and GL_COLOR_SUM are in [`Caps`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Fog {
+    pub mode: FogMode,
+    pub density: f32,
+    pub start: f32,
+    pub end: f32,
+    pub color: [f32; 4],
+    pub index: f32,
+    pub source: FogSource,
+    pub distance: FogDistance,
 }
 
 /// Depth buffer state (GL_DEPTH_BUFFER_BIT).
@@ -241,6 +331,7 @@ pub struct Groups {
     pub line: Line,
     pub polygon: Polygon,
     pub lighting: Lighting,
+    pub fog: Fog,
     pub transform: Transform,
     pub viewport: Viewport,
     pub depth: Depth,
@@ -297,7 +388,28 @@ impl State {
                     cull_face: Face::Back,
                     front_face: FrontFace::Ccw,
                 },
-                lighting: Lighting { shade_model: ShadeModel::Smooth },
+                lighting: Lighting {
+                    shade_model: ShadeModel::Smooth,
+                    lights: std::array::from_fn(Light::initial),
+                    model_ambient: [0.2, 0.2, 0.2, 1.0],
+                    local_viewer: false,
+                    two_side: false,
+                    separate_specular: false,
+                    specular_vector: SpecularVector::Half,
+                    materials: [Material::default(), Material::default()],
+                    color_material_face: Face::FrontAndBack,
+                    color_material_mode: ColorMaterialMode::AmbientAndDiffuse,
+                },
+                fog: Fog {
+                    mode: FogMode::Exp,
+                    density: 1.0,
+                    start: 0.0,
+                    end: 1.0,
+                    color: [0.0; 4],
+                    index: 0.0,
+                    source: FogSource::FragmentDepth,
+                    distance: FogDistance::PlaneAbsolute,
+                },
                 transform: Transform { matrix_mode: MatrixMode::Modelview, clip_planes: [[0.0; 4]; MAX_CLIP_PLANES] },
                 viewport: Viewport { x: 0, y: 0, width, height, near: 0.0, far: 1.0 },
                 depth: Depth { func: CompareFunc::Less, mask: true, clear: 1.0 },

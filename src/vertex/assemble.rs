@@ -16,61 +16,14 @@
 //! and selection replace the sink: `point_prim`, `line_prim` and the two
 //! triangle paths are the only places that hand primitives to the queue.
 
+use super::process::{to_window, NO_VARY};
 use super::Carry;
 use crate::clip::ClipVertex;
-use crate::context::{Context, Derived};
-use crate::raster::WinVertex;
+use crate::context::Context;
+use crate::raster::{Vary, WinVertex};
 use crate::types::*;
-use glam::Vec4;
 
 impl Context {
-    /// Runs the vertex stages over the whole batch into `self.processed`.
-    pub(crate) fn process_batch(&mut self) {
-        self.derive();
-        let d = &self.derived;
-        let b = &self.batch;
-        let p = &mut self.processed;
-        let n = b.len();
-        p.clip.clear();
-        p.eye.clear();
-        p.color.clear();
-        p.outcode.clear();
-        p.win.clear();
-        p.edge.clear();
-        if d.need_eye {
-            let mv = d.modelview;
-            let proj = d.projection;
-            p.eye.extend(b.obj.iter().map(|o| mv * Vec4::from_array(*o)));
-            p.clip.extend(p.eye.iter().map(|e| proj * *e));
-        } else {
-            let mvp = d.mvp;
-            p.clip.extend(b.obj.iter().map(|o| mvp * Vec4::from_array(*o)));
-        }
-        // Colours are clamped to [0, 1] before clipping and interpolation (§2.14.6).
-        let clamp = |c: [f32; 4]| c.map(|c| if c > 0.0 { c.min(1.0) } else { 0.0 });
-        if b.color.varying {
-            p.color.extend(b.color.data.iter().map(|&c| clamp(c)));
-        } else {
-            p.color.resize(n, clamp(b.color.value));
-        }
-        if b.edge.varying {
-            p.edge.extend_from_slice(&b.edge.data);
-        } else {
-            p.edge.resize(n, b.edge.value);
-        }
-        if d.planes.user_count == 0 {
-            p.outcode.extend(p.clip.iter().map(|c| crate::clip::view_outcode(*c)));
-        } else {
-            for i in 0..n {
-                let v = ClipVertex { clip: p.clip[i], eye: p.eye[i], color: [0.0; 4], edge: false };
-                p.outcode.push(d.planes.outcode(&v));
-            }
-        }
-        for i in 0..n {
-            p.win.push(to_window(d, p.clip[i], p.color[i]));
-        }
-    }
-
     fn flat(&self) -> bool {
         self.st.lighting.shade_model == ShadeModel::Flat
     }
@@ -148,10 +101,68 @@ impl Context {
         }
     }
 
-    /// The flat-shading colour of provoking vertex `i`, when shading is flat.
+    /// The provoking vertex `i`, when shading is flat.
     #[inline]
-    fn flat_color(&self, i: usize) -> Option<[f32; 4]> {
-        self.flat().then(|| self.processed.color[i])
+    fn flat_color(&self, i: usize) -> Option<usize> {
+        self.flat().then_some(i)
+    }
+
+    /// The varyings of processed vertex `i`.
+    #[inline(always)]
+    fn vary(&self, i: usize) -> Vary {
+        self.processed.var.get(i).copied().unwrap_or(NO_VARY)
+    }
+
+    /// Gives the window vertices `w` (processed vertices `idx`) and their
+    /// varyings `v` the colours of their face: the back colours when `back`
+    /// (two-sided lighting), and the provoking vertex's when flat.
+    #[inline]
+    fn face_colors<const N: usize>(&self, idx: [usize; N], w: &mut [WinVertex; N], v: &mut [Vary; N], back: bool, provoking: Option<usize>) {
+        let p = &self.processed;
+        let layout = self.derived.stages.layout;
+        let at = layout.secondary_at();
+        let col = |i: usize| if back && !p.back.is_empty() { p.back[i] } else { p.color[i] };
+        let sec = |i: usize| -> [f32; 3] {
+            if back && !p.back_sec.is_empty() {
+                p.back_sec[i]
+            } else {
+                let v = self.vary(i);
+                [v[at], v[at + 1], v[at + 2]]
+            }
+        };
+        match provoking {
+            Some(k) => {
+                let c = col(k);
+                w.iter_mut().for_each(|w| w.color = c);
+                if layout.secondary {
+                    let s = sec(k);
+                    v.iter_mut().for_each(|v| v[at..at + 3].copy_from_slice(&s));
+                }
+            }
+            None if back => {
+                for j in 0..N {
+                    w[j].color = col(idx[j]);
+                    if layout.secondary {
+                        v[j][at..at + 3].copy_from_slice(&sec(idx[j]));
+                    }
+                }
+            }
+            None => {}
+        }
+    }
+
+    /// Vertex `i` as the clipper takes it, with all its attributes.
+    fn clip_vertex(&self, i: usize) -> ClipVertex {
+        let p = &self.processed;
+        ClipVertex {
+            clip: p.clip[i],
+            eye: p.eye.get(i).copied().unwrap_or(glam::Vec4::ZERO),
+            color: p.color[i],
+            back: p.back.get(i).copied().unwrap_or(p.color[i]),
+            var: self.vary(i),
+            back_sec: p.back_sec.get(i).copied().unwrap_or([0.0; 3]),
+            edge: p.edge[i],
+        }
     }
 
     fn point_prim(&mut self, i: usize) {
@@ -159,26 +170,29 @@ impl Context {
             return;
         }
         let w = self.processed.win[i];
-        self.queue.point(&mut self.fb, &self.derived.ops, w, self.st.point.size);
+        let v = self.vary(i);
+        self.queue.point(&mut self.fb, &self.derived.ops, w, &v, self.st.point.size, false);
     }
 
     fn line_prim(&mut self, a: usize, b: usize) {
         let p = &self.processed;
-        let d = &self.derived;
         let codes = (p.outcode[a], p.outcode[b]);
         if codes.0 & codes.1 != 0 {
             return;
         }
-        let flat = self.flat().then_some(p.color[b]);
-        let (wa, wb) = if codes.0 | codes.1 == 0 {
-            (p.win[a], p.win[b])
+        let flat = self.flat().then_some(b);
+        let (mut w, mut v) = if codes.0 | codes.1 == 0 {
+            ([p.win[a], p.win[b]], [self.vary(a), self.vary(b)])
         } else {
-            match d.planes.clip_line(&p.clip_vertex(a), &p.clip_vertex(b), codes.0 | codes.1) {
-                Some((ca, cb)) => (to_window(d, ca.clip, ca.color), to_window(d, cb.clip, cb.color)),
+            let d = &self.derived;
+            match d.planes.clip_line(&self.clip_vertex(a), &self.clip_vertex(b), codes.0 | codes.1) {
+                Some((ca, cb)) => ([to_window(d, ca.clip, ca.color), to_window(d, cb.clip, cb.color)], [ca.var, cb.var]),
                 None => return,
             }
         };
-        self.queue.line(&mut self.fb, &d.ops, wa, wb, self.st.line.width, flat);
+        self.face_colors([a, b], &mut w, &mut v, false, flat);
+        let d = &self.derived;
+        self.queue.line(&mut self.fb, &d.ops, w[0], w[1], [&v[0], &v[1]], self.st.line.width, false);
     }
 
     /// A quad `q` (vertex indices in boundary order), split before clipping as
@@ -226,29 +240,44 @@ impl Context {
     /// starts at its k-th vertex lies on the outline of the primitive it was
     /// cut from (polygon mode GL_LINE draws only the outline).
     #[inline]
-    fn tri(&mut self, a: usize, b: usize, c: usize, outline: [bool; 3], flat: Option<[f32; 4]>) {
+    fn tri(&mut self, a: usize, b: usize, c: usize, outline: [bool; 3], flat: Option<usize>) {
         let p = &self.processed;
         if p.outcode[a] | p.outcode[b] | p.outcode[c] == 0 {
             let r = &self.st.polygon;
             if r.mode_front == PolygonMode::Fill && r.mode_back == PolygonMode::Fill {
-                let (wa, wb, wc) = (p.win[a], p.win[b], p.win[c]);
+                let mut w = [p.win[a], p.win[b], p.win[c]];
+                let [wa, wb, wc] = &w;
                 let area = (wa.x as f64 * wb.y as f64 - wb.x as f64 * wa.y as f64)
                     + (wb.x as f64 * wc.y as f64 - wc.x as f64 * wb.y as f64)
                     + (wc.x as f64 * wa.y as f64 - wa.x as f64 * wc.y as f64);
                 if self.culled(area) {
                     return;
                 }
-                self.queue.triangle(&mut self.fb, &self.derived.ops, [wa, wb, wc], flat);
+                let vs = &self.derived.stages;
+                let back = vs.two_side && !self.front_facing(area);
+                if vs.layout.count() == 0 && !back {
+                    if let Some(k) = flat {
+                        let col = p.color[k];
+                        w.iter_mut().for_each(|w| w.color = col);
+                    }
+                    self.queue.triangle(&mut self.fb, &self.derived.ops, w, [&NO_VARY; 3], false);
+                    return;
+                }
+                let mut v = [self.vary(a), self.vary(b), self.vary(c)];
+                self.face_colors([a, b, c], &mut w, &mut v, back, flat);
+                self.queue.triangle(&mut self.fb, &self.derived.ops, w, [&v[0], &v[1], &v[2]], back);
                 return;
             }
         }
-        let v = [p.clip_vertex(a), p.clip_vertex(b), p.clip_vertex(c)];
+        let v = [self.clip_vertex(a), self.clip_vertex(b), self.clip_vertex(c)];
         let v = [0, 1, 2].map(|k| ClipVertex { edge: v[k].edge && outline[k], ..v[k] });
+        let flat = flat.map(|k| self.clip_vertex(k));
         self.triangle_prim(&v, flat);
     }
 
-    /// Clips, culls and rasterizes one triangle; `flat` is the flat-shading colour.
-    fn triangle_prim(&mut self, verts: &[ClipVertex; 3], flat: Option<[f32; 4]>) {
+    /// Clips, culls and rasterizes one triangle; `flat` is the provoking
+    /// vertex when shading is flat.
+    fn triangle_prim(&mut self, verts: &[ClipVertex; 3], flat: Option<ClipVertex>) {
         let d = &self.derived;
         let mut and = u32::MAX;
         let mut or = 0;
@@ -277,12 +306,11 @@ impl Context {
             win[i] = to_window(d, v.clip, v.color);
             edges[i] = v.edge;
         }
-        let win = &win[..n];
 
         // Facing from the signed area in window coordinates (§2.14.1).
         let mut area = 0.0f64;
-        for i in 0..win.len() {
-            let (p, q) = (&win[i], &win[(i + 1) % win.len()]);
+        for i in 0..n {
+            let (p, q) = (&win[i], &win[(i + 1) % n]);
             area += p.x as f64 * q.y as f64 - q.x as f64 * p.y as f64;
         }
         if self.culled(area) {
@@ -291,11 +319,33 @@ impl Context {
         let r = &self.st.polygon;
         let front = self.front_facing(area);
         let mode = if front { r.mode_front } else { r.mode_back };
+        // The colours of the face (two-sided lighting), flat or not.
+        let back = d.stages.two_side && !front;
+        let layout = d.stages.layout;
+        let at = layout.secondary_at();
+        let mut var = [NO_VARY; MAX_CLIPPED];
+        let src = |v: &ClipVertex| -> ([f32; 4], [f32; 3]) {
+            if back {
+                (v.back, v.back_sec)
+            } else {
+                (v.color, [v.var[at], v.var[at + 1], v.var[at + 2]])
+            }
+        };
+        let flat = flat.as_ref().map(src);
+        for (i, v) in clipped[..n].iter().enumerate() {
+            var[i] = v.var;
+            let (c, s) = flat.unwrap_or_else(|| src(v));
+            win[i].color = c;
+            if layout.secondary && (back || flat.is_some()) && !d.stages.phong {
+                var[i][at..at + 3].copy_from_slice(&s);
+            }
+        }
+        let win = &win[..n];
         let (fb, queue, ops) = (&mut self.fb, &mut self.queue, &d.ops);
         match mode {
             PolygonMode::Fill => {
-                for i in 1..win.len() - 1 {
-                    queue.triangle(fb, ops, [win[0], win[i], win[i + 1]], flat);
+                for i in 1..n - 1 {
+                    queue.triangle(fb, ops, [win[0], win[i], win[i + 1]], [&var[0], &var[i], &var[i + 1]], back);
                 }
             }
             PolygonMode::Line => {
@@ -308,8 +358,8 @@ impl Context {
                 let order: &[usize] = if was_clipped { &SEQ[..n] } else { &[2, 0, 1] };
                 for &k in order {
                     if edges[k] {
-                        let (a, b) = (win[k], win[(k + 1) % n]);
-                        queue.line(fb, ops, a, b, wl, flat);
+                        let k1 = (k + 1) % n;
+                        queue.line(fb, ops, win[k], win[k1], [&var[k], &var[k1]], wl, back);
                     }
                 }
             }
@@ -326,11 +376,7 @@ impl Context {
                 };
                 for &k in order {
                     if edges[k] {
-                        let mut p = win[k];
-                        if let Some(c) = flat {
-                            p.color = c;
-                        }
-                        queue.point(fb, ops, p, ps);
+                        queue.point(fb, ops, win[k], &var[k], ps, back);
                     }
                 }
             }
@@ -359,16 +405,3 @@ const SEQ: [usize; MAX_CLIPPED] = {
 
 /// Most vertices a clipped triangle can have (3 plus one per clip plane).
 const MAX_CLIPPED: usize = 3 + 6 + crate::state::MAX_CLIP_PLANES;
-
-/// Perspective division and the viewport transform (§2.11.1).
-#[inline]
-fn to_window(d: &Derived, clip: Vec4, color: [f32; 4]) -> WinVertex {
-    let inv_w = 1.0 / clip.w;
-    WinVertex {
-        x: clip.x * inv_w * d.vp_scale[0] + d.vp_offset[0],
-        y: clip.y * inv_w * d.vp_scale[1] + d.vp_offset[1],
-        z: clip.z * inv_w * d.vp_scale[2] + d.vp_offset[2],
-        inv_w,
-        color,
-    }
-}

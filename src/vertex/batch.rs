@@ -11,7 +11,6 @@
 //! coordinates of every vertex; primitive assembly (`assemble.rs`) then reads
 //! the processed arrays by index.
 
-use crate::clip::ClipVertex;
 use crate::raster::WinVertex;
 use glam::Vec4;
 
@@ -142,7 +141,16 @@ pub struct Batch {
     pub fog: Attr<f32>,
     /// Edge flag of the edge that starts at the vertex.
     pub edge: Attr<bool>,
+    /// The materials of the vertex: an index into `materials`, or
+    /// [`STATE_MATERIAL`] for those of the lighting state the batch was
+    /// derived with (glMaterial between glBegin and glEnd changes them).
+    pub material: Attr<u32>,
+    /// Front and back materials set between glBegin and glEnd.
+    pub materials: Vec<[crate::state::Material; 2]>,
 }
+
+/// [`Batch::material`]'s value for the materials of the derived state.
+pub const STATE_MATERIAL: u32 = u32::MAX;
 
 impl Batch {
     /// Empties the batch; its vertices will take the current values `cur`.
@@ -154,6 +162,22 @@ impl Batch {
         self.tex.reset(cur.tex_coord);
         self.fog.reset(cur.fog_coord);
         self.edge.reset(cur.edge_flag);
+        self.material.reset(STATE_MATERIAL);
+        self.materials.clear();
+    }
+
+    /// glMaterial between glBegin and glEnd: the vertices from now on take
+    /// `next`; those before keep `old` (the materials until now).
+    pub fn set_material(&mut self, old: [crate::state::Material; 2], next: [crate::state::Material; 2]) {
+        if self.materials.is_empty() {
+            self.materials.push(old);
+            if !self.material.varying {
+                self.material.value = 0;
+            }
+        }
+        self.materials.push(next);
+        let n = self.len();
+        self.material.set((self.materials.len() - 1) as u32, n);
     }
 
     /// Number of vertices.
@@ -178,6 +202,7 @@ impl Batch {
         self.tex.push();
         self.fog.push();
         self.edge.push();
+        self.material.push();
     }
 
     /// Keeps only the vertices `keep` (in that order), for a primitive that
@@ -192,6 +217,7 @@ impl Batch {
         self.tex.keep(keep);
         self.fog.keep(keep);
         self.edge.keep(keep);
+        self.material.keep(keep);
     }
 }
 
@@ -202,25 +228,18 @@ pub struct Processed {
     pub clip: Vec<Vec4>,
     /// Eye coordinates (filled only when a stage needs them).
     pub eye: Vec<Vec4>,
-    /// Colours clamped to [0, 1].
+    /// Colours clamped to [0, 1] (lit front colours with lighting).
     pub color: Vec<[f32; 4]>,
+    /// Lit back colours (two-sided lighting only).
+    pub back: Vec<[f32; 4]>,
+    /// Varyings of the derived layout (empty when it has none).
+    pub var: Vec<crate::raster::Vary>,
+    /// Lit back secondary colours (two-sided lighting with a secondary colour).
+    pub back_sec: Vec<[f32; 3]>,
     /// Outcodes against the view volume and the enabled user planes.
     pub outcode: Vec<u32>,
     /// Window coordinates (meaningful where the outcode is 0).
     pub win: Vec<WinVertex>,
     /// Edge flags.
     pub edge: Vec<bool>,
-}
-
-impl Processed {
-    /// Vertex `i` as the clipper takes it.
-    #[inline]
-    pub fn clip_vertex(&self, i: usize) -> ClipVertex {
-        ClipVertex {
-            clip: self.clip[i],
-            eye: self.eye.get(i).copied().unwrap_or(Vec4::ZERO),
-            color: self.color[i],
-            edge: self.edge[i],
-        }
-    }
 }

@@ -12,6 +12,7 @@
 pub mod arrays;
 mod assemble;
 pub mod batch;
+pub(crate) mod process;
 
 use crate::context::Context;
 use crate::error::{GlError, GlResult};
@@ -101,6 +102,17 @@ impl Context {
             return;
         };
         self.run_batch(imm.mode, imm.count, imm.carry, true, None);
+        self.after_primitive();
+    }
+
+    /// After a primitive: materials set between glBegin and glEnd, and the
+    /// colour that colour material tracks, become the lighting state.
+    fn after_primitive(&mut self) {
+        if !self.batch.materials.is_empty() {
+            self.batch.materials.clear();
+            self.mark(crate::state::Dirty::LIGHTING);
+        }
+        self.track_color();
     }
 
     /// glVertex4f: appends a vertex to the open primitive. Outside
@@ -281,6 +293,7 @@ impl Context {
             attr!(TEX, tex);
             attr!(FOG, fog);
             attr!(EDGE, edge);
+            dst.material.extend_const(end - k);
             if let Some(imm) = self.imm.as_mut() {
                 imm.count += end - k;
             }

@@ -1,0 +1,352 @@
+//! The lighting equation of OpenGL 1.5 §2.14.1, with the constants derived
+//! from the lighting state once per state change ([`LightSetup::new`]).
+//!
+//! For a vertex (or, with GL_PHONG_WIN, a fragment) with eye-space unit
+//! normal n and eye position V, on the front (f = 0) or back (f = 1) face:
+//!
+//! ```text
+//! c = e_cm + a_cm a_cs
+//!   + Σ_i att_i spot_i [ a_cm a_cli + max(n·VP_i, 0) d_cm d_cli + f_i (n·ĥ_i)^s s_cm s_cli ]
+//! ```
+//!
+//! with VP_i the unit vector from V to the light (the light's unit direction
+//! for w = 0), ĥ_i the unit half vector VP_i + (0, 0, 1) (infinite viewer) or
+//! VP_i + unit(−V) (local viewer), att_i = 1 / (k0 + k1 d + k2 d²) for
+//! positional lights (1 for directional ones), spot_i = (−VP_i · ŝ_i)^e
+//! inside the cone (0 outside, 1 for a cutoff of 180, for directional lights
+//! too), and the alpha the material's diffuse alpha. As Mesa measures: the
+//! specular term is 0 unless n·VP > 0 (0⁰ = 1), the spot direction is
+//! normalized, and with GL_SEPARATE_SPECULAR_COLOR the specular sum is the
+//! secondary colour (else it is added to the primary and the secondary is 0).
+//!
+//! What does not change per vertex is folded here: each light's unit
+//! direction and half vector (directional lights, infinite viewer), the
+//! cosine of its cutoff, whether it attenuates, and the products of
+//! material and light colours of each face — unless colour material makes a
+//! material colour follow the vertex colour, which [`LightSetup::eval`]
+//! then multiplies in per vertex.
+
+use crate::state::{Lighting, Material, MAX_LIGHTS};
+use crate::types::*;
+use glam::Vec3;
+
+/// One enabled light, prepared.
+#[derive(Clone, Debug, PartialEq)]
+struct Prepared {
+    /// Eye position (positional), or unit direction to the light.
+    pos: Vec3,
+    positional: bool,
+    /// Unit half vector of a directional light and an infinite viewer.
+    half: Vec3,
+    /// Unit spot direction, cosine of the cutoff and exponent; `None` for 180.
+    spot: Option<(Vec3, f32, f32)>,
+    /// Attenuation coefficients, `None` for (1, 0, 0) or a directional light.
+    atten: Option<[f32; 3]>,
+    /// Light colours (RGB): ambient, diffuse, specular.
+    colors: [Vec3; 3],
+}
+
+/// The constants of one face.
+#[derive(Clone, Debug, PartialEq)]
+struct FaceConsts {
+    /// e_cm + a_cm a_cs.
+    scene: Vec3,
+    /// The diffuse alpha (clamped).
+    alpha: f32,
+    shininess: f32,
+    /// Per enabled light: a_cm a_cl, d_cm d_cl, s_cm s_cl.
+    products: [[Vec3; 3]; MAX_LIGHTS],
+    /// The material (for colour material).
+    material: Material,
+}
+
+/// The lighting state ready for evaluation.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LightSetup {
+    lights: Vec<Prepared>,
+    faces: [FaceConsts; 2],
+    model_ambient: Vec3,
+    local_viewer: bool,
+    /// Two-sided lighting: back faces use the back material and −n.
+    pub two_side: bool,
+    /// GL_SEPARATE_SPECULAR_COLOR.
+    pub separate: bool,
+    /// The reflection-vector (Phong) specular form, per fragment only.
+    reflection: bool,
+    /// Colour material: faces it applies to (bit 0 front, bit 1 back) and the parameter.
+    color_material: Option<(u8, ColorMaterialMode)>,
+}
+
+fn rgb(c: [f32; 4]) -> Vec3 {
+    Vec3::new(c[0], c[1], c[2])
+}
+
+impl FaceConsts {
+    fn new(m: &Material, lights: &[Prepared], model_ambient: Vec3) -> FaceConsts {
+        let mut products = [[Vec3::ZERO; 3]; MAX_LIGHTS];
+        let (a, d, s) = (rgb(m.ambient), rgb(m.diffuse), rgb(m.specular));
+        for (p, l) in products.iter_mut().zip(lights) {
+            *p = [a * l.colors[0], d * l.colors[1], s * l.colors[2]];
+        }
+        FaceConsts { scene: rgb(m.emission) + a * model_ambient, alpha: m.diffuse[3].clamp(0.0, 1.0), shininess: m.shininess, products, material: m.clone() }
+    }
+}
+
+/// `x^e` for the specular and spot terms (0⁰ = 1).
+#[inline(always)]
+fn power(x: f32, e: f32) -> f32 {
+    if e == 0.0 {
+        1.0
+    } else if x <= 0.0 {
+        0.0
+    } else if e == 1.0 {
+        x
+    } else {
+        x.powf(e)
+    }
+}
+
+impl LightSetup {
+    /// Prepares the lighting state `l` with the lights `enabled` (bit i: GL_LIGHTi).
+    pub fn new(l: &Lighting, enabled: u8, color_material: bool) -> LightSetup {
+        let mut lights = Vec::new();
+        for (i, li) in l.lights.iter().enumerate() {
+            if enabled & (1 << i) == 0 {
+                continue;
+            }
+            let p = li.position;
+            let positional = p[3] != 0.0;
+            let pos = if positional { Vec3::new(p[0], p[1], p[2]) / p[3] } else { Vec3::new(p[0], p[1], p[2]).normalize_or_zero() };
+            let half = (pos + Vec3::Z).normalize_or_zero();
+            let spot = (li.spot_cutoff != 180.0).then(|| {
+                let d = Vec3::from_array(li.spot_direction).normalize_or_zero();
+                (d, li.spot_cutoff.to_radians().cos(), li.spot_exponent)
+            });
+            let atten = (positional && li.attenuation != [1.0, 0.0, 0.0]).then_some(li.attenuation);
+            lights.push(Prepared { pos, positional, half, spot, atten, colors: [rgb(li.ambient), rgb(li.diffuse), rgb(li.specular)] });
+        }
+        let model_ambient = rgb(l.model_ambient);
+        let faces = [FaceConsts::new(&l.materials[0], &lights, model_ambient), FaceConsts::new(&l.materials[1], &lights, model_ambient)];
+        let cm_faces = match l.color_material_face {
+            Face::Front => 1,
+            Face::Back => 2,
+            Face::FrontAndBack => 3,
+        };
+        LightSetup {
+            lights,
+            faces,
+            model_ambient,
+            local_viewer: l.local_viewer,
+            two_side: l.two_side,
+            separate: l.separate_specular,
+            reflection: l.specular_vector == SpecularVector::Reflection,
+            color_material: color_material.then_some((cm_faces, l.color_material_mode)),
+        }
+    }
+
+    /// The same setup with other materials (glMaterial between glBegin and glEnd).
+    pub fn with_materials(&self, m: &[Material; 2]) -> LightSetup {
+        let mut s = self.clone();
+        for f in 0..2 {
+            s.faces[f] = FaceConsts::new(&m[f], &self.lights, self.model_ambient);
+        }
+        s
+    }
+
+    /// Whether the vertex colour feeds the lighting of face `f`.
+    #[inline]
+    pub fn tracks(&self, f: usize) -> bool {
+        matches!(self.color_material, Some((faces, _)) if faces & (1 << f) != 0)
+    }
+
+    /// Whether colour material is on for any face.
+    #[inline]
+    pub fn uses_color(&self) -> bool {
+        self.color_material.is_some()
+    }
+
+    /// Whether any vertex needs its eye position (positional lights, local viewer).
+    pub fn needs_position(&self) -> bool {
+        self.local_viewer || self.lights.iter().any(|l| l.positional)
+    }
+
+    /// The primary colour (RGBA, unclamped) and the secondary colour (RGB)
+    /// of face `f` (0 front, 1 back) at a vertex with eye-space normal `n`
+    /// (unit for the equation; negated by the caller for the back face) and
+    /// eye position `eye`, whose colour `color` the tracked material
+    /// parameter takes under colour material.
+    #[inline]
+    pub fn eval(&self, f: usize, n: Vec3, eye: Vec3, color: [f32; 4]) -> ([f32; 4], [f32; 3]) {
+        let fc = &self.faces[f];
+        let tracked = match self.color_material {
+            Some((faces, mode)) if faces & (1 << f) != 0 => Some(mode),
+            _ => None,
+        };
+        // The material colours that follow the vertex colour.
+        let c = rgb(color);
+        let (mut scene, mut alpha) = (fc.scene, fc.alpha);
+        let mut mat = [Vec3::ZERO; 3];
+        let mut track = [false; 3];
+        if let Some(mode) = tracked {
+            let m = &fc.material;
+            let (mut a, mut e) = (rgb(m.ambient), rgb(m.emission));
+            match mode {
+                ColorMaterialMode::Ambient => {
+                    a = c;
+                    track[0] = true;
+                }
+                ColorMaterialMode::Diffuse => {
+                    track[1] = true;
+                    alpha = color[3].clamp(0.0, 1.0);
+                }
+                ColorMaterialMode::Specular => track[2] = true,
+                ColorMaterialMode::Emission => e = c,
+                ColorMaterialMode::AmbientAndDiffuse => {
+                    a = c;
+                    track[0] = true;
+                    track[1] = true;
+                    alpha = color[3].clamp(0.0, 1.0);
+                }
+            }
+            scene = e + a * self.model_ambient;
+            mat = [c, c, c];
+        }
+        let view = if self.local_viewer { -eye.normalize_or_zero() } else { Vec3::Z };
+        let mut sum = scene;
+        let mut spec = Vec3::ZERO;
+        for (i, l) in self.lights.iter().enumerate() {
+            let (vp, mut att) = if l.positional {
+                let d = l.pos - eye;
+                let dist2 = d.length_squared();
+                let dist = dist2.sqrt();
+                let vp = if dist > 0.0 { d / dist } else { Vec3::ZERO };
+                let att = match l.atten {
+                    Some(k) => 1.0 / (k[0] + k[1] * dist + k[2] * dist2),
+                    None => 1.0,
+                };
+                (vp, att)
+            } else {
+                (l.pos, 1.0)
+            };
+            if let Some((sd, cos_cut, e)) = l.spot {
+                let sdot = -vp.dot(sd);
+                if sdot < cos_cut {
+                    continue;
+                }
+                att *= power(sdot, e);
+            }
+            let p = &fc.products[i];
+            let prod = |k: usize| if track[k] { mat[k] * l.colors[k] } else { p[k] };
+            let mut term = prod(0);
+            let ndotl = n.dot(vp);
+            if ndotl > 0.0 {
+                term += prod(1) * ndotl;
+                let x = if self.reflection {
+                    // r = 2 (n·VP) n − VP against the unit vector to the eye.
+                    (n * (2.0 * ndotl) - vp).dot(view)
+                } else {
+                    let h = if !l.positional && !self.local_viewer { l.half } else { (vp + view).normalize_or_zero() };
+                    n.dot(h)
+                };
+                let sf = power(x, fc.shininess);
+                if sf != 0.0 {
+                    spec += prod(2) * (sf * att);
+                }
+            }
+            sum += term * att;
+        }
+        if self.separate {
+            ([sum.x, sum.y, sum.z, alpha], spec.to_array())
+        } else {
+            let s = sum + spec;
+            ([s.x, s.y, s.z, alpha], [0.0; 3])
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::state::State;
+
+    fn close(a: &[f32], b: &[f32]) -> bool {
+        a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-5)
+    }
+
+    /// LIGHT0 defaults (white, directional along +z), the default material:
+    /// a normal facing the light gets 0.2·0.2 (scene) + 0.8 (diffuse).
+    #[test]
+    fn default_light_and_material() {
+        let st = State::new(1, 1);
+        let s = LightSetup::new(&st.lighting, 1, false);
+        let (c, sec) = s.eval(0, Vec3::Z, Vec3::new(0.0, 0.0, -5.0), [1.0; 4]);
+        assert!(close(&c, &[0.04 + 0.8, 0.04 + 0.8, 0.04 + 0.8, 1.0]), "{c:?}");
+        assert_eq!(sec, [0.0; 3]);
+        // Facing away: only the scene ambient (no light ambient, no specular).
+        let (c, _) = s.eval(0, -Vec3::Z, Vec3::ZERO, [1.0; 4]);
+        assert!(close(&c, &[0.04, 0.04, 0.04, 1.0]), "{c:?}");
+    }
+
+    /// A positional light with attenuation and a spot, by hand.
+    #[test]
+    fn positional_spot_attenuated() {
+        let mut st = State::new(1, 1);
+        let l = &mut st.g.lighting;
+        l.model_ambient = [0.0, 0.0, 0.0, 1.0];
+        l.lights[0].position = [0.0, 0.0, 2.0, 1.0];
+        l.lights[0].attenuation = [1.0, 0.5, 0.25];
+        l.lights[0].spot_cutoff = 45.0;
+        l.lights[0].spot_exponent = 2.0;
+        l.lights[0].spot_direction = [0.0, 0.0, -1.0];
+        l.lights[0].specular = [0.0; 4];
+        l.materials[0].diffuse = [1.0, 0.5, 0.25, 0.5];
+        let s = LightSetup::new(&st.lighting, 1, false);
+        // Vertex at (1, 0, 0), normal +z: d = √5, VP = (−1, 0, 2)/√5.
+        let d = 5f32.sqrt();
+        let ndotl = 2.0 / d;
+        let spot = (2.0 / d).powf(2.0); // −VP·(0,0,−1) = 2/√5 ≥ cos 45°
+        let att = 1.0 / (1.0 + 0.5 * d + 0.25 * 5.0);
+        let k = att * spot * ndotl;
+        let (c, _) = s.eval(0, Vec3::Z, Vec3::new(1.0, 0.0, 0.0), [1.0; 4]);
+        assert!(close(&c, &[k, 0.5 * k, 0.25 * k, 0.5]), "{c:?} vs {k}");
+        // Outside the cone (−VP·s = 0.447 < cos 45°): nothing.
+        let (c, _) = s.eval(0, Vec3::Z, Vec3::new(4.0, 0.0, 0.0), [1.0; 4]);
+        assert!(close(&c, &[0.0, 0.0, 0.0, 0.5]), "{c:?}");
+    }
+
+    /// Specular with the half vector, shininess, separate specular colour.
+    #[test]
+    fn specular_half_vector_and_separate() {
+        let mut st = State::new(1, 1);
+        let l = &mut st.g.lighting;
+        l.model_ambient = [0.0, 0.0, 0.0, 1.0];
+        let a = 0.6f32;
+        l.lights[0].position = [a.sin(), 0.0, a.cos(), 0.0];
+        l.materials[0].diffuse = [0.0, 0.0, 0.0, 1.0];
+        l.materials[0].specular = [1.0, 1.0, 1.0, 1.0];
+        l.materials[0].shininess = 10.0;
+        l.separate_specular = true;
+        let s = LightSetup::new(&st.lighting, 1, false);
+        let (c, sec) = s.eval(0, Vec3::Z, Vec3::ZERO, [1.0; 4]);
+        // h = unit(VP + z) makes angle a/2 with n.
+        let want = (a / 2.0).cos().powf(10.0);
+        assert!(close(&c, &[0.0, 0.0, 0.0, 1.0]), "{c:?}");
+        assert!(close(&sec, &[want; 3]), "{sec:?} vs {want}");
+        // Light behind the surface: no specular even though n·h > 0.
+        st.g.lighting.lights[0].position = [0.99, 0.0, -0.1, 0.0];
+        let s = LightSetup::new(&st.lighting, 1, false);
+        let (_, sec) = s.eval(0, Vec3::Z, Vec3::ZERO, [1.0; 4]);
+        assert_eq!(sec, [0.0; 3]);
+    }
+
+    /// Colour material AMBIENT_AND_DIFFUSE takes the vertex colour and its alpha.
+    #[test]
+    fn color_material_tracks_the_vertex_colour() {
+        let mut st = State::new(1, 1);
+        st.g.lighting.model_ambient = [0.0, 0.0, 0.0, 1.0];
+        let s = LightSetup::new(&st.lighting, 1, true);
+        let (c, _) = s.eval(0, Vec3::Z, Vec3::ZERO, [0.5, 0.25, 0.0, 0.3]);
+        assert!(close(&c, &[0.5, 0.25, 0.0, 0.3]), "{c:?}");
+        assert!(s.tracks(0) && s.tracks(1));
+    }
+}

@@ -1,0 +1,265 @@
+//! The per-batch vertex stages (OpenGL 1.5 §2.10–§2.14, §3.10): one pass
+//! per stage over all the vertices of a batch —
+//!
+//! 1. modelview (eye coordinates, when a later stage needs them) and
+//!    projection (clip coordinates);
+//! 2. normals: the normal matrix (inverse transpose of the modelview's
+//!    upper 3x3), then GL_RESCALE_NORMAL's factor or GL_NORMALIZE;
+//! 3. lighting ([`crate::lighting::eval`]), front and — with two-sided
+//!    lighting — back colours, primary and secondary; or, with GL_PHONG_WIN,
+//!    the eye normal and position as varyings for the fragment stage;
+//! 4. the colour sum's secondary colour when lighting is off;
+//! 5. the fog coordinate (the eye distance, or the vertex's fog coordinate;
+//!    Mesa takes its absolute value), interpolated and turned into the fog
+//!    factor per fragment whatever GL_FOG_HINT says, as both Mesa drivers do;
+//! 6. colour clamping (§2.14.6), outcodes, window coordinates.
+//!
+//! What the fragments need besides the primary colour is a [`Layout`] of
+//! varyings, derived with the stages in [`VertexStages`].
+
+use crate::clip::ClipVertex;
+use crate::context::{Context, Derived};
+use crate::lighting::eval::LightSetup;
+use crate::raster::{Layout, Vary, WinVertex, MAX_VARYINGS};
+use crate::state::{Cap, Dirty, State};
+use crate::types::*;
+use glam::{Mat3, Vec3, Vec4};
+use std::sync::Arc;
+
+/// How the fog coordinate of a vertex is computed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum FogFrom {
+    /// |eye z| (GL_EYE_PLANE_ABSOLUTE_NV, the default).
+    PlaneAbs,
+    /// eye z (GL_EYE_PLANE).
+    Plane,
+    /// |eye| (GL_EYE_RADIAL_NV).
+    Radial,
+    /// |fog coordinate| (GL_FOG_COORDINATE).
+    Coord,
+}
+
+/// The vertex stages in force, derived from the lighting, fog, transform
+/// and matrix state.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct VertexStages {
+    /// Lighting (per vertex, or per fragment with `phong`).
+    pub light: Option<Arc<LightSetup>>,
+    /// Lighting runs per fragment (GL_PHONG_WIN).
+    pub phong: bool,
+    /// Back faces take back colours.
+    pub two_side: bool,
+    /// The normal matrix, including GL_RESCALE_NORMAL's factor.
+    pub normal_matrix: Mat3,
+    /// GL_NORMALIZE.
+    pub normalize: bool,
+    /// The fog coordinate, when fog is enabled.
+    pub fog: Option<FogFrom>,
+    /// The varyings of the fragments.
+    pub layout: Layout,
+}
+
+impl VertexStages {
+    /// The stages for state `st`; `prev` (with the `dirty` groups) saves
+    /// recomputing the lighting constants when only matrices changed.
+    pub fn new(st: &State, prev: &VertexStages, dirty: Dirty) -> VertexStages {
+        let caps = &st.caps;
+        let lighting = caps.has(Cap::Lighting);
+        let l = &st.lighting;
+        let phong = lighting && l.shade_model == ShadeModel::Phong;
+        let light = if !lighting {
+            None
+        } else if !dirty.any(Dirty::LIGHTING) && prev.light.is_some() {
+            prev.light.clone()
+        } else {
+            let lights = [Cap::Light0, Cap::Light1, Cap::Light2, Cap::Light3, Cap::Light4, Cap::Light5, Cap::Light6, Cap::Light7];
+            let enabled = lights.iter().enumerate().fold(0u8, |m, (i, &c)| if caps.has(c) { m | 1 << i } else { m });
+            Some(Arc::new(LightSetup::new(l, enabled, caps.has(Cap::ColorMaterial))))
+        };
+        let mv = Mat3::from_mat4(*st.matrices.modelview.top());
+        let inv = mv.inverse();
+        let mut normal_matrix = if inv.is_finite() { inv.transpose() } else { Mat3::ZERO };
+        let normalize = caps.has(Cap::Normalize);
+        if caps.has(Cap::RescaleNormal) && !normalize {
+            // §2.11.3: f = 1 / |third row of the inverse| (Mesa measures the same).
+            let row = Vec3::new(inv.x_axis.z, inv.y_axis.z, inv.z_axis.z);
+            let len = row.length();
+            if len > 0.0 && len.is_finite() {
+                normal_matrix *= 1.0 / len;
+            }
+        }
+        let fog = caps.has(Cap::Fog).then(|| match (st.fog.source, st.fog.distance) {
+            (FogSource::FogCoordinate, _) => FogFrom::Coord,
+            (_, FogDistance::PlaneAbsolute) => FogFrom::PlaneAbs,
+            (_, FogDistance::Plane) => FogFrom::Plane,
+            (_, FogDistance::Radial) => FogFrom::Radial,
+        });
+        // The secondary colour reaches the fragments when it is added there:
+        // lighting's separate specular colour, or COLOR_SUM without lighting.
+        let secondary = if lighting { l.separate_specular } else { caps.has(Cap::ColorSum) };
+        let layout = Layout { secondary, fog: fog.is_some(), phong };
+        VertexStages { two_side: lighting && l.two_side, light, phong, normal_matrix, normalize, fog, layout }
+    }
+
+    /// Whether eye coordinates are needed.
+    pub fn need_eye(&self) -> bool {
+        self.light.is_some() || matches!(self.fog, Some(f) if f != FogFrom::Coord)
+    }
+}
+
+impl Context {
+    /// Runs the vertex stages over the whole batch into `self.processed`.
+    pub(crate) fn process_batch(&mut self) {
+        self.derive();
+        let d = &self.derived;
+        let b = &self.batch;
+        let p = &mut self.processed;
+        let n = b.len();
+        p.clip.clear();
+        p.eye.clear();
+        p.color.clear();
+        p.back.clear();
+        p.var.clear();
+        p.back_sec.clear();
+        p.outcode.clear();
+        p.win.clear();
+        p.edge.clear();
+        if d.need_eye {
+            let mv = d.modelview;
+            let proj = d.projection;
+            p.eye.extend(b.obj.iter().map(|o| mv * Vec4::from_array(*o)));
+            p.clip.extend(p.eye.iter().map(|e| proj * *e));
+        } else {
+            let mvp = d.mvp;
+            p.clip.extend(b.obj.iter().map(|o| mvp * Vec4::from_array(*o)));
+        }
+        let vs = &d.stages;
+        let layout = vs.layout;
+        let nv = layout.count();
+        if nv > 0 {
+            p.var.resize(n, [0.0; MAX_VARYINGS]);
+        }
+        // Colours are clamped to [0, 1] before clipping and interpolation (§2.14.6).
+        let clamp = |c: [f32; 4]| c.map(|c| if c > 0.0 { c.min(1.0) } else { 0.0 });
+        let clamp3 = |c: [f32; 3]| c.map(|c| if c > 0.0 { c.min(1.0) } else { 0.0 });
+        match &vs.light {
+            Some(ls) if !vs.phong => {
+                let sec_at = layout.secondary.then_some(layout.secondary_at());
+                if vs.two_side {
+                    p.back.reserve(n);
+                    if sec_at.is_some() {
+                        p.back_sec.reserve(n);
+                    }
+                }
+                let mut set: Option<(u32, LightSetup)> = None;
+                for i in 0..n {
+                    let m = b.material.get(i);
+                    let ls: &LightSetup = match b.materials.get(m as usize) {
+                        None => ls,
+                        Some(mats) => {
+                            if set.as_ref().map(|s| s.0) != Some(m) {
+                                set = Some((m, ls.with_materials(mats)));
+                            }
+                            &set.as_ref().expect("just set").1
+                        }
+                    };
+                    let nrm = normal(vs, b.normal.get(i));
+                    let eye = p.eye[i];
+                    let eye = Vec3::new(eye.x, eye.y, eye.z) / if eye.w != 0.0 && eye.w != 1.0 { eye.w } else { 1.0 };
+                    let col = b.color.get(i);
+                    let (c, sc) = ls.eval(0, nrm, eye, col);
+                    p.color.push(clamp(c));
+                    if let Some(at) = sec_at {
+                        p.var[i][at..at + 3].copy_from_slice(&clamp3(sc));
+                    }
+                    if vs.two_side {
+                        let (c, sc) = ls.eval(1, -nrm, eye, col);
+                        p.back.push(clamp(c));
+                        if sec_at.is_some() {
+                            p.back_sec.push(clamp3(sc));
+                        }
+                    }
+                }
+            }
+            _ => {
+                if b.color.varying {
+                    p.color.extend(b.color.data.iter().map(|&c| clamp(c)));
+                } else {
+                    p.color.resize(n, clamp(b.color.value));
+                }
+                if vs.phong {
+                    let at = layout.phong_at();
+                    for i in 0..n {
+                        let nrm = normal(vs, b.normal.get(i));
+                        let e = p.eye[i];
+                        let e = Vec3::new(e.x, e.y, e.z) / if e.w != 0.0 { e.w } else { 1.0 };
+                        let v = &mut p.var[i][at..at + 6];
+                        v[..3].copy_from_slice(&nrm.to_array());
+                        v[3..].copy_from_slice(&e.to_array());
+                    }
+                } else if layout.secondary {
+                    let at = layout.secondary_at();
+                    for i in 0..n {
+                        let s = b.secondary.get(i);
+                        p.var[i][at..at + 3].copy_from_slice(&clamp3([s[0], s[1], s[2]]));
+                    }
+                }
+            }
+        }
+        if let Some(from) = vs.fog {
+            let at = layout.fog_at();
+            for i in 0..n {
+                p.var[i][at] = match from {
+                    FogFrom::PlaneAbs => p.eye[i].z.abs(),
+                    FogFrom::Plane => p.eye[i].z,
+                    FogFrom::Radial => Vec3::new(p.eye[i].x, p.eye[i].y, p.eye[i].z).length(),
+                    FogFrom::Coord => b.fog.get(i).abs(),
+                };
+            }
+        }
+        if b.edge.varying {
+            p.edge.extend_from_slice(&b.edge.data);
+        } else {
+            p.edge.resize(n, b.edge.value);
+        }
+        if d.planes.user_count == 0 {
+            p.outcode.extend(p.clip.iter().map(|c| crate::clip::view_outcode(*c)));
+        } else {
+            for i in 0..n {
+                let v = ClipVertex { clip: p.clip[i], eye: p.eye[i], ..Default::default() };
+                p.outcode.push(d.planes.outcode(&v));
+            }
+        }
+        for i in 0..n {
+            p.win.push(to_window(d, p.clip[i], p.color[i]));
+        }
+    }
+}
+
+/// The eye-space normal of object normal `n`: the normal matrix (with
+/// rescaling), then GL_NORMALIZE.
+#[inline(always)]
+fn normal(vs: &VertexStages, n: [f32; 3]) -> Vec3 {
+    let e = vs.normal_matrix * Vec3::from_array(n);
+    if vs.normalize {
+        e.normalize_or_zero()
+    } else {
+        e
+    }
+}
+
+/// Perspective division and the viewport transform (§2.11.1).
+#[inline]
+pub(crate) fn to_window(d: &Derived, clip: Vec4, color: [f32; 4]) -> WinVertex {
+    let inv_w = 1.0 / clip.w;
+    WinVertex {
+        x: clip.x * inv_w * d.vp_scale[0] + d.vp_offset[0],
+        y: clip.y * inv_w * d.vp_scale[1] + d.vp_offset[1],
+        z: clip.z * inv_w * d.vp_scale[2] + d.vp_offset[2],
+        inv_w,
+        color,
+    }
+}
+
+/// The varyings of no vertex (for layouts of count 0).
+pub(crate) const NO_VARY: Vary = [0.0; MAX_VARYINGS];
