@@ -29,7 +29,8 @@ BUILD_DIR = os.path.join(BENCH_DIR, "build")
 SWGL_LIB_DIR = os.environ.get("SWGL_LIB_DIR") or os.path.join(ROOT, "target", "release")
 SWGL_INCLUDE = os.path.join(ROOT, "include")
 
-SCENES = ["fillrate", "smalltris", "midtris", "lines", "foliage", "mesh_elements", "list_tris"]
+SCENES = ["fillrate", "smalltris", "midtris", "lines", "foliage", "mesh_elements", "list_tris",
+          "lit_mesh"]
 # Cap on timed frames per run, so calibration never asks for absurd counts.
 MAX_FRAMES = 200
 
