@@ -786,6 +786,7 @@ impl Context {
             GL_FOG_HINT => h.fog = mode,
             GL_GENERATE_MIPMAP_HINT => h.generate_mipmap = mode,
             GL_TEXTURE_COMPRESSION_HINT => h.texture_compression = mode,
+            GL_PHONG_HINT_WIN => h.phong = mode,
             _ => return self.record_error(GlError::InvalidEnum),
         }
         self.mark(Dirty::HINT);

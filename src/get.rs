@@ -161,6 +161,7 @@ impl Context {
             GL_FOG_HINT => e(st.hints.fog.to_gl()),
             GL_GENERATE_MIPMAP_HINT => e(st.hints.generate_mipmap.to_gl()),
             GL_TEXTURE_COMPRESSION_HINT => e(st.hints.texture_compression.to_gl()),
+            GL_PHONG_HINT_WIN => e(st.hints.phong.to_gl()),
             GL_RED_BITS => Values::int(&[self.fb.color_bits[0] as i64]),
             GL_GREEN_BITS => Values::int(&[self.fb.color_bits[1] as i64]),
             GL_BLUE_BITS => Values::int(&[self.fb.color_bits[2] as i64]),

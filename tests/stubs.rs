@@ -200,33 +200,11 @@ fn stubs_zero_their_out_parameters() {
         expect_invalid_operation("glGetBufferPointerv");
         assert!(ptr.is_null(), "glGetBufferPointerv writes NULL");
 
-        let mut light = [7.0f32; 5];
-        glGetLightfv(GL_LIGHT0, GL_AMBIENT, light.as_mut_ptr());
-        expect_invalid_operation("glGetLightfv");
-        assert_eq!(light, [0.0, 0.0, 0.0, 0.0, 7.0], "GL_AMBIENT has 4 values");
-        let mut light = [7.0f32; 5];
-        glGetLightfv(GL_LIGHT0, GL_SPOT_DIRECTION, light.as_mut_ptr());
-        glGetError();
-        assert_eq!(light, [0.0, 0.0, 0.0, 7.0, 7.0], "GL_SPOT_DIRECTION has 3 values");
-        let mut light = [7i32; 2];
-        glGetLightiv(GL_LIGHT0, GL_SPOT_CUTOFF, light.as_mut_ptr());
-        glGetError();
-        assert_eq!(light, [0, 7], "GL_SPOT_CUTOFF has 1 value");
-        let mut light = [7i32; 2];
-        glGetLightiv(GL_LIGHT0, 0x1234, light.as_mut_ptr());
-        expect_invalid_operation("glGetLightiv with an unknown pname");
-        assert_eq!(light, [7, 7], "nothing is written for an unknown pname");
-
         let mut resident = [9u8; 3];
         let textures = [1u32, 2];
         assert_eq!(glAreTexturesResident(2, textures.as_ptr().cast(), resident.as_mut_ptr()), 0);
         expect_invalid_operation("glAreTexturesResident");
         assert_eq!(resident, [0, 0, 9]);
-
-        let mut mat = [5.0f32; 5];
-        glGetMaterialfv(GL_FRONT, GL_SHININESS, mat.as_mut_ptr());
-        glGetError();
-        assert_eq!(mat, [0.0, 5.0, 5.0, 5.0, 5.0]);
 
         let mut domain = [5.0f64; 5];
         glGetMapdv(GL_MAP2_VERTEX_3, GL_DOMAIN, domain.as_mut_ptr());

@@ -43,11 +43,12 @@ GLEXT_EXTENSIONS = [
     "GL_EXT_abgr", "GL_EXT_bgra", "GL_EXT_blend_color", "GL_EXT_blend_equation_separate",
     "GL_EXT_blend_func_separate", "GL_EXT_blend_minmax", "GL_EXT_blend_subtract",
     "GL_EXT_compiled_vertex_array", "GL_EXT_draw_range_elements", "GL_EXT_fog_coord", "GL_EXT_framebuffer_object",
-    "GL_EXT_multi_draw_arrays", "GL_EXT_packed_pixels", "GL_EXT_secondary_color",
+    "GL_EXT_multi_draw_arrays", "GL_EXT_packed_pixels", "GL_EXT_rescale_normal", "GL_EXT_secondary_color",
     "GL_EXT_separate_specular_color", "GL_EXT_stencil_two_side", "GL_EXT_stencil_wrap",
     "GL_EXT_texture_edge_clamp", "GL_EXT_texture_env_combine",
     "GL_EXT_texture_filter_anisotropic", "GL_EXT_texture_lod_bias", "GL_EXT_vertex_array",
-    "GL_NV_blend_square", "GL_SGIS_generate_mipmap",
+    "GL_NV_blend_square", "GL_NV_fog_distance", "GL_NV_light_max_exponent",
+    "GL_SGIS_generate_mipmap", "GL_SWGL_specular_vector", "GL_WIN_phong_shading",
 ]
 
 # Extensions whose tokens we declare but whose functions we do not prototype (swgl does not
@@ -57,6 +58,11 @@ ENUMS_ONLY = {"GL_ARB_texture_compression"}
 # Facts for extensions that Mesa's glext.h no longer carries (from the Khronos registry).
 EXTRA_EXTENSION_TOKENS = {
     "GL_EXT_texture_edge_clamp": [("GL_CLAMP_TO_EDGE_EXT", "0x812F")],
+    "GL_EXT_rescale_normal": [("GL_RESCALE_NORMAL_EXT", "0x803A")],
+    # swgl's own: the specular form of GL_WIN_phong_shading's per-fragment lighting.
+    "GL_SWGL_specular_vector": [("GL_LIGHT_MODEL_SPECULAR_VECTOR_SWGL", "0x19A00"),
+                                ("GL_HALF_VECTOR_SWGL", "0x19A01"),
+                                ("GL_REFLECTION_VECTOR_SWGL", "0x19A02")],
 }
 
 # Extension-specific typedefs (values from khrplatform.h: pointer-sized signed integers).

@@ -1263,6 +1263,13 @@ GLAPI void APIENTRY glMultiDrawElementsEXT(GLenum mode, const GLsizei *count, GL
 #define GL_UNSIGNED_INT_10_10_10_2_EXT               0x8036
 #endif /* GL_EXT_packed_pixels */
 
+/* ---- GL_EXT_rescale_normal ----------------------------------------------------------- */
+
+#ifndef GL_EXT_rescale_normal
+#define GL_EXT_rescale_normal 1
+#define GL_RESCALE_NORMAL_EXT                        0x803A
+#endif /* GL_EXT_rescale_normal */
+
 /* ---- GL_EXT_secondary_color ---------------------------------------------------------- */
 
 #ifndef GL_EXT_secondary_color
@@ -1456,6 +1463,23 @@ GLAPI void APIENTRY glVertexPointerEXT(GLint size, GLenum type, GLsizei stride, 
 #define GL_NV_blend_square 1
 #endif /* GL_NV_blend_square */
 
+/* ---- GL_NV_fog_distance -------------------------------------------------------------- */
+
+#ifndef GL_NV_fog_distance
+#define GL_NV_fog_distance 1
+#define GL_FOG_DISTANCE_MODE_NV                      0x855A
+#define GL_EYE_RADIAL_NV                             0x855B
+#define GL_EYE_PLANE_ABSOLUTE_NV                     0x855C
+#endif /* GL_NV_fog_distance */
+
+/* ---- GL_NV_light_max_exponent -------------------------------------------------------- */
+
+#ifndef GL_NV_light_max_exponent
+#define GL_NV_light_max_exponent 1
+#define GL_MAX_SHININESS_NV                          0x8504
+#define GL_MAX_SPOT_EXPONENT_NV                      0x8505
+#endif /* GL_NV_light_max_exponent */
+
 /* ---- GL_SGIS_generate_mipmap --------------------------------------------------------- */
 
 #ifndef GL_SGIS_generate_mipmap
@@ -1463,6 +1487,23 @@ GLAPI void APIENTRY glVertexPointerEXT(GLint size, GLenum type, GLsizei stride, 
 #define GL_GENERATE_MIPMAP_SGIS                      0x8191
 #define GL_GENERATE_MIPMAP_HINT_SGIS                 0x8192
 #endif /* GL_SGIS_generate_mipmap */
+
+/* ---- GL_SWGL_specular_vector --------------------------------------------------------- */
+
+#ifndef GL_SWGL_specular_vector
+#define GL_SWGL_specular_vector 1
+#define GL_LIGHT_MODEL_SPECULAR_VECTOR_SWGL          0x19A00
+#define GL_HALF_VECTOR_SWGL                          0x19A01
+#define GL_REFLECTION_VECTOR_SWGL                    0x19A02
+#endif /* GL_SWGL_specular_vector */
+
+/* ---- GL_WIN_phong_shading ------------------------------------------------------------ */
+
+#ifndef GL_WIN_phong_shading
+#define GL_WIN_phong_shading 1
+#define GL_PHONG_WIN                                 0x80EA
+#define GL_PHONG_HINT_WIN                            0x80EB
+#endif /* GL_WIN_phong_shading */
 
 #ifdef __cplusplus
 }

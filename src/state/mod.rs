@@ -315,6 +315,8 @@ pub struct Hints {
     pub fog: HintMode,
     pub generate_mipmap: HintMode,
     pub texture_compression: HintMode,
+    /// GL_PHONG_HINT_WIN (accepted; per-fragment lighting has one quality).
+    pub phong: HintMode,
 }
 
 /// GL_LIST_BIT.
@@ -424,6 +426,7 @@ impl State {
                     fog: HintMode::DontCare,
                     generate_mipmap: HintMode::DontCare,
                     texture_compression: HintMode::DontCare,
+                    phong: HintMode::DontCare,
                 },
                 list: ListGroup { base: 0 },
                 caps: Caps::default(),
