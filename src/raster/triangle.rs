@@ -43,7 +43,10 @@ impl Plane {
 #[inline(always)]
 fn fixed(v: f32) -> i64 {
     // Clamp to +-2^20 pixels so edge products stay far from i64 overflow.
-    ((v as f64).clamp(-1048576.0, 1048576.0) * ONE as f64).round() as i64
+    // Round half away from zero without a libm call: |x| < 2^29 and x has
+    // at most 24 significant bits, so x ± 0.5 is exact and truncation rounds.
+    let x = (v as f64).clamp(-1048576.0, 1048576.0) * ONE as f64;
+    (x + 0.5f64.copysign(x)) as i64
 }
 
 /// One edge function `E(px) = e_row + px * step_x` along a row, with the tie bias applied.
@@ -149,6 +152,14 @@ pub fn setup(v: [&WinVertex; 3], var: [&Vary; 3], nv: usize, back: bool, bounds:
         Edge::new(p[2].0, p[2].1, p[0].0, p[0].1),
         Edge::new(p[0].0, p[0].1, p[1].0, p[1].1),
     ];
+    // A tiny triangle (most of a fine mesh) often covers no pixel centre:
+    // find out before computing its planes and queueing it.
+    if (x1 - x0) * (y1 - y0) <= 4 {
+        let covered = (y0..y1).any(|py| (x0..x1).any(|px| edges.iter().all(|e| e.eval(px * ONE + HALF, py * ONE + HALF) >= 0)));
+        if !covered {
+            return None;
+        }
+    }
 
     // Attribute planes relative to vertex 0 in pixel units.
     let ox = p[0].0 as f32 / ONE as f32;
@@ -207,32 +218,55 @@ pub fn draw<S: Simd>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup, aren
     let depth = st.key.depth_func.is_some();
     for py in y0..y1 {
         let cy = py * ONE + HALF;
-        // Find the covered span [lo, hi) of this row.
-        let mut lo = x0;
-        let mut hi = x1;
-        for e in &tri.edges {
-            let e_at_x0 = e.eval(x0 * ONE + HALF, cy);
-            let step = e.b as i64 * ONE;
-            if step == 0 {
-                if e_at_x0 < 0 {
-                    hi = lo;
+        // Find the covered span [lo, hi) of this row (convex: one span).
+        let (lo, hi) = if x1 - x0 <= 8 {
+            // Narrow triangles (most of a fine mesh): step the edge functions
+            // over the few pixels, no division.
+            let mut ev = [0i64; 3];
+            let mut st = [0i64; 3];
+            for (k, e) in tri.edges.iter().enumerate() {
+                ev[k] = e.eval(x0 * ONE + HALF, cy);
+                st[k] = e.b as i64 * ONE;
+            }
+            let (mut lo, mut hi) = (x1, x0);
+            for px in x0..x1 {
+                if ev[0] >= 0 && ev[1] >= 0 && ev[2] >= 0 {
+                    lo = lo.min(px);
+                    hi = px + 1;
                 }
-            } else if step > 0 {
-                if e_at_x0 < 0 {
-                    // first px with e_at_x0 + k*step >= 0
-                    let k = (-e_at_x0 + step - 1) / step;
-                    lo = lo.max(x0 + k);
-                }
-            } else {
-                let s = -step;
-                if e_at_x0 < 0 {
-                    hi = lo;
-                } else {
-                    let k = e_at_x0 / s; // last k with e - k*s >= 0
-                    hi = hi.min(x0 + k + 1);
+                for k in 0..3 {
+                    ev[k] += st[k];
                 }
             }
-        }
+            (lo, hi)
+        } else {
+            let mut lo = x0;
+            let mut hi = x1;
+            for e in &tri.edges {
+                let e_at_x0 = e.eval(x0 * ONE + HALF, cy);
+                let step = e.b as i64 * ONE;
+                if step == 0 {
+                    if e_at_x0 < 0 {
+                        hi = lo;
+                    }
+                } else if step > 0 {
+                    if e_at_x0 < 0 {
+                        // first px with e_at_x0 + k*step >= 0
+                        let k = (-e_at_x0 + step - 1) / step;
+                        lo = lo.max(x0 + k);
+                    }
+                } else {
+                    let s = -step;
+                    if e_at_x0 < 0 {
+                        hi = lo;
+                    } else {
+                        let k = e_at_x0 / s; // last k with e - k*s >= 0
+                        hi = hi.min(x0 + k + 1);
+                    }
+                }
+            }
+            (lo, hi)
+        };
         if lo >= hi {
             continue;
         }
