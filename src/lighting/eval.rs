@@ -28,6 +28,7 @@
 
 use crate::state::{Lighting, Material, MAX_LIGHTS};
 use crate::types::*;
+use crate::raster::simd::{Scalar, Simd};
 use glam::Vec3;
 
 /// One enabled light, prepared.
@@ -93,52 +94,60 @@ impl FaceConsts {
 }
 
 /// `x^e` for the specular and spot terms (0⁰ = 1), for x in [0, 1] and e
-/// in [0, 128]: 2^(e log2 x) from short polynomials, within about 1e-6
-/// relative of `powf` (far below what 8-bit colour shows) and several times
-/// faster; the terms are computed per vertex and light.
+/// in [0, 128]: 2^(e log2 x) from short polynomials, within about 2e-5
+/// relative of `powf` (far below what 8-bit colour shows), on 8 lanes.
 #[inline(always)]
-pub fn power(x: f32, e: f32) -> f32 {
+pub fn power8<S: Simd>(s: S, x: S::F, e: f32) -> S::F {
+    let (zero, one) = (s.splat(0.0), s.splat(1.0));
     if e == 0.0 {
-        1.0
-    } else if !(x > 0.0) {
-        0.0
-    } else if e == 1.0 {
-        x
-    } else {
-        exp2(e * log2(x))
+        return one;
     }
+    let pos = s.lt(zero, x);
+    let r = exp2(s, log2(s, s.select_f(pos, x, one)) * s.splat(e));
+    s.select_f(pos, r, zero)
 }
 
-/// log2 of a positive, finite, normal `x` (the lighting terms' range).
+/// One lane of [`power8`].
+pub fn power(x: f32, e: f32) -> f32 {
+    let s = Scalar;
+    s.to_f(power8(s, s.splat(x), e))[0]
+}
+
+/// log2 of positive, finite, normal lanes (the lighting terms' range).
 #[inline(always)]
-fn log2(x: f32) -> f32 {
-    let bits = x.to_bits();
+fn log2<S: Simd>(s: S, x: S::F) -> S::F {
+    let bits = s.bits(x);
     // x = m 2^k with m in [√½, √2).
-    let mut k = ((bits >> 23) & 0xff) as i32 - 127;
-    let mut m = f32::from_bits((bits & 0x007f_ffff) | 0x3f80_0000);
-    if m > std::f32::consts::SQRT_2 {
-        m *= 0.5;
-        k += 1;
-    }
-    // ln m = 2 atanh(s), s = (m − 1)/(m + 1), |s| < 0.172.
-    let s = (m - 1.0) / (m + 1.0);
-    let s2 = s * s;
-    let ln = 2.0 * s * (1.0 + s2 * (1.0 / 3.0 + s2 * (1.0 / 5.0 + s2 * (1.0 / 7.0 + s2 * (1.0 / 9.0)))));
-    k as f32 + ln * std::f32::consts::LOG2_E
+    let k = s.cvt_i(s.add_i(s.shr(bits, 23) & s.splat_i(0xff), s.splat_i((-127i32) as u32)));
+    let m = s.from_bits((bits & s.splat_i(0x007f_ffff)) | s.splat_i(0x3f80_0000));
+    let big = s.lt(s.splat(std::f32::consts::SQRT_2), m);
+    let m = s.select_f(big, m * s.splat(0.5), m);
+    let k = k + s.select_f(big, s.splat(1.0), s.splat(0.0));
+    // ln m = 2 atanh(t), t = (m − 1)/(m + 1), |t| < 0.172.
+    let one = s.splat(1.0);
+    let t = (m - one) / (m + one);
+    let t2 = t * t;
+    let c = |v: f32| s.splat(v);
+    let ln = c(2.0) * t * (one + t2 * (c(1.0 / 3.0) + t2 * (c(1.0 / 5.0) + t2 * (c(1.0 / 7.0) + t2 * c(1.0 / 9.0)))));
+    k + ln * c(std::f32::consts::LOG2_E)
 }
 
-/// 2^y; 0 below 2^-126 (the terms only shrink).
+/// 2^y per lane; 0 below 2^-126 (the terms only shrink).
 #[inline(always)]
-fn exp2(y: f32) -> f32 {
-    if y < -126.0 {
-        return 0.0;
-    }
-    let y = y.min(127.0);
-    let n = (y + 0.5).floor();
-    let f = (y - n) * std::f32::consts::LN_2; // |f| <= ln2 / 2
+fn exp2<S: Simd>(s: S, y: S::F) -> S::F {
+    let c = |v: f32| s.splat(v);
+    let under = s.lt(y, c(-126.0));
+    let y = s.max(s.min(y, c(127.0)), c(-126.0));
+    // n = round(y): adding 1.5·2^23 leaves it in the low mantissa bits.
+    const MAGIC: f32 = 12582912.0;
+    let t = y + c(MAGIC);
+    let n = s.add_i(s.bits(t), s.splat_i(MAGIC.to_bits().wrapping_neg()));
+    let f = (y - (t - c(MAGIC))) * c(std::f32::consts::LN_2); // |f| <= ln2 / 2
     // e^f, degree 6 (error < 2e-8 on the interval).
-    let p = 1.0 + f * (1.0 + f * (0.5 + f * (1.0 / 6.0 + f * (1.0 / 24.0 + f * (1.0 / 120.0 + f * (1.0 / 720.0))))));
-    p * f32::from_bits(((n as i32 + 127) as u32) << 23)
+    let one = c(1.0);
+    let p = one + f * (one + f * (c(0.5) + f * (c(1.0 / 6.0) + f * (c(1.0 / 24.0) + f * (c(1.0 / 120.0) + f * c(1.0 / 720.0))))));
+    let scale = s.from_bits(s.shl(s.add_i(n, s.splat_i(127)), 23));
+    s.select_f(under, c(0.0), p * scale)
 }
 
 impl LightSetup {
@@ -209,95 +218,118 @@ impl LightSetup {
     /// of face `f` (0 front, 1 back) at a vertex with eye-space normal `n`
     /// (unit for the equation; negated by the caller for the back face) and
     /// eye position `eye`, whose colour `color` the tracked material
-    /// parameter takes under colour material.
-    #[inline]
+    /// parameter takes under colour material. (One lane of [`Self::eval8`].)
     pub fn eval(&self, f: usize, n: Vec3, eye: Vec3, color: [f32; 4]) -> ([f32; 4], [f32; 3]) {
+        let s = Scalar;
+        let lanes = |v: [f32; 3]| v.map(|x| s.splat(x));
+        let (c, sc) = self.eval8(s, f, &lanes(n.to_array()), &lanes(eye.to_array()), &color.map(|x| s.splat(x)));
+        (c.map(|l| s.to_f(l)[0]), sc.map(|l| s.to_f(l)[0]))
+    }
+
+    /// [`Self::eval`] for 8 vertices (or fragments) at once, in
+    /// structure-of-arrays form on the SIMD level `s`: `n[k]` holds
+    /// component k of the 8 normals. Every level gives the same bits.
+    #[inline(always)]
+    pub fn eval8<S: Simd>(&self, s: S, f: usize, n: &[S::F; 3], eye: &[S::F; 3], color: &[S::F; 4]) -> ([S::F; 4], [S::F; 3]) {
         let fc = &self.faces[f];
         let tracked = match self.color_material {
             Some((faces, mode)) if faces & (1 << f) != 0 => Some(mode),
             _ => None,
         };
-        // The material colours that follow the vertex colour.
-        let c = rgb(color);
-        let (mut scene, mut alpha) = (fc.scene, fc.alpha);
-        let mut mat = [Vec3::ZERO; 3];
+        let (zero, one) = (s.splat(0.0), s.splat(1.0));
+        let clamp01 = |x: S::F| s.max(s.min(x, one), zero);
+        // The scene colour and alpha (per lane under colour material).
+        let mut sum: [S::F; 3] = std::array::from_fn(|k| s.splat(fc.scene[k]));
+        let mut alpha = s.splat(fc.alpha);
+        // Which of ambient, diffuse, specular follow the vertex colour.
         let mut track = [false; 3];
         if let Some(mode) = tracked {
+            use ColorMaterialMode as M;
             let m = &fc.material;
-            let (mut a, mut e) = (rgb(m.ambient), rgb(m.emission));
-            match mode {
-                ColorMaterialMode::Ambient => {
-                    a = c;
-                    track[0] = true;
-                }
-                ColorMaterialMode::Diffuse => {
-                    track[1] = true;
-                    alpha = color[3].clamp(0.0, 1.0);
-                }
-                ColorMaterialMode::Specular => track[2] = true,
-                ColorMaterialMode::Emission => e = c,
-                ColorMaterialMode::AmbientAndDiffuse => {
-                    a = c;
-                    track[0] = true;
-                    track[1] = true;
-                    alpha = color[3].clamp(0.0, 1.0);
-                }
+            let (amb, emi) = (rgb(m.ambient), rgb(m.emission));
+            track = [matches!(mode, M::Ambient | M::AmbientAndDiffuse), matches!(mode, M::Diffuse | M::AmbientAndDiffuse), mode == M::Specular];
+            let te = mode == M::Emission;
+            for k in 0..3 {
+                let a = if track[0] { color[k] } else { s.splat(amb[k]) };
+                let e = if te { color[k] } else { s.splat(emi[k]) };
+                sum[k] = e + a * s.splat(self.model_ambient[k]);
             }
-            scene = e + a * self.model_ambient;
-            mat = [c, c, c];
+            if track[1] {
+                alpha = clamp01(color[3]);
+            }
         }
-        let view = if self.local_viewer { -eye.normalize_or_zero() } else { Vec3::Z };
-        let mut sum = scene;
-        let mut spec = Vec3::ZERO;
+        let dot = |a: &[S::F; 3], b: &[S::F; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+        // 1/|v| (0 for a zero vector).
+        let inv_len = |v: &[S::F; 3]| {
+            let len = s.sqrt(dot(v, v));
+            s.select_f(s.lt(zero, len), one / len, zero)
+        };
+        // The unit vector to the eye.
+        let view: [S::F; 3] = if self.local_viewer {
+            let r = zero - inv_len(eye);
+            [eye[0] * r, eye[1] * r, eye[2] * r]
+        } else {
+            [zero, zero, one]
+        };
+        let mut spec = [zero; 3];
+        let shin = fc.shininess;
         for (i, l) in self.lights.iter().enumerate() {
+            // Unit vector to the light and attenuation (with the spot factor).
             let (vp, mut att) = if l.positional {
-                let d = l.pos - eye;
-                let dist2 = d.length_squared();
-                let dist = dist2.sqrt();
-                let vp = if dist > 0.0 { d / dist } else { Vec3::ZERO };
+                let d = [s.splat(l.pos.x) - eye[0], s.splat(l.pos.y) - eye[1], s.splat(l.pos.z) - eye[2]];
+                let dist2 = dot(&d, &d);
+                let dist = s.sqrt(dist2);
+                let r = s.select_f(s.lt(zero, dist), one / dist, zero);
                 let att = match l.atten {
-                    Some(k) => 1.0 / (k[0] + k[1] * dist + k[2] * dist2),
-                    None => 1.0,
+                    Some(k) => one / (s.splat(k[0]) + s.splat(k[1]) * dist + s.splat(k[2]) * dist2),
+                    None => one,
                 };
-                (vp, att)
+                ([d[0] * r, d[1] * r, d[2] * r], att)
             } else {
-                (l.pos, 1.0)
+                ([s.splat(l.pos.x), s.splat(l.pos.y), s.splat(l.pos.z)], one)
             };
             if let Some((sd, cos_cut, e)) = l.spot {
-                let sdot = -vp.dot(sd);
-                if sdot < cos_cut {
+                let sdot = zero - dot(&vp, &[s.splat(sd.x), s.splat(sd.y), s.splat(sd.z)]);
+                let inside = s.le(s.splat(cos_cut), sdot);
+                if !s.any(inside) {
                     continue;
                 }
-                att *= power(sdot, e);
+                att = s.select_f(inside, att * power8(s, sdot, e), zero);
             }
+            let ndotl = dot(n, &vp);
+            let lit = s.lt(zero, ndotl);
+            let dif = s.select_f(lit, ndotl, zero);
+            let x = if self.reflection {
+                // r = 2 (n·VP) n − VP against the unit vector to the eye.
+                let t = ndotl + ndotl;
+                let r = [n[0] * t - vp[0], n[1] * t - vp[1], n[2] * t - vp[2]];
+                dot(&r, &view)
+            } else if !l.positional && !self.local_viewer {
+                dot(n, &[s.splat(l.half.x), s.splat(l.half.y), s.splat(l.half.z)])
+            } else {
+                let h = [vp[0] + view[0], vp[1] + view[1], vp[2] + view[2]];
+                dot(n, &h) * inv_len(&h)
+            };
+            let sf = s.select_f(lit, power8(s, x, shin), zero) * att;
             let p = &fc.products[i];
-            let prod = |k: usize| if track[k] { mat[k] * l.colors[k] } else { p[k] };
-            let mut term = prod(0);
-            let ndotl = n.dot(vp);
-            if ndotl > 0.0 {
-                term += prod(1) * ndotl;
-                let x = if self.reflection {
-                    // r = 2 (n·VP) n − VP against the unit vector to the eye.
-                    (n * (2.0 * ndotl) - vp).dot(view)
-                } else {
-                    let h = if !l.positional && !self.local_viewer { l.half } else { (vp + view).normalize_or_zero() };
-                    n.dot(h)
-                };
-                let sf = power(x, fc.shininess);
-                if sf != 0.0 {
-                    spec += prod(2) * (sf * att);
-                }
+            for c in 0..3 {
+                let prod = |k: usize| if track[k] { color[c] * s.splat(l.colors[k][c]) } else { s.splat(p[k][c]) };
+                sum[c] = sum[c] + (prod(0) + prod(1) * dif) * att;
+                spec[c] = spec[c] + prod(2) * sf;
             }
-            sum += term * att;
         }
         if self.separate {
-            ([sum.x, sum.y, sum.z, alpha], spec.to_array())
+            ([sum[0], sum[1], sum[2], alpha], spec)
         } else {
-            let s = sum + spec;
-            ([s.x, s.y, s.z, alpha], [0.0; 3])
+            ([sum[0] + spec[0], sum[1] + spec[1], sum[2] + spec[2], alpha], [zero; 3])
         }
     }
 }
+
+/// Lanes of [`LightSetup::eval8`].
+pub const LANES: usize = 8;
+/// One value per lane.
+pub type L = [f32; LANES];
 
 #[cfg(test)]
 mod tests {
@@ -401,5 +433,57 @@ mod tests {
         let (c, _) = s.eval(0, Vec3::Z, Vec3::ZERO, [0.5, 0.25, 0.0, 0.3]);
         assert!(close(&c, &[0.5, 0.25, 0.0, 0.3]), "{c:?}");
         assert!(s.tracks(0) && s.tracks(1));
+    }
+}
+
+#[cfg(test)]
+mod speed {
+    use super::*;
+    use crate::raster::simd::{dispatch, Kernel, Level, Simd};
+    use crate::state::State;
+
+    struct K<'a>(&'a LightSetup, usize);
+    impl Kernel for K<'_> {
+        type Out = f32;
+        #[inline(always)]
+        fn run<S: Simd>(self, _s: S) -> f32 {
+            let mut acc = 0.0;
+            let mut n = [[0.0; LANES], [0.0; LANES], [1.0; LANES]];
+            let eye = [_s.splat(0.1), _s.splat(0.2), _s.splat(-5.0)];
+            let col = [_s.splat(1.0); 4];
+            for i in 0..self.1 {
+                n[0][i % 8] = (i % 13) as f32 * 0.05;
+                let nn = [_s.set_f(n[0]), _s.set_f(n[1]), _s.set_f(n[2])];
+                let (c, _) = self.0.eval8(_s, 0, &nn, &eye, &col);
+                let c0 = _s.to_f(c[0]);
+                acc += c0[3] + c0[5];
+            }
+            acc
+        }
+    }
+
+    /// `cargo test --release --lib eval8_speed -- --ignored --nocapture`
+    #[test]
+    #[ignore]
+    fn eval8_speed() {
+        let mut st = State::new(1, 1);
+        let l = &mut st.g.lighting;
+        l.lights[0].position = [1.0, 2.0, 3.0, 1.0];
+        l.lights[0].attenuation = [1.0, 0.1, 0.01];
+        l.lights[0].spot_cutoff = 16.0;
+        l.lights[0].spot_exponent = 40.0;
+        l.lights[1].position = [0.0, 1.0, 1.0, 0.0];
+        l.lights[1].diffuse = [0.5; 4];
+        l.lights[1].specular = [0.5; 4];
+        l.materials[0].specular = [1.0; 4];
+        l.materials[0].shininess = 30.0;
+        let s = LightSetup::new(&st.lighting, 3, false);
+        for level in Level::available() {
+            let t = std::time::Instant::now();
+            let n = 100_000;
+            let r = dispatch(level, K(&s, n));
+            let ns = t.elapsed().as_nanos() as f64 / (n * LANES) as f64;
+            println!("{level:?}: {ns:.2} ns per vertex ({r})");
+        }
     }
 }

@@ -459,32 +459,25 @@ fn fog_stage<S: Simd>(s: S, g: &mut Group<S>, mode: FogMode, p: &FogParams, at: 
 #[inline(always)]
 fn light_stage<S: Simd>(s: S, g: &mut Group<S>, l: &LightSetup, layout: Layout, color_sum: bool) {
     let at = layout.phong_at();
-    let lanes = |k: usize| s.to_f(g.var[at + k]);
-    let (nx, ny, nz, ex, ey, ez) = (lanes(0), lanes(1), lanes(2), lanes(3), lanes(4), lanes(5));
-    let col = [s.to_f(g.color[0]), s.to_f(g.color[1]), s.to_f(g.color[2]), s.to_f(g.color[3])];
-    let mut out = [[0.0f32; 8]; 4];
-    let mut sec = [[0.0f32; 8]; 3];
-    let face = g.back as usize;
-    let sign = if g.back { -1.0 } else { 1.0 };
-    for j in 0..8 {
-        let n = glam::Vec3::new(nx[j], ny[j], nz[j]) * sign;
-        let n = n.normalize_or_zero();
-        let e = glam::Vec3::new(ex[j], ey[j], ez[j]);
-        let c = [col[0][j] / 255.0, col[1][j] / 255.0, col[2][j] / 255.0, col[3][j] / 255.0];
-        let (p, sp) = l.eval(face, n, e, c);
-        for k in 0..4 {
-            out[k][j] = p[k].clamp(0.0, 1.0) * 255.0;
-        }
-        for k in 0..3 {
-            sec[k][j] = sp[k].clamp(0.0, 1.0);
-        }
-    }
+    let v = &g.var;
+    // The interpolated normal, renormalized (and negated for a back face).
+    let (nx, ny, nz) = (v[at], v[at + 1], v[at + 2]);
+    let zero = s.splat(0.0);
+    let len = s.sqrt(nx * nx + ny * ny + nz * nz);
+    let r = s.select_f(s.lt(zero, len), s.splat(if g.back { -1.0 } else { 1.0 }) / len, zero);
+    let n = [nx * r, ny * r, nz * r];
+    let eye = [v[at + 3], v[at + 4], v[at + 5]];
+    let inv = s.splat(1.0 / 255.0);
+    let col = [g.color[0] * inv, g.color[1] * inv, g.color[2] * inv, g.color[3] * inv];
+    let (p, sp) = l.eval8(s, g.back as usize, &n, &eye, &col);
+    let (one, k255) = (s.splat(1.0), s.splat(255.0));
+    let clamp = |x: S::F| s.max(s.min(x, one), zero);
     for k in 0..4 {
-        g.color[k] = s.set_f(out[k]);
+        g.color[k] = clamp(p[k]) * k255;
     }
     if color_sum && layout.secondary {
         for k in 0..3 {
-            g.var[layout.secondary_at() + k] = s.set_f(sec[k]);
+            g.var[layout.secondary_at() + k] = clamp(sp[k]);
         }
     }
 }

@@ -287,6 +287,11 @@ impl Queue {
         self.threads = n.clamp(1, 64);
     }
 
+    /// The SIMD level the queue's bands (and the vertex stages) run on.
+    pub fn level(&self) -> Level {
+        self.level
+    }
+
     /// The fragment state for these values: the previous one if it is
     /// equal (a matrix change re-derives the context's state but leaves the
     /// fragment state as it was, so the batch's table does not grow).

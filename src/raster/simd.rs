@@ -85,6 +85,24 @@ pub trait Simd: Copy + 'static {
         (m & a) | self.andnot(m, b)
     }
 
+    /// Square root per lane (IEEE, exact on every level).
+    fn sqrt(self, a: Self::F) -> Self::F;
+    /// The bits of each lane.
+    fn bits(self, a: Self::F) -> Self::I;
+    /// Lanes with these bits.
+    fn from_bits(self, a: Self::I) -> Self::F;
+    /// Per lane `a + b` (wrapping).
+    fn add_i(self, a: Self::I, b: Self::I) -> Self::I;
+    /// Shifts every lane right by `n` bits (logical).
+    fn shr(self, a: Self::I, n: u32) -> Self::I;
+    /// Signed integer lanes as `f32`.
+    fn cvt_i(self, a: Self::I) -> Self::F;
+    /// `m ? a : b` per lane of floats.
+    #[inline(always)]
+    fn select_f(self, m: Self::I, a: Self::F, b: Self::F) -> Self::F {
+        self.from_bits(self.select(m, self.bits(a), self.bits(b)))
+    }
+
     /// Depth values of lanes `k..k + 8` of a span: lane j is
     /// `z0 + (k + j) * dz + 0.5` in `f64`, clamped to [0, zmax] (NaN: 0) and
     /// truncated.
@@ -319,6 +337,30 @@ impl Simd for Scalar {
         m.0.iter().any(|&v| v != 0)
     }
     #[inline(always)]
+    fn sqrt(self, a: SF) -> SF {
+        SF(a.0.map(f32::sqrt))
+    }
+    #[inline(always)]
+    fn bits(self, a: SF) -> SI {
+        SI(a.0.map(f32::to_bits))
+    }
+    #[inline(always)]
+    fn from_bits(self, a: SI) -> SF {
+        SF(a.0.map(f32::from_bits))
+    }
+    #[inline(always)]
+    fn add_i(self, a: SI, b: SI) -> SI {
+        SI(std::array::from_fn(|i| a.0[i].wrapping_add(b.0[i])))
+    }
+    #[inline(always)]
+    fn shr(self, a: SI, n: u32) -> SI {
+        SI(a.0.map(|v| v >> n))
+    }
+    #[inline(always)]
+    fn cvt_i(self, a: SI) -> SF {
+        SF(a.0.map(|v| v as i32 as f32))
+    }
+    #[inline(always)]
     fn depth_ramp(self, z0: f64, dz: f64, k: i32, zmax: u32) -> SI {
         SI(std::array::from_fn(|j| depth_lane(z0, dz, k + j as i32, zmax)))
     }
@@ -541,6 +583,39 @@ mod x86 {
             unsafe { _mm_movemask_epi8(_mm_or_si128(m.0[0], m.0[1])) != 0 }
         }
         #[inline(always)]
+        fn sqrt(self, a: XF) -> XF {
+            // SAFETY: SSE2 is baseline, registers only.
+            unsafe { XF([_mm_sqrt_ps(a.0[0]), _mm_sqrt_ps(a.0[1])]) }
+        }
+        #[inline(always)]
+        fn bits(self, a: XF) -> XI {
+            // SAFETY: SSE2 is baseline; casts reinterpret registers.
+            unsafe { XI([_mm_castps_si128(a.0[0]), _mm_castps_si128(a.0[1])]) }
+        }
+        #[inline(always)]
+        fn from_bits(self, a: XI) -> XF {
+            // SAFETY: SSE2 is baseline; casts reinterpret registers.
+            unsafe { XF([_mm_castsi128_ps(a.0[0]), _mm_castsi128_ps(a.0[1])]) }
+        }
+        #[inline(always)]
+        fn add_i(self, a: XI, b: XI) -> XI {
+            // SAFETY: SSE2 is baseline, registers only.
+            i2(a, b, |x, y| unsafe { _mm_add_epi32(x, y) })
+        }
+        #[inline(always)]
+        fn shr(self, a: XI, n: u32) -> XI {
+            // SAFETY: SSE2 is baseline, registers only.
+            unsafe {
+                let c = _mm_cvtsi32_si128(n as i32);
+                XI([_mm_srl_epi32(a.0[0], c), _mm_srl_epi32(a.0[1], c)])
+            }
+        }
+        #[inline(always)]
+        fn cvt_i(self, a: XI) -> XF {
+            // SAFETY: SSE2 is baseline, registers only.
+            unsafe { XF([_mm_cvtepi32_ps(a.0[0]), _mm_cvtepi32_ps(a.0[1])]) }
+        }
+        #[inline(always)]
         fn depth_ramp(self, z0: f64, dz: f64, k: i32, zmax: u32) -> XI {
             if zmax > i32::MAX as u32 {
                 return self.set_i(std::array::from_fn(|j| depth_lane(z0, dz, k + j as i32, zmax)));
@@ -730,6 +805,36 @@ mod x86 {
         fn any(self, m: YI) -> bool {
             // SAFETY: the token proves AVX2; registers only.
             unsafe { _mm256_testz_si256(m.0, m.0) == 0 }
+        }
+        #[inline(always)]
+        fn sqrt(self, a: YF) -> YF {
+            // SAFETY: the token proves AVX2; registers only.
+            unsafe { YF(_mm256_sqrt_ps(a.0)) }
+        }
+        #[inline(always)]
+        fn bits(self, a: YF) -> YI {
+            // SAFETY: the token proves AVX2; the cast reinterprets a register.
+            unsafe { YI(_mm256_castps_si256(a.0)) }
+        }
+        #[inline(always)]
+        fn from_bits(self, a: YI) -> YF {
+            // SAFETY: the token proves AVX2; the cast reinterprets a register.
+            unsafe { YF(_mm256_castsi256_ps(a.0)) }
+        }
+        #[inline(always)]
+        fn add_i(self, a: YI, b: YI) -> YI {
+            // SAFETY: the token proves AVX2; registers only.
+            unsafe { YI(_mm256_add_epi32(a.0, b.0)) }
+        }
+        #[inline(always)]
+        fn shr(self, a: YI, n: u32) -> YI {
+            // SAFETY: the token proves AVX2; registers only.
+            unsafe { YI(_mm256_srl_epi32(a.0, _mm_cvtsi32_si128(n as i32))) }
+        }
+        #[inline(always)]
+        fn cvt_i(self, a: YI) -> YF {
+            // SAFETY: the token proves AVX2; registers only.
+            unsafe { YF(_mm256_cvtepi32_ps(a.0)) }
         }
         #[inline(always)]
         fn depth_ramp(self, z0: f64, dz: f64, k: i32, zmax: u32) -> YI {

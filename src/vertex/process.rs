@@ -19,7 +19,8 @@
 
 use crate::clip::ClipVertex;
 use crate::context::{Context, Derived};
-use crate::lighting::eval::LightSetup;
+use crate::lighting::eval::{LightSetup, LANES};
+use crate::raster::simd::{dispatch, Kernel, Simd};
 use crate::raster::{Layout, Vary, WinVertex, MAX_VARYINGS};
 use crate::state::{Cap, Dirty, State};
 use crate::types::*;
@@ -144,41 +145,36 @@ impl Context {
         let clamp3 = |c: [f32; 3]| c.map(|c| if c > 0.0 { c.min(1.0) } else { 0.0 });
         match &vs.light {
             Some(ls) if !vs.phong => {
-                let sec_at = layout.secondary.then_some(layout.secondary_at());
+                // Colours are filled by index below.
+                p.color.resize(n, [0.0; 4]);
                 if vs.two_side {
-                    p.back.reserve(n);
-                    if sec_at.is_some() {
-                        p.back_sec.reserve(n);
+                    p.back.resize(n, [0.0; 4]);
+                    if layout.secondary {
+                        p.back_sec.resize(n, [0.0; 3]);
                     }
                 }
-                let mut set: Option<(u32, LightSetup)> = None;
-                for i in 0..n {
-                    let m = b.material.get(i);
+                // Runs of vertices with the same materials, 8 at a time.
+                let mut start = 0;
+                while start < n {
+                    let m = b.material.get(start);
+                    let mut end = start + 1;
+                    if b.material.varying {
+                        while end < n && b.material.get(end) == m {
+                            end += 1;
+                        }
+                    } else {
+                        end = n;
+                    }
+                    let own;
                     let ls: &LightSetup = match b.materials.get(m as usize) {
                         None => ls,
                         Some(mats) => {
-                            if set.as_ref().map(|s| s.0) != Some(m) {
-                                set = Some((m, ls.with_materials(mats)));
-                            }
-                            &set.as_ref().expect("just set").1
+                            own = ls.with_materials(mats);
+                            &own
                         }
                     };
-                    let nrm = normal(vs, b.normal.get(i));
-                    let eye = p.eye[i];
-                    let eye = Vec3::new(eye.x, eye.y, eye.z) / if eye.w != 0.0 && eye.w != 1.0 { eye.w } else { 1.0 };
-                    let col = b.color.get(i);
-                    let (c, sc) = ls.eval(0, nrm, eye, col);
-                    p.color.push(clamp(c));
-                    if let Some(at) = sec_at {
-                        p.var[i][at..at + 3].copy_from_slice(&clamp3(sc));
-                    }
-                    if vs.two_side {
-                        let (c, sc) = ls.eval(1, -nrm, eye, col);
-                        p.back.push(clamp(c));
-                        if sec_at.is_some() {
-                            p.back_sec.push(clamp3(sc));
-                        }
-                    }
+                    dispatch(self.queue.level(), LightKernel { vs, ls, b, eye: &p.eye, range: start..end, color: &mut p.color, back: &mut p.back, var: &mut p.var, back_sec: &mut p.back_sec, sec_at: layout.secondary.then_some(layout.secondary_at()) });
+                    start = end;
                 }
             }
             _ => {
@@ -232,6 +228,72 @@ impl Context {
         }
         for i in 0..n {
             p.win.push(to_window(d, p.clip[i], p.color[i]));
+        }
+    }
+}
+
+/// Lights a run of vertices of one material, 8 at a time (the lane loops
+/// of [`LightSetup::eval8`] compile for the SIMD level it runs on).
+struct LightKernel<'a> {
+    vs: &'a VertexStages,
+    ls: &'a LightSetup,
+    b: &'a crate::vertex::batch::Batch,
+    eye: &'a [Vec4],
+    range: std::ops::Range<usize>,
+    color: &'a mut [[f32; 4]],
+    back: &'a mut [[f32; 4]],
+    var: &'a mut [Vary],
+    back_sec: &'a mut [[f32; 3]],
+    sec_at: Option<usize>,
+}
+
+impl Kernel for LightKernel<'_> {
+    type Out = ();
+    #[inline(always)]
+    fn run<S: Simd>(self, s: S) {
+        let clamp = |c: f32| if c > 0.0 { c.min(1.0) } else { 0.0 };
+        let mut i = self.range.start;
+        while i < self.range.end {
+            let cnt = (self.range.end - i).min(LANES);
+            let mut nrm = [[0.0; LANES]; 3];
+            let mut eye = [[0.0; LANES]; 3];
+            let mut col = [[0.0; LANES]; 4];
+            for j in 0..LANES {
+                // Lanes past the end repeat the last vertex.
+                let v = i + j.min(cnt - 1);
+                let nv = normal(self.vs, self.b.normal.get(v));
+                let e = self.eye[v];
+                let w = if e.w != 0.0 && e.w != 1.0 { 1.0 / e.w } else { 1.0 };
+                let c = self.b.color.get(v);
+                for k in 0..3 {
+                    nrm[k][j] = nv[k];
+                    eye[k][j] = e[k] * w;
+                }
+                for k in 0..4 {
+                    col[k][j] = c[k];
+                }
+            }
+            let (nrm, eye, col) = (nrm.map(|l| s.set_f(l)), eye.map(|l| s.set_f(l)), col.map(|l| s.set_f(l)));
+            let (c, sc) = self.ls.eval8(s, 0, &nrm, &eye, &col);
+            let (c, sc) = (c.map(|l| s.to_f(l)), sc.map(|l| s.to_f(l)));
+            for j in 0..cnt {
+                self.color[i + j] = [clamp(c[0][j]), clamp(c[1][j]), clamp(c[2][j]), clamp(c[3][j])];
+                if let Some(at) = self.sec_at {
+                    self.var[i + j][at..at + 3].copy_from_slice(&[clamp(sc[0][j]), clamp(sc[1][j]), clamp(sc[2][j])]);
+                }
+            }
+            if self.vs.two_side {
+                let neg = nrm.map(|l| s.splat(0.0) - l);
+                let (c, sc) = self.ls.eval8(s, 1, &neg, &eye, &col);
+                let (c, sc) = (c.map(|l| s.to_f(l)), sc.map(|l| s.to_f(l)));
+                for j in 0..cnt {
+                    self.back[i + j] = [clamp(c[0][j]), clamp(c[1][j]), clamp(c[2][j]), clamp(c[3][j])];
+                    if self.sec_at.is_some() {
+                        self.back_sec[i + j] = [clamp(sc[0][j]), clamp(sc[1][j]), clamp(sc[2][j])];
+                    }
+                }
+            }
+            i += cnt;
         }
     }
 }
