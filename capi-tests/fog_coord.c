@@ -119,8 +119,8 @@ int main(int argc, char **argv)
     for (i = 0; i < 5; i++) {
         glFogCoordf(1.5f * i);
         glBegin(GL_LINES);
-        glVertex2f(2.2f, 97.2f + 3.0f * i);
-        glVertex2f(60.7f, 98.1f + 3.0f * i);
+        glVertex2f(2.2f, 97.3f + 3.0f * i);
+        glVertex2f(60.7f, 97.3f + 3.0f * i);
         glEnd();
     }
     glPointSize(3.0f);
