@@ -402,12 +402,15 @@ impl<S: Simd> Group<S> {
 }
 
 /// The colour sum (§3.9): the secondary colour's RGB (in [0, 1], at `at`
-/// of the varyings) added to the primary's, clamped.
+/// of the varyings) added to the primary's. The sum is not clamped here:
+/// both Mesa drivers fog the unclamped sum and clamp only when the colour
+/// is stored (measured: primary red 1 + specular 0.3, fogged by half with a
+/// fog red of 0.75, stores 255, not 223).
 #[inline(always)]
 fn color_sum<S: Simd>(s: S, g: &mut Group<S>, at: usize) {
-    let (k, top) = (s.splat(255.0), s.splat(255.0));
+    let k = s.splat(255.0);
     for c in 0..3 {
-        g.color[c] = s.min(g.color[c] + g.var[at + c] * k, top);
+        g.color[c] = g.color[c] + g.var[at + c] * k;
     }
 }
 
