@@ -334,14 +334,14 @@ impl Queue {
     /// Queues a triangle (the sink of primitive assembly) with the
     /// varyings `var` of its vertices; it is set up here, once. `back`: it
     /// faces back.
-    pub fn triangle(&mut self, fb: &mut Framebuffer, ops: &Arc<FragmentState>, v: [WinVertex; 3], var: [&Vary; 3], back: bool) {
+    pub fn triangle(&mut self, fb: &mut Framebuffer, ops: &Arc<FragmentState>, v: [&WinVertex; 3], var: [&Vary; 3], back: bool) {
         if ops.is_empty() {
             return;
         }
         self.make_room(fb);
         let nv = ops.key.layout.count();
         let mark = self.batch.arena.len();
-        match triangle::setup([&v[0], &v[1], &v[2]], var, nv, back, ops.bounds, &mut self.batch.arena) {
+        match triangle::setup(v, var, nv, back, ops.bounds, &mut self.batch.arena) {
             Some(t) => self.push(fb, ops, Prim::Triangle(t)),
             None => self.batch.arena.truncate(mark),
         }
@@ -623,7 +623,7 @@ mod tests {
             q.clear(&mut fb, &clear, Some(0x1020_3040), Some(0x80_0000), None);
             for (st, p) in &prims {
                 match p {
-                    In::Tri(v, var) => q.triangle(&mut fb, st, *v, var.each_ref(), false),
+                    In::Tri(v, var) => q.triangle(&mut fb, st, v.each_ref(), var.each_ref(), false),
                     In::Line(a, b, var, width) => q.line(&mut fb, st, *a, *b, var.each_ref(), *width, false),
                     In::Point(v, var, size) => q.point(&mut fb, st, *v, var, *size, false),
                 }

@@ -134,10 +134,10 @@ pub fn setup(v: [&WinVertex; 3], var: [&Vary; 3], nv: usize, back: bool, bounds:
     let area = area.abs();
 
     // Bounding box of pixel centres, clipped to the fragment bounds.
-    let minx = p.iter().map(|q| q.0).min().unwrap_or(0);
-    let maxx = p.iter().map(|q| q.0).max().unwrap_or(0);
-    let miny = p.iter().map(|q| q.1).min().unwrap_or(0);
-    let maxy = p.iter().map(|q| q.1).max().unwrap_or(0);
+    let minx = p[0].0.min(p[1].0).min(p[2].0);
+    let maxx = p[0].0.max(p[1].0).max(p[2].0);
+    let miny = p[0].1.min(p[1].1).min(p[2].1);
+    let maxy = p[0].1.max(p[1].1).max(p[2].1);
     let b = bounds;
     let x0 = ((minx - HALF) >> SUBPIXEL_BITS).max(b[0] as i64);
     let x1 = (((maxx - HALF) >> SUBPIXEL_BITS) + 1).min(b[2] as i64);
@@ -166,11 +166,12 @@ pub fn setup(v: [&WinVertex; 3], var: [&Vary; 3], nv: usize, back: bool, bounds:
     let oy = p[0].1 as f32 / ONE as f32;
     let e1 = ((p[1].0 - p[0].0) as f32 / ONE as f32, (p[1].1 - p[0].1) as f32 / ONE as f32);
     let e2 = ((p[2].0 - p[0].0) as f32 / ONE as f32, (p[2].1 - p[0].1) as f32 / ONE as f32);
-    let inv_area = (ONE * ONE) as f32 / area as f32;
+    // One division (its latency is much of a small triangle's setup).
+    let ia = (ONE * ONE) as f64 / area as f64;
+    let inv_area = ia as f32;
     let zplane = {
         // Depth in f64: 24 and 32 bit buffers need more than f32's mantissa.
         let (z0, z1, z2) = (v[0].z as f64, v[1].z as f64, v[2].z as f64);
-        let ia = (ONE * ONE) as f64 / area as f64;
         let (e1x, e1y, e2x, e2y) = (e1.0 as f64, e1.1 as f64, e2.0 as f64, e2.1 as f64);
         let dzdx = ((z1 - z0) * e2y - (z2 - z0) * e1y) * ia;
         let dzdy = ((z2 - z0) * e1x - (z1 - z0) * e2x) * ia;

@@ -245,8 +245,7 @@ impl Context {
         if p.outcode[a] | p.outcode[b] | p.outcode[c] == 0 {
             let r = &self.st.polygon;
             if r.mode_front == PolygonMode::Fill && r.mode_back == PolygonMode::Fill {
-                let mut w = [p.win[a], p.win[b], p.win[c]];
-                let [wa, wb, wc] = &w;
+                let [wa, wb, wc] = [&p.win[a], &p.win[b], &p.win[c]];
                 let area = (wa.x as f64 * wb.y as f64 - wb.x as f64 * wa.y as f64)
                     + (wb.x as f64 * wc.y as f64 - wc.x as f64 * wb.y as f64)
                     + (wc.x as f64 * wa.y as f64 - wa.x as f64 * wc.y as f64);
@@ -255,17 +254,15 @@ impl Context {
                 }
                 let vs = &self.derived.stages;
                 let back = vs.two_side && !self.front_facing(area);
-                if vs.layout.count() == 0 && !back {
-                    if let Some(k) = flat {
-                        let col = p.color[k];
-                        w.iter_mut().for_each(|w| w.color = col);
-                    }
-                    self.queue.triangle(&mut self.fb, &self.derived.ops, w, [&NO_VARY; 3], false);
+                if vs.layout.count() == 0 && !back && flat.is_none() {
+                    // The common case: the processed vertices as they are.
+                    self.queue.triangle(&mut self.fb, &self.derived.ops, [wa, wb, wc], [&NO_VARY; 3], false);
                     return;
                 }
+                let mut w = [*wa, *wb, *wc];
                 let mut v = [self.vary(a), self.vary(b), self.vary(c)];
                 self.face_colors([a, b, c], &mut w, &mut v, back, flat);
-                self.queue.triangle(&mut self.fb, &self.derived.ops, w, [&v[0], &v[1], &v[2]], back);
+                self.queue.triangle(&mut self.fb, &self.derived.ops, w.each_ref(), v.each_ref(), back);
                 return;
             }
         }
@@ -345,7 +342,7 @@ impl Context {
         match mode {
             PolygonMode::Fill => {
                 for i in 1..n - 1 {
-                    queue.triangle(fb, ops, [win[0], win[i], win[i + 1]], [&var[0], &var[i], &var[i + 1]], back);
+                    queue.triangle(fb, ops, [&win[0], &win[i], &win[i + 1]], [&var[0], &var[i], &var[i + 1]], back);
                 }
             }
             PolygonMode::Line => {
