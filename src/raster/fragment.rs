@@ -3,9 +3,10 @@
 //!
 //! Rasterizers (triangles, lines, points; later bitmaps and DrawPixels) emit
 //! [`Group`]s of up to 8 fragments — a coverage mask, the window depth (in
-//! depth-buffer units), 1/w and the attributes (today the primary colour,
-//! in [0, 255] scale; texture coordinates, secondary colour and fog
-//! coordinate will join it) — and hand each to [`FragmentState::run`]. The
+//! depth-buffer units), 1/w and the attributes (the primary colour in
+//! [0, 255] scale, and the varyings of the key's [`Layout`]: secondary
+//! colour, fog coordinate, eye normal and position; texture coordinates
+//! will join them) — and hand each to [`FragmentState::run`]. The
 //! attributes are computed lazily: the rasterizer passes a [`Shade`] that
 //! fills them, which the pipeline calls at its place in the stage list, so
 //! fragments killed by an early depth test are never shaded.
@@ -15,10 +16,15 @@
 //! The stages run in the order of the spec; those marked *(later)* do not
 //! exist yet and this is where they will go:
 //!
-//! 1. **shade**: interpolate the attributes (perspective-correct colour);
+//! 1. **shade**: interpolate the attributes (perspective-correct colour
+//!    and varyings); then **light** for GL_PHONG_WIN: the lighting
+//!    equation per fragment ([`LightSetup::eval8`]);
 //! 2. texturing *(later)* — may kill fragments (alpha from textures), so it
 //!    forbids early depth;
-//! 3. colour sum *(later)*, 4. fog *(later)*;
+//! 3. **colour sum** (§3.9): the secondary colour's RGB added, unclamped
+//!    (as Mesa); 4. **fog** (§3.10): the factor per fragment from the
+//!    interpolated fog coordinate (LINEAR in SIMD, EXP/EXP2 lane by lane),
+//!    blended in on RGB;
 //! 5. **coverage** and **scissor**: the rasterizers clip to
 //!    [`FragmentState::bounds`] (window ∩ scissor) and set the coverage mask;
 //! 6. **alpha test** (§4.1.4): the fragment's alpha, as a float, against the
@@ -597,12 +603,37 @@ fn store<S: Simd>(s: S, t: &mut Target, at: &Addr, g: &Group<S>, color_mask: u32
     store_lanes(s, t.color, at, s.select(m, px, dst));
 }
 
+/// What the rasterizers of one band job reuse from primitive to primitive:
+/// the group they fill (its varyings are many vectors, zeroed once per job
+/// rather than per primitive) and the collector of single fragments.
+pub struct Scratch<S: Simd> {
+    /// The group of a triangle span.
+    pub g: Group<S>,
+    /// The collector of line and point fragments.
+    pub gather: Gatherer<S>,
+}
+
+impl<S: Simd> Scratch<S> {
+    /// Fresh scratch space.
+    #[inline(always)]
+    pub fn new(s: S) -> Scratch<S> {
+        let zero = s.splat_i(0);
+        Scratch { g: Group::new(s, zero, zero), gather: Gatherer::new(s) }
+    }
+}
+
 /// Collects single fragments (of lines and points) into gathered groups.
 pub struct Gatherer<S: Simd> {
     s: S,
     n: usize,
     idx: [u32; 8],
     z: [u32; 8],
+    lanes: GatherLanes,
+    g: Group<S>,
+}
+
+/// The attributes of the fragments a [`Gatherer`] collected.
+struct GatherLanes {
     color: [[f32; 8]; 4],
     inv_w: [f32; 8],
     /// Varyings collected (the first `nv`).
@@ -612,11 +643,21 @@ pub struct Gatherer<S: Simd> {
 }
 
 impl<S: Simd> Gatherer<S> {
-    /// An empty collection for fragments with `nv` varyings of a primitive
-    /// facing back or not.
+    /// An empty collection (see [`Gatherer::start`]).
     #[inline(always)]
-    pub fn new(s: S, nv: usize, back: bool) -> Gatherer<S> {
-        Gatherer { s, n: 0, idx: [0; 8], z: [0; 8], color: [[0.0; 8]; 4], inv_w: [0.0; 8], nv: nv.min(MAX_VARYINGS), var: [[0.0; 8]; MAX_VARYINGS], back }
+    pub fn new(s: S) -> Gatherer<S> {
+        let zero = s.splat_i(0);
+        let lanes = GatherLanes { color: [[0.0; 8]; 4], inv_w: [0.0; 8], nv: 0, var: [[0.0; 8]; MAX_VARYINGS], back: false };
+        Gatherer { s, n: 0, idx: [0; 8], z: [0; 8], lanes, g: Group::new(s, zero, zero) }
+    }
+
+    /// Starts collecting the fragments of a primitive with `nv` varyings,
+    /// facing back or not (what was collected before must be flushed).
+    #[inline(always)]
+    pub fn start(&mut self, nv: usize, back: bool) {
+        self.n = 0;
+        self.lanes.nv = nv.min(MAX_VARYINGS);
+        self.lanes.back = back;
     }
 
     /// Adds the fragment at pixel `idx` of the band (distinct from those
@@ -627,13 +668,14 @@ impl<S: Simd> Gatherer<S> {
         let j = self.n;
         self.idx[j] = idx as u32;
         self.z[j] = z;
-        for (lanes, c) in self.color.iter_mut().zip(color) {
+        let l = &mut self.lanes;
+        for (lanes, c) in l.color.iter_mut().zip(color) {
             lanes[j] = c;
         }
-        for (lanes, v) in self.var[..self.nv].iter_mut().zip(var) {
+        for (lanes, v) in l.var[..l.nv].iter_mut().zip(var) {
             lanes[j] = *v;
         }
-        self.inv_w[j] = inv_w;
+        l.inv_w[j] = inv_w;
         self.n += 1;
         if self.n == 8 {
             self.flush(st, t);
@@ -647,23 +689,28 @@ impl<S: Simd> Gatherer<S> {
             return;
         }
         let s = self.s;
-        let mut g = Group::new(s, s.first(self.n), s.set_i(self.z));
+        self.g.mask = s.first(self.n);
+        self.g.z = s.set_i(self.z);
         let at = Addr::Gather { idx: self.idx, n: self.n };
-        st.run(s, t, &at, &mut g, &*self);
+        st.run(s, t, &at, &mut self.g, &Lanes(&self.lanes));
         self.n = 0;
     }
 }
 
-impl<S: Simd> Shade<S> for Gatherer<S> {
+/// [`GatherLanes`] as a [`Shade`].
+struct Lanes<'a>(&'a GatherLanes);
+
+impl<S: Simd> Shade<S> for Lanes<'_> {
     #[inline(always)]
     fn shade(&self, s: S, g: &mut Group<S>) {
-        let c = &self.color;
+        let l = self.0;
+        let c = &l.color;
         g.color = [s.set_f(c[0]), s.set_f(c[1]), s.set_f(c[2]), s.set_f(c[3])];
-        g.inv_w = s.set_f(self.inv_w);
-        for k in 0..self.nv {
-            g.var[k] = s.set_f(self.var[k]);
+        g.inv_w = s.set_f(l.inv_w);
+        for k in 0..l.nv {
+            g.var[k] = s.set_f(l.var[k]);
         }
-        g.back = self.back;
+        g.back = l.back;
     }
 }
 

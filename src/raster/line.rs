@@ -16,14 +16,15 @@ pub const MAX_LINE_WIDTH: f32 = 255.0;
 /// the varyings of `a` then those of `b` (the layout count each); `back`
 /// says it is the edge of a back-facing polygon.
 #[inline(always)]
-pub fn draw<S: Simd>(s: S, fb: &mut Target, st: &FragmentState, a: &WinVertex, b: &WinVertex, width: f32, var: &[f32], back: bool) {
+pub fn draw<S: Simd>(s: S, fb: &mut Target, st: &FragmentState, a: &WinVertex, b: &WinVertex, width: f32, var: &[f32], back: bool, out: &mut Gatherer<S>) {
+    let _ = s;
     let b_ = st.band_bounds(fb);
     if b_[0] >= b_[2] || b_[1] >= b_[3] {
         return;
     }
     let nv = (var.len() / 2).min(MAX_VARYINGS);
     let (va, vb) = (&var[..nv], &var[nv..2 * nv]);
-    let mut out = Gatherer::new(s, nv, back);
+    out.start(nv, back);
     let lim = 1.0e6f32;
     let (ax, ay, bx, by) = (a.x.clamp(-lim, lim), a.y.clamp(-lim, lim), b.x.clamp(-lim, lim), b.y.clamp(-lim, lim));
     if !(ax.is_finite() && ay.is_finite() && bx.is_finite() && by.is_finite()) {

@@ -18,7 +18,7 @@ fn first_pixel(c: f32, size: i32) -> i64 {
 /// Rasterizes one point of (unrounded) `size` with varyings `var`; `back`
 /// says it is a vertex of a back-facing polygon.
 #[inline(always)]
-pub fn draw<S: Simd>(simd: S, fb: &mut Target, st: &FragmentState, v: &WinVertex, size: f32, var: &[f32], back: bool) {
+pub fn draw<S: Simd>(fb: &mut Target, st: &FragmentState, v: &WinVertex, size: f32, var: &[f32], back: bool, out: &mut Gatherer<S>) {
     let b = st.band_bounds(fb);
     if b[0] >= b[2] || b[1] >= b[3] || !(v.x.is_finite() && v.y.is_finite()) {
         return;
@@ -35,7 +35,7 @@ pub fn draw<S: Simd>(simd: S, fb: &mut Target, st: &FragmentState, v: &WinVertex
     let yb = (y0 + s as i64).min(b[3] as i64);
     let z = if st.key.depth_func.is_some() { fb.depth_value(v.z as f64) } else { 0 };
     let color = v.color.map(|c| c * 255.0);
-    let mut out = Gatherer::new(simd, var.len(), back);
+    out.start(var.len(), back);
     for y in ya..yb {
         for x in xa..xb {
             out.push(st, fb, fb.index(x as i32, y as i32), z, color, v.inv_w, var);

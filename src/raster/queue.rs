@@ -42,7 +42,7 @@
 //! recording the next batch: vertex processing and rasterization overlap. At
 //! most one batch is in flight.
 
-use super::fragment::{FragmentKey, FragmentState, FragmentValues};
+use super::fragment::{FragmentKey, FragmentState, FragmentValues, Scratch};
 use super::simd::{dispatch, prefetch, Kernel, Level, Simd};
 use super::{iceil, ifloor, line, point, pool, triangle, Target, Vary, WinVertex};
 use crate::context::Context;
@@ -116,13 +116,13 @@ impl Command {
 
     /// Executes the command on one band; `arena` holds the varyings.
     #[inline(always)]
-    fn run<S: Simd>(&self, s: S, t: &mut Target, st: &FragmentState, arena: &[f32]) {
+    fn run<S: Simd>(&self, s: S, t: &mut Target, st: &FragmentState, arena: &[f32], scratch: &mut Scratch<S>) {
         let nv = st.key.layout.count();
         let vars = |at: u32, n: usize| arena.get(at as usize..at as usize + n).unwrap_or(&[]);
         match &self.prim {
-            Prim::Triangle(tri) => triangle::draw(s, t, st, tri, arena),
-            Prim::Line { a, b, width, var, back } => line::draw(s, t, st, a, b, *width, vars(*var, 2 * nv), *back),
-            Prim::Point { v, size, var, back } => point::draw(s, t, st, v, *size, vars(*var, nv), *back),
+            Prim::Triangle(tri) => triangle::draw(s, t, st, tri, arena, &mut scratch.g),
+            Prim::Line { a, b, width, var, back } => line::draw(s, t, st, a, b, *width, vars(*var, 2 * nv), *back, &mut scratch.gather),
+            Prim::Point { v, size, var, back } => point::draw(t, st, v, *size, vars(*var, nv), *back, &mut scratch.gather),
             Prim::Clear { color, depth, stencil } => clear(t, st, *color, *depth, *stencil),
         }
     }
@@ -498,6 +498,7 @@ impl Kernel for BandKernel<'_, '_> {
     #[inline(always)]
     fn run<S: Simd>(self, s: S) {
         let b = self.batch;
+        let mut scratch = Scratch::new(s);
         for (i, &c) in self.bin.iter().enumerate() {
             // The commands of a band are scattered over the batch: fetch the
             // one after next while this one is shaded.
@@ -507,7 +508,7 @@ impl Kernel for BandKernel<'_, '_> {
                 }
             }
             let cmd = &b.cmds[c as usize];
-            cmd.run(s, self.t, &b.states[cmd.state as usize], &b.arena);
+            cmd.run(s, self.t, &b.states[cmd.state as usize], &b.arena, &mut scratch);
         }
     }
 }

@@ -152,15 +152,6 @@ pub fn setup(v: [&WinVertex; 3], var: [&Vary; 3], nv: usize, back: bool, bounds:
         Edge::new(p[2].0, p[2].1, p[0].0, p[0].1),
         Edge::new(p[0].0, p[0].1, p[1].0, p[1].1),
     ];
-    // A tiny triangle (most of a fine mesh) often covers no pixel centre:
-    // find out before computing its planes and queueing it.
-    if (x1 - x0) * (y1 - y0) <= 4 {
-        let covered = (y0..y1).any(|py| (x0..x1).any(|px| edges.iter().all(|e| e.eval(px * ONE + HALF, py * ONE + HALF) >= 0)));
-        if !covered {
-            return None;
-        }
-    }
-
     // Attribute planes relative to vertex 0 in pixel units.
     let ox = p[0].0 as f32 / ONE as f32;
     let oy = p[0].1 as f32 / ONE as f32;
@@ -182,17 +173,25 @@ pub fn setup(v: [&WinVertex; 3], var: [&Vary; 3], nv: usize, back: bool, bounds:
     let wplane = Plane::new(w, e1, e2, inv_area);
     // A triangle of one colour is shaded flat: exact, and cheaper.
     let flat = (v[0].color == v[1].color && v[1].color == v[2].color).then_some(v[0].color);
-    let cplanes: [Plane; 4] = match flat {
-        Some(f) => f.map(|a0| Plane { a0, dx: 0.0, dy: 0.0 }),
-        None => std::array::from_fn(|c| {
-            let a = if affine {
-                [v[0].color[c], v[1].color[c], v[2].color[c]]
-            } else {
-                [v[0].color[c] * w[0], v[1].color[c] * w[1], v[2].color[c] * w[2]]
-            };
-            Plane::new(a, e1, e2, inv_area)
-        }),
-    };
+    let mut cplanes = [Plane::default(); 4];
+    match flat {
+        Some(f) => {
+            for (p, a0) in cplanes.iter_mut().zip(f) {
+                p.a0 = a0;
+            }
+        }
+        None => {
+            // A plain loop: `array::from_fn` here was left as 4 calls of a closure.
+            for (c, p) in cplanes.iter_mut().enumerate() {
+                let a = if affine {
+                    [v[0].color[c], v[1].color[c], v[2].color[c]]
+                } else {
+                    [v[0].color[c] * w[0], v[1].color[c] * w[1], v[2].color[c] * w[2]]
+                };
+                *p = Plane::new(a, e1, e2, inv_area);
+            }
+        }
+    }
     let at = arena.len() as u32;
     for k in 0..nv.min(MAX_VARYINGS) {
         let a = if affine { [var[0][k], var[1][k], var[2][k]] } else { [var[0][k] * w[0], var[1][k] * w[1], var[2][k] * w[2]] };
@@ -205,10 +204,9 @@ pub fn setup(v: [&WinVertex; 3], var: [&Vary; 3], nv: usize, back: bool, bounds:
 
 /// Rasterizes the part of set-up triangle `tri` inside band `t` through the fragment pipeline of `st`.
 #[inline(always)]
-pub fn draw<S: Simd>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup, arena: &[f32]) {
+pub fn draw<S: Simd>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup, arena: &[f32], g: &mut Group<S>) {
     let nv = st.key.layout.count();
     let vplanes = arena.get(tri.var as usize..tri.var as usize + 3 * nv).unwrap_or(&[]);
-    let nv = vplanes.len() / 3;
     // The bounding box was clipped to the state's bounds at setup; the band
     // clips it again (rows, and columns in case the state is older than the window).
     let (x0, x1) = (tri.x0.max(0) as i64, tri.x1.min(t.width as i32) as i64);
@@ -220,27 +218,7 @@ pub fn draw<S: Simd>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup, aren
     for py in y0..y1 {
         let cy = py * ONE + HALF;
         // Find the covered span [lo, hi) of this row (convex: one span).
-        let (lo, hi) = if x1 - x0 <= 8 {
-            // Narrow triangles (most of a fine mesh): step the edge functions
-            // over the few pixels, no division.
-            let mut ev = [0i64; 3];
-            let mut st = [0i64; 3];
-            for (k, e) in tri.edges.iter().enumerate() {
-                ev[k] = e.eval(x0 * ONE + HALF, cy);
-                st[k] = e.b as i64 * ONE;
-            }
-            let (mut lo, mut hi) = (x1, x0);
-            for px in x0..x1 {
-                if ev[0] >= 0 && ev[1] >= 0 && ev[2] >= 0 {
-                    lo = lo.min(px);
-                    hi = px + 1;
-                }
-                for k in 0..3 {
-                    ev[k] += st[k];
-                }
-            }
-            (lo, hi)
-        } else {
+        let (lo, hi) = {
             let mut lo = x0;
             let mut hi = x1;
             for e in &tri.edges {
@@ -286,12 +264,7 @@ pub fn draw<S: Simd>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup, aren
         // Interpolants at the span start and their steps; pixel i of the
         // span gets start + i * step (no accumulated drift).
         let zero = s.splat(0.0);
-        let mut sh = SpanShade { k: 0, iw: s.splat(tri.wplane.at(fx0, fy)), diw: s.splat(tri.wplane.dx), col: [zero; 4], dcol: [zero; 4], smooth: false, persp: !tri.affine, nv, var: [zero; MAX_VARYINGS], dvar: [zero; MAX_VARYINGS], back: tri.back };
-        for k in 0..nv {
-            let (a0, dx, dy) = (vplanes[3 * k], vplanes[3 * k + 1], vplanes[3 * k + 2]);
-            sh.var[k] = s.splat(a0 + dx * fx0 + dy * fy);
-            sh.dvar[k] = s.splat(dx);
-        }
+        let mut sh = SpanShade { k: 0, iw: s.splat(tri.wplane.at(fx0, fy)), diw: s.splat(tri.wplane.dx), col: [zero; 4], dcol: [zero; 4], smooth: false, persp: !tri.affine, vplanes, fx0, fy, back: tri.back };
         if tri.smooth {
             for (c, p) in tri.cplanes.iter().enumerate() {
                 sh.col[c] = s.splat(p.at(fx0, fy) * 255.0);
@@ -307,17 +280,19 @@ pub fn draw<S: Simd>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup, aren
         while k < n {
             let cnt = (n - k).min(8);
             let zl = if depth { s.depth_ramp(z, dz, k as i32, zmax) } else { s.splat_i(0) };
-            let mut g = Group::new(s, s.first(cnt), zl);
+            // One group per triangle, its lanes reset per 8 pixels.
+            g.mask = s.first(cnt);
+            g.z = zl;
             let at = Addr::Span { base: row + lo as usize + k, n: cnt };
             sh.k = k as i32;
-            st.run(s, t, &at, &mut g, &sh);
+            st.run(s, t, &at, g, &sh);
             k += 8;
         }
     }
 }
 
 /// The interpolants of one span of a triangle at its group starting at pixel `k`.
-struct SpanShade<S: Simd> {
+struct SpanShade<'a, S: Simd> {
     k: i32,
     iw: S::F,
     diw: S::F,
@@ -327,20 +302,22 @@ struct SpanShade<S: Simd> {
     smooth: bool,
     /// Attributes are divided by w (perspective-correct).
     persp: bool,
-    /// Varyings: how many, their values at the span start and their steps.
-    nv: usize,
-    var: [S::F; MAX_VARYINGS],
-    dvar: [S::F; MAX_VARYINGS],
+    /// The varyings' planes (a0, dx, dy each), evaluated per group at
+    /// pixel (fx0 + k + lane, fy) relative to the planes' origin.
+    vplanes: &'a [f32],
+    fx0: f32,
+    fy: f32,
     back: bool,
 }
 
-impl<S: Simd> Shade<S> for SpanShade<S> {
+impl<S: Simd> Shade<S> for SpanShade<'_, S> {
     #[inline(always)]
     fn shade(&self, s: S, g: &mut Group<S>) {
         let i = s.index(self.k);
         let w = self.iw + self.diw * i;
         g.inv_w = w;
-        let r = if self.persp && (self.smooth || self.nv > 0) { s.splat(1.0) / w } else { s.splat(1.0) };
+        let nv = self.vplanes.len() / 3;
+        let r = if self.persp && (self.smooth || nv > 0) { s.splat(1.0) / w } else { s.splat(1.0) };
         if self.smooth {
             let (col, dcol) = (&self.col, &self.dcol);
             let c = [col[0] + dcol[0] * i, col[1] + dcol[1] * i, col[2] + dcol[2] * i, col[3] + dcol[3] * i];
@@ -348,10 +325,14 @@ impl<S: Simd> Shade<S> for SpanShade<S> {
         } else {
             g.color = self.col;
         }
-        for k in 0..self.nv {
-            let v = self.var[k] + self.dvar[k] * i;
-            g.var[k] = if self.persp { v * r } else { v };
+        if !self.vplanes.is_empty() {
+            // `i` holds the lanes' pixel offsets k..k+7 from the span start.
+            let x = self.fx0;
+            for (v, p) in g.var.iter_mut().zip(self.vplanes.chunks_exact(3)) {
+                let val = s.splat(p[0] + p[1] * x + p[2] * self.fy) + s.splat(p[1]) * i;
+                *v = if self.persp { val * r } else { val };
+            }
+            g.back = self.back;
         }
-        g.back = self.back;
     }
 }
