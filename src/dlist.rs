@@ -440,7 +440,7 @@ mod tests {
     fn gen_lists_after_the_largest_name_then_in_holes_and_bounded() {
         let mut c = Context::new(4, 4);
         assert_eq!(c.gen_lists(3), 1);
-        c.new_list_raw(u32::MAX, GL_COMPILE);
+        let _ = c.new_list_raw(u32::MAX, GL_COMPILE);
         let _ = c.end_list();
         // No room after u32::MAX: the first free run from 1 on.
         assert_eq!(c.gen_lists(2), 4);

@@ -26,6 +26,7 @@ thread_local! {
     static CURRENT: Cell<*mut osmesa::OsContext> = const { Cell::new(std::ptr::null_mut()) };
 }
 
+#[inline(always)]
 pub(crate) fn current_ptr() -> *mut osmesa::OsContext {
     CURRENT.with(|c| c.get())
 }
@@ -45,6 +46,7 @@ pub(crate) fn with_current<R, F: FnOnce(&mut Context) -> R>(f: F) -> Option<R> {
 
 /// As [`with_current`], naming the entry point: `entry` is its name or the type
 /// name of a closure defined in it (see [`crate::error::entry_name`]).
+#[inline(always)]
 pub(crate) fn with_current_as<R>(entry: &'static str, f: impl FnOnce(&mut Context) -> R) -> Option<R> {
     let p = current_ptr();
     if p.is_null() {

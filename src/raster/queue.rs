@@ -246,8 +246,11 @@ impl Worker {
         std::thread::Builder::new()
             .name("swgl-raster".into())
             .spawn(move || {
+                // The caller goes on recording while a job is shaded: leave it
+                // a core (the final flush, which it waits for, uses them all).
+                let shading = threads.saturating_sub(1).max(1);
                 for mut job in job_rx {
-                    replay(&job.batch, threads, level, &mut job.fb);
+                    replay(&job.batch, shading, level, &mut job.fb);
                     job.batch.clear();
                     if done_tx.send(job).is_err() {
                         break;
@@ -598,7 +601,7 @@ mod tests {
             Point(WinVertex, Vary, f32),
         }
         let mut prims = Vec::new();
-        let mut vary = |f: &mut dyn FnMut(f32, f32) -> f32| -> Vary { std::array::from_fn(|_| f(-0.2, 1.6)) };
+        let vary = |f: &mut dyn FnMut(f32, f32) -> f32| -> Vary { std::array::from_fn(|_| f(-0.2, 1.6)) };
         // More than MAX_QUEUED commands, so that a batch goes to the raster thread.
         for i in 0..4500 {
             let st = states[i % states.len()].clone();
