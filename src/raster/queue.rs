@@ -40,7 +40,12 @@
 //! With more than one thread, a full batch is handed to the context's raster
 //! thread together with the framebuffer's planes, while the caller goes on
 //! recording the next batch: vertex processing and rasterization overlap. At
-//! most one batch is in flight.
+//! most one batch is in flight. A batch handed off is shaded on all threads
+//! but one, left to the caller who keeps recording (on this project's 2-core
+//! machine that took the 200,000-triangle `lit_mesh` scene from behind
+//! llvmpipe to level with it), unless the caller last had to wait for the
+//! raster thread: then shading is the bottleneck and gets every thread
+//! (`midtris`, `fillrate`). The flush the caller waits for uses them all.
 
 use super::fragment::{FragmentKey, FragmentState, FragmentValues, Scratch};
 use super::simd::{dispatch, prefetch, Kernel, Level, Simd};
@@ -215,12 +220,17 @@ pub struct Queue {
     in_flight: bool,
     /// The emptied batch last rasterized by the worker, recorded into next.
     spare: Option<Batch>,
+    /// The last wait for the worker blocked: shading, not recording, is
+    /// the bottleneck, so the next job gets every thread.
+    shading_waits: bool,
 }
 
 /// A batch for the raster thread and the planes it draws on.
 struct Job {
     batch: Batch,
     fb: Framebuffer,
+    /// Threads to shade it on.
+    threads: usize,
 }
 
 /// The raster thread: it takes jobs, shades their bands (on up to the
@@ -240,17 +250,14 @@ impl std::fmt::Debug for Job {
 }
 
 impl Worker {
-    fn start(threads: usize, level: Level) -> Option<Worker> {
+    fn start(level: Level) -> Option<Worker> {
         let (jobs, job_rx) = std::sync::mpsc::channel::<Job>();
         let (done_tx, done) = std::sync::mpsc::channel::<Job>();
         std::thread::Builder::new()
             .name("swgl-raster".into())
             .spawn(move || {
-                // The caller goes on recording while a job is shaded: leave it
-                // a core (the final flush, which it waits for, uses them all).
-                let shading = threads.saturating_sub(1).max(1);
                 for mut job in job_rx {
-                    replay(&job.batch, shading, level, &mut job.fb);
+                    replay(&job.batch, job.threads, level, &mut job.fb);
                     job.batch.clear();
                     if done_tx.send(job).is_err() {
                         break;
@@ -280,7 +287,7 @@ fn thread_count() -> usize {
 impl Queue {
     /// An empty queue.
     pub fn new() -> Queue {
-        Queue { batch: Batch::default(), threads: thread_count(), level: Level::current(), last_state: None, changed: false, worker: None, in_flight: false, spare: None }
+        Queue { batch: Batch::default(), threads: thread_count(), level: Level::current(), last_state: None, changed: false, worker: None, in_flight: false, spare: None, shading_waits: false }
     }
 
     /// Sets the number of threads that rasterize (at least 1); the queue is
@@ -411,7 +418,20 @@ impl Queue {
             return;
         }
         self.in_flight = false;
-        match self.worker.as_ref().map(|w| w.done.recv()) {
+        // Whether the caller had to wait: then shading is the bottleneck.
+        let ready = self.worker.as_ref().map(|w| w.done.try_recv());
+        let got = match ready {
+            Some(Ok(job)) => {
+                self.shading_waits = false;
+                Some(Ok(job))
+            }
+            Some(Err(std::sync::mpsc::TryRecvError::Empty)) => {
+                self.shading_waits = true;
+                self.worker.as_ref().map(|w| w.done.recv())
+            }
+            _ => None,
+        };
+        match got {
             Some(Ok(job)) => {
                 fb.put_planes(job.fb);
                 self.spare = Some(job.batch);
@@ -432,7 +452,7 @@ impl Queue {
             return;
         }
         if self.worker.is_none() {
-            self.worker = Worker::start(self.threads, self.level);
+            self.worker = Worker::start(self.level);
         }
         let Some(worker) = &self.worker else {
             self.flush(fb);
@@ -440,7 +460,10 @@ impl Queue {
         };
         let mut next = self.spare.take().unwrap_or_default();
         next.bins.resize_with(self.batch.bins.len(), Vec::new);
-        let job = Job { batch: std::mem::replace(&mut self.batch, next), fb: fb.take_planes() };
+        // While the caller records the next batch, shade on all cores but one
+        // (left to the caller) unless the caller last had to wait for shading.
+        let threads = if self.shading_waits { self.threads } else { self.threads.saturating_sub(1).max(1) };
+        let job = Job { batch: std::mem::replace(&mut self.batch, next), fb: fb.take_planes(), threads };
         match worker.jobs.send(job) {
             Ok(()) => self.in_flight = true,
             Err(std::sync::mpsc::SendError(job)) => {

@@ -90,14 +90,17 @@ pub struct Setup {
     /// Vertex 0 in pixel units (the origin of the planes).
     ox: f32,
     oy: f32,
-    /// Depth plane (z0, dz/dx, dz/dy) in window units, in f64.
-    zplane: (f64, f64, f64),
-    wplane: Plane,
+    /// Edge vectors v1 − v0 and v2 − v0 in pixels, and 1 / (twice the
+    /// area) in fixed-point units: what the attribute planes are made of.
+    e: [f32; 4],
+    ia: f64,
+    /// The vertices' window depths, 1/w and colours (the planes are made
+    /// from them where the triangle is drawn, see [`Setup::planes`]).
+    z: [f32; 3],
+    w: [f32; 3],
+    col: [[f32; 4]; 3],
     affine: bool,
-    /// Colour planes (divided by w when perspective-correct); a flat
-    /// colour is in their `a0`.
-    cplanes: [Plane; 4],
-    /// The colour is interpolated (else flat).
+    /// The colour is interpolated (else flat: `col[0]`).
     smooth: bool,
     /// Offset of the varyings' planes (a0, dx, dy each, divided by w when
     /// perspective-correct) in the queue's arena; their number is the
@@ -160,38 +163,10 @@ pub fn setup(v: [&WinVertex; 3], var: [&Vary; 3], nv: usize, back: bool, bounds:
     // One division (its latency is much of a small triangle's setup).
     let ia = (ONE * ONE) as f64 / area as f64;
     let inv_area = ia as f32;
-    let zplane = {
-        // Depth in f64: 24 and 32 bit buffers need more than f32's mantissa.
-        let (z0, z1, z2) = (v[0].z as f64, v[1].z as f64, v[2].z as f64);
-        let (e1x, e1y, e2x, e2y) = (e1.0 as f64, e1.1 as f64, e2.0 as f64, e2.1 as f64);
-        let dzdx = ((z1 - z0) * e2y - (z2 - z0) * e1y) * ia;
-        let dzdy = ((z2 - z0) * e1x - (z1 - z0) * e2x) * ia;
-        (z0, dzdx, dzdy)
-    };
     let w = [v[0].inv_w, v[1].inv_w, v[2].inv_w];
     let affine = w[0] == w[1] && w[1] == w[2];
-    let wplane = Plane::new(w, e1, e2, inv_area);
     // A triangle of one colour is shaded flat: exact, and cheaper.
-    let flat = (v[0].color == v[1].color && v[1].color == v[2].color).then_some(v[0].color);
-    let mut cplanes = [Plane::default(); 4];
-    match flat {
-        Some(f) => {
-            for (p, a0) in cplanes.iter_mut().zip(f) {
-                p.a0 = a0;
-            }
-        }
-        None => {
-            // A plain loop: `array::from_fn` here was left as 4 calls of a closure.
-            for (c, p) in cplanes.iter_mut().enumerate() {
-                let a = if affine {
-                    [v[0].color[c], v[1].color[c], v[2].color[c]]
-                } else {
-                    [v[0].color[c] * w[0], v[1].color[c] * w[1], v[2].color[c] * w[2]]
-                };
-                *p = Plane::new(a, e1, e2, inv_area);
-            }
-        }
-    }
+    let smooth = !(v[0].color == v[1].color && v[1].color == v[2].color);
     let at = arena.len() as u32;
     for k in 0..nv.min(MAX_VARYINGS) {
         let a = if affine { [var[0][k], var[1][k], var[2][k]] } else { [var[0][k] * w[0], var[1][k] * w[1], var[2][k] * w[2]] };
@@ -199,7 +174,53 @@ pub fn setup(v: [&WinVertex; 3], var: [&Vary; 3], nv: usize, back: bool, bounds:
         arena.extend_from_slice(&[pl.a0, pl.dx, pl.dy]);
     }
     let (x0, x1, y0, y1) = (x0 as i32, x1 as i32, y0 as i32, y1 as i32);
-    Some(Setup { edges, x0, x1, y0, y1, ox, oy, zplane, wplane, affine, cplanes, smooth: flat.is_none(), var: at, back })
+    let (z, col) = ([v[0].z, v[1].z, v[2].z], [v[0].color, v[1].color, v[2].color]);
+    Some(Setup { edges, x0, x1, y0, y1, ox, oy, e: [e1.0, e1.1, e2.0, e2.1], ia, z, w, col, affine, smooth, var: at, back })
+}
+
+/// The attribute planes of a set-up triangle: depth (in f64), 1/w and colour.
+struct Planes {
+    /// Depth plane (z0, dz/dx, dz/dy) in window units, in f64.
+    z: (f64, f64, f64),
+    w: Plane,
+    /// Colour planes (divided by w when perspective-correct); a flat
+    /// colour is in their `a0`.
+    color: [Plane; 4],
+}
+
+impl Setup {
+    /// The planes, computed where the triangle is drawn (on a raster
+    /// thread: the calling thread, which also transforms and lights the
+    /// vertices, does only what binning needs).
+    #[inline(always)]
+    fn planes(&self) -> Planes {
+        let (e1, e2) = ((self.e[0], self.e[1]), (self.e[2], self.e[3]));
+        let ia = self.ia;
+        let inv_area = ia as f32;
+        let z = {
+            // Depth in f64: 24 and 32 bit buffers need more than f32's mantissa.
+            let (z0, z1, z2) = (self.z[0] as f64, self.z[1] as f64, self.z[2] as f64);
+            let (e1x, e1y, e2x, e2y) = (e1.0 as f64, e1.1 as f64, e2.0 as f64, e2.1 as f64);
+            let dzdx = ((z1 - z0) * e2y - (z2 - z0) * e1y) * ia;
+            let dzdy = ((z2 - z0) * e1x - (z1 - z0) * e2x) * ia;
+            (z0, dzdx, dzdy)
+        };
+        let w = self.w;
+        let mut color = [Plane::default(); 4];
+        let v = &self.col;
+        if self.smooth {
+            // A plain loop: `array::from_fn` here was left as 4 calls of a closure.
+            for (c, p) in color.iter_mut().enumerate() {
+                let a = if self.affine { [v[0][c], v[1][c], v[2][c]] } else { [v[0][c] * w[0], v[1][c] * w[1], v[2][c] * w[2]] };
+                *p = Plane::new(a, e1, e2, inv_area);
+            }
+        } else {
+            for (p, a0) in color.iter_mut().zip(v[0]) {
+                p.a0 = a0;
+            }
+        }
+        Planes { z, w: Plane::new(w, e1, e2, inv_area), color }
+    }
 }
 
 /// Rasterizes the part of set-up triangle `tri` inside band `t` through the fragment pipeline of `st`.
@@ -215,6 +236,10 @@ pub fn draw<S: Simd>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup, aren
     let zscale = t.depth_max as f64;
     let zmax = t.depth_max;
     let depth = st.key.depth_func.is_some();
+    if y0 >= y1 || x0 >= x1 {
+        return;
+    }
+    let pl = tri.planes();
     for py in y0..y1 {
         let cy = py * ONE + HALF;
         // Find the covered span [lo, hi) of this row (convex: one span).
@@ -258,21 +283,21 @@ pub fn draw<S: Simd>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup, aren
             prefetch(d);
             prefetch(c);
         }
-        let z = (tri.zplane.0 + tri.zplane.1 * fx0 as f64 + tri.zplane.2 * fy as f64) * zscale;
-        let dz = tri.zplane.1 * zscale;
+        let z = (pl.z.0 + pl.z.1 * fx0 as f64 + pl.z.2 * fy as f64) * zscale;
+        let dz = pl.z.1 * zscale;
         let n = (hi - lo) as usize;
         // Interpolants at the span start and their steps; pixel i of the
         // span gets start + i * step (no accumulated drift).
         let zero = s.splat(0.0);
-        let mut sh = SpanShade { k: 0, iw: s.splat(tri.wplane.at(fx0, fy)), diw: s.splat(tri.wplane.dx), col: [zero; 4], dcol: [zero; 4], smooth: false, persp: !tri.affine, vplanes, fx0, fy, back: tri.back };
+        let mut sh = SpanShade { k: 0, iw: s.splat(pl.w.at(fx0, fy)), diw: s.splat(pl.w.dx), col: [zero; 4], dcol: [zero; 4], smooth: false, persp: !tri.affine, vplanes, fx0, fy, back: tri.back };
         if tri.smooth {
-            for (c, p) in tri.cplanes.iter().enumerate() {
+            for (c, p) in pl.color.iter().enumerate() {
                 sh.col[c] = s.splat(p.at(fx0, fy) * 255.0);
                 sh.dcol[c] = s.splat(p.dx * 255.0);
             }
             sh.smooth = true;
         } else {
-            for (c, p) in tri.cplanes.iter().enumerate() {
+            for (c, p) in pl.color.iter().enumerate() {
                 sh.col[c] = s.splat(p.a0 * 255.0);
             }
         }
