@@ -7,35 +7,13 @@
 #[path = "support/osmesa.rs"]
 mod osmesa_shim;
 
-use osmesa_shim::{OSMesaDestroyContext, OSMesaMakeCurrent};
+use osmesa_shim::Current;
 use std::ptr::{null, null_mut};
 use swgl::capi::gl::*;
 use swgl::capi::gl_arrays::{glPopAttrib, glPushAttrib};
 use swgl::capi::gl_light::*;
-use swgl::capi::osmesa::*;
 use swgl::enums::*;
 
-struct Current {
-    ctx: *mut OsContext,
-    _buf: Vec<u8>,
-}
-
-impl Current {
-    fn new() -> Current {
-        let ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, null_mut());
-        assert!(!ctx.is_null());
-        let mut buf = vec![0u8; 8 * 8 * 4];
-        assert_eq!(OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, 8, 8), GL_TRUE as u8);
-        Current { ctx, _buf: buf }
-    }
-}
-
-impl Drop for Current {
-    fn drop(&mut self) {
-        OSMesaMakeCurrent(null_mut(), null_mut(), 0, 0, 0);
-        OSMesaDestroyContext(self.ctx);
-    }
-}
 
 #[track_caller]
 fn error(want: u32, what: &str) {
@@ -44,7 +22,7 @@ fn error(want: u32, what: &str) {
 
 #[test]
 fn light_errors_and_queries() {
-    let _c = Current::new();
+    let _c = Current::new(8, 8);
     // SAFETY: every pointer points to at least as many values as the call reads or writes.
     unsafe {
         let mut v = [7.0f32; 5];
@@ -112,7 +90,7 @@ fn light_errors_and_queries() {
 
 #[test]
 fn material_color_material_and_light_model() {
-    let _c = Current::new();
+    let _c = Current::new(8, 8);
     // SAFETY: as above.
     unsafe {
         let mut v = [7.0f32; 5];
@@ -182,7 +160,7 @@ fn material_color_material_and_light_model() {
 
 #[test]
 fn fog_errors_and_queries() {
-    let _c = Current::new();
+    let _c = Current::new(8, 8);
     // SAFETY: as above.
     unsafe {
         let mut i = [0i32; 1];

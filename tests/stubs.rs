@@ -7,13 +7,11 @@
 
 #[path = "support/osmesa.rs"]
 mod osmesa_shim;
-use osmesa_shim::{OSMesaDestroyContext, OSMesaMakeCurrent};
+use osmesa_shim::Current;
 use std::collections::BTreeSet;
 use std::ffi::c_void;
 use std::path::Path;
-use std::ptr::null_mut;
 use swgl::capi::gl::glGetError;
-use swgl::capi::osmesa::*;
 use swgl::capi::pending::*;
 use swgl::enums::*;
 
@@ -129,28 +127,6 @@ fn readme_claims_no_stub_as_implemented() {
 }
 
 /// An OSMesa context current on this thread for the life of the value.
-struct Current {
-    ctx: *mut OsContext,
-    _buf: Vec<u8>,
-}
-
-impl Current {
-    fn new() -> Current {
-        let ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, null_mut());
-        assert!(!ctx.is_null());
-        let mut buf = vec![0u8; 16 * 16 * 4];
-        assert_eq!(OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, 16, 16), GL_TRUE as u8);
-        assert_eq!(glGetError(), GL_NO_ERROR);
-        Current { ctx, _buf: buf }
-    }
-}
-
-impl Drop for Current {
-    fn drop(&mut self) {
-        OSMesaMakeCurrent(null_mut(), null_mut(), 0, 0, 0);
-        OSMesaDestroyContext(self.ctx);
-    }
-}
 
 #[track_caller]
 fn expect_invalid_operation(what: &str) {
@@ -160,7 +136,7 @@ fn expect_invalid_operation(what: &str) {
 
 #[test]
 fn stubs_record_invalid_operation() {
-    let _c = Current::new();
+    let _c = Current::new(16, 16);
     glAccum(GL_ACCUM, 1.0);
     expect_invalid_operation("glAccum");
     glLogicOp(GL_XOR);
@@ -182,7 +158,7 @@ fn stubs_record_invalid_operation() {
 
 #[test]
 fn stubs_zero_their_out_parameters() {
-    let _c = Current::new();
+    let _c = Current::new(16, 16);
     // SAFETY: every pointer points to at least as many values as the call writes.
     unsafe {
         let mut names = [0xdead_beef_u32; 6];

@@ -21,10 +21,7 @@ pub fn fog_param_count(pname: u32) -> Option<usize> {
 impl Context {
     /// glFog{f,i}[v] with float parameters (enum values as floats).
     pub fn fog_fv(&mut self, pname: u32, v: &[f32]) {
-        let mut p = [0.0; 4];
-        for (d, s) in p.iter_mut().zip(v) {
-            *d = *s;
-        }
+        let p = super::four(v);
         if self.save(|| Cmd::Fog(pname, p)) || !self.outside() {
             return;
         }

@@ -54,7 +54,7 @@ pub fn is_color_param(pname: u32) -> bool {
 }
 
 /// Widens up to four parameters into an array (missing ones are 0).
-fn four(v: &[f32]) -> [f32; 4] {
+pub(crate) fn four(v: &[f32]) -> [f32; 4] {
     let mut a = [0.0; 4];
     for (d, s) in a.iter_mut().zip(v) {
         *d = *s;

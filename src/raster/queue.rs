@@ -15,9 +15,13 @@
 //!   grows only when the fragment state changes (a new `Arc`; the context
 //!   gets its states from [`Queue::fragment_state`], which returns the
 //!   previous `Arc` for an equal state), never per primitive.
-//! * **Setup at binning.** A triangle's setup (edge functions, attribute
-//!   planes, bounding box; [`triangle::setup`]) is computed once, when it is
-//!   queued; bands only rasterize it.
+//! * **Setup at binning, planes in the bands.** A triangle's edge functions
+//!   and bounding box ([`triangle::setup`]) are computed once, when it is
+//!   queued (binning needs them); its attribute planes (depth, 1/w, colour)
+//!   are made from the stored vertex values by each band that draws it, on
+//!   a raster thread, which takes that work off the calling thread (which
+//!   also transforms and lights). The varyings' planes are made at queueing
+//!   into the batch's arena.
 //! * **The framebuffer belongs to the queue until synced.** While a batch
 //!   is on the raster thread, the framebuffer's planes are *taken* (moved
 //!   into the job, leaving empty planes). Anything that reads or writes the
