@@ -10,7 +10,7 @@ mod osmesa_shim;
 use osmesa_shim::Current;
 use std::ptr::{null, null_mut};
 use swgl::capi::gl::*;
-use swgl::capi::gl_arrays::{glPopAttrib, glPushAttrib};
+use swgl::capi::gl_arrays::{glCallList, glEndList, glNewList, glPopAttrib, glPushAttrib};
 use swgl::capi::gl_light::*;
 use swgl::enums::*;
 
@@ -79,6 +79,17 @@ fn light_errors_and_queries() {
         glGetLightfv(GL_LIGHT3, GL_POSITION, f.as_mut_ptr());
         assert_eq!(f, [1.0, 2.0, 4.0, 1.0]);
         glLoadIdentity();
+
+        // In a display list: recorded as given, checked when the list runs.
+        glNewList(1, GL_COMPILE);
+        glLightf(GL_LIGHT0, GL_DIFFUSE, 0.5);
+        glLightfv(GL_LIGHT0, GL_DIFFUSE, [0.5f32, 0.25, 0.125, 1.0].as_ptr());
+        glEndList();
+        error(GL_NO_ERROR, "compiling raises nothing");
+        glCallList(1);
+        error(GL_INVALID_ENUM, "the scalar form with a vector parameter, from a list");
+        glGetLightfv(GL_LIGHT0, GL_DIFFUSE, f.as_mut_ptr());
+        assert_eq!(f, [0.5, 0.25, 0.125, 1.0], "the vector call of the list still ran");
 
         // Not between glBegin and glEnd.
         glBegin(GL_POINTS);

@@ -22,7 +22,7 @@ impl Context {
     /// glFog{f,i}[v] with float parameters (enum values as floats).
     pub fn fog_fv(&mut self, pname: u32, v: &[f32]) {
         let p = super::four(v);
-        if self.save(|| Cmd::Fog(pname, p)) || !self.outside() {
+        if self.save(|| Cmd::Fog(pname, super::Params::new(v))) || !self.outside() {
             return;
         }
         let Some(n) = fog_param_count(pname) else {

@@ -62,6 +62,27 @@ pub(crate) fn four(v: &[f32]) -> [f32; 4] {
     a
 }
 
+/// The parameters of a glLight, glLightModel, glMaterial or glFog call as
+/// a display list keeps them: the values and how many were given (so a
+/// scalar call with a vector parameter is rejected when the list runs, as
+/// it would be at once).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Params {
+    v: [f32; 4],
+    n: u8,
+}
+
+impl Params {
+    /// Up to four values.
+    pub fn new(v: &[f32]) -> Params {
+        Params { v: four(v), n: v.len().min(4) as u8 }
+    }
+    /// The values as given.
+    pub fn get(&self) -> &[f32] {
+        &self.v[..self.n as usize]
+    }
+}
+
 /// The faces (front = 0, back = 1) a face enum names.
 fn faces(face: Face) -> &'static [usize] {
     match face {
@@ -78,7 +99,7 @@ impl Context {
     /// matrix, the spot direction by its upper 3x3.
     pub fn light_fv(&mut self, light: u32, pname: u32, v: &[f32]) {
         let p = four(v);
-        if self.save(|| Cmd::Light(light, pname, p)) || !self.outside() {
+        if self.save(|| Cmd::Light(light, pname, Params::new(v))) || !self.outside() {
             return;
         }
         let i = light.wrapping_sub(GL_LIGHT0) as usize;
@@ -155,7 +176,7 @@ impl Context {
     /// glLightModel{f,i}[v] with float parameters.
     pub fn light_model_fv(&mut self, pname: u32, v: &[f32]) {
         let p = four(v);
-        if self.save(|| Cmd::LightModel(pname, p)) || !self.outside() {
+        if self.save(|| Cmd::LightModel(pname, Params::new(v))) || !self.outside() {
             return;
         }
         let Some(n) = light_model_param_count(pname) else {
@@ -185,7 +206,7 @@ impl Context {
     /// and glEnd, where it applies to the vertices that follow.
     pub fn material_fv(&mut self, face: u32, pname: u32, v: &[f32]) {
         let p = four(v);
-        if self.save(|| Cmd::Material(face, pname, p)) {
+        if self.save(|| Cmd::Material(face, pname, Params::new(v))) {
             return;
         }
         let Ok(face) = Face::try_from(face) else {
