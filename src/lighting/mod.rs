@@ -15,7 +15,7 @@ use crate::context::Context;
 use crate::dlist::Cmd;
 use crate::enums::*;
 use crate::error::GlError;
-use crate::state::{Dirty, Groups, Material, MAX_LIGHTS};
+use crate::state::{Dirty, Material, MAX_LIGHTS};
 use crate::types::*;
 
 /// How many values a glLight parameter has; `None` for an unknown name.
@@ -222,11 +222,7 @@ impl Context {
             return self.gl_error(GlError::InvalidValue, "GL_SHININESS outside [0, 128]");
         }
         let mut next = self.st.lighting.materials.clone();
-        // Parameters colour material tracks ignore glMaterial (as in Mesa).
-        let tracked = tracked_materials(&self.st.g, [f32::NAN; 4]);
-        let cm = self.st.caps.has(crate::state::Cap::ColorMaterial);
         for &f in faces(face) {
-            let keep = next[f].clone();
             let m = &mut next[f];
             match pname {
                 GL_AMBIENT => m.ambient = p,
@@ -240,18 +236,11 @@ impl Context {
                 GL_SHININESS => m.shininess = p[0],
                 _ => m.indexes = [p[0], p[1], p[2]],
             }
-            if cm {
-                let t = &tracked[f];
-                let restore = |dst: &mut [f32; 4], probe: &[f32; 4], old: &[f32; 4]| {
-                    if probe[0].is_nan() {
-                        *dst = *old;
-                    }
-                };
-                restore(&mut m.ambient, &t.ambient, &keep.ambient);
-                restore(&mut m.diffuse, &t.diffuse, &keep.diffuse);
-                restore(&mut m.specular, &t.specular, &keep.specular);
-                restore(&mut m.emission, &t.emission, &keep.emission);
-            }
+        }
+        // Parameters colour material tracks keep following the colour
+        // (glMaterial does not change them, as in Mesa).
+        if self.st.caps.has(crate::state::Cap::ColorMaterial) {
+            track(&self.st.lighting, &mut next, self.st.current.color);
         }
         self.set_materials(next);
     }
@@ -317,17 +306,17 @@ impl Context {
         if !self.st.caps.has(crate::state::Cap::ColorMaterial) {
             return;
         }
-        let next = tracked_materials(&self.st.g, self.st.current.color);
+        let mut next = self.st.lighting.materials.clone();
+        track(&self.st.lighting, &mut next, self.st.current.color);
         self.set_materials(next);
     }
 }
 
-/// The materials with the parameters colour material tracks set to `c`.
-pub(crate) fn tracked_materials(g: &Groups, c: [f32; 4]) -> [Material; 2] {
-    let l = &g.lighting;
-    let mut next = l.materials.clone();
+/// Sets the parameters of `mats` that colour material tracks (by the
+/// face and mode of `l`) to `c`.
+fn track(l: &crate::state::Lighting, mats: &mut [Material; 2], c: [f32; 4]) {
     for &f in faces(l.color_material_face) {
-        let m = &mut next[f];
+        let m = &mut mats[f];
         match l.color_material_mode {
             ColorMaterialMode::Ambient => m.ambient = c,
             ColorMaterialMode::Diffuse => m.diffuse = c,
@@ -339,5 +328,4 @@ pub(crate) fn tracked_materials(g: &Groups, c: [f32; 4]) -> [Material; 2] {
             }
         }
     }
-    next
 }

@@ -16,8 +16,7 @@ pub const MAX_LINE_WIDTH: f32 = 255.0;
 /// the varyings of `a` then those of `b` (the layout count each); `back`
 /// says it is the edge of a back-facing polygon.
 #[inline(always)]
-pub fn draw<S: Simd>(s: S, fb: &mut Target, st: &FragmentState, a: &WinVertex, b: &WinVertex, width: f32, var: &[f32], back: bool, out: &mut Gatherer<S>) {
-    let _ = s;
+pub fn draw<S: Simd>(fb: &mut Target, st: &FragmentState, a: &WinVertex, b: &WinVertex, width: f32, var: &[f32], back: bool, out: &mut Gatherer<S>) {
     let b_ = st.band_bounds(fb);
     if b_[0] >= b_[2] || b_[1] >= b_[3] {
         return;

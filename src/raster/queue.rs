@@ -130,7 +130,7 @@ impl Command {
         let vars = |at: u32, n: usize| arena.get(at as usize..at as usize + n).unwrap_or(&[]);
         match &self.prim {
             Prim::Triangle(tri) => triangle::draw(s, t, st, tri, arena, &mut scratch.g),
-            Prim::Line { a, b, width, var, back } => line::draw(s, t, st, a, b, *width, vars(*var, 2 * nv), *back, &mut scratch.gather),
+            Prim::Line { a, b, width, var, back } => line::draw(t, st, a, b, *width, vars(*var, 2 * nv), *back, &mut scratch.gather),
             Prim::Point { v, size, var, back } => point::draw(t, st, v, *size, vars(*var, nv), *back, &mut scratch.gather),
             Prim::Clear { color, depth, stencil } => clear(t, st, *color, *depth, *stencil),
         }
