@@ -30,6 +30,8 @@ pub(crate) struct Derived {
     /// The lighting, fog and colour-sum stages of the vertices.
     pub stages: crate::vertex::process::VertexStages,
     pub ops: std::sync::Arc<FragmentState>,
+    /// The units that texture (enabled and complete), in order.
+    pub tex_units: Vec<crate::texture::env::UnitStage>,
     /// Viewport transform: window = ndc * scale + offset.
     pub vp_scale: [f32; 3],
     pub vp_offset: [f32; 3],
@@ -90,6 +92,8 @@ pub struct Context {
     pub(crate) pixel_store: crate::pixels::PixelStore,
     /// Primitives waiting to be rasterized (see [`crate::raster::queue`]).
     pub(crate) queue: Queue,
+    /// Texture objects.
+    pub(crate) textures: crate::texture::Textures,
 }
 
 impl Context {
@@ -115,6 +119,7 @@ impl Context {
                 need_eye: false,
                 stages: Default::default(),
                 ops: FragmentState::new(FragmentKey::none(), [0; 4], 0.0),
+                tex_units: Vec::new(),
                 vp_scale: [0.0; 3],
                 vp_offset: [0.0; 3],
             },
@@ -130,6 +135,7 @@ impl Context {
             scratch_tmp: Vec::new(),
             pixel_store: Default::default(),
             queue: Queue::new(),
+            textures: Default::default(),
         }
     }
 
@@ -350,16 +356,36 @@ impl Context {
         }
     }
 
-    /// glTexCoord4f.
+    /// glTexCoord4f: the coordinates of unit 0.
     #[inline]
     pub fn tex_coord4f(&mut self, s: f32, t: f32, r: f32, q: f32) {
         if self.save(|| Cmd::TexCoord([s, t, r, q])) {
             return;
         }
-        self.st.current.tex_coord = [s, t, r, q];
+        self.st.current.tex_coord[0] = [s, t, r, q];
         if self.imm.is_some() {
             let n = self.batch.len();
-            self.batch.tex.set([s, t, r, q], n);
+            self.batch.tex[0].set([s, t, r, q], n);
+        }
+    }
+
+    /// glMultiTexCoord4f: the coordinates of unit `target` (GL_TEXTUREi).
+    pub fn multi_tex_coord4f(&mut self, target: u32, s: f32, t: f32, r: f32, q: f32) {
+        let u = target.wrapping_sub(GL_TEXTURE0) as usize;
+        if u == 0 {
+            return self.tex_coord4f(s, t, r, q);
+        }
+        if self.save(|| Cmd::MultiTexCoord(target, [s, t, r, q])) {
+            return;
+        }
+        if u >= crate::texture::MAX_UNITS {
+            self.record_error_why(GlError::InvalidEnum, || format!("glMultiTexCoord: 0x{target:04x} is not a texture unit"));
+            return;
+        }
+        self.st.current.tex_coord[u] = [s, t, r, q];
+        if self.imm.is_some() {
+            let n = self.batch.len();
+            self.batch.tex[u].set([s, t, r, q], n);
         }
     }
 
@@ -590,7 +616,7 @@ impl Context {
         match mode {
             MatrixMode::Modelview => t.modelview.top(),
             MatrixMode::Projection => t.projection.top(),
-            MatrixMode::Texture => t.texture.top(),
+            MatrixMode::Texture => t.texture[self.st.texture.active].top(),
         }
         .to_cols_array()
     }
@@ -661,6 +687,9 @@ impl Context {
         if !self.outside() {
             return;
         }
+        if self.set_texture_enable(cap, on) {
+            return;
+        }
         let Some(c) = Cap::from_gl(cap) else {
             self.record_error(GlError::InvalidEnum);
             return;
@@ -680,6 +709,9 @@ impl Context {
     pub(crate) fn is_enabled_raw(&mut self, cap: u32) -> bool {
         if !self.outside() {
             return false;
+        }
+        if let Some(on) = self.texture_enabled(cap) {
+            return on;
         }
         if let Some(c) = Cap::from_gl(cap) {
             return self.st.caps.has(c);
@@ -1013,8 +1045,15 @@ impl Context {
             }
             d.planes = Planes::with_user(&user[..n]);
         }
-        if dirty.any(Dirty::MATRIX | Dirty::TRANSFORM | Dirty::LIGHTING | Dirty::FOG) {
-            self.derived.stages = crate::vertex::process::VertexStages::new(&self.st, &self.derived.stages, dirty);
+        if dirty.any(Dirty::TEXTURE) {
+            self.derive_textures();
+        }
+        if dirty.any(Dirty::MATRIX | Dirty::TRANSFORM | Dirty::LIGHTING | Dirty::FOG | Dirty::TEXTURE) {
+            let units: Vec<(usize, usize)> = self.derived.tex_units.iter().map(|u| (u.unit, u.n)).collect();
+            self.derived.stages = crate::vertex::process::VertexStages::new(&self.st, &self.derived.stages, dirty, &units);
+            for u in self.derived.tex_units.iter_mut() {
+                u.at = self.derived.stages.layout.tex_at(u.unit);
+            }
             self.derived.need_eye = self.derived.planes.user_count > 0 || self.derived.stages.need_eye();
         }
         if dirty.any(Dirty::VIEWPORT) {
@@ -1025,7 +1064,7 @@ impl Context {
             self.derived.vp_scale = [half_w, half_h, (f - n) * 0.5];
             self.derived.vp_offset = [v.x as f32 + half_w, v.y as f32 + half_h, (n + f) * 0.5];
         }
-        if dirty.any(Dirty::FRAGMENT | Dirty::FRAMEBUFFER | Dirty::LIGHTING | Dirty::FOG) {
+        if dirty.any(Dirty::FRAGMENT | Dirty::FRAMEBUFFER | Dirty::LIGHTING | Dirty::FOG | Dirty::TEXTURE) {
             let depth_present = self.fb.has_depth();
             let d = &self.st.depth;
             let c = &self.st.color;
@@ -1040,6 +1079,7 @@ impl Context {
                 phong: vs.phong,
                 color_sum: vs.layout.secondary,
                 fog: vs.layout.fog.then_some(self.st.fog.mode),
+                texture: !self.derived.tex_units.is_empty(),
             };
             let f = &self.st.fog;
             let fog = crate::raster::fragment::FogParams {
@@ -1048,9 +1088,46 @@ impl Context {
                 end: f.end,
                 inv_range: if f.end != f.start { 1.0 / (f.end - f.start) } else { 0.0 },
             };
-            let values = crate::raster::fragment::FragmentValues { bounds: self.draw_bounds(), alpha_ref: c.alpha_ref, fog, light: vs.phong.then(|| vs.light.clone()).flatten() };
+            let values = crate::raster::fragment::FragmentValues { bounds: self.draw_bounds(), alpha_ref: c.alpha_ref, fog, light: vs.phong.then(|| vs.light.clone()).flatten(), units: self.derived.tex_units.clone() };
             self.derived.ops = self.queue.fragment_state(key, values);
         }
         &self.derived
+    }
+
+    /// The texturing units: those with an enabled target whose bound
+    /// texture is complete, with their samplers (the previous `Arc` kept
+    /// when nothing changed).
+    fn derive_textures(&mut self) {
+        use crate::texture::{env::UnitStage, sample::Sampler};
+        let mut units = Vec::new();
+        for (i, u) in self.st.texture.units.iter().enumerate() {
+            let Some(t) = u.target() else { continue };
+            let Some(obj) = self.textures.get(t, u.bound[t.index()]) else { continue };
+            let Some(smp) = Sampler::new(obj, t, u.lod_bias) else { continue };
+            let sampler = match self.derived.tex_units.iter().find(|p| p.unit == i) {
+                Some(p) if *p.sampler == smp => p.sampler.clone(),
+                _ => std::sync::Arc::new(smp),
+            };
+            let n = match t {
+                TexTarget::D1 | TexTarget::D2 if sampler.compares() => 4,
+                TexTarget::D1 => 2,
+                TexTarget::D2 => 3,
+                _ => 4,
+            };
+            let mut env = u.env.clone();
+            env.color = env.color.map(|c| c.clamp(0.0, 1.0));
+            units.push(UnitStage { unit: i, sampler, env, at: 0, n });
+        }
+        self.derived.tex_units = units;
+    }
+
+    /// Drops the derived state's references to texture levels, so that a
+    /// change to a texture copies a level only when queued draws still
+    /// read it (copy-on-write).
+    pub(crate) fn release_texture_refs(&mut self) {
+        self.derived.tex_units.clear();
+        self.derived.ops = FragmentState::new(FragmentKey::none(), [0; 4], 0.0);
+        self.queue.forget_state();
+        self.mark(Dirty::TEXTURE);
     }
 }

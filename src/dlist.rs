@@ -33,6 +33,15 @@ pub enum Cmd {
     SecondaryColor([f32; 4]),
     Normal([f32; 3]),
     TexCoord([f32; 4]),
+    MultiTexCoord(u32, [f32; 4]),
+    BindTexture(u32, u32),
+    /// glTexParameter: target, parameter, values.
+    TexParameter(u32, u32, Box<[f32]>),
+    TexEnv(u32, u32, Box<[f32]>),
+    TexGen(u32, u32, Box<[f32]>),
+    ActiveTexture(u32),
+    /// glTexImage*, glTexSubImage*, glCopyTex*: the call with its image unpacked.
+    TexImage(Box<crate::texture::image::ImageCmd>),
     FogCoord(f32),
     Index(f32),
     EdgeFlag(bool),
@@ -124,26 +133,26 @@ fn compact(cmds: Vec<Cmd>) -> Vec<Cmd> {
             let ok = loop {
                 let n = b.len();
                 macro_rules! set {
-                    ($bit:expr, $f:ident, $v:expr) => {{
+                    ($bit:expr, $a:expr, $v:expr) => {{
                         if touched & $bit == 0 {
                             if n > 0 {
                                 break false;
                             }
                             touched |= $bit;
-                            b.$f.reset($v);
+                            $a.reset($v);
                         } else {
-                            b.$f.set($v, n);
+                            $a.set($v, n);
                         }
                     }};
                 }
                 match cmds.get(j) {
                     Some(Cmd::Vertex(v)) => b.push(*v),
-                    Some(Cmd::Color(c)) => set!(COLOR, color, *c),
-                    Some(Cmd::SecondaryColor(c)) => set!(SECONDARY, secondary, *c),
-                    Some(Cmd::Normal(v)) => set!(NORMAL, normal, *v),
-                    Some(Cmd::TexCoord(t)) => set!(TEX, tex, *t),
-                    Some(Cmd::FogCoord(f)) => set!(FOG, fog, *f),
-                    Some(Cmd::EdgeFlag(e)) => set!(EDGE, edge, *e),
+                    Some(Cmd::Color(c)) => set!(COLOR, b.color, *c),
+                    Some(Cmd::SecondaryColor(c)) => set!(SECONDARY, b.secondary, *c),
+                    Some(Cmd::Normal(v)) => set!(NORMAL, b.normal, *v),
+                    Some(Cmd::TexCoord(t)) => set!(TEX, b.tex[0], *t),
+                    Some(Cmd::FogCoord(f)) => set!(FOG, b.fog, *f),
+                    Some(Cmd::EdgeFlag(e)) => set!(EDGE, b.edge, *e),
                     Some(Cmd::End) => break true,
                     _ => break false,
                 }
@@ -209,6 +218,13 @@ impl Context {
             Cmd::SecondaryColor(v) => self.secondary_color3f(v[0], v[1], v[2]),
             Cmd::Normal(v) => self.normal3f(v[0], v[1], v[2]),
             Cmd::TexCoord(v) => self.tex_coord4f(v[0], v[1], v[2], v[3]),
+            Cmd::MultiTexCoord(u, v) => self.multi_tex_coord4f(*u, v[0], v[1], v[2], v[3]),
+            Cmd::BindTexture(t, n) => self.bind_texture(*t, *n),
+            Cmd::TexParameter(t, p, v) => self.tex_parameter(*t, *p, v),
+            Cmd::TexEnv(t, p, v) => self.tex_env(*t, *p, v),
+            Cmd::TexGen(c, p, v) => self.tex_gen(*c, *p, v),
+            Cmd::ActiveTexture(u) => self.active_texture(*u),
+            Cmd::TexImage(c) => self.run_image_cmd(c),
             Cmd::FogCoord(f) => self.fog_coord(*f),
             Cmd::Index(i) => self.index(*i),
             Cmd::EdgeFlag(f) => self.edge_flag(*f),

@@ -162,6 +162,9 @@ pub mod lighting;
 pub mod pixels;
 #[doc(hidden)]
 pub mod raster;
+#[doc(hidden)]
+#[allow(missing_docs)]
+pub mod texture;
 #[allow(missing_docs)]
 pub(crate) mod state;
 mod types;

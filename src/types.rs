@@ -237,3 +237,166 @@ gl_enum!(
         Nicest = GL_NICEST,
     }
 );
+
+gl_enum!(
+    /// A texture target of glBindTexture and glEnable (§3.8).
+    TexTarget {
+        /// GL_TEXTURE_1D
+        D1 = GL_TEXTURE_1D,
+        /// GL_TEXTURE_2D
+        D2 = GL_TEXTURE_2D,
+        /// GL_TEXTURE_3D
+        D3 = GL_TEXTURE_3D,
+        /// GL_TEXTURE_CUBE_MAP
+        Cube = GL_TEXTURE_CUBE_MAP,
+    }
+);
+
+gl_enum!(
+    /// GL_TEXTURE_MIN_FILTER and GL_TEXTURE_MAG_FILTER values (§3.8.8).
+    TexFilter {
+        /// GL_NEAREST
+        Nearest = GL_NEAREST,
+        /// GL_LINEAR
+        Linear = GL_LINEAR,
+        /// GL_NEAREST_MIPMAP_NEAREST
+        NearestMipmapNearest = GL_NEAREST_MIPMAP_NEAREST,
+        /// GL_LINEAR_MIPMAP_NEAREST
+        LinearMipmapNearest = GL_LINEAR_MIPMAP_NEAREST,
+        /// GL_NEAREST_MIPMAP_LINEAR
+        NearestMipmapLinear = GL_NEAREST_MIPMAP_LINEAR,
+        /// GL_LINEAR_MIPMAP_LINEAR
+        LinearMipmapLinear = GL_LINEAR_MIPMAP_LINEAR,
+    }
+);
+
+impl TexFilter {
+    /// Whether the filter reads more than one mipmap level.
+    pub fn is_mipmap(self) -> bool {
+        !matches!(self, TexFilter::Nearest | TexFilter::Linear)
+    }
+    /// Whether texels of one level are blended (LINEAR within a level).
+    pub fn is_linear(self) -> bool {
+        matches!(self, TexFilter::Linear | TexFilter::LinearMipmapNearest | TexFilter::LinearMipmapLinear)
+    }
+}
+
+gl_enum!(
+    /// Wrap modes of GL_TEXTURE_WRAP_S/T/R (§3.8.7).
+    TexWrap {
+        /// GL_REPEAT
+        Repeat = GL_REPEAT,
+        /// GL_CLAMP
+        Clamp = GL_CLAMP,
+        /// GL_CLAMP_TO_EDGE
+        ClampToEdge = GL_CLAMP_TO_EDGE,
+        /// GL_CLAMP_TO_BORDER
+        ClampToBorder = GL_CLAMP_TO_BORDER,
+        /// GL_MIRRORED_REPEAT
+        MirroredRepeat = GL_MIRRORED_REPEAT,
+    }
+);
+
+gl_enum!(
+    /// GL_TEXTURE_ENV_MODE (§3.8.13).
+    EnvMode {
+        /// GL_MODULATE
+        Modulate = GL_MODULATE,
+        /// GL_DECAL
+        Decal = GL_DECAL,
+        /// GL_BLEND
+        Blend = GL_BLEND,
+        /// GL_REPLACE
+        Replace = GL_REPLACE,
+        /// GL_ADD
+        Add = GL_ADD,
+        /// GL_COMBINE
+        Combine = GL_COMBINE,
+    }
+);
+
+gl_enum!(
+    /// GL_COMBINE_RGB and GL_COMBINE_ALPHA functions (table 3.20).
+    CombineFunc {
+        /// GL_REPLACE
+        Replace = GL_REPLACE,
+        /// GL_MODULATE
+        Modulate = GL_MODULATE,
+        /// GL_ADD
+        Add = GL_ADD,
+        /// GL_ADD_SIGNED
+        AddSigned = GL_ADD_SIGNED,
+        /// GL_INTERPOLATE
+        Interpolate = GL_INTERPOLATE,
+        /// GL_SUBTRACT
+        Subtract = GL_SUBTRACT,
+        /// GL_DOT3_RGB
+        Dot3Rgb = GL_DOT3_RGB,
+        /// GL_DOT3_RGBA
+        Dot3Rgba = GL_DOT3_RGBA,
+    }
+);
+
+gl_enum!(
+    /// GL_SOURCEn_RGB / GL_SOURCEn_ALPHA (GL_TEXTUREn sources are [`CombineSource::Unit`]).
+    CombineSource {
+        /// GL_TEXTURE: this unit's texture.
+        Texture = GL_TEXTURE,
+        /// GL_CONSTANT: GL_TEXTURE_ENV_COLOR.
+        Constant = GL_CONSTANT,
+        /// GL_PRIMARY_COLOR: the fragment's colour before texturing.
+        Primary = GL_PRIMARY_COLOR,
+        /// GL_PREVIOUS: the previous unit's result.
+        Previous = GL_PREVIOUS,
+        /// GL_TEXTURE0 (crossbar, ARB_texture_env_crossbar).
+        Unit0 = GL_TEXTURE0,
+        /// GL_TEXTURE1.
+        Unit1 = GL_TEXTURE0 + 1,
+        /// GL_TEXTURE2.
+        Unit2 = GL_TEXTURE0 + 2,
+        /// GL_TEXTURE3.
+        Unit3 = GL_TEXTURE0 + 3,
+    }
+);
+
+gl_enum!(
+    /// GL_OPERANDn_RGB / GL_OPERANDn_ALPHA.
+    CombineOperand {
+        /// GL_SRC_COLOR
+        SrcColor = GL_SRC_COLOR,
+        /// GL_ONE_MINUS_SRC_COLOR
+        OneMinusSrcColor = GL_ONE_MINUS_SRC_COLOR,
+        /// GL_SRC_ALPHA
+        SrcAlpha = GL_SRC_ALPHA,
+        /// GL_ONE_MINUS_SRC_ALPHA
+        OneMinusSrcAlpha = GL_ONE_MINUS_SRC_ALPHA,
+    }
+);
+
+gl_enum!(
+    /// GL_TEXTURE_GEN_MODE (§2.11.4).
+    TexGenMode {
+        /// GL_OBJECT_LINEAR
+        ObjectLinear = GL_OBJECT_LINEAR,
+        /// GL_EYE_LINEAR
+        EyeLinear = GL_EYE_LINEAR,
+        /// GL_SPHERE_MAP
+        SphereMap = GL_SPHERE_MAP,
+        /// GL_REFLECTION_MAP
+        ReflectionMap = GL_REFLECTION_MAP,
+        /// GL_NORMAL_MAP
+        NormalMap = GL_NORMAL_MAP,
+    }
+);
+
+gl_enum!(
+    /// GL_DEPTH_TEXTURE_MODE (ARB_depth_texture).
+    DepthMode {
+        /// GL_LUMINANCE
+        Luminance = GL_LUMINANCE,
+        /// GL_INTENSITY
+        Intensity = GL_INTENSITY,
+        /// GL_ALPHA
+        Alpha = GL_ALPHA,
+    }
+);

@@ -115,7 +115,7 @@ pub fn power(x: f32, e: f32) -> f32 {
 
 /// log2 of positive, finite, normal lanes (the lighting terms' range).
 #[inline(always)]
-fn log2<S: Simd>(s: S, x: S::F) -> S::F {
+pub(crate) fn log2<S: Simd>(s: S, x: S::F) -> S::F {
     let bits = s.bits(x);
     // x = m 2^k with m in [√½, √2).
     let k = s.cvt_i(s.add_i(s.shr(bits, 23) & s.splat_i(0xff), s.splat_i((-127i32) as u32)));

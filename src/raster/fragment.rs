@@ -82,6 +82,7 @@
 use super::simd::Simd;
 use super::{Layout, Target, MAX_VARYINGS};
 use crate::lighting::eval::LightSetup;
+use crate::texture::env::UnitStage;
 use crate::types::{CompareFunc, FogMode};
 use std::sync::Arc;
 
@@ -105,12 +106,14 @@ pub struct FragmentKey {
     pub color_sum: bool,
     /// Fog with this equation (§3.10), from the interpolated fog coordinate.
     pub fog: Option<FogMode>,
+    /// Texturing (§3.8) with [`FragmentState::units`].
+    pub texture: bool,
 }
 
 impl FragmentKey {
     /// A key with no test, no fragment operation and nothing written.
     pub fn none() -> FragmentKey {
-        FragmentKey { depth_func: None, depth_write: false, alpha_func: None, color_mask: 0, layout: Layout::default(), phong: false, color_sum: false, fog: None }
+        FragmentKey { depth_func: None, depth_write: false, alpha_func: None, color_mask: 0, layout: Layout::default(), phong: false, color_sum: false, fog: None, texture: false }
     }
 }
 
@@ -122,6 +125,8 @@ pub enum Stage {
     /// Per-fragment lighting: primary (and secondary) colour from the
     /// interpolated eye-space normal and position.
     Light,
+    /// Texturing: sample every unit, apply their environments.
+    Texture,
     /// Colour sum: add the secondary colour's RGB.
     ColorSum,
     /// Blend the fog colour in by the fog factor of this equation.
@@ -157,7 +162,7 @@ pub enum Fast {
 /// The stages of a key, in order.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Pipeline {
-    stages: [Stage; 7],
+    stages: [Stage; 8],
     len: u8,
     /// The fast path that does exactly these stages, if there is one.
     pub fast: Option<Fast>,
@@ -185,7 +190,7 @@ pub fn pass_bits(f: CompareFunc) -> u8 {
 impl Pipeline {
     /// Compiles the stage list of `key` (strength-reduced).
     pub fn compile(key: &FragmentKey) -> Pipeline {
-        let mut stages = [Stage::Store; 7];
+        let mut stages = [Stage::Store; 8];
         let mut len = 0;
         let mut push = |s: Stage| {
             stages[len] = s;
@@ -204,13 +209,17 @@ impl Pipeline {
         if key.phong {
             push(Stage::Light);
         }
+        let texture = key.texture && key.layout.tex.iter().any(|&n| n > 0);
+        if texture {
+            push(Stage::Texture);
+        }
         if key.color_sum && key.layout.secondary {
             push(Stage::ColorSum);
         }
         if let Some(m) = key.fog.filter(|_| key.layout.fog) {
             push(Stage::Fog(m));
         }
-        let colour_stages = key.phong || key.color_sum || key.fog.is_some();
+        let colour_stages = key.phong || key.color_sum || key.fog.is_some() || texture;
         if let Some(f) = alpha {
             push(Stage::AlphaTest(f));
         }
@@ -254,6 +263,8 @@ pub struct FragmentState {
     pub fog: FogParams,
     /// The lights and materials of per-fragment lighting (with `key.phong`).
     pub light: Option<Arc<LightSetup>>,
+    /// The texturing units (with `key.texture`).
+    pub units: Vec<UnitStage>,
     /// The compiled stages.
     pub pipeline: Pipeline,
 }
@@ -282,6 +293,8 @@ pub struct FragmentValues {
     pub fog: FogParams,
     /// Per-fragment lighting's lights and materials.
     pub light: Option<Arc<LightSetup>>,
+    /// The texturing units.
+    pub units: Vec<UnitStage>,
 }
 
 impl FragmentState {
@@ -294,7 +307,8 @@ impl FragmentState {
     pub fn with(key: FragmentKey, v: FragmentValues) -> Arc<FragmentState> {
         let light = if key.phong { v.light } else { None };
         let fog = if key.fog.is_some() { v.fog } else { FogParams::default() };
-        Arc::new(FragmentState { key, bounds: v.bounds, alpha_ref: v.alpha_ref * 255.0, fog, light, pipeline: Pipeline::compile(&key) })
+        let units = if key.texture { v.units } else { Vec::new() };
+        Arc::new(FragmentState { key, bounds: v.bounds, alpha_ref: v.alpha_ref * 255.0, fog, light, units, pipeline: Pipeline::compile(&key) })
     }
 
     /// Whether no fragment can change the framebuffer (empty bounds, or a
@@ -355,6 +369,7 @@ impl FragmentState {
                         light_stage(s, g, l, self.key.layout, self.key.color_sum);
                     }
                 }
+                Stage::Texture => crate::texture::env::texture_stage(s, g, &self.units),
                 Stage::ColorSum => color_sum(s, g, self.key.layout.secondary_at()),
                 Stage::Fog(m) => fog_stage(s, g, m, &self.fog, self.key.layout.fog_at()),
                 Stage::AlphaTest(f) => {
@@ -396,6 +411,12 @@ pub struct Group<S: Simd> {
     pub var: [S::F; MAX_VARYINGS],
     /// The fragments belong to a back-facing polygon.
     pub back: bool,
+    /// The varyings' derivatives along x and y as their primitive's planes
+    /// give them (of the values divided by w when `persp`); set for the
+    /// texture coordinates, zero for points.
+    pub grad: [[f32; 2]; MAX_VARYINGS],
+    /// The planes are of the varyings divided by w (perspective-correct).
+    pub persp: bool,
 }
 
 impl<S: Simd> Group<S> {
@@ -403,7 +424,7 @@ impl<S: Simd> Group<S> {
     #[inline(always)]
     pub fn new(s: S, mask: S::I, z: S::I) -> Group<S> {
         let zero = s.splat(0.0);
-        Group { mask, z, inv_w: zero, color: [zero; 4], var: [zero; MAX_VARYINGS], back: false }
+        Group { mask, z, inv_w: zero, color: [zero; 4], var: [zero; MAX_VARYINGS], back: false, grad: [[0.0; 2]; MAX_VARYINGS], persp: false }
     }
 }
 

@@ -81,7 +81,7 @@ pub struct WinVertex {
 
 /// Most attribute values besides the primary colour that a vertex carries
 /// to the fragments (see [`Layout`]).
-pub const MAX_VARYINGS: usize = 10;
+pub const MAX_VARYINGS: usize = 10 + 4 * crate::texture::MAX_UNITS;
 
 /// The values of a vertex's varyings, in the order of a [`Layout`].
 pub type Vary = [f32; MAX_VARYINGS];
@@ -89,8 +89,9 @@ pub type Vary = [f32; MAX_VARYINGS];
 /// Which attributes besides position, 1/w and the primary colour are
 /// interpolated over primitives, and where each sits in a [`Vary`]: the
 /// secondary colour RGB (colour sum), the fog coordinate (fog), and the
-/// eye-space normal and position (per-fragment lighting), in that order,
-/// each present only when a fragment stage reads it. Part of the
+/// eye-space normal and position (per-fragment lighting) and the texture
+/// coordinates of each texturing unit, in that order, each present only
+/// when a fragment stage reads it. Part of the
 /// [`FragmentKey`]; the vertex stages fill exactly these.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub struct Layout {
@@ -100,13 +101,26 @@ pub struct Layout {
     pub fog: bool,
     /// Eye-space normal (3) and position (3), for GL_PHONG_WIN.
     pub phong: bool,
+    /// Texture coordinates of each unit: 0 (the unit does not texture), 2
+    /// (s, q), 3 (s, t, q) or 4 (s, t, r, q).
+    pub tex: [u8; crate::texture::MAX_UNITS],
 }
 
 impl Layout {
     /// Number of values.
     #[inline(always)]
     pub fn count(self) -> usize {
+        self.tex_start() + self.tex.iter().map(|&n| n as usize).sum::<usize>()
+    }
+    /// Index of the first texture coordinate.
+    #[inline(always)]
+    fn tex_start(self) -> usize {
         3 * self.secondary as usize + self.fog as usize + 6 * self.phong as usize
+    }
+    /// Index of unit `u`'s first texture coordinate.
+    #[inline(always)]
+    pub fn tex_at(self, u: usize) -> usize {
+        self.tex_start() + self.tex[..u].iter().map(|&n| n as usize).sum::<usize>()
     }
     /// Index of the secondary colour's red.
     #[inline(always)]

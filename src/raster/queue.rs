@@ -320,6 +320,12 @@ impl Queue {
         }
     }
 
+    /// Forgets the last fragment state handed out (it may hold texture
+    /// levels the context is about to change).
+    pub fn forget_state(&mut self) {
+        self.last_state = None;
+    }
+
     /// Whether anything was drawn since the last call (and resets the flag).
     pub fn take_changed(&mut self) -> bool {
         std::mem::take(&mut self.changed)

@@ -97,6 +97,19 @@ pub trait Simd: Copy + 'static {
     fn shr(self, a: Self::I, n: u32) -> Self::I;
     /// Signed integer lanes as `f32`.
     fn cvt_i(self, a: Self::I) -> Self::F;
+    /// Signed 32-bit lanes of float lanes, truncated toward zero; lanes
+    /// must lie in (-2^31, 2^31) (callers clamp: outside, the levels differ).
+    fn cvtt(self, a: Self::F) -> Self::I;
+    /// `floor` of each lane as a signed 32-bit integer, lanes first clamped to
+    /// [-2^23, 2^23 - 1] (NaN becomes 2^23 - 1).
+    #[inline(always)]
+    fn floor_i(self, a: Self::F) -> Self::I {
+        let c = self.max(self.min(a, self.splat(8388607.0)), self.splat(-8388608.0));
+        let t = self.cvtt(c);
+        // Truncation rounded a negative non-integer up: subtract one there.
+        let up = self.lt(c, self.cvt_i(t));
+        self.add_i(t, up)
+    }
     /// `m ? a : b` per lane of floats.
     #[inline(always)]
     fn select_f(self, m: Self::I, a: Self::F, b: Self::F) -> Self::F {
@@ -361,6 +374,10 @@ impl Simd for Scalar {
         SF(a.0.map(|v| v as i32 as f32))
     }
     #[inline(always)]
+    fn cvtt(self, a: SF) -> SI {
+        SI(a.0.map(|v| v as i32 as u32))
+    }
+    #[inline(always)]
     fn depth_ramp(self, z0: f64, dz: f64, k: i32, zmax: u32) -> SI {
         SI(std::array::from_fn(|j| depth_lane(z0, dz, k + j as i32, zmax)))
     }
@@ -616,6 +633,11 @@ mod x86 {
             unsafe { XF([_mm_cvtepi32_ps(a.0[0]), _mm_cvtepi32_ps(a.0[1])]) }
         }
         #[inline(always)]
+        fn cvtt(self, a: XF) -> XI {
+            // SAFETY: SSE2 is baseline, registers only.
+            unsafe { XI([_mm_cvttps_epi32(a.0[0]), _mm_cvttps_epi32(a.0[1])]) }
+        }
+        #[inline(always)]
         fn depth_ramp(self, z0: f64, dz: f64, k: i32, zmax: u32) -> XI {
             if zmax > i32::MAX as u32 {
                 return self.set_i(std::array::from_fn(|j| depth_lane(z0, dz, k + j as i32, zmax)));
@@ -835,6 +857,11 @@ mod x86 {
         fn cvt_i(self, a: YI) -> YF {
             // SAFETY: the token proves AVX2; registers only.
             unsafe { YF(_mm256_cvtepi32_ps(a.0)) }
+        }
+        #[inline(always)]
+        fn cvtt(self, a: YF) -> YI {
+            // SAFETY: the token proves AVX2; registers only.
+            unsafe { YI(_mm256_cvttps_epi32(a.0)) }
         }
         #[inline(always)]
         fn depth_ramp(self, z0: f64, dz: f64, k: i32, zmax: u32) -> YI {

@@ -227,6 +227,7 @@ impl Setup {
 #[inline(always)]
 pub fn draw<S: Simd>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup, arena: &[f32], g: &mut Group<S>) {
     let nv = st.key.layout.count();
+    let grad_from = if st.key.texture { st.key.layout.tex_at(0) } else { usize::MAX };
     let vplanes = arena.get(tri.var as usize..tri.var as usize + 3 * nv).unwrap_or(&[]);
     // The bounding box was clipped to the state's bounds at setup; the band
     // clips it again (rows, and columns in case the state is older than the window).
@@ -289,7 +290,7 @@ pub fn draw<S: Simd>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup, aren
         // Interpolants at the span start and their steps; pixel i of the
         // span gets start + i * step (no accumulated drift).
         let zero = s.splat(0.0);
-        let mut sh = SpanShade { k: 0, iw: s.splat(pl.w.at(fx0, fy)), diw: s.splat(pl.w.dx), col: [zero; 4], dcol: [zero; 4], smooth: false, persp: !tri.affine, vplanes, fx0, fy, back: tri.back };
+        let mut sh = SpanShade { k: 0, iw: s.splat(pl.w.at(fx0, fy)), diw: s.splat(pl.w.dx), col: [zero; 4], dcol: [zero; 4], smooth: false, persp: !tri.affine, vplanes, fx0, fy, back: tri.back, grad_from };
         if tri.smooth {
             for (c, p) in pl.color.iter().enumerate() {
                 sh.col[c] = s.splat(p.at(fx0, fy) * 255.0);
@@ -333,6 +334,8 @@ struct SpanShade<'a, S: Simd> {
     fx0: f32,
     fy: f32,
     back: bool,
+    /// The first varying whose slopes the fragments need (texture coordinates).
+    grad_from: usize,
 }
 
 impl<S: Simd> Shade<S> for SpanShade<'_, S> {
@@ -358,6 +361,13 @@ impl<S: Simd> Shade<S> for SpanShade<'_, S> {
                 *v = if self.persp { val * r } else { val };
             }
             g.back = self.back;
+            // The texture stage's derivatives: the planes' slopes.
+            if self.grad_from < self.vplanes.len() / 3 {
+                for (d, p) in g.grad.iter_mut().zip(self.vplanes.chunks_exact(3)).skip(self.grad_from) {
+                    *d = [p[1], p[2]];
+                }
+                g.persp = self.persp;
+            }
         }
     }
 }

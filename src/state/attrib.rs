@@ -45,6 +45,17 @@ pub fn restore(now: &mut Groups, saved: &Groups, mask: u32) -> Dirty {
     group!(GL_STENCIL_BUFFER_BIT, stencil);
     group!(GL_HINT_BIT, hints);
     group!(GL_LIST_BIT, list);
+    group!(GL_TEXTURE_BIT, texture);
+    if mask & GL_ENABLE_BIT != 0 && mask & GL_TEXTURE_BIT == 0 {
+        // The units' enables belong to GL_ENABLE_BIT too.
+        for (u, s) in now.texture.units.iter_mut().zip(&saved.texture.units) {
+            if (u.enabled, u.gen_enabled) != (s.enabled, s.gen_enabled) {
+                u.enabled = s.enabled;
+                u.gen_enabled = s.gen_enabled;
+                dirty |= Dirty::TEXTURE;
+            }
+        }
+    }
     let caps_mask = Caps::mask_for(mask);
     let before = now.caps;
     now.caps.restore(saved.caps, caps_mask);

@@ -44,6 +44,8 @@ impl Dirty {
     pub const LIGHTING: Dirty = Dirty(GL_LIGHTING_BIT);
     /// GL_FOG_BIT.
     pub const FOG: Dirty = Dirty(GL_FOG_BIT);
+    /// GL_TEXTURE_BIT, and texture objects (images, parameters).
+    pub const TEXTURE: Dirty = Dirty(GL_TEXTURE_BIT);
 
     /// GL_DEPTH_BUFFER_BIT.
     pub const DEPTH: Dirty = Dirty(GL_DEPTH_BUFFER_BIT);
@@ -102,7 +104,8 @@ pub struct Current {
     pub color: [f32; 4],
     pub secondary_color: [f32; 4],
     pub normal: [f32; 3],
-    pub tex_coord: [f32; 4],
+    /// Texture coordinates of each unit.
+    pub tex_coord: [[f32; 4]; crate::texture::MAX_UNITS],
     pub fog_coord: f32,
     pub index: f32,
     pub edge_flag: bool,
@@ -134,7 +137,8 @@ impl MatrixStack {
 pub struct Matrices {
     pub modelview: MatrixStack,
     pub projection: MatrixStack,
-    pub texture: MatrixStack,
+    /// One texture matrix stack per unit.
+    pub texture: [MatrixStack; crate::texture::MAX_UNITS],
 }
 
 /// GL_TRANSFORM_BIT: matrix mode and user clip planes (their enables and
@@ -342,6 +346,8 @@ pub struct Groups {
     pub stencil: Stencil,
     pub hints: Hints,
     pub list: ListGroup,
+    /// GL_TEXTURE_BIT: the texture units (their enables also belong to GL_ENABLE_BIT).
+    pub texture: crate::texture::Texturing,
     /// GL_ENABLE_BIT (each flag also belongs to its group).
     pub caps: Caps,
 }
@@ -377,7 +383,7 @@ impl State {
                     color: [1.0; 4],
                     secondary_color: [0.0, 0.0, 0.0, 1.0],
                     normal: [0.0, 0.0, 1.0],
-                    tex_coord: [0.0, 0.0, 0.0, 1.0],
+                    tex_coord: [[0.0, 0.0, 0.0, 1.0]; crate::texture::MAX_UNITS],
                     fog_coord: 0.0,
                     index: 1.0,
                     edge_flag: true,
@@ -429,12 +435,13 @@ impl State {
                     phong: HintMode::DontCare,
                 },
                 list: ListGroup { base: 0 },
+                texture: Default::default(),
                 caps: Caps::default(),
             },
             matrices: Matrices {
                 modelview: MatrixStack::new(MAX_MODELVIEW_DEPTH),
                 projection: MatrixStack::new(MAX_PROJECTION_DEPTH),
-                texture: MatrixStack::new(MAX_TEXTURE_DEPTH),
+                texture: std::array::from_fn(|_| MatrixStack::new(MAX_TEXTURE_DEPTH)),
             },
         }
     }
@@ -444,7 +451,7 @@ impl State {
         match self.g.transform.matrix_mode {
             MatrixMode::Modelview => &mut self.matrices.modelview,
             MatrixMode::Projection => &mut self.matrices.projection,
-            MatrixMode::Texture => &mut self.matrices.texture,
+            MatrixMode::Texture => &mut self.matrices.texture[self.g.texture.active],
         }
     }
 }

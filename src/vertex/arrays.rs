@@ -129,6 +129,9 @@ pub struct ArrayState {
     pub fog_coord: ArrayPointer,
     pub index: ArrayPointer,
     pub tex_coord: ArrayPointer,
+    /// GL_CLIENT_ACTIVE_TEXTURE as an index (the texture coordinate array
+    /// calls address unit 0's array only, for now).
+    pub client_active: usize,
     pub edge_flag: ArrayPointer,
     /// GL_EXT_vertex_array: the `count` of static elements last given to each
     /// array's gl*PointerEXT, indexed by `ArrayKind as usize` (GL_*_ARRAY_COUNT_EXT;
@@ -150,6 +153,7 @@ impl Default for ArrayState {
             fog_coord: ArrayPointer::new(1, GL_FLOAT),
             index: ArrayPointer::new(1, GL_FLOAT),
             tex_coord: ArrayPointer::new(4, GL_FLOAT),
+            client_active: 0,
             edge_flag: ArrayPointer::new(1, GL_UNSIGNED_BYTE),
             ext_count: [0; 8],
             lock_first: 0,
@@ -383,7 +387,7 @@ impl ClientArrays<'_> {
             b.normal.set([v[0], v[1], v[2]], n);
         }
         if let Some(a) = &self.tex_coord {
-            b.tex.set(a.get4(i, false, [0.0, 0.0, 0.0, 1.0]), n);
+            b.tex[0].set(a.get4(i, false, [0.0, 0.0, 0.0, 1.0]), n);
         }
         if let Some(a) = &self.fog_coord {
             b.fog.set(a.get4(i, false, [0.0; 4])[0], n);

@@ -135,8 +135,8 @@ pub struct Batch {
     pub secondary: Attr<[f32; 4]>,
     /// Normal.
     pub normal: Attr<[f32; 3]>,
-    /// Texture coordinates of unit 0 (more units come with multitexture).
-    pub tex: Attr<[f32; 4]>,
+    /// Texture coordinates of each unit.
+    pub tex: [Attr<[f32; 4]>; crate::texture::MAX_UNITS],
     /// Fog coordinate.
     pub fog: Attr<f32>,
     /// Edge flag of the edge that starts at the vertex.
@@ -159,7 +159,9 @@ impl Batch {
         self.color.reset(cur.color);
         self.secondary.reset(cur.secondary_color);
         self.normal.reset(cur.normal);
-        self.tex.reset(cur.tex_coord);
+        for (a, &t) in self.tex.iter_mut().zip(&cur.tex_coord) {
+            a.reset(t);
+        }
         self.fog.reset(cur.fog_coord);
         self.edge.reset(cur.edge_flag);
         self.material.reset(STATE_MATERIAL);
@@ -199,7 +201,9 @@ impl Batch {
         self.color.push();
         self.secondary.push();
         self.normal.push();
-        self.tex.push();
+        for a in self.tex.iter_mut() {
+            a.push();
+        }
         self.fog.push();
         self.edge.push();
         self.material.push();
@@ -214,7 +218,9 @@ impl Batch {
         self.color.keep(keep);
         self.secondary.keep(keep);
         self.normal.keep(keep);
-        self.tex.keep(keep);
+        for a in self.tex.iter_mut() {
+            a.keep(keep);
+        }
         self.fog.keep(keep);
         self.edge.keep(keep);
         self.material.keep(keep);

@@ -290,7 +290,14 @@ impl Context {
             attr!(COLOR, color);
             attr!(SECONDARY, secondary);
             attr!(NORMAL, normal);
-            attr!(TEX, tex);
+            if touched & TEX != 0 {
+                dst.tex[0].append(&b.tex[0], k..end, m);
+            } else {
+                dst.tex[0].extend_const(end - k);
+            }
+            for u in 1..crate::texture::MAX_UNITS {
+                dst.tex[u].extend_const(end - k);
+            }
             attr!(FOG, fog);
             attr!(EDGE, edge);
             dst.material.extend_const(end - k);
@@ -314,7 +321,7 @@ impl Context {
             cur.normal = b.normal.value;
         }
         if touched & TEX != 0 {
-            cur.tex_coord = b.tex.value;
+            cur.tex_coord[0] = b.tex[0].value;
         }
         if touched & FOG != 0 {
             cur.fog_coord = b.fog.value;

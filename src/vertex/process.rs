@@ -58,12 +58,15 @@ pub(crate) struct VertexStages {
     pub fog: Option<FogFrom>,
     /// The varyings of the fragments.
     pub layout: Layout,
+    /// Texture coordinates of the texturing units.
+    pub tex: Vec<crate::texture::gen::CoordStage>,
 }
 
 impl VertexStages {
     /// The stages for state `st`; `prev` (with the `dirty` groups) saves
     /// recomputing the lighting constants when only matrices changed.
-    pub fn new(st: &State, prev: &VertexStages, dirty: Dirty) -> VertexStages {
+    /// `units` are the texturing units with their number of coordinates.
+    pub fn new(st: &State, prev: &VertexStages, dirty: Dirty, units: &[(usize, usize)]) -> VertexStages {
         let caps = &st.caps;
         let lighting = caps.has(Cap::Lighting);
         let l = &st.lighting;
@@ -98,13 +101,17 @@ impl VertexStages {
         // The secondary colour reaches the fragments when it is added there:
         // lighting's separate specular colour, or COLOR_SUM without lighting.
         let secondary = if lighting { l.separate_specular } else { caps.has(Cap::ColorSum) };
-        let layout = Layout { secondary, fog: fog.is_some(), phong };
-        VertexStages { two_side: lighting && l.two_side, light, phong, normal_matrix, normalize, fog, layout }
+        let mut layout = Layout { secondary, fog: fog.is_some(), phong, tex: [0; crate::texture::MAX_UNITS] };
+        for &(u, n) in units {
+            layout.tex[u] = n as u8;
+        }
+        let tex = units.iter().map(|&(u, n)| crate::texture::gen::CoordStage::new(u, &st.texture.units[u], st.matrices.texture[u].top(), layout.tex_at(u), n)).collect();
+        VertexStages { two_side: lighting && l.two_side, light, phong, normal_matrix, normalize, fog, layout, tex }
     }
 
     /// Whether eye coordinates are needed.
     pub fn need_eye(&self) -> bool {
-        self.light.is_some() || matches!(self.fog, Some(f) if f != FogFrom::Coord)
+        self.light.is_some() || matches!(self.fog, Some(f) if f != FogFrom::Coord) || self.tex.iter().any(|t| t.needs_eye())
     }
 }
 
@@ -211,6 +218,15 @@ impl Context {
                     FogFrom::Radial => Vec3::new(p.eye[i].x, p.eye[i].y, p.eye[i].z).length(),
                     FogFrom::Coord => b.fog.get(i).abs(),
                 };
+            }
+        }
+        for ts in &vs.tex {
+            let tc = &b.tex[ts.unit];
+            let (need_n, need_e) = (ts.needs_normal(), ts.needs_eye());
+            for i in 0..n {
+                let nrm = if need_n { normal(vs, b.normal.get(i)) } else { Vec3::ZERO };
+                let e = if need_e { p.eye[i] } else { Vec4::ZERO };
+                ts.coords(tc.get(i), b.obj[i], e, nrm, &mut p.var[i][ts.at..ts.at + ts.n]);
             }
         }
         if b.edge.varying {

@@ -1,0 +1,206 @@
+//! The texturing fragment stage: sample every enabled unit, then apply the
+//! units' environments in order (OpenGL 1.5 §3.8.13, tables 3.22–3.24).
+//!
+//! The texture colours of all units are sampled first, so that a unit's
+//! combiner can read another unit's texture (GL_TEXTUREn sources,
+//! ARB_texture_env_crossbar). Colours are in [0, 1] inside the stage; the
+//! group's colour is in [0, 255] scale on the way in and out.
+
+use super::sample::Sampler;
+use super::{BaseFormat, Env, MAX_UNITS};
+use crate::raster::fragment::Group;
+use crate::raster::simd::Simd;
+use crate::types::{CombineFunc, CombineOperand, CombineSource, EnvMode};
+use std::sync::Arc;
+
+/// One unit as a draw keeps it: its sampler, environment and where its
+/// coordinates are among the varyings.
+#[derive(Clone, Debug, PartialEq)]
+pub struct UnitStage {
+    /// The unit's index (for GL_TEXTUREn sources).
+    pub unit: usize,
+    /// What it samples.
+    pub sampler: Arc<Sampler>,
+    /// Its environment (GL_TEXTURE_ENV_COLOR clamped to [0, 1]).
+    pub env: Env,
+    /// Index of its first coordinate among the varyings.
+    pub at: usize,
+    /// Its number of coordinates: 2 (s, q), 3 (s, t, q) or 4 (s, t, r, q).
+    pub n: usize,
+}
+
+/// What [`texture_stage`] computes per lane, in [0, 1].
+type Rgba<S> = [<S as Simd>::F; 4];
+
+/// The texturing stage on group `g`.
+#[inline(always)]
+pub fn texture_stage<S: Simd>(s: S, g: &mut Group<S>, units: &[UnitStage]) {
+    let k = s.splat(1.0 / 255.0);
+    let zero = s.splat(0.0);
+    let one = s.splat(1.0);
+    let mut tex: [Rgba<S>; MAX_UNITS] = [[zero; 4]; MAX_UNITS];
+    for u in units {
+        let v = &g.var[u.at..u.at + u.n];
+        let q = v[u.n - 1];
+        let inv_q = one / q;
+        let wf = if g.persp { g.inv_w } else { one };
+        let inv_qq = one / (q * wf);
+        let gq = g.grad[u.at + u.n - 1];
+        let mut c = [zero; 3];
+        let mut d = [[zero; 2]; 3];
+        for j in 0..u.n - 1 {
+            c[j] = v[j] * inv_q;
+            let ga = g.grad[u.at + j];
+            d[j] = [(s.splat(ga[0]) - c[j] * s.splat(gq[0])) * inv_qq, (s.splat(ga[1]) - c[j] * s.splat(gq[1])) * inv_qq];
+        }
+        let rref = if u.n == 4 { c[2] } else { zero };
+        let t = u.sampler.sample(s, g.mask, c, d, rref);
+        tex[u.unit] = [t[0] * k, t[1] * k, t[2] * k, t[3] * k];
+    }
+    let prim: Rgba<S> = [g.color[0] * k, g.color[1] * k, g.color[2] * k, g.color[3] * k];
+    let mut cp = prim;
+    for u in units {
+        cp = apply(s, u, &tex, cp, prim);
+    }
+    let k255 = s.splat(255.0);
+    g.color = [cp[0] * k255, cp[1] * k255, cp[2] * k255, cp[3] * k255];
+}
+
+/// Clamps to [0, 1].
+#[inline(always)]
+fn sat<S: Simd>(s: S, x: S::F) -> S::F {
+    s.max(s.min(x, s.splat(1.0)), s.splat(0.0))
+}
+
+/// One unit's environment: the previous colour `cp` to the unit's result.
+#[inline(always)]
+fn apply<S: Simd>(s: S, u: &UnitStage, tex: &[Rgba<S>; MAX_UNITS], cp: Rgba<S>, prim: Rgba<S>) -> Rgba<S> {
+    let t = tex[u.unit];
+    let base = u.sampler.base;
+    let e = &u.env;
+    let one = s.splat(1.0);
+    let cc = e.color.map(|c| s.splat(c));
+    let has_color = !matches!(base, BaseFormat::Alpha);
+    let has_alpha = matches!(base, BaseFormat::Alpha | BaseFormat::LuminanceAlpha | BaseFormat::Intensity | BaseFormat::Rgba);
+    let rgb = |f: &dyn Fn(usize) -> S::F| -> [S::F; 3] { [f(0), f(1), f(2)] };
+    let (c, a) = match e.mode {
+        EnvMode::Replace => (if has_color { rgb(&|i| t[i]) } else { rgb(&|i| cp[i]) }, if has_alpha { t[3] } else { cp[3] }),
+        EnvMode::Modulate => (if has_color { rgb(&|i| cp[i] * t[i]) } else { rgb(&|i| cp[i]) }, if has_alpha { cp[3] * t[3] } else { cp[3] }),
+        EnvMode::Decal => match base {
+            BaseFormat::Rgb => (rgb(&|i| t[i]), cp[3]),
+            BaseFormat::Rgba => (rgb(&|i| cp[i] * (one - t[3]) + t[i] * t[3]), cp[3]),
+            // Undefined for the other formats: the fragment passes unchanged.
+            _ => (rgb(&|i| cp[i]), cp[3]),
+        },
+        EnvMode::Blend => {
+            let c = if has_color { rgb(&|i| cp[i] * (one - t[i]) + cc[i] * t[i]) } else { rgb(&|i| cp[i]) };
+            let a = match base {
+                BaseFormat::Intensity => cp[3] * (one - t[3]) + cc[3] * t[3],
+                _ if has_alpha => cp[3] * t[3],
+                _ => cp[3],
+            };
+            (c, a)
+        }
+        EnvMode::Add => {
+            let c = if has_color { rgb(&|i| sat(s, cp[i] + t[i])) } else { rgb(&|i| cp[i]) };
+            let a = match base {
+                BaseFormat::Intensity => sat(s, cp[3] + t[3]),
+                _ if has_alpha => cp[3] * t[3],
+                _ => cp[3],
+            };
+            (c, a)
+        }
+        EnvMode::Combine => return combine(s, u, tex, cp, prim),
+    };
+    [c[0], c[1], c[2], a]
+}
+
+/// GL_COMBINE (table 3.20 and 3.21; ARB_texture_env_combine, _dot3, _crossbar).
+#[inline(always)]
+fn combine<S: Simd>(s: S, u: &UnitStage, tex: &[Rgba<S>; MAX_UNITS], cp: Rgba<S>, prim: Rgba<S>) -> Rgba<S> {
+    let e = &u.env;
+    let one = s.splat(1.0);
+    let half = s.splat(0.5);
+    let cc = e.color.map(|c| s.splat(c));
+    let source = |src: CombineSource| -> Rgba<S> {
+        match src {
+            CombineSource::Texture => tex[u.unit],
+            CombineSource::Constant => cc,
+            CombineSource::Primary => prim,
+            CombineSource::Previous => cp,
+            CombineSource::Unit0 => tex[0],
+            CombineSource::Unit1 => tex[1],
+            CombineSource::Unit2 => tex[2],
+            CombineSource::Unit3 => tex[3],
+        }
+    };
+    // RGB arguments.
+    let arg_rgb = |i: usize| -> [S::F; 3] {
+        let v = source(e.source_rgb[i]);
+        match e.operand_rgb[i] {
+            CombineOperand::SrcColor => [v[0], v[1], v[2]],
+            CombineOperand::OneMinusSrcColor => [one - v[0], one - v[1], one - v[2]],
+            CombineOperand::SrcAlpha => [v[3]; 3],
+            CombineOperand::OneMinusSrcAlpha => [one - v[3]; 3],
+        }
+    };
+    let arg_a = |i: usize| -> S::F {
+        let v = source(e.source_alpha[i]);
+        match e.operand_alpha[i] {
+            CombineOperand::OneMinusSrcAlpha | CombineOperand::OneMinusSrcColor => one - v[3],
+            _ => v[3],
+        }
+    };
+    let f3 = |f: CombineFunc| -> [S::F; 3] {
+        let a0 = arg_rgb(0);
+        match f {
+            CombineFunc::Replace => a0,
+            CombineFunc::Modulate => {
+                let a1 = arg_rgb(1);
+                std::array::from_fn(|k| a0[k] * a1[k])
+            }
+            CombineFunc::Add => {
+                let a1 = arg_rgb(1);
+                std::array::from_fn(|k| a0[k] + a1[k])
+            }
+            CombineFunc::AddSigned => {
+                let a1 = arg_rgb(1);
+                std::array::from_fn(|k| a0[k] + a1[k] - half)
+            }
+            CombineFunc::Interpolate => {
+                let (a1, a2) = (arg_rgb(1), arg_rgb(2));
+                std::array::from_fn(|k| a0[k] * a2[k] + a1[k] * (one - a2[k]))
+            }
+            CombineFunc::Subtract => {
+                let a1 = arg_rgb(1);
+                std::array::from_fn(|k| a0[k] - a1[k])
+            }
+            CombineFunc::Dot3Rgb | CombineFunc::Dot3Rgba => {
+                let a1 = arg_rgb(1);
+                let d = s.splat(4.0) * ((a0[0] - half) * (a1[0] - half) + (a0[1] - half) * (a1[1] - half) + (a0[2] - half) * (a1[2] - half));
+                [d; 3]
+            }
+        }
+    };
+    let c = f3(e.combine_rgb);
+    let a = if e.combine_rgb == CombineFunc::Dot3Rgba {
+        // DOT3_RGBA puts the dot product in alpha too; COMBINE_ALPHA is ignored.
+        c[0]
+    } else {
+        let a0 = arg_a(0);
+        match e.combine_alpha {
+            CombineFunc::Replace => a0,
+            CombineFunc::Modulate => a0 * arg_a(1),
+            CombineFunc::Add => a0 + arg_a(1),
+            CombineFunc::AddSigned => a0 + arg_a(1) - half,
+            CombineFunc::Interpolate => {
+                let a2 = arg_a(2);
+                a0 * a2 + arg_a(1) * (one - a2)
+            }
+            CombineFunc::Subtract => a0 - arg_a(1),
+            CombineFunc::Dot3Rgb | CombineFunc::Dot3Rgba => a0,
+        }
+    };
+    let (rs, as_) = (s.splat(e.rgb_scale), s.splat(if e.combine_rgb == CombineFunc::Dot3Rgba { e.rgb_scale } else { e.alpha_scale }));
+    [sat(s, c[0] * rs), sat(s, c[1] * rs), sat(s, c[2] * rs), sat(s, a * as_)]
+}
