@@ -973,7 +973,18 @@ impl Context {
         if self.attrib_stack.len() >= crate::state::attrib::MAX_ATTRIB_STACK_DEPTH {
             return self.reject(GlError::StackOverflow);
         }
-        self.attrib_stack.push(AttribFrame { mask, saved: Box::new(self.st.g.clone()) });
+        let mut tex_params = Vec::new();
+        if mask & GL_TEXTURE_BIT != 0 {
+            for u in &self.st.texture.units {
+                for t in TexTarget::ALL {
+                    let name = u.bound[t.index()];
+                    if let Some(o) = self.textures.get(t, name) {
+                        tex_params.push((t, name, o.params.clone()));
+                    }
+                }
+            }
+        }
+        self.attrib_stack.push(AttribFrame { mask, saved: Box::new(self.st.g.clone()), tex_params });
         Ok(())
     }
 
@@ -990,6 +1001,14 @@ impl Context {
         };
         let d = crate::state::attrib::restore(&mut self.st.g, &f.saved, f.mask);
         self.mark(d);
+        for (t, name, p) in f.tex_params {
+            if let Some(o) = self.textures.get_mut(t, name) {
+                if o.params != p {
+                    o.params = p;
+                    self.mark(Dirty::TEXTURE);
+                }
+            }
+        }
         Ok(())
     }
 

@@ -224,7 +224,21 @@ impl Context {
             }
             GL_MAX_NAME_STACK_DEPTH => Values::int(&[64]),
             GL_MAX_LIGHTS => Values::int(&[8]),
-            GL_MAX_TEXTURE_SIZE => Values::int(&[2048]),
+            GL_MAX_TEXTURE_SIZE => Values::int(&[crate::texture::MAX_TEXTURE_SIZE as i64]),
+            GL_MAX_3D_TEXTURE_SIZE => Values::int(&[crate::texture::MAX_3D_TEXTURE_SIZE as i64]),
+            GL_MAX_CUBE_MAP_TEXTURE_SIZE => Values::int(&[crate::texture::MAX_CUBE_MAP_TEXTURE_SIZE as i64]),
+            GL_MAX_TEXTURE_UNITS => Values::int(&[crate::texture::MAX_UNITS as i64]),
+            GL_MAX_TEXTURE_LOD_BIAS => Values::float(&[crate::texture::MAX_LOD_BIAS]),
+            GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT => Values::float(&[crate::texture::MAX_ANISOTROPY]),
+            GL_NUM_COMPRESSED_TEXTURE_FORMATS => Values::int(&[0]),
+            GL_COMPRESSED_TEXTURE_FORMATS => Values::int(&[]),
+            GL_ACTIVE_TEXTURE => e(GL_TEXTURE0 + st.texture.active as u32),
+            GL_CLIENT_ACTIVE_TEXTURE => e(GL_TEXTURE0 + arr.client_active as u32),
+            GL_TEXTURE_BINDING_1D | GL_TEXTURE_BINDING_2D | GL_TEXTURE_BINDING_3D | GL_TEXTURE_BINDING_CUBE_MAP => {
+                let t = crate::types::TexTarget::ALL.into_iter().find(|t| t.binding_enum() == pname).unwrap_or(crate::types::TexTarget::D2);
+                Values::int(&[st.texture.units[st.texture.active].bound[t.index()] as i64])
+            }
+            c if self.texture_enabled(c).is_some() => Values::bool(&[self.texture_enabled(c).unwrap_or(false)]),
             GL_MAX_EVAL_ORDER => Values::int(&[30]),
             GL_MAX_PIXEL_MAP_TABLE => Values::int(&[256]),
             GL_RGBA_MODE => Values::bool(&[true]),

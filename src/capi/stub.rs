@@ -157,48 +157,9 @@ pub(crate) fn pixel_map_values(map: u32) -> usize {
     }
 }
 
-/// Values of a texture environment parameter (`GetTexEnv*`).
-pub(crate) fn tex_env_values(pname: u32) -> usize {
-    match pname {
-        GL_TEXTURE_ENV_COLOR => 4,
-        GL_TEXTURE_ENV_MODE | GL_COMBINE_RGB | GL_COMBINE_ALPHA | GL_SOURCE0_RGB | GL_SOURCE1_RGB | GL_SOURCE2_RGB
-        | GL_SOURCE0_ALPHA | GL_SOURCE1_ALPHA | GL_SOURCE2_ALPHA | GL_OPERAND0_RGB | GL_OPERAND1_RGB | GL_OPERAND2_RGB
-        | GL_OPERAND0_ALPHA | GL_OPERAND1_ALPHA | GL_OPERAND2_ALPHA | GL_RGB_SCALE | GL_ALPHA_SCALE | GL_TEXTURE_LOD_BIAS => 1,
-        _ => 0,
-    }
-}
 
-/// Values of a texture coordinate generation parameter (`GetTexGen*`).
-pub(crate) fn tex_gen_values(pname: u32) -> usize {
-    match pname {
-        GL_OBJECT_PLANE | GL_EYE_PLANE => 4,
-        GL_TEXTURE_GEN_MODE => 1,
-        _ => 0,
-    }
-}
 
-/// Values of a texture image parameter (`GetTexLevelParameter*`).
-pub(crate) fn tex_level_values(pname: u32) -> usize {
-    match pname {
-        GL_TEXTURE_WIDTH | GL_TEXTURE_HEIGHT | GL_TEXTURE_DEPTH | GL_TEXTURE_INTERNAL_FORMAT | GL_TEXTURE_BORDER
-        | GL_TEXTURE_RED_SIZE | GL_TEXTURE_GREEN_SIZE | GL_TEXTURE_BLUE_SIZE | GL_TEXTURE_ALPHA_SIZE
-        | GL_TEXTURE_LUMINANCE_SIZE | GL_TEXTURE_INTENSITY_SIZE | GL_TEXTURE_DEPTH_SIZE | GL_TEXTURE_COMPRESSED
-        | GL_TEXTURE_COMPRESSED_IMAGE_SIZE => 1,
-        _ => 0,
-    }
-}
 
-/// Values of a texture object parameter (`GetTexParameter*`).
-pub(crate) fn tex_values(pname: u32) -> usize {
-    match pname {
-        GL_TEXTURE_BORDER_COLOR => 4,
-        GL_TEXTURE_MIN_FILTER | GL_TEXTURE_MAG_FILTER | GL_TEXTURE_WRAP_S | GL_TEXTURE_WRAP_T | GL_TEXTURE_WRAP_R
-        | GL_TEXTURE_PRIORITY | GL_TEXTURE_RESIDENT | GL_TEXTURE_MIN_LOD | GL_TEXTURE_MAX_LOD | GL_TEXTURE_BASE_LEVEL
-        | GL_TEXTURE_MAX_LEVEL | GL_GENERATE_MIPMAP | GL_DEPTH_TEXTURE_MODE | GL_TEXTURE_COMPARE_MODE
-        | GL_TEXTURE_COMPARE_FUNC | GL_TEXTURE_LOD_BIAS => 1,
-        _ => 0,
-    }
-}
 
 /// Values of a colour table parameter (imaging subset).
 pub(crate) fn color_table_values(pname: u32) -> usize {

@@ -18,6 +18,9 @@ pub struct AttribFrame {
     pub mask: u32,
     /// The groups at the push (only those in `mask` are restored).
     pub saved: Box<Groups>,
+    /// With GL_TEXTURE_BIT: the parameters of the textures bound then (by
+    /// target and name), restored by the pop as Mesa does.
+    pub tex_params: Vec<(crate::types::TexTarget, u32, crate::texture::TexParams)>,
 }
 
 /// Copies back into `now` the groups of `mask` from `saved`; returns what changed.

@@ -24,6 +24,7 @@ pub mod env;
 pub mod gen;
 pub mod image;
 pub mod sample;
+mod shim;
 
 use crate::context::Context;
 use crate::enums::*;
@@ -213,6 +214,8 @@ pub struct Textures {
     pub objects: HashMap<u32, TexObject>,
     /// The default texture (name 0) of each target.
     pub defaults: [TexObject; 4],
+    /// The proxy textures of each target (sizes only).
+    pub proxies: [TexObject; 4],
     /// Names glGenTextures has not handed out: all above this.
     pub next_name: u32,
 }
