@@ -1107,7 +1107,7 @@ impl Context {
                 end: f.end,
                 inv_range: if f.end != f.start { 1.0 / (f.end - f.start) } else { 0.0 },
             };
-            let values = crate::raster::fragment::FragmentValues { bounds: self.draw_bounds(), alpha_ref: c.alpha_ref, fog, light: vs.phong.then(|| vs.light.clone()).flatten(), units: self.derived.tex_units.clone() };
+            let values = crate::raster::fragment::FragmentValues { bounds: self.draw_bounds(), alpha_ref: c.alpha_ref, fog, light: vs.phong.then(|| vs.light.clone()).flatten(), units: self.derived.tex_units.clone(), quad_odd: self.fb.height & 1 != 0 };
             self.derived.ops = self.queue.fragment_state(key, values);
         }
         &self.derived

@@ -48,10 +48,10 @@ pub enum Cmd {
     Rect([f32; 4]),
     /// glBegin … glEnd holding only attribute and vertex calls, compiled
     /// into a batch; the mask says which attributes it sets.
-    Prims(PrimitiveMode, Arc<Batch>, u8),
+    Prims(PrimitiveMode, Arc<Batch>, u16),
     /// glDrawArrays / glDrawElements, dereferenced; the mask says which
     /// attributes came from enabled arrays.
-    Draw(PrimitiveMode, Arc<Batch>, u8),
+    Draw(PrimitiveMode, Arc<Batch>, u16),
     Enable(u32, bool),
     MatrixMode(MatrixMode),
     LoadIdentity,
@@ -128,7 +128,7 @@ fn compact(cmds: Vec<Cmd>) -> Vec<Cmd> {
     while i < cmds.len() {
         if let Cmd::Begin(mode) = cmds[i] {
             let mut b = Batch::default();
-            let mut touched = 0u8;
+            let mut touched = 0u16;
             let mut j = i + 1;
             let ok = loop {
                 let n = b.len();

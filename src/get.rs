@@ -199,9 +199,9 @@ impl Context {
             GL_FOG_COORD_ARRAY_STRIDE => Values::int(&[arr.fog_coord.stride as i64]),
             GL_INDEX_ARRAY_TYPE => e(arr.index.ty),
             GL_INDEX_ARRAY_STRIDE => Values::int(&[arr.index.stride as i64]),
-            GL_TEXTURE_COORD_ARRAY_SIZE => Values::int(&[arr.tex_coord.size as i64]),
-            GL_TEXTURE_COORD_ARRAY_TYPE => e(arr.tex_coord.ty),
-            GL_TEXTURE_COORD_ARRAY_STRIDE => Values::int(&[arr.tex_coord.stride as i64]),
+            GL_TEXTURE_COORD_ARRAY_SIZE => Values::int(&[arr.tex_coords[arr.client_active].size as i64]),
+            GL_TEXTURE_COORD_ARRAY_TYPE => e(arr.tex_coords[arr.client_active].ty),
+            GL_TEXTURE_COORD_ARRAY_STRIDE => Values::int(&[arr.tex_coords[arr.client_active].stride as i64]),
             GL_EDGE_FLAG_ARRAY_STRIDE => Values::int(&[arr.edge_flag.stride as i64]),
             // GL_EXT_vertex_array and GL_EXT_compiled_vertex_array.
             GL_VERTEX_ARRAY_COUNT_EXT | GL_NORMAL_ARRAY_COUNT_EXT | GL_COLOR_ARRAY_COUNT_EXT | GL_INDEX_ARRAY_COUNT_EXT

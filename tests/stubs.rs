@@ -145,8 +145,8 @@ fn stubs_record_invalid_operation() {
     expect_invalid_operation("glBlendFunc");
     assert_eq!(glRenderMode(GL_SELECT), 0);
     expect_invalid_operation("glRenderMode");
-    assert_eq!(glIsTexture(1), 0);
-    expect_invalid_operation("glIsTexture");
+    assert_eq!(glIsBuffer(1), 0);
+    expect_invalid_operation("glIsBuffer");
     assert!(glMapBuffer(GL_ARRAY_BUFFER, GL_READ_ONLY).is_null());
     expect_invalid_operation("glMapBuffer");
     // The first error stays: a stub after a real error does not replace it.
@@ -162,11 +162,11 @@ fn stubs_zero_their_out_parameters() {
     // SAFETY: every pointer points to at least as many values as the call writes.
     unsafe {
         let mut names = [0xdead_beef_u32; 6];
-        glGenTextures(5, names.as_mut_ptr());
-        expect_invalid_operation("glGenTextures");
-        assert_eq!(names, [0, 0, 0, 0, 0, 0xdead_beef], "glGenTextures writes exactly n zeros");
-        glGenTextures(-1, names.as_mut_ptr());
-        expect_invalid_operation("glGenTextures(-1)");
+        glGenQueries(5, names.as_mut_ptr());
+        expect_invalid_operation("glGenQueries");
+        assert_eq!(names, [0, 0, 0, 0, 0, 0xdead_beef], "glGenQueries writes exactly n zeros");
+        glGenQueries(-1, names.as_mut_ptr());
+        expect_invalid_operation("glGenQueries(-1)");
         glGenBuffers(2, names.as_mut_ptr().add(4));
         expect_invalid_operation("glGenBuffers");
         assert_eq!(names[5], 0);
@@ -176,21 +176,10 @@ fn stubs_zero_their_out_parameters() {
         expect_invalid_operation("glGetBufferPointerv");
         assert!(ptr.is_null(), "glGetBufferPointerv writes NULL");
 
-        let mut resident = [9u8; 3];
-        let textures = [1u32, 2];
-        assert_eq!(glAreTexturesResident(2, textures.as_ptr().cast(), resident.as_mut_ptr()), 0);
-        expect_invalid_operation("glAreTexturesResident");
-        assert_eq!(resident, [0, 0, 9]);
-
         let mut domain = [5.0f64; 5];
         glGetMapdv(GL_MAP2_VERTEX_3, GL_DOMAIN, domain.as_mut_ptr());
         glGetError();
         assert_eq!(domain, [0.0, 0.0, 0.0, 0.0, 5.0]);
-
-        let mut tex = [5i32; 5];
-        glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, tex.as_mut_ptr());
-        glGetError();
-        assert_eq!(tex, [0, 0, 0, 0, 5]);
 
         // The stipple: 32 rows of 4 bytes under the pack modes.
         let mut stipple = [0xffu8; 160];
@@ -213,7 +202,7 @@ fn stubs_zero_their_out_parameters() {
 fn stubs_without_a_context_still_write_their_out_parameters() {
     let mut names = [1u32; 2];
     // SAFETY: room for 2 names.
-    unsafe { glGenTextures(2, names.as_mut_ptr()) };
+    unsafe { swgl::capi::gl_tex::glGenTextures(2, names.as_mut_ptr()) };
     assert_eq!(names, [0, 0]);
     assert_eq!(glRenderMode(GL_RENDER), 0);
     assert_eq!(glGetError(), GL_NO_ERROR);

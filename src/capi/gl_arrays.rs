@@ -118,7 +118,8 @@ unsafe fn bounded<'a>(c: &Context, first: usize, n: usize) -> Result<ClientArray
             color: view(&s.color, first, n)?,
             secondary_color: view(&s.secondary_color, first, n)?,
             fog_coord: view(&s.fog_coord, first, n)?,
-            tex_coord: view(&s.tex_coord, first, n)?,
+            tex_coord: view(&s.tex_coords[0], first, n)?,
+            tex_units: [view(&s.tex_coords[1], first, n)?, view(&s.tex_coords[2], first, n)?, view(&s.tex_coords[3], first, n)?],
             edge_flag: view(&s.edge_flag, first, n)?,
         })
     }

@@ -121,8 +121,10 @@ pub unsafe extern "C" fn glGenTextures(n: GLsizei, textures: *mut GLuint) {
         gl(|c| c.gl_error(GlError::InvalidValue, "glGenTextures: NULL names"));
         return;
     }
+    // Without a context (or on an error) the n names are written as 0.
     let names = with_current(|c| c.gen_textures(n)).unwrap_or_default();
-    for (k, &name) in names.iter().enumerate() {
+    for k in 0..n.max(0) as usize {
+        let name = names.get(k).copied().unwrap_or(0);
         // SAFETY: the caller's contract: room for n names.
         unsafe { textures.add(k).write_unaligned(name) };
     }

@@ -265,6 +265,9 @@ pub struct FragmentState {
     pub light: Option<Arc<LightSetup>>,
     /// The texturing units (with `key.texture`).
     pub units: Vec<UnitStage>,
+    /// The window height is odd (the 2x2 quads of the level of detail
+    /// pair rows as Mesa's top-down framebuffer does).
+    pub quad_odd: bool,
     /// The compiled stages.
     pub pipeline: Pipeline,
 }
@@ -295,6 +298,8 @@ pub struct FragmentValues {
     pub light: Option<Arc<LightSetup>>,
     /// The texturing units.
     pub units: Vec<UnitStage>,
+    /// The window height is odd.
+    pub quad_odd: bool,
 }
 
 impl FragmentState {
@@ -308,7 +313,7 @@ impl FragmentState {
         let light = if key.phong { v.light } else { None };
         let fog = if key.fog.is_some() { v.fog } else { FogParams::default() };
         let units = if key.texture { v.units } else { Vec::new() };
-        Arc::new(FragmentState { key, bounds: v.bounds, alpha_ref: v.alpha_ref * 255.0, fog, light, units, pipeline: Pipeline::compile(&key) })
+        Arc::new(FragmentState { key, bounds: v.bounds, alpha_ref: v.alpha_ref * 255.0, fog, light, units, quad_odd: v.quad_odd, pipeline: Pipeline::compile(&key) })
     }
 
     /// Whether no fragment can change the framebuffer (empty bounds, or a
@@ -369,7 +374,7 @@ impl FragmentState {
                         light_stage(s, g, l, self.key.layout, self.key.color_sum);
                     }
                 }
-                Stage::Texture => crate::texture::env::texture_stage(s, g, &self.units),
+                Stage::Texture => crate::texture::env::texture_stage(s, g, &self.units, self.quad_odd),
                 Stage::ColorSum => color_sum(s, g, self.key.layout.secondary_at()),
                 Stage::Fog(m) => fog_stage(s, g, m, &self.fog, self.key.layout.fog_at()),
                 Stage::AlphaTest(f) => {
@@ -417,6 +422,11 @@ pub struct Group<S: Simd> {
     pub grad: [[f32; 2]; MAX_VARYINGS],
     /// The planes are of the varyings divided by w (perspective-correct).
     pub persp: bool,
+    /// Window x of lane 0 (the lanes are consecutive pixels of row `py`)
+    /// when `grad` is set.
+    pub px: i32,
+    /// Window y of the lanes.
+    pub py: i32,
 }
 
 impl<S: Simd> Group<S> {
@@ -424,7 +434,7 @@ impl<S: Simd> Group<S> {
     #[inline(always)]
     pub fn new(s: S, mask: S::I, z: S::I) -> Group<S> {
         let zero = s.splat(0.0);
-        Group { mask, z, inv_w: zero, color: [zero; 4], var: [zero; MAX_VARYINGS], back: false, grad: [[0.0; 2]; MAX_VARYINGS], persp: false }
+        Group { mask, z, inv_w: zero, color: [zero; 4], var: [zero; MAX_VARYINGS], back: false, grad: [[0.0; 2]; MAX_VARYINGS], persp: false, px: 0, py: 0 }
     }
 }
 

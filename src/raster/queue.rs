@@ -612,13 +612,13 @@ mod tests {
             };
             // Some states sum a secondary colour and fog (each equation).
             let key = match i % 4 {
-                1 => FragmentKey { layout: crate::raster::Layout { secondary: true, fog: true, phong: false }, color_sum: true, fog: Some([FogMode::Linear, FogMode::Exp, FogMode::Exp2][rnd() as usize % 3]), ..key },
-                3 => FragmentKey { layout: crate::raster::Layout { secondary: false, fog: true, phong: false }, fog: Some(FogMode::Exp), ..key },
+                1 => FragmentKey { layout: crate::raster::Layout { secondary: true, fog: true, phong: false, ..Default::default() }, color_sum: true, fog: Some([FogMode::Linear, FogMode::Exp, FogMode::Exp2][rnd() as usize % 3]), ..key },
+                3 => FragmentKey { layout: crate::raster::Layout { secondary: false, fog: true, phong: false, ..Default::default() }, fog: Some(FogMode::Exp), ..key },
                 _ => key,
             };
             let b = if rnd() % 3 == 0 { [5, 7, 80, 60] } else { [0, 0, w, h] };
             let fog = super::super::fragment::FogParams { color: [200.0, 100.0, 50.0], density: 1.3, end: 1.5, inv_range: 1.0 / 1.4 };
-            states.push(FragmentState::with(key, FragmentValues { bounds: b, alpha_ref: (rnd() % 256) as f32 / 255.0, fog, light: None }));
+            states.push(FragmentState::with(key, FragmentValues { bounds: b, alpha_ref: (rnd() % 256) as f32 / 255.0, fog, light: None, ..Default::default() }));
         }
         let mut f = |lo: f32, hi: f32| lo + (hi - lo) * (rnd() >> 8) as f32 / 16777216.0;
         let vert = |f: &mut dyn FnMut(f32, f32) -> f32| WinVertex {

@@ -290,7 +290,7 @@ pub fn draw<S: Simd>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup, aren
         // Interpolants at the span start and their steps; pixel i of the
         // span gets start + i * step (no accumulated drift).
         let zero = s.splat(0.0);
-        let mut sh = SpanShade { k: 0, iw: s.splat(pl.w.at(fx0, fy)), diw: s.splat(pl.w.dx), col: [zero; 4], dcol: [zero; 4], smooth: false, persp: !tri.affine, vplanes, fx0, fy, back: tri.back, grad_from };
+        let mut sh = SpanShade { k: 0, iw: s.splat(pl.w.at(fx0, fy)), diw: s.splat(pl.w.dx), col: [zero; 4], dcol: [zero; 4], smooth: false, persp: !tri.affine, vplanes, fx0, fy, back: tri.back, grad_from, x0: lo as i32, y: py as i32 };
         if tri.smooth {
             for (c, p) in pl.color.iter().enumerate() {
                 sh.col[c] = s.splat(p.at(fx0, fy) * 255.0);
@@ -336,6 +336,9 @@ struct SpanShade<'a, S: Simd> {
     back: bool,
     /// The first varying whose slopes the fragments need (texture coordinates).
     grad_from: usize,
+    /// Window position of the span's first pixel.
+    x0: i32,
+    y: i32,
 }
 
 impl<S: Simd> Shade<S> for SpanShade<'_, S> {
@@ -367,6 +370,8 @@ impl<S: Simd> Shade<S> for SpanShade<'_, S> {
                     *d = [p[1], p[2]];
                 }
                 g.persp = self.persp;
+                g.px = self.x0 + self.k;
+                g.py = self.y;
             }
         }
     }

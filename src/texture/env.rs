@@ -32,26 +32,42 @@ pub struct UnitStage {
 /// What [`texture_stage`] computes per lane, in [0, 1].
 type Rgba<S> = [<S as Simd>::F; 4];
 
-/// The texturing stage on group `g`.
+/// The texturing stage on group `g`. `quad_odd`: the window height is odd.
+///
+/// The derivatives of the coordinates are those of Mesa's softpipe: per
+/// 2x2 quad of pixels (rows paired as in a top-down framebuffer), the
+/// differences of the projected coordinates from the quad's bottom-left
+/// pixel to its bottom-right and top-left ones — found here from the
+/// primitive's planes, so that every pixel of a quad gets the same level
+/// of detail whichever group it is in.
 #[inline(always)]
-pub fn texture_stage<S: Simd>(s: S, g: &mut Group<S>, units: &[UnitStage]) {
+pub fn texture_stage<S: Simd>(s: S, g: &mut Group<S>, units: &[UnitStage], quad_odd: bool) {
     let k = s.splat(1.0 / 255.0);
     let zero = s.splat(0.0);
     let one = s.splat(1.0);
     let mut tex: [Rgba<S>; MAX_UNITS] = [[zero; 4]; MAX_UNITS];
+    // Each lane's offset from its quad's bottom-left pixel.
+    let ox = s.set_f(std::array::from_fn(|j| ((g.px + j as i32) & 1) as f32));
+    let oy = s.splat(((g.py + quad_odd as i32) & 1) as f32);
     for u in units {
         let v = &g.var[u.at..u.at + u.n];
         let q = v[u.n - 1];
         let inv_q = one / q;
         let wf = if g.persp { g.inv_w } else { one };
-        let inv_qq = one / (q * wf);
+        // The planes' values at this pixel, then at the quad's pixels.
         let gq = g.grad[u.at + u.n - 1];
+        let (qx, qy) = (s.splat(gq[0]), s.splat(gq[1]));
+        let q_bl = q * wf - qx * ox - qy * oy;
+        let (r_bl, r_br, r_tl) = (one / q_bl, one / (q_bl + qx), one / (q_bl + qy));
         let mut c = [zero; 3];
         let mut d = [[zero; 2]; 3];
         for j in 0..u.n - 1 {
             c[j] = v[j] * inv_q;
             let ga = g.grad[u.at + j];
-            d[j] = [(s.splat(ga[0]) - c[j] * s.splat(gq[0])) * inv_qq, (s.splat(ga[1]) - c[j] * s.splat(gq[1])) * inv_qq];
+            let (ax, ay) = (s.splat(ga[0]), s.splat(ga[1]));
+            let a_bl = v[j] * wf - ax * ox - ay * oy;
+            let c_bl = a_bl * r_bl;
+            d[j] = [(a_bl + ax) * r_br - c_bl, (a_bl + ay) * r_tl - c_bl];
         }
         let rref = if u.n == 4 { c[2] } else { zero };
         let t = u.sampler.sample(s, g.mask, c, d, rref);

@@ -327,7 +327,7 @@ impl Sampler {
             let i0 = s.cvt_i(s.floor_i(x));
             wt[k] = s.select_f(lin, x - i0, zero);
             let i1 = i0 + s.splat(1.0);
-            let (i0, i1) = (self.wrap_index(s, k, i0, w), self.wrap_index(s, k, i1, w));
+            let (i0, i1) = (self.wrap_index(s, k, i0, w, lin), self.wrap_index(s, k, i1, w, lin));
             idx[k] = [s.floor_i(i0), s.floor_i(i1)];
         }
         let any_lin = s.any(lin & mask);
@@ -450,7 +450,7 @@ impl Sampler {
     /// mode: REPEAT wraps, the edge clamps clamp, the others keep indices
     /// just outside the image (border texels or the border colour).
     #[inline(always)]
-    fn wrap_index<S: Simd>(&self, s: S, k: usize, i: S::F, w: S::F) -> S::F {
+    fn wrap_index<S: Simd>(&self, s: S, k: usize, i: S::F, w: S::F, lin: S::I) -> S::F {
         let zero = s.splat(0.0);
         let top = w - s.splat(1.0);
         match self.wrap[k] {
@@ -459,8 +459,9 @@ impl Sampler {
                 s.select_f(s.lt(top, i), i - w, i)
             }
             TexWrap::ClampToEdge | TexWrap::MirroredRepeat => s.max(s.min(i, top), zero),
-            // Nearest at c = 1 exactly reads the last texel, not the border.
-            TexWrap::Clamp => s.max(s.min(i, w), s.splat(-1.0)),
+            // GL_CLAMP clamps the coordinate to [0, 1]: NEAREST reads an
+            // edge texel even at c = 1; LINEAR blends with the border.
+            TexWrap::Clamp => s.select_f(lin, s.max(s.min(i, w), s.splat(-1.0)), s.max(s.min(i, top), zero)),
             TexWrap::ClampToBorder => s.max(s.min(i, w), s.splat(-1.0)),
         }
     }

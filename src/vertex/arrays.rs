@@ -128,9 +128,10 @@ pub struct ArrayState {
     pub secondary_color: ArrayPointer,
     pub fog_coord: ArrayPointer,
     pub index: ArrayPointer,
-    pub tex_coord: ArrayPointer,
-    /// GL_CLIENT_ACTIVE_TEXTURE as an index (the texture coordinate array
-    /// calls address unit 0's array only, for now).
+    /// The texture coordinate array of each unit.
+    pub tex_coords: [ArrayPointer; crate::texture::MAX_UNITS],
+    /// GL_CLIENT_ACTIVE_TEXTURE as an index: the unit whose texture
+    /// coordinate array the array calls address.
     pub client_active: usize,
     pub edge_flag: ArrayPointer,
     /// GL_EXT_vertex_array: the `count` of static elements last given to each
@@ -152,7 +153,7 @@ impl Default for ArrayState {
             secondary_color: ArrayPointer::new(3, GL_FLOAT),
             fog_coord: ArrayPointer::new(1, GL_FLOAT),
             index: ArrayPointer::new(1, GL_FLOAT),
-            tex_coord: ArrayPointer::new(4, GL_FLOAT),
+            tex_coords: [ArrayPointer::new(4, GL_FLOAT); crate::texture::MAX_UNITS],
             client_active: 0,
             edge_flag: ArrayPointer::new(1, GL_UNSIGNED_BYTE),
             ext_count: [0; 8],
@@ -172,7 +173,7 @@ impl ArrayState {
             ArrayKind::SecondaryColor => &self.secondary_color,
             ArrayKind::FogCoord => &self.fog_coord,
             ArrayKind::Index => &self.index,
-            ArrayKind::TexCoord => &self.tex_coord,
+            ArrayKind::TexCoord => &self.tex_coords[self.client_active],
             ArrayKind::EdgeFlag => &self.edge_flag,
         }
     }
@@ -186,7 +187,7 @@ impl ArrayState {
             ArrayKind::SecondaryColor => &mut self.secondary_color,
             ArrayKind::FogCoord => &mut self.fog_coord,
             ArrayKind::Index => &mut self.index,
-            ArrayKind::TexCoord => &mut self.tex_coord,
+            ArrayKind::TexCoord => &mut self.tex_coords[self.client_active],
             ArrayKind::EdgeFlag => &mut self.edge_flag,
         }
     }
@@ -244,9 +245,10 @@ impl ArrayState {
         self.index.enabled = false;
         self.secondary_color.enabled = false;
         self.fog_coord.enabled = false;
-        self.tex_coord.enabled = st > 0;
+        let u = self.client_active;
+        self.tex_coords[u].enabled = st > 0;
         if st > 0 {
-            self.tex_coord = ArrayPointer { enabled: true, size: st, ty: GL_FLOAT, stride, ptr };
+            self.tex_coords[u] = ArrayPointer { enabled: true, size: st, ty: GL_FLOAT, stride, ptr };
         }
         self.color.enabled = sc > 0;
         if sc > 0 {
@@ -347,13 +349,16 @@ pub struct ClientArrays<'a> {
     pub color: Option<ArrayView<'a>>,
     pub secondary_color: Option<ArrayView<'a>>,
     pub fog_coord: Option<ArrayView<'a>>,
+    /// Unit 0's texture coordinates.
     pub tex_coord: Option<ArrayView<'a>>,
+    /// The texture coordinates of units 1, 2, ...
+    pub tex_units: [Option<ArrayView<'a>>; crate::texture::MAX_UNITS - 1],
     pub edge_flag: Option<ArrayView<'a>>,
 }
 
 impl ClientArrays<'_> {
     /// The attributes these arrays give (bits of `batch::attr_bits`).
-    pub fn attributes(&self) -> u8 {
+    pub fn attributes(&self) -> u16 {
         use super::batch::attr_bits::*;
         let mut m = 0;
         for (on, bit) in [
@@ -361,6 +366,9 @@ impl ClientArrays<'_> {
             (self.secondary_color.is_some(), SECONDARY),
             (self.normal.is_some(), NORMAL),
             (self.tex_coord.is_some(), TEX),
+            (self.tex_units[0].is_some(), tex_unit(1)),
+            (self.tex_units[1].is_some(), tex_unit(2)),
+            (self.tex_units[2].is_some(), tex_unit(3)),
             (self.fog_coord.is_some(), FOG),
             (self.edge_flag.is_some(), EDGE),
         ] {
@@ -388,6 +396,11 @@ impl ClientArrays<'_> {
         }
         if let Some(a) = &self.tex_coord {
             b.tex[0].set(a.get4(i, false, [0.0, 0.0, 0.0, 1.0]), n);
+        }
+        for (u, a) in self.tex_units.iter().enumerate() {
+            if let Some(a) = a {
+                b.tex[u + 1].set(a.get4(i, false, [0.0, 0.0, 0.0, 1.0]), n);
+            }
         }
         if let Some(a) = &self.fog_coord {
             b.fog.set(a.get4(i, false, [0.0; 4])[0], n);
@@ -436,7 +449,7 @@ mod tests {
         let mut s = ArrayState::default();
         s.edge_flag.enabled = true;
         s.interleaved(GL_T2F_C4UB_V3F, 0, 1000).unwrap();
-        assert!(!s.edge_flag.enabled && s.tex_coord.enabled && s.color.enabled && !s.normal.enabled);
+        assert!(!s.edge_flag.enabled && s.tex_coords[0].enabled && s.color.enabled && !s.normal.enabled);
         assert_eq!((s.color.ptr, s.color.ty, s.color.stride), (1008, GL_UNSIGNED_BYTE, 24));
         assert_eq!((s.vertex.ptr, s.vertex.size), (1012, 3));
         assert_eq!(s.interleaved(GL_RGBA, 0, 0), Err(GlError::InvalidEnum));

@@ -111,17 +111,25 @@ impl<T: Copy + PartialEq> Attr<T> {
 /// Bits of [`Batch::touched`]-style attribute masks.
 pub mod attr_bits {
     /// Primary colour.
-    pub const COLOR: u8 = 1;
+    pub const COLOR: u16 = 1;
     /// Secondary colour.
-    pub const SECONDARY: u8 = 2;
+    pub const SECONDARY: u16 = 2;
     /// Normal.
-    pub const NORMAL: u8 = 4;
+    pub const NORMAL: u16 = 4;
     /// Texture coordinates.
-    pub const TEX: u8 = 8;
+    pub const TEX: u16 = 8;
     /// Fog coordinate.
-    pub const FOG: u8 = 16;
+    pub const FOG: u16 = 16;
     /// Edge flag.
-    pub const EDGE: u8 = 32;
+    pub const EDGE: u16 = 32;
+    /// Texture coordinates of unit `u` (unit 0 is [`TEX`]).
+    pub const fn tex_unit(u: usize) -> u16 {
+        if u == 0 {
+            TEX
+        } else {
+            64 << (u - 1)
+        }
+    }
 }
 
 /// Vertices in object coordinates with their attributes, as sent.

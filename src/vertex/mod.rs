@@ -253,7 +253,7 @@ impl Context {
     /// Draws a recorded batch (a display list's glDrawArrays /
     /// glDrawElements): the attributes in `touched` came from enabled arrays;
     /// the others take the current values when the list executes.
-    pub(crate) fn draw_batch(&mut self, mode: PrimitiveMode, b: &Batch, touched: u8) {
+    pub(crate) fn draw_batch(&mut self, mode: PrimitiveMode, b: &Batch, touched: u16) {
         if !self.outside() {
             return;
         }
@@ -266,7 +266,7 @@ impl Context {
     /// first vertex); the others take the current values, and the touched
     /// ones stay current afterwards (with `set_current`), as the calls would
     /// leave them.
-    pub(crate) fn draw_compiled(&mut self, mode: PrimitiveMode, b: &Batch, touched: u8, set_current: bool) {
+    pub(crate) fn draw_compiled(&mut self, mode: PrimitiveMode, b: &Batch, touched: u16, set_current: bool) {
         use batch::attr_bits::*;
         self.begin_raw(mode);
         let n = b.len();
@@ -290,13 +290,12 @@ impl Context {
             attr!(COLOR, color);
             attr!(SECONDARY, secondary);
             attr!(NORMAL, normal);
-            if touched & TEX != 0 {
-                dst.tex[0].append(&b.tex[0], k..end, m);
-            } else {
-                dst.tex[0].extend_const(end - k);
-            }
-            for u in 1..crate::texture::MAX_UNITS {
-                dst.tex[u].extend_const(end - k);
+            for u in 0..crate::texture::MAX_UNITS {
+                if touched & tex_unit(u) != 0 {
+                    dst.tex[u].append(&b.tex[u], k..end, m);
+                } else {
+                    dst.tex[u].extend_const(end - k);
+                }
             }
             attr!(FOG, fog);
             attr!(EDGE, edge);
@@ -320,8 +319,10 @@ impl Context {
         if touched & NORMAL != 0 {
             cur.normal = b.normal.value;
         }
-        if touched & TEX != 0 {
-            cur.tex_coord[0] = b.tex[0].value;
+        for u in 0..crate::texture::MAX_UNITS {
+            if touched & tex_unit(u) != 0 {
+                cur.tex_coord[u] = b.tex[u].value;
+            }
         }
         if touched & FOG != 0 {
             cur.fog_coord = b.fog.value;
@@ -407,6 +408,12 @@ impl Context {
         if let Some(a) = &arrays.tex_coord {
             let t = a.get4(i, false, [0.0, 0.0, 0.0, 1.0]);
             self.tex_coord4f(t[0], t[1], t[2], t[3]);
+        }
+        for (u, a) in arrays.tex_units.iter().enumerate() {
+            if let Some(a) = a {
+                let t = a.get4(i, false, [0.0, 0.0, 0.0, 1.0]);
+                self.multi_tex_coord4f(crate::enums::GL_TEXTURE0 + 1 + u as u32, t[0], t[1], t[2], t[3]);
+            }
         }
         if let Some(a) = &arrays.fog_coord {
             self.fog_coord(a.get4(i, false, [0.0; 4])[0]);
