@@ -3,9 +3,12 @@
  *
  *  0-5  a receding floor in perspective (gluPerspective + gluLookAt) with a
  *       64x64 mipmapped checkerboard whose seven levels have distinct colours
- *       (level 0 red, 1 green, 2 blue, 3 yellow, 4 magenta, 5 cyan, 6 white;
- *       checks of 8 >> level texels, at least 1, in the full colour and at
- *       45 %), under GL_TEXTURE_MIN_FILTER NEAREST, LINEAR,
+ *       (level 0 red, 1 green, 2 blue, 3 yellow, 4 magenta, 5 cyan, 6 white,
+ *       in pastel shades; checks of 8 >> level texels, at least 1, in the
+ *       full shade and at 60 %: adjacent levels differ moderately, so that
+ *       llvmpipe's approximate log2 of rho (exact only at powers of two, up
+ *       to 0.09 off in between) changes a blend by a few levels only),
+ *       under GL_TEXTURE_MIN_FILTER NEAREST, LINEAR,
  *       NEAREST_MIPMAP_NEAREST, LINEAR_MIPMAP_NEAREST, NEAREST_MIPMAP_LINEAR
  *       and LINEAR_MIPMAP_LINEAR (GL_TEXTURE_MAG_FILTER LINEAR);
  *  6-7  magnification of an 8x8 texture of per-texel colours on a slightly
@@ -47,7 +50,8 @@ static unsigned char to_ub(float v)
 }
 
 /* Level `level` (size `size`) of a 64x64 mipmap: checks of `check` texels
- * (solid if check is 0) in the level colour, full and at 45 %. */
+ * in a pastel shade of the level colour, full and at 60 %, or (check 0) the
+ * solid level colour. */
 static void level_image(int level, int size, int check)
 {
     unsigned char *px = (unsigned char *)malloc((size_t)size * size * 4);
@@ -55,10 +59,11 @@ static void level_image(int level, int size, int check)
     for (y = 0; y < size; y++)
         for (x = 0; x < size; x++) {
             unsigned char *p = px + (y * size + x) * 4;
-            float k = (check > 0 && ((x / check + y / check) & 1)) ? 0.45f : 1.0f;
-            p[0] = to_ub(level_rgb[level][0] * k);
-            p[1] = to_ub(level_rgb[level][1] * k);
-            p[2] = to_ub(level_rgb[level][2] * k);
+            float k = (check > 0 && ((x / check + y / check) & 1)) ? 0.6f : 1.0f;
+            float pastel = check > 0 ? 0.5f : 1.0f, lift = check > 0 ? 0.45f : 0.0f;
+            p[0] = to_ub((lift + pastel * level_rgb[level][0]) * k);
+            p[1] = to_ub((lift + pastel * level_rgb[level][1]) * k);
+            p[2] = to_ub((lift + pastel * level_rgb[level][2]) * k);
             p[3] = 255;
         }
     glTexImage2D(GL_TEXTURE_2D, level, GL_RGBA, size, size, 0, GL_RGBA, GL_UNSIGNED_BYTE, px);
@@ -224,8 +229,10 @@ int main(int argc, char **argv)
     /* 8: LOD bias. Row 0 (bottom): unit bias 0, +1, -1 (lambda 0.2: still
      * minified, level 0), +2.4. Row 1: object bias +1; object +1 and unit
      * +1; object -1 and unit +2; object 2 and unit 1.6. Row 2 under
-     * LINEAR_MIPMAP_LINEAR: unit bias +0.5 (1.7: 30 % level 1, 70 % level
-     * 2), -0.9 (0.3), object -0.6 (0.6). Row 3 (nearest mipmap): unit bias -2
+     * LINEAR_MIPMAP_LINEAR with L = 1 (rho exactly 2, so the fraction comes
+     * from the bias alone; llvmpipe's approximate log2 is exact there):
+     * unit bias +0.7 (1.7: 30 % level 1, 70 % level 2), -0.7 (0.3), object
+     * -0.4 (0.6). Row 3 (nearest mipmap): unit bias -2
      * (lambda -0.8: magnified, level 0) and a magnified quad (lambda -1.3)
      * minified by a bias of +3 (1.7: level 2). */
     ortho_panel(8);
@@ -254,13 +261,13 @@ int main(int argc, char **argv)
     log_param_f("object GL_TEXTURE_LOD_BIAS", GL_TEXTURE_LOD_BIAS);
     glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, 0.0f);
     min_filter(GL_LINEAR_MIPMAP_LINEAR);
-    unit_bias(0.5f);
-    lod_quad(0, 2, 1.2f);
-    unit_bias(-0.9f);
-    lod_quad(1, 2, 1.2f);
+    unit_bias(0.7f);
+    lod_quad(0, 2, 1.0f);
+    unit_bias(-0.7f);
+    lod_quad(1, 2, 1.0f);
     unit_bias(0.0f);
-    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, -0.6f);
-    lod_quad(2, 2, 1.2f);
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, -0.4f);
+    lod_quad(2, 2, 1.0f);
     glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, 0.0f);
     min_filter(GL_NEAREST_MIPMAP_NEAREST);
     unit_bias(-2.0f);
