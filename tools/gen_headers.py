@@ -49,6 +49,9 @@ GLEXT_EXTENSIONS = [
     "GL_EXT_texture_filter_anisotropic", "GL_EXT_texture_lod_bias", "GL_EXT_vertex_array",
     "GL_NV_blend_square", "GL_NV_fog_distance", "GL_NV_light_max_exponent",
     "GL_SGIS_generate_mipmap", "GL_SWGL_specular_vector", "GL_WIN_phong_shading",
+    "GL_EXT_texture3D", "GL_EXT_texture_object", "GL_EXT_copy_texture", "GL_EXT_subtexture",
+    "GL_ARB_texture_env_add", "GL_EXT_texture_env_add", "GL_EXT_texture_env_dot3",
+    "GL_SGIS_texture_lod", "GL_SGIS_texture_edge_clamp", "GL_EXT_shadow_funcs",
 ]
 
 # Extensions whose tokens we declare but whose functions we do not prototype (swgl does not

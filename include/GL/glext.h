@@ -831,6 +831,12 @@ typedef void (APIENTRYP PFNGLGETCOMPRESSEDTEXIMAGEARBPROC)(GLenum target, GLint 
 #define GL_MAX_CUBE_MAP_TEXTURE_SIZE_ARB             0x851C
 #endif /* GL_ARB_texture_cube_map */
 
+/* ---- GL_ARB_texture_env_add ---------------------------------------------------------- */
+
+#ifndef GL_ARB_texture_env_add
+#define GL_ARB_texture_env_add 1
+#endif /* GL_ARB_texture_env_add */
+
 /* ---- GL_ARB_texture_env_combine ------------------------------------------------------ */
 
 #ifndef GL_ARB_texture_env_combine
@@ -1109,6 +1115,24 @@ GLAPI void APIENTRY glUnlockArraysEXT(void);
 #endif
 #endif /* GL_EXT_compiled_vertex_array */
 
+/* ---- GL_EXT_copy_texture ------------------------------------------------------------- */
+
+#ifndef GL_EXT_copy_texture
+#define GL_EXT_copy_texture 1
+typedef void (APIENTRYP PFNGLCOPYTEXIMAGE1DEXTPROC)(GLenum target, GLint level, GLenum internalformat, GLint x, GLint y, GLsizei width, GLint border);
+typedef void (APIENTRYP PFNGLCOPYTEXIMAGE2DEXTPROC)(GLenum target, GLint level, GLenum internalformat, GLint x, GLint y, GLsizei width, GLsizei height, GLint border);
+typedef void (APIENTRYP PFNGLCOPYTEXSUBIMAGE1DEXTPROC)(GLenum target, GLint level, GLint xoffset, GLint x, GLint y, GLsizei width);
+typedef void (APIENTRYP PFNGLCOPYTEXSUBIMAGE2DEXTPROC)(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x, GLint y, GLsizei width, GLsizei height);
+typedef void (APIENTRYP PFNGLCOPYTEXSUBIMAGE3DEXTPROC)(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLint x, GLint y, GLsizei width, GLsizei height);
+#ifdef GL_GLEXT_PROTOTYPES
+GLAPI void APIENTRY glCopyTexImage1DEXT(GLenum target, GLint level, GLenum internalformat, GLint x, GLint y, GLsizei width, GLint border);
+GLAPI void APIENTRY glCopyTexImage2DEXT(GLenum target, GLint level, GLenum internalformat, GLint x, GLint y, GLsizei width, GLsizei height, GLint border);
+GLAPI void APIENTRY glCopyTexSubImage1DEXT(GLenum target, GLint level, GLint xoffset, GLint x, GLint y, GLsizei width);
+GLAPI void APIENTRY glCopyTexSubImage2DEXT(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x, GLint y, GLsizei width, GLsizei height);
+GLAPI void APIENTRY glCopyTexSubImage3DEXT(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLint x, GLint y, GLsizei width, GLsizei height);
+#endif
+#endif /* GL_EXT_copy_texture */
+
 /* ---- GL_EXT_draw_range_elements ------------------------------------------------------ */
 
 #ifndef GL_EXT_draw_range_elements
@@ -1328,6 +1352,12 @@ GLAPI void APIENTRY glSecondaryColorPointerEXT(GLint size, GLenum type, GLsizei 
 #define GL_SEPARATE_SPECULAR_COLOR_EXT               0x81FA
 #endif /* GL_EXT_separate_specular_color */
 
+/* ---- GL_EXT_shadow_funcs ------------------------------------------------------------- */
+
+#ifndef GL_EXT_shadow_funcs
+#define GL_EXT_shadow_funcs 1
+#endif /* GL_EXT_shadow_funcs */
+
 /* ---- GL_EXT_stencil_two_side --------------------------------------------------------- */
 
 #ifndef GL_EXT_stencil_two_side
@@ -1348,12 +1378,51 @@ GLAPI void APIENTRY glActiveStencilFaceEXT(GLenum face);
 #define GL_DECR_WRAP_EXT                             0x8508
 #endif /* GL_EXT_stencil_wrap */
 
+/* ---- GL_EXT_subtexture --------------------------------------------------------------- */
+
+#ifndef GL_EXT_subtexture
+#define GL_EXT_subtexture 1
+typedef void (APIENTRYP PFNGLTEXSUBIMAGE1DEXTPROC)(GLenum target, GLint level, GLint xoffset, GLsizei width, GLenum format, GLenum type, const void *pixels);
+typedef void (APIENTRYP PFNGLTEXSUBIMAGE2DEXTPROC)(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLsizei width, GLsizei height, GLenum format, GLenum type, const void *pixels);
+#ifdef GL_GLEXT_PROTOTYPES
+GLAPI void APIENTRY glTexSubImage1DEXT(GLenum target, GLint level, GLint xoffset, GLsizei width, GLenum format, GLenum type, const void *pixels);
+GLAPI void APIENTRY glTexSubImage2DEXT(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLsizei width, GLsizei height, GLenum format, GLenum type, const void *pixels);
+#endif
+#endif /* GL_EXT_subtexture */
+
+/* ---- GL_EXT_texture3D ---------------------------------------------------------------- */
+
+#ifndef GL_EXT_texture3D
+#define GL_EXT_texture3D 1
+#define GL_PACK_SKIP_IMAGES_EXT                      0x806B
+#define GL_PACK_IMAGE_HEIGHT_EXT                     0x806C
+#define GL_UNPACK_SKIP_IMAGES_EXT                    0x806D
+#define GL_UNPACK_IMAGE_HEIGHT_EXT                   0x806E
+#define GL_TEXTURE_3D_EXT                            0x806F
+#define GL_PROXY_TEXTURE_3D_EXT                      0x8070
+#define GL_TEXTURE_DEPTH_EXT                         0x8071
+#define GL_TEXTURE_WRAP_R_EXT                        0x8072
+#define GL_MAX_3D_TEXTURE_SIZE_EXT                   0x8073
+typedef void (APIENTRYP PFNGLTEXIMAGE3DEXTPROC)(GLenum target, GLint level, GLenum internalformat, GLsizei width, GLsizei height, GLsizei depth, GLint border, GLenum format, GLenum type, const void *pixels);
+typedef void (APIENTRYP PFNGLTEXSUBIMAGE3DEXTPROC)(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLsizei width, GLsizei height, GLsizei depth, GLenum format, GLenum type, const void *pixels);
+#ifdef GL_GLEXT_PROTOTYPES
+GLAPI void APIENTRY glTexImage3DEXT(GLenum target, GLint level, GLenum internalformat, GLsizei width, GLsizei height, GLsizei depth, GLint border, GLenum format, GLenum type, const void *pixels);
+GLAPI void APIENTRY glTexSubImage3DEXT(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLsizei width, GLsizei height, GLsizei depth, GLenum format, GLenum type, const void *pixels);
+#endif
+#endif /* GL_EXT_texture3D */
+
 /* ---- GL_EXT_texture_edge_clamp ------------------------------------------------------- */
 
 #ifndef GL_EXT_texture_edge_clamp
 #define GL_EXT_texture_edge_clamp 1
 #define GL_CLAMP_TO_EDGE_EXT                         0x812F
 #endif /* GL_EXT_texture_edge_clamp */
+
+/* ---- GL_EXT_texture_env_add ---------------------------------------------------------- */
+
+#ifndef GL_EXT_texture_env_add
+#define GL_EXT_texture_env_add 1
+#endif /* GL_EXT_texture_env_add */
 
 /* ---- GL_EXT_texture_env_combine ------------------------------------------------------ */
 
@@ -1382,6 +1451,14 @@ GLAPI void APIENTRY glActiveStencilFaceEXT(GLenum face);
 #define GL_OPERAND2_ALPHA_EXT                        0x859A
 #endif /* GL_EXT_texture_env_combine */
 
+/* ---- GL_EXT_texture_env_dot3 --------------------------------------------------------- */
+
+#ifndef GL_EXT_texture_env_dot3
+#define GL_EXT_texture_env_dot3 1
+#define GL_DOT3_RGB_EXT                              0x8740
+#define GL_DOT3_RGBA_EXT                             0x8741
+#endif /* GL_EXT_texture_env_dot3 */
+
 /* ---- GL_EXT_texture_filter_anisotropic ----------------------------------------------- */
 
 #ifndef GL_EXT_texture_filter_anisotropic
@@ -1398,6 +1475,31 @@ GLAPI void APIENTRY glActiveStencilFaceEXT(GLenum face);
 #define GL_TEXTURE_FILTER_CONTROL_EXT                0x8500
 #define GL_TEXTURE_LOD_BIAS_EXT                      0x8501
 #endif /* GL_EXT_texture_lod_bias */
+
+/* ---- GL_EXT_texture_object ----------------------------------------------------------- */
+
+#ifndef GL_EXT_texture_object
+#define GL_EXT_texture_object 1
+#define GL_TEXTURE_PRIORITY_EXT                      0x8066
+#define GL_TEXTURE_RESIDENT_EXT                      0x8067
+#define GL_TEXTURE_1D_BINDING_EXT                    0x8068
+#define GL_TEXTURE_2D_BINDING_EXT                    0x8069
+#define GL_TEXTURE_3D_BINDING_EXT                    0x806A
+typedef GLboolean (APIENTRYP PFNGLARETEXTURESRESIDENTEXTPROC)(GLsizei n, const GLuint *textures, GLboolean *residences);
+typedef void (APIENTRYP PFNGLBINDTEXTUREEXTPROC)(GLenum target, GLuint texture);
+typedef void (APIENTRYP PFNGLDELETETEXTURESEXTPROC)(GLsizei n, const GLuint *textures);
+typedef void (APIENTRYP PFNGLGENTEXTURESEXTPROC)(GLsizei n, GLuint *textures);
+typedef GLboolean (APIENTRYP PFNGLISTEXTUREEXTPROC)(GLuint texture);
+typedef void (APIENTRYP PFNGLPRIORITIZETEXTURESEXTPROC)(GLsizei n, const GLuint *textures, const GLclampf *priorities);
+#ifdef GL_GLEXT_PROTOTYPES
+GLAPI GLboolean APIENTRY glAreTexturesResidentEXT(GLsizei n, const GLuint *textures, GLboolean *residences);
+GLAPI void APIENTRY glBindTextureEXT(GLenum target, GLuint texture);
+GLAPI void APIENTRY glDeleteTexturesEXT(GLsizei n, const GLuint *textures);
+GLAPI void APIENTRY glGenTexturesEXT(GLsizei n, GLuint *textures);
+GLAPI GLboolean APIENTRY glIsTextureEXT(GLuint texture);
+GLAPI void APIENTRY glPrioritizeTexturesEXT(GLsizei n, const GLuint *textures, const GLclampf *priorities);
+#endif
+#endif /* GL_EXT_texture_object */
 
 /* ---- GL_EXT_vertex_array ------------------------------------------------------------- */
 
@@ -1487,6 +1589,23 @@ GLAPI void APIENTRY glVertexPointerEXT(GLint size, GLenum type, GLsizei stride, 
 #define GL_GENERATE_MIPMAP_SGIS                      0x8191
 #define GL_GENERATE_MIPMAP_HINT_SGIS                 0x8192
 #endif /* GL_SGIS_generate_mipmap */
+
+/* ---- GL_SGIS_texture_edge_clamp ------------------------------------------------------ */
+
+#ifndef GL_SGIS_texture_edge_clamp
+#define GL_SGIS_texture_edge_clamp 1
+#define GL_CLAMP_TO_EDGE_SGIS                        0x812F
+#endif /* GL_SGIS_texture_edge_clamp */
+
+/* ---- GL_SGIS_texture_lod ------------------------------------------------------------- */
+
+#ifndef GL_SGIS_texture_lod
+#define GL_SGIS_texture_lod 1
+#define GL_TEXTURE_MIN_LOD_SGIS                      0x813A
+#define GL_TEXTURE_MAX_LOD_SGIS                      0x813B
+#define GL_TEXTURE_BASE_LEVEL_SGIS                   0x813C
+#define GL_TEXTURE_MAX_LEVEL_SGIS                    0x813D
+#endif /* GL_SGIS_texture_lod */
 
 /* ---- GL_SWGL_specular_vector --------------------------------------------------------- */
 

@@ -100,6 +100,10 @@ pub trait Simd: Copy + 'static {
     /// Signed 32-bit lanes of float lanes, truncated toward zero; lanes
     /// must lie in (-2^31, 2^31) (callers clamp: outside, the levels differ).
     fn cvtt(self, a: Self::F) -> Self::I;
+    /// `data[idx[j]]` per lane, each index first clamped to `data.len() - 1`
+    /// (so any index is safe); `data` must not be empty and must hold fewer
+    /// than 2^31 elements.
+    fn gather(self, data: &[u32], idx: Self::I) -> Self::I;
     /// `floor` of each lane as a signed 32-bit integer, lanes first clamped to
     /// [-2^23, 2^23 - 1] (NaN becomes 2^23 - 1).
     #[inline(always)]
@@ -378,6 +382,11 @@ impl Simd for Scalar {
         SI(a.0.map(|v| v as i32 as u32))
     }
     #[inline(always)]
+    fn gather(self, data: &[u32], idx: SI) -> SI {
+        let last = data.len().saturating_sub(1);
+        SI(idx.0.map(|i| data.get((i as usize).min(last)).copied().unwrap_or(0)))
+    }
+    #[inline(always)]
     fn depth_ramp(self, z0: f64, dz: f64, k: i32, zmax: u32) -> SI {
         SI(std::array::from_fn(|j| depth_lane(z0, dz, k + j as i32, zmax)))
     }
@@ -633,6 +642,12 @@ mod x86 {
             unsafe { XF([_mm_cvtepi32_ps(a.0[0]), _mm_cvtepi32_ps(a.0[1])]) }
         }
         #[inline(always)]
+        fn gather(self, data: &[u32], idx: XI) -> XI {
+            let last = data.len().saturating_sub(1);
+            let i = self.to_i(idx);
+            self.set_i(i.map(|i| data.get((i as usize).min(last)).copied().unwrap_or(0)))
+        }
+        #[inline(always)]
         fn cvtt(self, a: XF) -> XI {
             // SAFETY: SSE2 is baseline, registers only.
             unsafe { XI([_mm_cvttps_epi32(a.0[0]), _mm_cvttps_epi32(a.0[1])]) }
@@ -857,6 +872,20 @@ mod x86 {
         fn cvt_i(self, a: YI) -> YF {
             // SAFETY: the token proves AVX2; registers only.
             unsafe { YF(_mm256_cvtepi32_ps(a.0)) }
+        }
+        #[inline(always)]
+        fn gather(self, data: &[u32], idx: YI) -> YI {
+            if data.is_empty() || data.len() > i32::MAX as usize {
+                return self.splat_i(0);
+            }
+            // SAFETY: the token proves AVX2. Every index is clamped to
+            // data.len() - 1 (unsigned minimum, so "negative" indices clamp
+            // too), and that fits a signed 32-bit gather index: each lane
+            // reads one in-bounds element of `data`.
+            unsafe {
+                let i = _mm256_min_epu32(idx.0, _mm256_set1_epi32((data.len() - 1) as i32));
+                YI(_mm256_i32gather_epi32::<4>(data.as_ptr() as *const i32, i))
+            }
         }
         #[inline(always)]
         fn cvtt(self, a: YF) -> YI {

@@ -88,133 +88,177 @@ fn sat<S: Simd>(s: S, x: S::F) -> S::F {
     s.max(s.min(x, s.splat(1.0)), s.splat(0.0))
 }
 
-/// One unit's environment: the previous colour `cp` to the unit's result.
+/// One unit's environment: the previous colour `cp` to the unit's result
+/// (table 3.22; the texel layout has the base format's missing components
+/// filled, so only which of colour and alpha it has matters, and the
+/// intensity format's alpha in BLEND and ADD).
 #[inline(always)]
 fn apply<S: Simd>(s: S, u: &UnitStage, tex: &[Rgba<S>; MAX_UNITS], cp: Rgba<S>, prim: Rgba<S>) -> Rgba<S> {
     let t = tex[u.unit];
     let base = u.sampler.base;
     let e = &u.env;
     let one = s.splat(1.0);
-    let cc = e.color.map(|c| s.splat(c));
     let has_color = !matches!(base, BaseFormat::Alpha);
     let has_alpha = matches!(base, BaseFormat::Alpha | BaseFormat::LuminanceAlpha | BaseFormat::Intensity | BaseFormat::Rgba);
-    let rgb = |f: &dyn Fn(usize) -> S::F| -> [S::F; 3] { [f(0), f(1), f(2)] };
-    let (c, a) = match e.mode {
-        EnvMode::Replace => (if has_color { rgb(&|i| t[i]) } else { rgb(&|i| cp[i]) }, if has_alpha { t[3] } else { cp[3] }),
-        EnvMode::Modulate => (if has_color { rgb(&|i| cp[i] * t[i]) } else { rgb(&|i| cp[i]) }, if has_alpha { cp[3] * t[3] } else { cp[3] }),
+    let mut out = cp;
+    match e.mode {
+        EnvMode::Replace => {
+            if has_color {
+                out[..3].copy_from_slice(&t[..3]);
+            }
+            if has_alpha {
+                out[3] = t[3];
+            }
+        }
+        EnvMode::Modulate => {
+            if has_color {
+                for i in 0..3 {
+                    out[i] = cp[i] * t[i];
+                }
+            }
+            if has_alpha {
+                out[3] = cp[3] * t[3];
+            }
+        }
         EnvMode::Decal => match base {
-            BaseFormat::Rgb => (rgb(&|i| t[i]), cp[3]),
-            BaseFormat::Rgba => (rgb(&|i| cp[i] * (one - t[3]) + t[i] * t[3]), cp[3]),
+            BaseFormat::Rgb => out[..3].copy_from_slice(&t[..3]),
+            BaseFormat::Rgba => {
+                for i in 0..3 {
+                    out[i] = cp[i] * (one - t[3]) + t[i] * t[3];
+                }
+            }
             // Undefined for the other formats: the fragment passes unchanged.
-            _ => (rgb(&|i| cp[i]), cp[3]),
+            _ => {}
         },
         EnvMode::Blend => {
-            let c = if has_color { rgb(&|i| cp[i] * (one - t[i]) + cc[i] * t[i]) } else { rgb(&|i| cp[i]) };
-            let a = match base {
-                BaseFormat::Intensity => cp[3] * (one - t[3]) + cc[3] * t[3],
-                _ if has_alpha => cp[3] * t[3],
-                _ => cp[3],
-            };
-            (c, a)
+            if has_color {
+                for i in 0..3 {
+                    out[i] = cp[i] * (one - t[i]) + s.splat(e.color[i]) * t[i];
+                }
+            }
+            if base == BaseFormat::Intensity {
+                out[3] = cp[3] * (one - t[3]) + s.splat(e.color[3]) * t[3];
+            } else if has_alpha {
+                out[3] = cp[3] * t[3];
+            }
         }
         EnvMode::Add => {
-            let c = if has_color { rgb(&|i| sat(s, cp[i] + t[i])) } else { rgb(&|i| cp[i]) };
-            let a = match base {
-                BaseFormat::Intensity => sat(s, cp[3] + t[3]),
-                _ if has_alpha => cp[3] * t[3],
-                _ => cp[3],
-            };
-            (c, a)
+            if has_color {
+                for i in 0..3 {
+                    out[i] = sat(s, cp[i] + t[i]);
+                }
+            }
+            if base == BaseFormat::Intensity {
+                out[3] = sat(s, cp[3] + t[3]);
+            } else if has_alpha {
+                out[3] = cp[3] * t[3];
+            }
         }
         EnvMode::Combine => return combine(s, u, tex, cp, prim),
-    };
-    [c[0], c[1], c[2], a]
+    }
+    out
 }
 
-/// GL_COMBINE (table 3.20 and 3.21; ARB_texture_env_combine, _dot3, _crossbar).
+/// A combiner source's colour.
+#[inline(always)]
+fn source<S: Simd>(s: S, src: CombineSource, u: &UnitStage, tex: &[Rgba<S>; MAX_UNITS], cp: &Rgba<S>, prim: &Rgba<S>) -> Rgba<S> {
+    match src {
+        CombineSource::Texture => tex[u.unit],
+        CombineSource::Constant => [s.splat(u.env.color[0]), s.splat(u.env.color[1]), s.splat(u.env.color[2]), s.splat(u.env.color[3])],
+        CombineSource::Primary => *prim,
+        CombineSource::Previous => *cp,
+        CombineSource::Unit0 => tex[0],
+        CombineSource::Unit1 => tex[1],
+        CombineSource::Unit2 => tex[2],
+        CombineSource::Unit3 => tex[3],
+    }
+}
+
+/// RGB argument `i` of a combiner.
+#[inline(always)]
+fn arg_rgb<S: Simd>(s: S, i: usize, u: &UnitStage, tex: &[Rgba<S>; MAX_UNITS], cp: &Rgba<S>, prim: &Rgba<S>) -> [S::F; 3] {
+    let v = source(s, u.env.source_rgb[i], u, tex, cp, prim);
+    let one = s.splat(1.0);
+    match u.env.operand_rgb[i] {
+        CombineOperand::SrcColor => [v[0], v[1], v[2]],
+        CombineOperand::OneMinusSrcColor => [one - v[0], one - v[1], one - v[2]],
+        CombineOperand::SrcAlpha => [v[3]; 3],
+        CombineOperand::OneMinusSrcAlpha => [one - v[3]; 3],
+    }
+}
+
+/// Alpha argument `i` of a combiner.
+#[inline(always)]
+fn arg_a<S: Simd>(s: S, i: usize, u: &UnitStage, tex: &[Rgba<S>; MAX_UNITS], cp: &Rgba<S>, prim: &Rgba<S>) -> S::F {
+    let v = source(s, u.env.source_alpha[i], u, tex, cp, prim);
+    match u.env.operand_alpha[i] {
+        CombineOperand::OneMinusSrcAlpha | CombineOperand::OneMinusSrcColor => s.splat(1.0) - v[3],
+        _ => v[3],
+    }
+}
+
+/// GL_COMBINE (tables 3.20 and 3.21; ARB_texture_env_combine, _dot3, _crossbar).
 #[inline(always)]
 fn combine<S: Simd>(s: S, u: &UnitStage, tex: &[Rgba<S>; MAX_UNITS], cp: Rgba<S>, prim: Rgba<S>) -> Rgba<S> {
     let e = &u.env;
     let one = s.splat(1.0);
     let half = s.splat(0.5);
-    let cc = e.color.map(|c| s.splat(c));
-    let source = |src: CombineSource| -> Rgba<S> {
-        match src {
-            CombineSource::Texture => tex[u.unit],
-            CombineSource::Constant => cc,
-            CombineSource::Primary => prim,
-            CombineSource::Previous => cp,
-            CombineSource::Unit0 => tex[0],
-            CombineSource::Unit1 => tex[1],
-            CombineSource::Unit2 => tex[2],
-            CombineSource::Unit3 => tex[3],
-        }
-    };
-    // RGB arguments.
-    let arg_rgb = |i: usize| -> [S::F; 3] {
-        let v = source(e.source_rgb[i]);
-        match e.operand_rgb[i] {
-            CombineOperand::SrcColor => [v[0], v[1], v[2]],
-            CombineOperand::OneMinusSrcColor => [one - v[0], one - v[1], one - v[2]],
-            CombineOperand::SrcAlpha => [v[3]; 3],
-            CombineOperand::OneMinusSrcAlpha => [one - v[3]; 3],
-        }
-    };
-    let arg_a = |i: usize| -> S::F {
-        let v = source(e.source_alpha[i]);
-        match e.operand_alpha[i] {
-            CombineOperand::OneMinusSrcAlpha | CombineOperand::OneMinusSrcColor => one - v[3],
-            _ => v[3],
-        }
-    };
-    let f3 = |f: CombineFunc| -> [S::F; 3] {
-        let a0 = arg_rgb(0);
-        match f {
-            CombineFunc::Replace => a0,
-            CombineFunc::Modulate => {
-                let a1 = arg_rgb(1);
-                std::array::from_fn(|k| a0[k] * a1[k])
-            }
-            CombineFunc::Add => {
-                let a1 = arg_rgb(1);
-                std::array::from_fn(|k| a0[k] + a1[k])
-            }
-            CombineFunc::AddSigned => {
-                let a1 = arg_rgb(1);
-                std::array::from_fn(|k| a0[k] + a1[k] - half)
-            }
-            CombineFunc::Interpolate => {
-                let (a1, a2) = (arg_rgb(1), arg_rgb(2));
-                std::array::from_fn(|k| a0[k] * a2[k] + a1[k] * (one - a2[k]))
-            }
-            CombineFunc::Subtract => {
-                let a1 = arg_rgb(1);
-                std::array::from_fn(|k| a0[k] - a1[k])
-            }
-            CombineFunc::Dot3Rgb | CombineFunc::Dot3Rgba => {
-                let a1 = arg_rgb(1);
-                let d = s.splat(4.0) * ((a0[0] - half) * (a1[0] - half) + (a0[1] - half) * (a1[1] - half) + (a0[2] - half) * (a1[2] - half));
-                [d; 3]
+    let a0 = arg_rgb(s, 0, u, tex, &cp, &prim);
+    let mut c = a0;
+    match e.combine_rgb {
+        CombineFunc::Replace => {}
+        CombineFunc::Modulate => {
+            let a1 = arg_rgb(s, 1, u, tex, &cp, &prim);
+            for k in 0..3 {
+                c[k] = a0[k] * a1[k];
             }
         }
-    };
-    let c = f3(e.combine_rgb);
+        CombineFunc::Add => {
+            let a1 = arg_rgb(s, 1, u, tex, &cp, &prim);
+            for k in 0..3 {
+                c[k] = a0[k] + a1[k];
+            }
+        }
+        CombineFunc::AddSigned => {
+            let a1 = arg_rgb(s, 1, u, tex, &cp, &prim);
+            for k in 0..3 {
+                c[k] = a0[k] + a1[k] - half;
+            }
+        }
+        CombineFunc::Interpolate => {
+            let a1 = arg_rgb(s, 1, u, tex, &cp, &prim);
+            let a2 = arg_rgb(s, 2, u, tex, &cp, &prim);
+            for k in 0..3 {
+                c[k] = a0[k] * a2[k] + a1[k] * (one - a2[k]);
+            }
+        }
+        CombineFunc::Subtract => {
+            let a1 = arg_rgb(s, 1, u, tex, &cp, &prim);
+            for k in 0..3 {
+                c[k] = a0[k] - a1[k];
+            }
+        }
+        CombineFunc::Dot3Rgb | CombineFunc::Dot3Rgba => {
+            let a1 = arg_rgb(s, 1, u, tex, &cp, &prim);
+            let d = s.splat(4.0) * ((a0[0] - half) * (a1[0] - half) + (a0[1] - half) * (a1[1] - half) + (a0[2] - half) * (a1[2] - half));
+            c = [d; 3];
+        }
+    }
     let a = if e.combine_rgb == CombineFunc::Dot3Rgba {
         // DOT3_RGBA puts the dot product in alpha too; COMBINE_ALPHA is ignored.
         c[0]
     } else {
-        let a0 = arg_a(0);
+        let a0 = arg_a(s, 0, u, tex, &cp, &prim);
         match e.combine_alpha {
-            CombineFunc::Replace => a0,
-            CombineFunc::Modulate => a0 * arg_a(1),
-            CombineFunc::Add => a0 + arg_a(1),
-            CombineFunc::AddSigned => a0 + arg_a(1) - half,
+            CombineFunc::Replace | CombineFunc::Dot3Rgb | CombineFunc::Dot3Rgba => a0,
+            CombineFunc::Modulate => a0 * arg_a(s, 1, u, tex, &cp, &prim),
+            CombineFunc::Add => a0 + arg_a(s, 1, u, tex, &cp, &prim),
+            CombineFunc::AddSigned => a0 + arg_a(s, 1, u, tex, &cp, &prim) - half,
             CombineFunc::Interpolate => {
-                let a2 = arg_a(2);
-                a0 * a2 + arg_a(1) * (one - a2)
+                let a2 = arg_a(s, 2, u, tex, &cp, &prim);
+                a0 * a2 + arg_a(s, 1, u, tex, &cp, &prim) * (one - a2)
             }
-            CombineFunc::Subtract => a0 - arg_a(1),
-            CombineFunc::Dot3Rgb | CombineFunc::Dot3Rgba => a0,
+            CombineFunc::Subtract => a0 - arg_a(s, 1, u, tex, &cp, &prim),
         }
     };
     let (rs, as_) = (s.splat(e.rgb_scale), s.splat(if e.combine_rgb == CombineFunc::Dot3Rgba { e.rgb_scale } else { e.alpha_scale }));

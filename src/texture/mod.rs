@@ -696,7 +696,14 @@ impl Context {
                     }
                     u.env.color = [v[0], v[1], v[2], v[3]].map(|c| if c > 0.0 { c.min(1.0) } else { 0.0 });
                 }
-                (GL_TEXTURE_ENV, GL_COMBINE_RGB) => u.env.combine_rgb = CombineFunc::try_from(e)?,
+                (GL_TEXTURE_ENV, GL_COMBINE_RGB) => {
+                    u.env.combine_rgb = match e {
+                        // EXT_texture_env_dot3's own token values.
+                        0x8740 => CombineFunc::Dot3Rgb,
+                        0x8741 => CombineFunc::Dot3Rgba,
+                        _ => CombineFunc::try_from(e)?,
+                    }
+                }
                 (GL_TEXTURE_ENV, GL_COMBINE_ALPHA) => {
                     u.env.combine_alpha = match CombineFunc::try_from(e)? {
                         CombineFunc::Dot3Rgb | CombineFunc::Dot3Rgba => return Err(GlError::InvalidEnum),

@@ -245,9 +245,13 @@ impl Sampler {
             let inv = s.set_f(inv);
             c = [s.set_f(sc), s.set_f(tc), zero];
             // The derivatives of the face coordinates, ignoring those of |ma|.
-            let m = [d[0], d[1], d[2]].map(|g| [abs(s, g[0]) * inv, abs(s, g[1]) * inv]);
-            let mx = |k: usize| s.max(s.max(m[0][k], m[1][k]), m[2][k]);
-            d = [[mx(0), mx(1)], [mx(0), mx(1)], [zero, zero]];
+            let mut m = [zero; 2];
+            for g in &d {
+                for k in 0..2 {
+                    m[k] = s.max(m[k], abs(s, g[k]) * inv);
+                }
+            }
+            d = [m, m, [zero, zero]];
         }
         let one = s.splat(1.0);
         // Per lane: level (index into `levels`), second level and its weight, LINEAR.
@@ -296,8 +300,7 @@ impl Sampler {
         match l1 {
             Some(l1) if s.any(s.lt(zero, frac) & mask) => {
                 let b = self.sample_level(s, mask, s.add_i(l1, face_i), lin, c, rref);
-                let g = one - frac;
-                [a[0] * g + b[0] * frac, a[1] * g + b[1] * frac, a[2] * g + b[2] * frac, a[3] * g + b[3] * frac]
+                lerp4(a, b, frac)
             }
             _ => a,
         }
@@ -309,6 +312,13 @@ impl Sampler {
         let dims = self.target.dims();
         let li = s.to_i(lvl);
         let same = li.iter().all(|&l| l == li[0]);
+        if same && !self.depth {
+            if let Some(lv) = self.levels.get(li[0] as usize) {
+                if lv.border == 0 && !lv.level.texels.is_empty() && lv.level.texels.len() < 1 << 24 {
+                    return self.sample_fast(s, lv, mask, lin, c);
+                }
+            }
+        }
         let size = |k: usize| -> S::F {
             if same {
                 s.splat(self.levels[li[0] as usize].size[k])
@@ -380,7 +390,7 @@ impl Sampler {
             return corner(0);
         }
         // Blend corners dimension by dimension.
-        let lerp = |a: [S::F; 4], b: [S::F; 4], w: S::F| -> [S::F; 4] { std::array::from_fn(|k| a[k] + (b[k] - a[k]) * w) };
+        let lerp = lerp4::<S::F>;
         match dims {
             1 => {
                 out = lerp(corner(0), corner(1), wt[0]);
@@ -401,6 +411,58 @@ impl Sampler {
             }
         }
         out
+    }
+
+    /// [`Sampler::sample_level`] when every lane reads the same level, a
+    /// borderless colour image of fewer than 2^24 texels: indices computed
+    /// exactly in float lanes, texels fetched by [`Simd::gather`], the
+    /// border colour selected for indices outside the image.
+    #[inline(always)]
+    fn sample_fast<S: Simd>(&self, s: S, lv: &Lv, mask: S::I, lin: S::I, c: [S::F; 3]) -> [S::F; 4] {
+        let dims = self.target.dims();
+        let (zero, one) = (s.splat(0.0), s.splat(1.0));
+        let all = s.splat_i(u32::MAX);
+        let half = s.select_f(lin, s.splat(0.5), zero);
+        let data = &lv.level.texels[..];
+        let mut i0 = [zero; 3];
+        let mut i1 = [zero; 3];
+        let mut wt = [zero; 3];
+        let mut v0 = [all; 3];
+        let mut v1 = [all; 3];
+        let mut border = false;
+        for k in 0..dims {
+            let w = s.splat(lv.size[k]);
+            let x = self.wrap_coord(s, k, c[k], w) - half;
+            let f = s.cvt_i(s.floor_i(x));
+            wt[k] = s.select_f(lin, x - f, zero);
+            i0[k] = self.wrap_index(s, k, f, w, lin);
+            i1[k] = self.wrap_index(s, k, f + one, w, lin);
+            if matches!(self.wrap[k], TexWrap::Clamp | TexWrap::ClampToBorder) {
+                border = true;
+                let top = w - one;
+                v0[k] = s.le(zero, i0[k]) & s.le(i0[k], top);
+                v1[k] = s.le(zero, i1[k]) & s.le(i1[k], top);
+            }
+        }
+        let g = Fetch { data, dims, row: s.splat(lv.row as f32), slice: s.splat(lv.slice as f32), border, bc: s.splat_i(self.border) };
+        if !s.any(lin & mask) {
+            return g.texel(s, i0[0], i0[1], i0[2], v0[0] & v0[1] & v0[2]);
+        }
+        match dims {
+            1 => g.row(s, &i0, &i1, &v0, &v1, wt[0], zero, all, zero, all),
+            2 => {
+                let r0 = g.row(s, &i0, &i1, &v0, &v1, wt[0], i0[1], v0[1], zero, all);
+                let r1 = g.row(s, &i0, &i1, &v0, &v1, wt[0], i1[1], v1[1], zero, all);
+                lerp4(r0, r1, wt[1])
+            }
+            _ => {
+                let r0 = g.row(s, &i0, &i1, &v0, &v1, wt[0], i0[1], v0[1], i0[2], v0[2]);
+                let r1 = g.row(s, &i0, &i1, &v0, &v1, wt[0], i1[1], v1[1], i0[2], v0[2]);
+                let r2 = g.row(s, &i0, &i1, &v0, &v1, wt[0], i0[1], v0[1], i1[2], v1[2]);
+                let r3 = g.row(s, &i0, &i1, &v0, &v1, wt[0], i1[1], v1[1], i1[2], v1[2]);
+                lerp4(lerp4(r0, r1, wt[1]), lerp4(r2, r3, wt[1]), wt[2])
+            }
+        }
     }
 
     /// The texel at (i, j, k) of level `l` (indices without the border
@@ -465,6 +527,49 @@ impl Sampler {
             TexWrap::ClampToBorder => s.max(s.min(i, w), s.splat(-1.0)),
         }
     }
+}
+
+/// The texels of one level for [`Sampler::sample_fast`] (methods, not
+/// closures, so that they inline into the SIMD level's code).
+struct Fetch<'a, S: Simd> {
+    data: &'a [u32],
+    dims: usize,
+    row: S::F,
+    slice: S::F,
+    /// Some dimension clamps to the border: invalid lanes take `bc`.
+    border: bool,
+    bc: S::I,
+}
+
+impl<S: Simd> Fetch<'_, S> {
+    /// The texel at (x, y, z) (exact float indices), the border colour where `valid` is false.
+    #[inline(always)]
+    fn texel(&self, s: S, x: S::F, y: S::F, z: S::F, valid: S::I) -> [S::F; 4] {
+        let mut f = x;
+        if self.dims >= 2 {
+            f = f + y * self.row;
+        }
+        if self.dims >= 3 {
+            f = f + z * self.slice;
+        }
+        let t = s.gather(self.data, s.cvtt(f));
+        unpack(s, if self.border { s.select(valid, t, self.bc) } else { t })
+    }
+
+    /// The two texels of row (y, z) blended by `w`.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn row(&self, s: S, i0: &[S::F; 3], i1: &[S::F; 3], v0: &[S::I; 3], v1: &[S::I; 3], w: S::F, y: S::F, vy: S::I, z: S::F, vz: S::I) -> [S::F; 4] {
+        let a = self.texel(s, i0[0], y, z, v0[0] & vy & vz);
+        let b = self.texel(s, i1[0], y, z, v1[0] & vy & vz);
+        lerp4(a, b, w)
+    }
+}
+
+/// a + (b − a) w per channel.
+#[inline(always)]
+fn lerp4<F: Copy + std::ops::Add<Output = F> + std::ops::Sub<Output = F> + std::ops::Mul<Output = F>>(a: [F; 4], b: [F; 4], w: F) -> [F; 4] {
+    [a[0] + (b[0] - a[0]) * w, a[1] + (b[1] - a[1]) * w, a[2] + (b[2] - a[2]) * w, a[3] + (b[3] - a[3]) * w]
 }
 
 /// |x| per lane.
