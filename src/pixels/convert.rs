@@ -374,8 +374,9 @@ fn unpack_u8_row(format: u32, row: &[u8], out: &mut [u32]) -> bool {
         }
         GL_BGRA => {
             for (o, c) in out.iter_mut().zip(row.chunks_exact(4)) {
-                *o = swap_rb(u32::from_le_bytes([c[0], c[1], c[2], c[3]]));
+                *o = u32::from_le_bytes([c[0], c[1], c[2], c[3]]);
             }
+            out.iter_mut().for_each(|o| *o = swap_rb(*o));
         }
         GL_RGB => {
             for (o, c) in out.iter_mut().zip(row.chunks_exact(3)) {
@@ -451,15 +452,31 @@ pub(crate) fn unpack_rgba8_with(img: &ClientImage, modes: &StoreModes, tr: &Tran
                 return;
             }
             Ty::Packed { size, fields: f, rev } => {
-                let slots = img.slots;
-                each_pixel(img, src, |i, p| {
-                    let mut v = [0, 0, 0, 255];
-                    fields(rd_word(p, size, swap), f, rev, |slot, bits, c| {
-                        if let Slot::Rgba(k) = slots[slot] {
-                            v[k as usize] = field_to_u8(c, bits);
+                // Per field: shift, mask, the texel byte it fills and its width.
+                let mut plan = [(0u32, 0u32, 0u32, 0u32); 4];
+                let mut n = 0;
+                let mut alpha = 0xff00_0000u32;
+                let total: u32 = f.iter().map(|&b| b as u32).sum();
+                let mut shift = total;
+                for (i, &bits) in f.iter().enumerate() {
+                    shift -= bits as u32;
+                    let slot = img.slots[if rev { f.len() - 1 - i } else { i }];
+                    if let Slot::Rgba(k) = slot {
+                        plan[n] = (shift, (1 << bits) - 1, k as u32 * 8, bits as u32);
+                        n += 1;
+                        if k == 3 {
+                            alpha = 0;
                         }
-                    });
-                    out[i] = v[0] | v[1] << 8 | v[2] << 16 | v[3] << 24;
+                    }
+                }
+                let plan = &plan[..n];
+                each_pixel(img, src, |i, p| {
+                    let word = rd_word(p, size, swap);
+                    let mut t = alpha;
+                    for &(shift, mask, byte, bits) in plan {
+                        t |= field_to_u8((word >> shift) & mask, bits) << byte;
+                    }
+                    out[i] = t;
                 });
                 return;
             }
