@@ -851,3 +851,108 @@ fn unpack_speed() {
     );
     assert!(t_unpack < 2.0 * t_copy, "unpack {t_unpack} s vs memcpy {t_copy} s");
 }
+
+// ----- against the tex_formats reference ----------------------------------------
+
+/// The 4x2 image of capi-tests/tex_formats.c in format `f` and type `t`.
+fn tex_formats_image(f: u32, t: u32) -> Vec<u8> {
+    const V: [[f64; 4]; 8] = [
+        [0.0, 1.0, 0.5, 1.0],
+        [0.13, 0.29, 0.71, 0.87],
+        [0.93, 0.41, 0.07, 0.33],
+        [0.61, 0.77, 0.23, 0.05],
+        [0.37, 0.09, 0.83, 0.59],
+        [0.19, 0.67, 0.47, 0.97],
+        [0.79, 0.53, 0.31, 0.17],
+        [0.43, 0.89, 0.63, 0.71],
+    ];
+    let value = |p: usize, c: usize| match (p, c, t) {
+        (6, 0, GL_BYTE | GL_SHORT | GL_INT) => -0.6,
+        (6, 0, GL_FLOAT) => 1.5,
+        (7, 1, GL_FLOAT) => -0.25,
+        _ => V[p][c],
+    };
+    let i = img(&StoreModes::default(), f, t, 4, 2, 1);
+    let mut out = Vec::new();
+    for p in 0..8 {
+        if let format::Ty::Packed { size, fields, rev } = i.ty_info {
+            let n = fields.len();
+            let mut shift: u32 = fields.iter().map(|&b| b as u32).sum();
+            let mut w = 0u32;
+            for (k, &bits) in fields.iter().enumerate() {
+                shift -= bits as u32;
+                let comp = if rev { n - 1 - k } else { k };
+                w |= ((value(p, comp).clamp(0.0, 1.0) * ((1u32 << bits) - 1) as f64).round() as u32) << shift;
+            }
+            out.extend_from_slice(&w.to_ne_bytes()[..size as usize]);
+            continue;
+        }
+        for c in 0..i.components() {
+            let v = value(p, c);
+            match t {
+                GL_UNSIGNED_BYTE => out.push((v.clamp(0.0, 1.0) * 255.0).round() as u8),
+                GL_BYTE => out.push((v.clamp(-1.0, 1.0) * 127.0).round() as i8 as u8),
+                GL_UNSIGNED_SHORT => out.extend_from_slice(&((v.clamp(0.0, 1.0) * 65535.0).round() as u16).to_ne_bytes()),
+                GL_SHORT => out.extend_from_slice(&((v.clamp(-1.0, 1.0) * 32767.0).round() as i16).to_ne_bytes()),
+                GL_UNSIGNED_INT => out.extend_from_slice(&((v.clamp(0.0, 1.0) * 4294967295.0).round() as u32).to_ne_bytes()),
+                GL_INT => out.extend_from_slice(&((v.clamp(-1.0, 1.0) * 2147483647.0).round() as i32).to_ne_bytes()),
+                _ => out.extend_from_slice(&(v as f32).to_ne_bytes()),
+            }
+        }
+    }
+    out
+}
+
+/// unpack_rgba8 gives Mesa's RGBA8 texels for every legal format/type pair
+/// (sections A and B of capi-tests/ref/tex_formats.txt: GL_RGBA8 read back
+/// as RGBA/UNSIGNED_BYTE), and unpack_rgba the GL_RGBA16 values of section
+/// C within the log's 4 decimals.
+#[test]
+fn unpack_matches_mesa_tex_formats_reference() {
+    let names: Vec<(&str, u32)> = [
+        ("GL_RGB", GL_RGB), ("GL_RGBA", GL_RGBA), ("GL_BGR", GL_BGR), ("GL_BGRA", GL_BGRA), ("GL_RED", GL_RED), ("GL_GREEN", GL_GREEN),
+        ("GL_BLUE", GL_BLUE), ("GL_ALPHA", GL_ALPHA), ("GL_LUMINANCE", GL_LUMINANCE), ("GL_LUMINANCE_ALPHA", GL_LUMINANCE_ALPHA),
+        ("GL_UNSIGNED_BYTE", GL_UNSIGNED_BYTE), ("GL_BYTE", GL_BYTE), ("GL_UNSIGNED_SHORT", GL_UNSIGNED_SHORT), ("GL_SHORT", GL_SHORT),
+        ("GL_UNSIGNED_INT", GL_UNSIGNED_INT), ("GL_INT", GL_INT), ("GL_FLOAT", GL_FLOAT),
+        ("GL_UNSIGNED_BYTE_3_3_2", GL_UNSIGNED_BYTE_3_3_2), ("GL_UNSIGNED_BYTE_2_3_3_REV", GL_UNSIGNED_BYTE_2_3_3_REV),
+        ("GL_UNSIGNED_SHORT_5_6_5", GL_UNSIGNED_SHORT_5_6_5), ("GL_UNSIGNED_SHORT_5_6_5_REV", GL_UNSIGNED_SHORT_5_6_5_REV),
+        ("GL_UNSIGNED_SHORT_4_4_4_4", GL_UNSIGNED_SHORT_4_4_4_4), ("GL_UNSIGNED_SHORT_4_4_4_4_REV", GL_UNSIGNED_SHORT_4_4_4_4_REV),
+        ("GL_UNSIGNED_SHORT_5_5_5_1", GL_UNSIGNED_SHORT_5_5_5_1), ("GL_UNSIGNED_SHORT_1_5_5_5_REV", GL_UNSIGNED_SHORT_1_5_5_5_REV),
+        ("GL_UNSIGNED_INT_8_8_8_8", GL_UNSIGNED_INT_8_8_8_8), ("GL_UNSIGNED_INT_8_8_8_8_REV", GL_UNSIGNED_INT_8_8_8_8_REV),
+        ("GL_UNSIGNED_INT_10_10_10_2", GL_UNSIGNED_INT_10_10_10_2), ("GL_UNSIGNED_INT_2_10_10_10_REV", GL_UNSIGNED_INT_2_10_10_10_REV),
+    ]
+    .into();
+    let e = |n: &str| names.iter().find(|p| p.0 == n).unwrap_or_else(|| panic!("{n}")).1;
+    let text = include_str!("../../capi-tests/ref/tex_formats.txt");
+    let m = StoreModes::default();
+    let (mut b, mut c) = (0, 0);
+    for line in text.lines() {
+        let Some((head, rest)) = line.split_once(": GL_NO_ERROR ") else { continue };
+        let Some((internal, src)) = head.split_once(" <- ") else { continue };
+        let Some((f, t)) = src.split_once('/') else { continue };
+        let (f, t) = (e(f), e(t));
+        let i = img(&m, f, t, 4, 2, 1);
+        let bytes = tex_formats_image(f, t);
+        let nums = |tag: &str| -> Vec<f64> {
+            let s = rest.split(" (").find_map(|s| s.trim_start_matches(") ").strip_prefix(tag)).unwrap_or_else(|| panic!("{line}"));
+            s.split_whitespace().map(|x| x.parse().unwrap()).collect()
+        };
+        if internal == "GL_RGBA8" && rest.starts_with("ub ") {
+            let mut texels = [0u32; 8];
+            unpack_rgba8(&i, &m, &bytes, &mut texels);
+            let got: Vec<f64> = texels.iter().flat_map(|t| t.to_le_bytes()).map(|c| c as f64).collect();
+            assert_eq!(got, nums("ub "), "{head}");
+            b += 1;
+        }
+        if internal == "GL_RGBA16" && rest.starts_with("f ") {
+            let mut v = [[0.0f32; 4]; 8];
+            unpack_rgba(&i, &m, &bytes, &mut v);
+            let got: Vec<f64> = v.iter().flatten().map(|&c| c as f64).collect();
+            for (k, (g, w)) in got.iter().zip(nums("f ")).enumerate() {
+                assert!((g - w).abs() < 1e-4 + 1e-6, "{head}: component {k}: {g} vs {w}");
+            }
+            c += 1;
+        }
+    }
+    assert_eq!((b, c), (100, 6), "lines checked (sections A and B; C)");
+}
