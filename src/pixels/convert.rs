@@ -390,12 +390,12 @@ fn unpack_u8_row(format: u32, row: &[u8], out: &mut [u32]) -> bool {
         }
         GL_LUMINANCE => {
             for (o, &l) in out.iter_mut().zip(row) {
-                *o = l as u32 * 0x01_0101 | A;
+                *o = (l as u32 * 0x01_0101) | A;
             }
         }
         GL_LUMINANCE_ALPHA => {
             for (o, c) in out.iter_mut().zip(row.chunks_exact(2)) {
-                *o = c[0] as u32 * 0x01_0101 | (c[1] as u32) << 24;
+                *o = (c[0] as u32 * 0x01_0101) | ((c[1] as u32) << 24);
             }
         }
         GL_ALPHA => {
