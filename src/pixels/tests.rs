@@ -956,3 +956,42 @@ fn unpack_matches_mesa_tex_formats_reference() {
     }
     assert_eq!((b, c), (100, 6), "lines checked (sections A and B; C)");
 }
+
+// ----- glReadPixels on the module ------------------------------------------------
+
+#[test]
+fn read_pixels_stencil_bitmap_depth_and_clipping() {
+    use crate::{ClearMask, Context};
+    let mut c = Context::with_buffers(4, 3, 24, 8, 0);
+    c.clear_stencil(0x85);
+    c.clear_depth(0.3);
+    c.clear_color(1.0, 0.5, 0.25, 1.0);
+    c.clear(ClearMask::COLOR | ClearMask::DEPTH | ClearMask::STENCIL);
+    // Stencil as BITMAP: bit 0 of each index, MSB first; the rest of the byte kept.
+    c.pixel_store(GL_PACK_ALIGNMENT, 1);
+    let mut b = [0x0fu8; 2];
+    c.read_pixels(0, 0, 3, 1, GL_STENCIL_INDEX, GL_BITMAP, &mut b);
+    assert_eq!(b, [0xef, 0x0f]);
+    assert_eq!(c.get_error(), None);
+    // Signed depth as Mesa; stencil masked by the type.
+    let mut d = [0u8; 1];
+    c.read_pixels(0, 0, 1, 1, GL_DEPTH_COMPONENT, GL_BYTE, &mut d);
+    assert_eq!(d, [37]);
+    c.read_pixels(0, 0, 1, 1, GL_STENCIL_INDEX, GL_BYTE, &mut d);
+    assert_eq!(d, [5]);
+    // A region partly outside the window: only the inside is written.
+    let mut px = [0xeeu8; 3 * 2 * 3];
+    c.read_pixels(2, 2, 3, 2, GL_RGB, GL_UNSIGNED_BYTE, &mut px);
+    assert_eq!(&px[..6], &[255, 128, 64, 255, 128, 64]);
+    assert!(px[6..].iter().all(|&b| b == 0xee), "{px:?}");
+    // Errors: COLOR_INDEX from RGBA, BITMAP with RGBA, a packed type that does not fit.
+    c.read_pixels(0, 0, 1, 1, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, &mut px);
+    assert_eq!(c.get_error(), Some(GlError::InvalidOperation));
+    c.read_pixels(0, 0, 1, 1, GL_RGBA, GL_BITMAP, &mut px);
+    assert_eq!(c.get_error(), Some(GlError::InvalidEnum));
+    c.read_pixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_SHORT_5_6_5, &mut px);
+    assert_eq!(c.get_error(), Some(GlError::InvalidOperation));
+    let mut none = Context::with_buffers(2, 2, 0, 0, 0);
+    none.read_pixels(0, 0, 1, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, &mut px);
+    assert_eq!(none.get_error(), Some(GlError::InvalidOperation));
+}
