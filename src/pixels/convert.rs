@@ -318,24 +318,48 @@ pub(crate) fn unpack_rgba_with(img: &ClientImage, modes: &StoreModes, tr: &Trans
             out[i] = finish(v);
         }),
         t => {
-            let cs = t.component_size();
-            each_pixel(img, src, |i, p| {
-                let mut v = [0.0, 0.0, 0.0, 1.0];
-                for (j, s) in slots.iter().enumerate() {
-                    let c = norm(t, &p[j * cs..], swap);
-                    match *s {
-                        Slot::Rgba(k) => v[k as usize] = c,
-                        _ => {
-                            v[0] = c;
-                            v[1] = c;
-                            v[2] = c;
-                        }
-                    }
-                }
-                out[i] = finish(v);
-            })
+            // One monomorphic loop per component type (the match stays out of the pixel loop).
+            match t {
+                Ty::U8 => plain_rows(img, swap, src, out, |p, s| norm(Ty::U8, p, s), finish),
+                Ty::I8 => plain_rows(img, swap, src, out, |p, s| norm(Ty::I8, p, s), finish),
+                Ty::U16 => plain_rows(img, swap, src, out, |p, s| norm(Ty::U16, p, s), finish),
+                Ty::I16 => plain_rows(img, swap, src, out, |p, s| norm(Ty::I16, p, s), finish),
+                Ty::U32 => plain_rows(img, swap, src, out, |p, s| norm(Ty::U32, p, s), finish),
+                Ty::I32 => plain_rows(img, swap, src, out, |p, s| norm(Ty::I32, p, s), finish),
+                _ => plain_rows(img, swap, src, out, |p, s| norm(Ty::F32, p, s), finish),
+            }
         }
     }
+}
+
+/// The plain-type colour unpack: each component read by `read`, placed by
+/// its slot (R, G, B, A or L), then `finish`ed.
+#[inline(always)]
+fn plain_rows(img: &ClientImage, swap: bool, src: &[u8], out: &mut [[f32; 4]], read: impl Fn(&[u8], bool) -> f32, finish: impl Fn([f32; 4]) -> [f32; 4]) {
+    let cs = img.ty_info.component_size();
+    // Where each component goes: 0..=3 a channel, 4 luminance.
+    let mut dest = [0usize; 4];
+    for (d, s) in dest.iter_mut().zip(img.slots) {
+        *d = match *s {
+            Slot::Rgba(k) => k as usize,
+            _ => 4,
+        };
+    }
+    let dest = &dest[..img.slots.len()];
+    each_pixel(img, src, |i, p| {
+        let mut v = [0.0, 0.0, 0.0, 1.0];
+        for (j, &d) in dest.iter().enumerate() {
+            let c = read(&p[j * cs..], swap);
+            if d == 4 {
+                v[0] = c;
+                v[1] = c;
+                v[2] = c;
+            } else {
+                v[d] = c;
+            }
+        }
+        out[i] = finish(v);
+    })
 }
 
 /// Widens or narrows a packed field of `bits` bits to 8 bits as Mesa does:
