@@ -196,7 +196,7 @@ pub unsafe extern "C" fn glAreTexturesResident(n: GLsizei, textures: *const GLui
 #[no_mangle]
 pub unsafe extern "C" fn glTexImage1D(target: GLenum, level: GLint, internalformat: GLint, width: GLsizei, border: GLint, format: GLenum, ty: GLenum, pixels: *const c_void) {
     gl(|c| {
-        let len = c.client_image_size(format, ty, width, 1, 1);
+        let len = c.client_image_size(1, format, ty, width, 1, 1);
         // SAFETY: the caller's contract for `pixels`.
         let data = unsafe { image_slice(pixels, len) };
         c.tex_image(1, target, level, internalformat, width, 1, 1, border, format, ty, data)
@@ -206,7 +206,7 @@ pub unsafe extern "C" fn glTexImage1D(target: GLenum, level: GLint, internalform
 #[no_mangle]
 pub unsafe extern "C" fn glTexImage2D(target: GLenum, level: GLint, internalformat: GLint, width: GLsizei, height: GLsizei, border: GLint, format: GLenum, ty: GLenum, pixels: *const c_void) {
     gl(|c| {
-        let len = c.client_image_size(format, ty, width, height, 1);
+        let len = c.client_image_size(2, format, ty, width, height, 1);
         // SAFETY: the caller's contract for `pixels`.
         let data = unsafe { image_slice(pixels, len) };
         c.tex_image(2, target, level, internalformat, width, height, 1, border, format, ty, data)
@@ -216,7 +216,7 @@ pub unsafe extern "C" fn glTexImage2D(target: GLenum, level: GLint, internalform
 #[no_mangle]
 pub unsafe extern "C" fn glTexImage3D(target: GLenum, level: GLint, internalformat: GLint, width: GLsizei, height: GLsizei, depth: GLsizei, border: GLint, format: GLenum, ty: GLenum, pixels: *const c_void) {
     gl(|c| {
-        let len = c.client_image_size(format, ty, width, height, depth);
+        let len = c.client_image_size(3, format, ty, width, height, depth);
         // SAFETY: the caller's contract for `pixels`.
         let data = unsafe { image_slice(pixels, len) };
         c.tex_image(3, target, level, internalformat, width, height, depth, border, format, ty, data)
@@ -232,7 +232,7 @@ pub unsafe extern "C" fn glTexImage3DEXT(target: GLenum, level: GLint, internalf
 #[no_mangle]
 pub unsafe extern "C" fn glTexSubImage1D(target: GLenum, level: GLint, xoffset: GLint, width: GLsizei, format: GLenum, ty: GLenum, pixels: *const c_void) {
     gl(|c| {
-        let len = c.client_image_size(format, ty, width, 1, 1);
+        let len = c.client_image_size(1, format, ty, width, 1, 1);
         // SAFETY: the caller's contract for `pixels`.
         let data = unsafe { image_slice(pixels, len) };
         c.tex_sub_image(1, target, level, [xoffset, 0, 0], width, 1, 1, format, ty, data)
@@ -242,7 +242,7 @@ pub unsafe extern "C" fn glTexSubImage1D(target: GLenum, level: GLint, xoffset: 
 #[no_mangle]
 pub unsafe extern "C" fn glTexSubImage2D(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, width: GLsizei, height: GLsizei, format: GLenum, ty: GLenum, pixels: *const c_void) {
     gl(|c| {
-        let len = c.client_image_size(format, ty, width, height, 1);
+        let len = c.client_image_size(2, format, ty, width, height, 1);
         // SAFETY: the caller's contract for `pixels`.
         let data = unsafe { image_slice(pixels, len) };
         c.tex_sub_image(2, target, level, [xoffset, yoffset, 0], width, height, 1, format, ty, data)
@@ -252,7 +252,7 @@ pub unsafe extern "C" fn glTexSubImage2D(target: GLenum, level: GLint, xoffset: 
 #[no_mangle]
 pub unsafe extern "C" fn glTexSubImage3D(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, zoffset: GLint, width: GLsizei, height: GLsizei, depth: GLsizei, format: GLenum, ty: GLenum, pixels: *const c_void) {
     gl(|c| {
-        let len = c.client_image_size(format, ty, width, height, depth);
+        let len = c.client_image_size(3, format, ty, width, height, depth);
         // SAFETY: the caller's contract for `pixels`.
         let data = unsafe { image_slice(pixels, len) };
         c.tex_sub_image(3, target, level, [xoffset, yoffset, zoffset], width, height, depth, format, ty, data)

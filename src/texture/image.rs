@@ -3,7 +3,7 @@
 //! glGetTexLevelParameter, proxy textures and GL_GENERATE_MIPMAP.
 //!
 //! Client images are unpacked by the shared pixel module
-//! ([`crate::pixels::convert`]) into the sampling layout of [`Level`]:
+//! ([`crate::pixels`]) into the sampling layout of [`Level`]:
 //! RGBA8 with the base format's components (table 3.15: luminance and
 //! intensity from R), or f32 depth quantized to the internal format's bits.
 //! A new image is a new `Arc<Level>`; a sub-image or copy into an existing
@@ -14,7 +14,7 @@ use super::{BaseFormat, Level, TexObject, MAX_LEVELS};
 use crate::context::Context;
 use crate::enums::*;
 use crate::error::GlError;
-use super::shim::{self as cv, ClientImage, Luminance};
+use crate::pixels::{self as cv, ClientImage, Luminance, Target};
 use crate::pixels::StoreModes;
 use crate::types::TexTarget;
 use std::sync::Arc;
@@ -106,10 +106,11 @@ fn to_base(base: BaseFormat, px: u32) -> u32 {
 /// A depth in [0, 1] stored with `bits` bits (as f32 bits).
 #[inline]
 fn quantize_depth(d: f32, bits: u8) -> u32 {
+    // Mesa stores floats into DEPTH16 and DEPTH24 by truncation (measured).
     let d = if d > 0.0 { d.min(1.0) } else { 0.0 };
     match bits {
-        16 => (d * 65535.0).round() / 65535.0,
-        24 => ((d as f64 * 16777215.0).round() / 16777215.0) as f32,
+        16 => (d * 65535.0).floor() / 65535.0,
+        24 => ((d as f64 * 16777215.0).floor() / 16777215.0) as f32,
         _ => d,
     }
     .to_bits()
@@ -155,11 +156,11 @@ pub struct ImageCmd {
 impl Context {
     /// The bytes a client image of this format, type and size needs under
     /// the unpack modes (`None`: the call is invalid and will say why).
-    pub fn client_image_size(&self, format: u32, ty: u32, w: i32, h: i32, d: i32) -> Option<usize> {
+    pub fn client_image_size(&self, dims: usize, format: u32, ty: u32, w: i32, h: i32, d: i32) -> Option<usize> {
         if w < 0 || h < 0 || d < 0 {
             return None;
         }
-        cv::describe(&self.pixel_store.unpack, format, ty, w as usize, h as usize, d as usize).ok().map(|i| i.needed())
+        cv::describe(Target::Any, &self.unpack_modes(dims), format, ty, w as usize, h as usize, d as usize).ok().map(|i| i.needed())
     }
 
     /// The bytes a client image written by glGetTexImage needs under the
@@ -168,7 +169,18 @@ impl Context {
         let it = image_target(target, 1, false).or_else(|| image_target(target, 2, false)).or_else(|| image_target(target, 3, false))?;
         let lv = self.level_of(it, level)?;
         let [w, h, d] = lv.stored();
-        cv::describe(&self.pixel_store.pack, format, ty, w, h, d).ok().map(|i| i.needed())
+        let modes = if it.target == TexTarget::D3 { self.pixel_store.pack } else { self.pixel_store.pack.planar() };
+        cv::describe(Target::Any, &modes, format, ty, w, h, d).ok().map(|i| i.needed())
+    }
+
+    /// The unpack modes of an image of `dims` dimensions (IMAGE_HEIGHT and
+    /// SKIP_IMAGES apply to 3D images only).
+    fn unpack_modes(&self, dims: usize) -> StoreModes {
+        if dims == 3 {
+            self.pixel_store.unpack
+        } else {
+            self.pixel_store.unpack.planar()
+        }
     }
 
     /// The level `level` of the bound texture of `it`.
@@ -286,23 +298,20 @@ impl Context {
         }
         let name = ["glTexImage1D", "glTexImage2D", "glTexImage3D"][dims - 1];
         let Ok((it, base, bits, fits)) = self.check_image(dims, target, level, internal, size, border, name) else { return };
-        let img = match cv::describe(&self.pixel_store.unpack, format, ty, size[0] as usize, size[1] as usize, size[2] as usize) {
+        let target = if base == BaseFormat::Depth { Target::Depth } else { Target::Color };
+        let img = match cv::describe(target, &self.unpack_modes(dims), format, ty, size[0] as usize, size[1] as usize, size[2] as usize) {
             Ok(i) => i,
             Err((e, why)) => {
                 self.record_error_why(e, || format!("{name}: {why}"));
                 return;
             }
         };
-        if (base == BaseFormat::Depth) != (format == GL_DEPTH_COMPONENT) || format == GL_STENCIL_INDEX || format == GL_COLOR_INDEX {
-            self.record_error_why(GlError::InvalidOperation, || format!("{name}: format 0x{format:04x} does not fit internal format 0x{internal:04x}"));
-            return;
-        }
         let b = border as u32;
         let inner = |s: i32| (s as u32).saturating_sub(2 * b);
-        let mut lv = Level { size: [inner(size[0]), if dims >= 2 { inner(size[1]) } else { 1 }, if dims >= 3 { inner(size[2]) } else { 1 }], border: b, internal: internal as u32, base, bits, dims: dims as u8, texels: Vec::new() };
+        let mut lv = Level { size: [inner(size[0]), if dims >= 2 { inner(size[1]) } else { 1 }, if dims >= 3 { inner(size[2]) } else { 1 }], border: b, internal: internal as u32, base, bits, dims: dims as u8, texels: Vec::new(), prec: [8; 4], wide: Vec::new() };
         if it.proxy {
             if !fits {
-                lv = Level { size: [0; 3], border: 0, internal: 0, base, bits: [0; 7], dims: dims as u8, texels: Vec::new() };
+                lv = Level { size: [0; 3], border: 0, internal: 0, base, bits: [0; 7], dims: dims as u8, texels: Vec::new(), prec: [8; 4], wide: Vec::new() };
             }
             self.install_level(it, level, lv);
             return;
@@ -319,7 +328,8 @@ impl Context {
                 self.record_error_why(GlError::InvalidOperation, || format!("{name}: the data holds {} bytes, the image needs {}", src.len(), img.needed()));
                 return;
             }
-            unpack_into(&img, &self.pixel_store.unpack, src, base, bits, &mut texels);
+            lv.prec = storage_bits(internal, ty);
+            lv.wide = unpack_into(&img, &self.pixel_store.unpack, src, base, bits, lv.prec, &mut texels);
         }
         lv.texels = texels;
         self.install_level(it, level, lv);
@@ -341,17 +351,14 @@ impl Context {
             return;
         };
         let Some(lv) = self.sub_region(it, level, offset, size, dims, name) else { return };
-        let img = match cv::describe(&self.pixel_store.unpack, format, ty, size[0] as usize, size[1] as usize, size[2] as usize) {
+        let target = if lv.base == BaseFormat::Depth { Target::Depth } else { Target::Color };
+        let img = match cv::describe(target, &self.unpack_modes(dims), format, ty, size[0] as usize, size[1] as usize, size[2] as usize) {
             Ok(i) => i,
             Err((e, why)) => {
                 self.record_error_why(e, || format!("{name}: {why}"));
                 return;
             }
         };
-        if (lv.base == BaseFormat::Depth) != (format == GL_DEPTH_COMPONENT) || format == GL_STENCIL_INDEX || format == GL_COLOR_INDEX {
-            self.record_error(GlError::InvalidOperation);
-            return;
-        }
         let Some(src) = data else { return };
         if src.len() < img.needed() {
             self.record_error(GlError::InvalidOperation);
@@ -359,8 +366,8 @@ impl Context {
         }
         let n = size.iter().map(|&s| s as usize).product::<usize>();
         let mut block = vec![0u32; n];
-        unpack_into(&img, &self.pixel_store.unpack, src, lv.base, lv.bits, &mut block);
-        self.write_region(it, level, offset, size, &block);
+        let wide = unpack_into(&img, &self.pixel_store.unpack, src, lv.base, lv.bits, lv.prec, &mut block);
+        self.write_region(it, level, offset, size, &block, &wide);
     }
 
     /// Checks a sub-image region of level `level` of `it` (§3.8.2) and returns the level.
@@ -385,7 +392,7 @@ impl Context {
     }
 
     /// Writes texels (already in the level's layout) into a region of a level.
-    fn write_region(&mut self, it: ImageTarget, level: i32, offset: [i32; 3], size: [i32; 3], block: &[u32]) {
+    fn write_region(&mut self, it: ImageTarget, level: i32, offset: [i32; 3], size: [i32; 3], block: &[u32], wide: &[[f32; 4]]) {
         self.release_texture_refs();
         let obj = self.bound_object(it.target);
         let Some(slot) = obj.faces[it.face][level as usize].as_mut() else { return };
@@ -397,8 +404,16 @@ impl Context {
             for y in 0..h {
                 let dst = ((offset[2] + b * (lv.dims >= 3) as i32) as usize + z) * st[0] * st[1] + ((offset[1] + b * (lv.dims >= 2) as i32) as usize + y) * st[0] + (offset[0] + b) as usize;
                 let src = (z * h + y) * w;
-                if let (Some(dst), Some(src)) = (lv.texels.get_mut(dst..dst + w), block.get(src..src + w)) {
-                    dst.copy_from_slice(src);
+                if let (Some(d), Some(s)) = (lv.texels.get_mut(dst..dst + w), block.get(src..src + w)) {
+                    d.copy_from_slice(s);
+                }
+                if !lv.wide.is_empty() {
+                    for x in 0..w {
+                        let v = wide.get(src + x).copied().unwrap_or_else(|| block.get(src + x).map_or([0.0; 4], |t| t.to_le_bytes().map(|c| c as f32 / 255.0)));
+                        if let Some(d) = lv.wide.get_mut(dst + x) {
+                            *d = v;
+                        }
+                    }
                 }
             }
         }
@@ -462,7 +477,7 @@ impl Context {
         };
         let b = border as u32;
         let inner = |s: i32| (s as u32).saturating_sub(2 * b);
-        let lv = Level { size: [inner(w), if dims >= 2 { inner(h) } else { 1 }, 1], border: b, internal: internal as u32, base, bits, dims: dims as u8, texels };
+        let lv = Level { size: [inner(w), if dims >= 2 { inner(h) } else { 1 }, 1], border: b, internal: internal as u32, base, bits, dims: dims as u8, texels, prec: [8; 4], wide: Vec::new() };
         self.install_level(it, level, lv);
     }
 
@@ -498,7 +513,7 @@ impl Context {
             self.record_error(GlError::OutOfMemory);
             return;
         };
-        self.write_region(it, level, offset, [w, h, 1], &texels);
+        self.write_region(it, level, offset, [w, h, 1], &texels, &[]);
     }
 
     /// glGetTexImage into `out` (which holds [`Context::tex_image_pack_size`] bytes).
@@ -516,14 +531,16 @@ impl Context {
         }
         let Some(lv) = self.level_of(it, level) else { return };
         let [w, h, d] = lv.stored();
-        let img = match cv::describe(&self.pixel_store.pack, format, ty, w, h, d) {
+        let target = if lv.base == BaseFormat::Depth { Target::Depth } else { Target::Color };
+        let modes = if it.target == TexTarget::D3 { self.pixel_store.pack } else { self.pixel_store.pack.planar() };
+        let img = match cv::describe(target, &modes, format, ty, w, h, d) {
             Ok(i) => i,
             Err((e, why)) => {
                 self.record_error_why(e, || format!("glGetTexImage: {why}"));
                 return;
             }
         };
-        if matches!(format, GL_STENCIL_INDEX | GL_COLOR_INDEX) || (format == GL_DEPTH_COMPONENT) != (lv.base == BaseFormat::Depth) {
+        if format == GL_COLOR_INDEX {
             self.record_error(GlError::InvalidOperation);
             return;
         }
@@ -537,11 +554,23 @@ impl Context {
             return;
         }
         // Components of the base format (table 6.1): L and I as R, the rest 0 and A 1.
+        let prec = lv.prec;
         let v: Vec<[f32; 4]> = lv
             .texels
             .iter()
-            .map(|&t| {
-                let [r, g, b, a] = t.to_le_bytes().map(|c| c as f32 / 255.0);
+            .enumerate()
+            .map(|(i, &t)| {
+                let bytes = t.to_le_bytes();
+                let [r, g, b, a] = match lv.wide.get(i) {
+                    Some(w) => *w,
+                    // Into 8 bits, narrow channels widen by bit replication (Mesa).
+                    None if ty == GL_UNSIGNED_BYTE => bytes.map(|c| c as f32 / 255.0),
+                    // Narrow channels hold their bits at the top (bit replication).
+                    None => std::array::from_fn(|k| {
+                        let p = prec[k].min(8) as u32;
+                        (bytes[k] >> (8 - p)) as f32 / ((1u32 << p) - 1) as f32
+                    }),
+                };
                 match lv.base {
                     BaseFormat::Alpha => [0.0, 0.0, 0.0, a],
                     BaseFormat::Luminance => [r, 0.0, 0.0, 1.0],
@@ -598,23 +627,82 @@ impl Context {
     }
 }
 
-/// Unpacks a client image into texels of `base` (depth quantized to `bits[6]`).
-fn unpack_into(img: &ClientImage, modes: &StoreModes, src: &[u8], base: BaseFormat, bits: [u8; 7], out: &mut [u32]) {
+/// The bits Mesa stores R, G, B and A with for internal format `internal`
+/// and client type `ty` (measured with glGetTexImage as GL_FLOAT: the
+/// narrow sized formats keep their bits, and the unsized RGB/RGBA formats
+/// take the precision of a packed or 16-bit source).
+fn storage_bits(internal: i32, ty: u32) -> [u8; 4] {
+    // The legacy counts 3 and 4 store 8 bits whatever the source (measured).
+    let unsized_rgb = matches!(internal as u32, GL_RGB | GL_RGBA);
+    match internal as u32 {
+        GL_R3_G3_B2 => [3, 3, 2, 8],
+        GL_RGBA4 => [4, 4, 4, 4],
+        GL_RGB5_A1 => [5, 5, 5, 1],
+        GL_RGB10_A2 => [10, 10, 10, 2],
+        GL_RGBA16 => [16; 4],
+        _ if unsized_rgb => match ty {
+            GL_UNSIGNED_BYTE_3_3_2 if internal as u32 == GL_RGB => [3, 3, 2, 8],
+            GL_UNSIGNED_SHORT_5_5_5_1 => [5, 5, 5, 1],
+            GL_UNSIGNED_INT_2_10_10_10_REV => [10, 10, 10, 2],
+            GL_UNSIGNED_SHORT if internal as u32 == GL_RGBA => [16; 4],
+            _ => [8; 4],
+        },
+        _ => [8; 4],
+    }
+}
+
+/// Unpacks a client image into texels of `base` (depth quantized to
+/// `bits[6]`; colour to the storage bits `prec`). Returns the exact values
+/// when a channel is stored with more than 8 bits, else nothing.
+fn unpack_into(img: &ClientImage, modes: &StoreModes, src: &[u8], base: BaseFormat, bits: [u8; 7], prec: [u8; 4], out: &mut [u32]) -> Vec<[f32; 4]> {
     if base == BaseFormat::Depth {
         let mut d = vec![0f32; out.len()];
         cv::unpack_depth(img, modes, src, &mut d);
         for (o, v) in out.iter_mut().zip(d) {
             *o = quantize_depth(v, bits[6]);
         }
-        return;
+        return Vec::new();
     }
-    cv::unpack_rgba8(img, modes, src, out);
-    if base != BaseFormat::Rgba {
-        for t in out.iter_mut() {
-            *t = to_base(base, *t);
+    if prec == [8; 4] {
+        cv::unpack_rgba8(img, modes, src, out);
+        if base != BaseFormat::Rgba {
+            for t in out.iter_mut() {
+                *t = to_base(base, *t);
+            }
+        }
+        return Vec::new();
+    }
+    // Quantize from floats to the storage bits, as Mesa converts.
+    let mut f = vec![[0f32; 4]; out.len()];
+    cv::unpack_rgba(img, modes, src, &mut f);
+    for v in f.iter_mut() {
+        for k in 0..4 {
+            let max = ((1u32 << prec[k]) - 1) as f32;
+            v[k] = (v[k].clamp(0.0, 1.0) * max).round() / max;
         }
     }
+    for (o, v) in out.iter_mut().zip(&f) {
+        let q: [u8; 4] = std::array::from_fn(|k| if prec[k] < 8 { widen((v[k] * ((1u32 << prec[k]) - 1) as f32).round() as u32, prec[k] as u32) } else { crate::framebuffer::round255(v[k] * 255.0) });
+        *o = to_base(base, u32::from_le_bytes(q));
+    }
+    if prec.iter().any(|&p| p > 8) {
+        f
+    } else {
+        Vec::new()
+    }
 }
+
+/// A `bits`-bit value widened to 8 bits by bit replication.
+fn widen(q: u32, bits: u32) -> u8 {
+    let mut out = 0u32;
+    let mut shift = 8i32 - bits as i32;
+    while shift > -(bits as i32) {
+        out |= if shift >= 0 { q << shift } else { q >> -shift };
+        shift -= bits as i32;
+    }
+    (out & 0xff) as u8
+}
+
 
 /// GL_GENERATE_MIPMAP: levels below `base` of face `face` by 2x2 (2x2x2)
 /// box filtering, down to 1x1 (SGIS_generate_mipmap; borders are dropped).
@@ -655,7 +743,7 @@ fn generate_mipmaps(obj: &mut TexObject, face: usize, base: usize) {
                 }
             }
         }
-        let lv = Arc::new(Level { size, border: 0, internal: prev.internal, base: prev.base, bits: prev.bits, dims: prev.dims, texels });
+        let lv = Arc::new(Level { size, border: 0, internal: prev.internal, base: prev.base, bits: prev.bits, dims: prev.dims, texels, prec: [8; 4], wide: Vec::new() });
         obj.faces[face][l] = Some(lv.clone());
         prev = lv;
         l += 1;

@@ -24,7 +24,6 @@ pub mod env;
 pub mod gen;
 pub mod image;
 pub mod sample;
-mod shim;
 
 use crate::context::Context;
 use crate::enums::*;
@@ -181,6 +180,13 @@ pub struct Level {
     pub bits: [u8; 7],
     /// Dimensions of the image: 1, 2 (also cube faces) or 3.
     pub dims: u8,
+    /// Bits each of R, G, B, A is stored with (8 but for the formats Mesa
+    /// stores narrower or wider; texels of fewer bits are widened by bit
+    /// replication, wider ones also kept in `wide`).
+    pub prec: [u8; 4],
+    /// The exact values of a level stored with more than 8 bits (for
+    /// glGetTexImage), else empty.
+    pub wide: Vec<[f32; 4]>,
     /// Texels, border included, x fastest, then y, then z: RGBA8 (bytes R, G,
     /// B, A little-endian, missing components filled per the base format)
     /// or, for depth, f32 bits in [0, 1].
