@@ -48,13 +48,16 @@ fn declared_functions() -> BTreeSet<String> {
         );
     }
     let glext = read("include/GL/glext.h");
+    let glh = read("include/GL/gl.h");
     for line in read("tools/abi-extensions.txt").lines() {
         let ext = line.trim();
         if ext.is_empty() || ext.starts_with('#') {
             continue;
         }
+        // GL_ARB_multitexture's block is in gl.h, as in Mesa's headers.
         let block = cheader::feature_block(&glext, ext)
-            .unwrap_or_else(|| panic!("tools/abi-extensions.txt: {ext} is not in glext.h"));
+            .or_else(|| cheader::feature_block(&glh, ext))
+            .unwrap_or_else(|| panic!("tools/abi-extensions.txt: {ext} is not in glext.h or gl.h"));
         names.extend(cheader::parse(block).functions.into_iter().map(|(n, _)| n));
     }
     names

@@ -63,10 +63,14 @@ fn names_are_well_formed_and_unique() {
 #[test]
 fn every_prototype_of_every_claimed_extension_is_returned_by_get_proc_address() {
     let glext = read("include/GL/glext.h");
+    let glh = read("include/GL/gl.h");
     let mut missing = Vec::new();
     let mut total = 0;
     for ext in claimed() {
-        let block = cheader::feature_block(&glext, &ext).unwrap_or_else(|| panic!("{ext} is claimed but include/GL/glext.h has no block for it"));
+        // GL_ARB_multitexture's block is in gl.h, as in Mesa's headers.
+        let block = cheader::feature_block(&glext, &ext)
+            .or_else(|| cheader::feature_block(&glh, &ext))
+            .unwrap_or_else(|| panic!("{ext} is claimed but neither include/GL/glext.h nor gl.h has a block for it"));
         let functions = cheader::parse(block).functions;
         for (f, _) in functions {
             total += 1;
