@@ -317,12 +317,24 @@ impl Context {
             return;
         }
         let n = size.iter().take(dims).map(|&s| s as usize).product::<usize>();
-        let mut texels = Vec::new();
-        if texels.try_reserve_exact(n).is_err() {
-            self.record_error_why(GlError::OutOfMemory, || format!("{name}: {n} texels"));
-            return;
+        // The replaced level's storage when no queued draw reads it any more
+        // (re-uploading a texture of one size then costs no allocation, page
+        // faults or zeroing); else new storage.
+        self.release_texture_refs();
+        let old = self.bound_object(it.target).faces[it.face][level as usize].take();
+        let mut texels = match old.map(Arc::try_unwrap) {
+            Some(Ok(l)) if l.texels.len() == n => l.texels,
+            _ => Vec::new(),
+        };
+        if texels.len() != n {
+            if texels.try_reserve_exact(n).is_err() {
+                self.record_error_why(GlError::OutOfMemory, || format!("{name}: {n} texels"));
+                return;
+            }
+            texels.resize(n, 0u32);
+        } else if data.is_none() {
+            texels.fill(0);
         }
-        texels.resize(n, 0u32);
         if let Some(src) = data {
             if src.len() < img.needed() {
                 self.record_error_why(GlError::InvalidOperation, || format!("{name}: the data holds {} bytes, the image needs {}", src.len(), img.needed()));
@@ -367,7 +379,7 @@ impl Context {
         let n = size.iter().map(|&s| s as usize).product::<usize>();
         let mut block = vec![0u32; n];
         let wide = unpack_into(&img, &self.pixel_store.unpack, src, lv.base, lv.bits, lv.prec, &mut block);
-        self.write_region(it, level, offset, size, &block, &wide);
+        self.write_region(it, level, offset, size, block, &wide);
     }
 
     /// Checks a sub-image region of level `level` of `it` (§3.8.2) and returns the level.
@@ -392,10 +404,25 @@ impl Context {
     }
 
     /// Writes texels (already in the level's layout) into a region of a level.
-    fn write_region(&mut self, it: ImageTarget, level: i32, offset: [i32; 3], size: [i32; 3], block: &[u32], wide: &[[f32; 4]]) {
+    fn write_region(&mut self, it: ImageTarget, level: i32, offset: [i32; 3], size: [i32; 3], block: Vec<u32>, wide: &[[f32; 4]]) {
         self.release_texture_refs();
         let obj = self.bound_object(it.target);
         let Some(slot) = obj.faces[it.face][level as usize].as_mut() else { return };
+        // A region that is the whole (borderless) image replaces the texels:
+        // no copy of the old ones even while a queued draw still reads them.
+        let whole = slot.border == 0 && offset == [0, 0, 0] && (0..3).all(|k| size[k] as usize == slot.stored()[k]) && block.len() == slot.texels.len();
+        if whole && Arc::strong_count(slot) > 1 {
+            let mut lv = Level::clone_header(slot);
+            if !slot.wide.is_empty() {
+                lv.wide = if wide.len() == block.len() { wide.to_vec() } else { block.iter().map(|t| t.to_le_bytes().map(|c| c as f32 / 255.0)).collect() };
+            }
+            lv.texels = block;
+            *slot = Arc::new(lv);
+            if obj.params.generate_mipmap && level == obj.params.base_level {
+                generate_mipmaps(obj, it.face, level as usize);
+            }
+            return;
+        }
         let lv = Arc::make_mut(slot);
         let st = lv.stored();
         let b = lv.border as i32;
@@ -513,7 +540,7 @@ impl Context {
             self.record_error(GlError::OutOfMemory);
             return;
         };
-        self.write_region(it, level, offset, [w, h, 1], &texels, &[]);
+        self.write_region(it, level, offset, [w, h, 1], texels, &[]);
     }
 
     /// glGetTexImage into `out` (which holds [`Context::tex_image_pack_size`] bytes).

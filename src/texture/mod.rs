@@ -194,6 +194,11 @@ pub struct Level {
 }
 
 impl Level {
+    /// The level's description without its texels.
+    pub fn clone_header(l: &Level) -> Level {
+        Level { size: l.size, border: l.border, internal: l.internal, base: l.base, bits: l.bits, dims: l.dims, prec: l.prec, texels: Vec::new(), wide: Vec::new() }
+    }
+
     /// Stored width, height and depth (border included; 1 for unused dimensions).
     #[inline]
     pub fn stored(&self) -> [usize; 3] {
