@@ -317,6 +317,12 @@ impl Context {
             return;
         }
         let n = size.iter().take(dims).map(|&s| s as usize).product::<usize>();
+        if let Some(src) = data {
+            if src.len() < img.needed() {
+                self.record_error_why(GlError::InvalidOperation, || format!("{name}: the data holds {} bytes, the image needs {}", src.len(), img.needed()));
+                return;
+            }
+        }
         // The replaced level's storage when no queued draw reads it any more
         // (re-uploading a texture of one size then costs no allocation, page
         // faults or zeroing); else new storage.
@@ -336,10 +342,6 @@ impl Context {
             texels.fill(0);
         }
         if let Some(src) = data {
-            if src.len() < img.needed() {
-                self.record_error_why(GlError::InvalidOperation, || format!("{name}: the data holds {} bytes, the image needs {}", src.len(), img.needed()));
-                return;
-            }
             lv.prec = storage_bits(internal, ty);
             lv.wide = unpack_into(&img, &self.pixel_store.unpack, src, base, bits, lv.prec, &mut texels);
         }
