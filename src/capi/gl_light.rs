@@ -20,21 +20,12 @@ type GLfloat = f32;
 
 /// An integer parameter as a float: colours mapped to [-1, 1], the rest as is.
 fn int_param(pname: GLenum, v: GLint) -> f32 {
-    if is_color_param(pname) {
-        ((2.0 * v as f64 + 1.0) / 4294967295.0) as f32
-    } else {
-        v as f32
-    }
+    super::int_param_value(is_color_param(pname), v)
 }
 
 /// A float state value as an integer query returns it.
 fn to_int(pname: GLenum, v: f32) -> GLint {
-    if is_color_param(pname) {
-        let v = v.clamp(-1.0, 1.0) as f64;
-        ((4294967295.0 * v - 1.0) / 2.0).round_ties_even() as GLint
-    } else {
-        (v as f64).round().clamp(i32::MIN as f64, i32::MAX as f64) as GLint
-    }
+    super::int_query_value(is_color_param(pname), v)
 }
 
 /// Reads the `count(pname)` values of a vector parameter (converted by

@@ -38,20 +38,11 @@ fn count(pname: GLenum) -> usize {
 }
 
 fn int_param(pname: GLenum, v: GLint) -> f32 {
-    if is_color(pname) {
-        ((2.0 * v as f64 + 1.0) / 4294967295.0) as f32
-    } else {
-        v as f32
-    }
+    super::int_param_value(is_color(pname), v)
 }
 
 fn to_int(pname: GLenum, v: f32) -> GLint {
-    if is_color(pname) {
-        let v = v.clamp(-1.0, 1.0) as f64;
-        ((4294967295.0 * v - 1.0) / 2.0).round_ties_even() as GLint
-    } else {
-        (v as f64).round().clamp(i32::MIN as f64, i32::MAX as f64) as GLint
-    }
+    super::int_query_value(is_color(pname), v)
 }
 
 /// Reads a parameter vector and calls `f`; NULL records GL_INVALID_VALUE.

@@ -174,3 +174,25 @@ mod tests {
         assert_eq!(entry_name("swgl::capi::tests::helper::{{closure}}::{{closure}}"), "helper");
     }
 }
+
+/// An integer parameter of a glLight/glMaterial/glTexParameter/glTexEnv-style
+/// call as a float: colours (`color`) mapped to [-1, 1] (table 2.9), other
+/// values as they are.
+pub(crate) fn int_param_value(color: bool, v: i32) -> f32 {
+    if color {
+        ((2.0 * v as f64 + 1.0) / 4294967295.0) as f32
+    } else {
+        v as f32
+    }
+}
+
+/// A float state value as an integer query returns it (§6.1.2): colours
+/// mapped back from [-1, 1], other values rounded.
+pub(crate) fn int_query_value(color: bool, v: f32) -> i32 {
+    if color {
+        let v = v.clamp(-1.0, 1.0) as f64;
+        ((4294967295.0 * v - 1.0) / 2.0).round_ties_even() as i32
+    } else {
+        (v as f64).round().clamp(i32::MIN as f64, i32::MAX as f64) as i32
+    }
+}
