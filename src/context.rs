@@ -947,7 +947,8 @@ impl Context {
         let color = (mask & GL_COLOR_BUFFER_BIT != 0).then(|| crate::raster::rgba8(&self.st.color.clear) | !fb.format_mask());
         let depth = (mask & GL_DEPTH_BUFFER_BIT != 0 && self.st.depth.mask && fb.has_depth())
             .then(|| fb.depth_value(self.st.depth.clear));
-        let stencil = (mask & GL_STENCIL_BUFFER_BIT != 0 && fb.has_stencil()).then_some((self.st.stencil.clear & 0xff) as u8);
+        let st = &self.st.stencil;
+        let stencil = (mask & GL_STENCIL_BUFFER_BIT != 0 && fb.has_stencil()).then_some((st.clear as u8, st.faces[0].write_mask as u8));
         let key = FragmentKey { color_mask: self.color_mask_bits(), ..FragmentKey::none() };
         let bounds = self.draw_bounds();
         let ops = self.queue.fragment_state(key, crate::raster::fragment::FragmentValues { bounds, ..Default::default() });
@@ -1089,6 +1090,7 @@ impl Context {
             let c = &self.st.color;
             let test = self.st.caps.has(Cap::DepthTest) && depth_present;
             let vs = &self.derived.stages;
+            let logic = self.st.caps.has(Cap::ColorLogicOp);
             let key = FragmentKey {
                 depth_func: if test { Some(d.func) } else { None },
                 depth_write: test && d.mask,
@@ -1099,6 +1101,9 @@ impl Context {
                 color_sum: vs.layout.secondary,
                 fog: vs.layout.fog.then_some(self.st.fog.mode),
                 texture: !self.derived.tex_units.is_empty(),
+                stencil: self.st.caps.has(Cap::StencilTest) && self.fb.has_stencil(),
+                blend: (self.st.caps.has(Cap::Blend) && !logic).then_some(c.blend).filter(|b| *b != crate::state::Blend::default()),
+                logic_op: logic.then_some(c.logic_op).filter(|&o| o != LogicOp::Copy),
             };
             let f = &self.st.fog;
             let fog = crate::raster::fragment::FogParams {
@@ -1107,10 +1112,28 @@ impl Context {
                 end: f.end,
                 inv_range: if f.end != f.start { 1.0 / (f.end - f.start) } else { 0.0 },
             };
-            let values = crate::raster::fragment::FragmentValues { bounds: self.draw_bounds(), alpha_ref: c.alpha_ref, fog, light: vs.phong.then(|| vs.light.clone()).flatten(), units: self.derived.tex_units.clone(), quad_odd: self.fb.height & 1 != 0 };
+            let values = crate::raster::fragment::FragmentValues { bounds: self.draw_bounds(), alpha_ref: c.alpha_ref, fog, light: vs.phong.then(|| vs.light.clone()).flatten(), units: self.derived.tex_units.clone(), quad_odd: self.fb.height & 1 != 0, stencil: self.stencil_sides(), blend_color: c.blend_color };
             self.derived.ops = self.queue.fragment_state(key, values);
         }
         &self.derived
+    }
+
+    /// The stencil state of front and back faces for the fragment
+    /// pipeline: set 0, and set 2 (two-sided, EXT) or 1 (GL 2.0) for the back.
+    fn stencil_sides(&self) -> [crate::raster::fragment::StencilSide; 2] {
+        let st = &self.st.stencil;
+        let back = if self.st.caps.has(Cap::StencilTestTwoSide) { 2 } else { 1 };
+        [0, back].map(|i| {
+            let f = &st.faces[i];
+            crate::raster::fragment::StencilSide {
+                pass: crate::raster::fragment::pass_bits(f.func),
+                reference: (f.reference as u32 & f.value_mask) as u8,
+                replace: f.reference as u8,
+                value_mask: f.value_mask as u8,
+                write_mask: f.write_mask as u8,
+                ops: [f.fail, f.zfail, f.zpass],
+            }
+        })
     }
 
     /// The texturing units: those with an enabled target whose bound

@@ -90,6 +90,19 @@ pub enum Cmd {
     ClearColor([f32; 4]),
     ClearStencil(i32),
     ColorMask([bool; 4]),
+    /// glStencilFunc (None) or glStencilFuncSeparate: face, function, reference, mask.
+    StencilFunc(Option<Face>, CompareFunc, i32, u32),
+    /// glStencilOp(Separate): face, fail, depth fail, depth pass.
+    StencilOp(Option<Face>, [StencilOp; 3]),
+    /// glStencilMask(Separate).
+    StencilMask(Option<Face>, u32),
+    ActiveStencilFace(Face),
+    /// glBlendFuncSeparate: source RGB, destination RGB, source alpha, destination alpha.
+    BlendFunc([BlendFactor; 4]),
+    /// glBlendEquationSeparate: RGB, alpha.
+    BlendEquation(BlendEquation, BlendEquation),
+    BlendColor([f32; 4]),
+    LogicOp(LogicOp),
     Scissor([i32; 4]),
     Clear(u32),
     PushAttrib(u32),
@@ -267,6 +280,14 @@ impl Context {
             Cmd::ClearColor(c) => self.clear_color(c[0], c[1], c[2], c[3]),
             Cmd::ClearStencil(s) => self.clear_stencil(*s),
             Cmd::ColorMask(m) => self.color_mask(m[0], m[1], m[2], m[3]),
+            Cmd::StencilFunc(face, f, r, m) => self.stencil_func(*face, *f, *r, *m),
+            Cmd::StencilOp(face, o) => self.stencil_op(*face, o[0], o[1], o[2]),
+            Cmd::StencilMask(face, m) => self.stencil_mask(*face, *m),
+            Cmd::ActiveStencilFace(f) => self.active_stencil_face(*f).unwrap_or(()),
+            Cmd::BlendFunc(f) => self.blend_func(f[0], f[1], f[2], f[3]).unwrap_or(()),
+            Cmd::BlendEquation(rgb, a) => self.blend_equation(*rgb, *a),
+            Cmd::BlendColor(c) => self.blend_color(*c),
+            Cmd::LogicOp(o) => self.logic_op(*o),
             Cmd::Scissor(v) => self.scissor(v[0], v[1], v[2], v[3]).unwrap_or(()),
             Cmd::Clear(m) => self.clear_raw(*m),
             Cmd::PushAttrib(m) => self.push_attrib_raw(*m).unwrap_or(()),

@@ -947,3 +947,18 @@ pub const GL_REFLECTION_VECTOR_SWGL: u32 = 0x19A02;
 // GL_NV_light_max_exponent
 pub const GL_MAX_SHININESS_NV: u32 = 0x8504;
 pub const GL_MAX_SPOT_EXPONENT_NV: u32 = 0x8505;
+
+// OpenGL 2.0 tokens of the entry points swgl offers from it (separate
+// stencil and blend equations, point sprite origin).
+pub const GL_BLEND_EQUATION_RGB: u32 = 0x8009;
+pub const GL_STENCIL_BACK_FUNC: u32 = 0x8800;
+pub const GL_STENCIL_BACK_FAIL: u32 = 0x8801;
+pub const GL_STENCIL_BACK_PASS_DEPTH_FAIL: u32 = 0x8802;
+pub const GL_STENCIL_BACK_PASS_DEPTH_PASS: u32 = 0x8803;
+pub const GL_BLEND_EQUATION_ALPHA: u32 = 0x883D;
+pub const GL_POINT_SPRITE_COORD_ORIGIN: u32 = 0x8CA0;
+pub const GL_STENCIL_BACK_REF: u32 = 0x8CA3;
+pub const GL_STENCIL_BACK_VALUE_MASK: u32 = 0x8CA4;
+pub const GL_STENCIL_BACK_WRITEMASK: u32 = 0x8CA5;
+pub const GL_LOWER_LEFT: u32 = 0x8CA1;
+pub const GL_UPPER_LEFT: u32 = 0x8CA2;

@@ -161,6 +161,29 @@ impl Context {
                 Values::int(&[s.x as i64, s.y as i64, s.width as i64, s.height as i64])
             }
             GL_STENCIL_CLEAR_VALUE => Values::int(&[st.stencil.clear as i64]),
+            GL_STENCIL_FUNC
+            | GL_STENCIL_VALUE_MASK
+            | GL_STENCIL_REF
+            | GL_STENCIL_FAIL
+            | GL_STENCIL_PASS_DEPTH_FAIL
+            | GL_STENCIL_PASS_DEPTH_PASS
+            | GL_STENCIL_WRITEMASK
+            | GL_STENCIL_BACK_FUNC
+            | GL_STENCIL_BACK_VALUE_MASK
+            | GL_STENCIL_BACK_REF
+            | GL_STENCIL_BACK_FAIL
+            | GL_STENCIL_BACK_PASS_DEPTH_FAIL
+            | GL_STENCIL_BACK_PASS_DEPTH_PASS
+            | GL_STENCIL_BACK_WRITEMASK => Values::int(&[crate::ops::stencil_query(&st.stencil, pname)?]),
+            GL_ACTIVE_STENCIL_FACE_EXT => e(if st.stencil.active_face == 2 { GL_BACK } else { GL_FRONT }),
+            GL_BLEND_SRC | GL_BLEND_SRC_RGB => e(st.color.blend.src_rgb.to_gl()),
+            GL_BLEND_DST | GL_BLEND_DST_RGB => e(st.color.blend.dst_rgb.to_gl()),
+            GL_BLEND_SRC_ALPHA => e(st.color.blend.src_alpha.to_gl()),
+            GL_BLEND_DST_ALPHA => e(st.color.blend.dst_alpha.to_gl()),
+            GL_BLEND_EQUATION => e(st.color.blend.eq_rgb.to_gl()),
+            GL_BLEND_EQUATION_ALPHA => e(st.color.blend.eq_alpha.to_gl()),
+            GL_BLEND_COLOR => Values::norm(&st.color.blend_color.map(|c| c as f64)),
+            GL_LOGIC_OP_MODE => e(st.color.logic_op.to_gl()),
             GL_PERSPECTIVE_CORRECTION_HINT => e(st.hints.perspective_correction.to_gl()),
             GL_POINT_SMOOTH_HINT => e(st.hints.point_smooth.to_gl()),
             GL_LINE_SMOOTH_HINT => e(st.hints.line_smooth.to_gl()),

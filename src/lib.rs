@@ -150,6 +150,7 @@ pub mod capi;
 pub(crate) mod clip;
 mod context;
 mod dlist;
+mod ops;
 #[allow(missing_docs)]
 pub mod enums;
 pub mod error;

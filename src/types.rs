@@ -400,3 +400,157 @@ gl_enum!(
         Alpha = GL_ALPHA,
     }
 );
+
+gl_enum!(
+    /// The stencil operations of glStencilOp (§4.1.5).
+    StencilOp {
+        /// GL_KEEP
+        Keep = GL_KEEP,
+        /// GL_ZERO
+        Zero = GL_ZERO,
+        /// GL_REPLACE
+        Replace = GL_REPLACE,
+        /// GL_INCR (saturating)
+        Incr = GL_INCR,
+        /// GL_DECR (saturating)
+        Decr = GL_DECR,
+        /// GL_INVERT
+        Invert = GL_INVERT,
+        /// GL_INCR_WRAP (GL 1.4, EXT_stencil_wrap)
+        IncrWrap = GL_INCR_WRAP,
+        /// GL_DECR_WRAP
+        DecrWrap = GL_DECR_WRAP,
+    }
+);
+
+impl StencilOp {
+    /// The new stencil value from `s` (an 8-bit buffer), `reference` for REPLACE.
+    #[inline(always)]
+    pub fn apply(self, s: u8, reference: u8) -> u8 {
+        match self {
+            StencilOp::Keep => s,
+            StencilOp::Zero => 0,
+            StencilOp::Replace => reference,
+            StencilOp::Incr => s.saturating_add(1),
+            StencilOp::Decr => s.saturating_sub(1),
+            StencilOp::Invert => !s,
+            StencilOp::IncrWrap => s.wrapping_add(1),
+            StencilOp::DecrWrap => s.wrapping_sub(1),
+        }
+    }
+}
+
+gl_enum!(
+    /// The blend factors of glBlendFunc and glBlendFuncSeparate (table 4.2).
+    BlendFactor {
+        /// GL_ZERO
+        Zero = GL_ZERO,
+        /// GL_ONE
+        One = GL_ONE,
+        /// GL_SRC_COLOR
+        SrcColor = GL_SRC_COLOR,
+        /// GL_ONE_MINUS_SRC_COLOR
+        OneMinusSrcColor = GL_ONE_MINUS_SRC_COLOR,
+        /// GL_DST_COLOR
+        DstColor = GL_DST_COLOR,
+        /// GL_ONE_MINUS_DST_COLOR
+        OneMinusDstColor = GL_ONE_MINUS_DST_COLOR,
+        /// GL_SRC_ALPHA
+        SrcAlpha = GL_SRC_ALPHA,
+        /// GL_ONE_MINUS_SRC_ALPHA
+        OneMinusSrcAlpha = GL_ONE_MINUS_SRC_ALPHA,
+        /// GL_DST_ALPHA
+        DstAlpha = GL_DST_ALPHA,
+        /// GL_ONE_MINUS_DST_ALPHA
+        OneMinusDstAlpha = GL_ONE_MINUS_DST_ALPHA,
+        /// GL_CONSTANT_COLOR
+        ConstantColor = GL_CONSTANT_COLOR,
+        /// GL_ONE_MINUS_CONSTANT_COLOR
+        OneMinusConstantColor = GL_ONE_MINUS_CONSTANT_COLOR,
+        /// GL_CONSTANT_ALPHA
+        ConstantAlpha = GL_CONSTANT_ALPHA,
+        /// GL_ONE_MINUS_CONSTANT_ALPHA
+        OneMinusConstantAlpha = GL_ONE_MINUS_CONSTANT_ALPHA,
+        /// GL_SRC_ALPHA_SATURATE (a source factor only)
+        SrcAlphaSaturate = GL_SRC_ALPHA_SATURATE,
+    }
+);
+
+gl_enum!(
+    /// The blend equations of glBlendEquation (§4.1.7, GL 1.4 / ARB_imaging).
+    BlendEquation {
+        /// GL_FUNC_ADD
+        Add = GL_FUNC_ADD,
+        /// GL_FUNC_SUBTRACT
+        Subtract = GL_FUNC_SUBTRACT,
+        /// GL_FUNC_REVERSE_SUBTRACT
+        ReverseSubtract = GL_FUNC_REVERSE_SUBTRACT,
+        /// GL_MIN
+        Min = GL_MIN,
+        /// GL_MAX
+        Max = GL_MAX,
+    }
+);
+
+gl_enum!(
+    /// The logic operations of glLogicOp (table 4.5).
+    LogicOp {
+        /// GL_CLEAR
+        Clear = GL_CLEAR,
+        /// GL_AND
+        And = GL_AND,
+        /// GL_AND_REVERSE
+        AndReverse = GL_AND_REVERSE,
+        /// GL_COPY
+        Copy = GL_COPY,
+        /// GL_AND_INVERTED
+        AndInverted = GL_AND_INVERTED,
+        /// GL_NOOP
+        Noop = GL_NOOP,
+        /// GL_XOR
+        Xor = GL_XOR,
+        /// GL_OR
+        Or = GL_OR,
+        /// GL_NOR
+        Nor = GL_NOR,
+        /// GL_EQUIV
+        Equiv = GL_EQUIV,
+        /// GL_INVERT
+        Invert = GL_INVERT,
+        /// GL_OR_REVERSE
+        OrReverse = GL_OR_REVERSE,
+        /// GL_COPY_INVERTED
+        CopyInverted = GL_COPY_INVERTED,
+        /// GL_OR_INVERTED
+        OrInverted = GL_OR_INVERTED,
+        /// GL_NAND
+        Nand = GL_NAND,
+        /// GL_SET
+        Set = GL_SET,
+    }
+);
+
+impl LogicOp {
+    /// The operation on source `s` and destination `d` bits (table 4.5).
+    #[inline(always)]
+    pub fn apply(self, s: u32, d: u32) -> u32 {
+        match self {
+            LogicOp::Clear => 0,
+            LogicOp::And => s & d,
+            LogicOp::AndReverse => s & !d,
+            LogicOp::Copy => s,
+            LogicOp::AndInverted => !s & d,
+            LogicOp::Noop => d,
+            LogicOp::Xor => s ^ d,
+            LogicOp::Or => s | d,
+            LogicOp::Nor => !(s | d),
+            LogicOp::Equiv => !(s ^ d),
+            LogicOp::Invert => !d,
+            LogicOp::OrReverse => s | !d,
+            LogicOp::CopyInverted => !s,
+            LogicOp::OrInverted => !s | d,
+            LogicOp::Nand => !(s & d),
+            LogicOp::Set => u32::MAX,
+        }
+    }
+}

@@ -54,6 +54,17 @@ GLEXT_EXTENSIONS = [
     "GL_SGIS_texture_lod", "GL_SGIS_texture_edge_clamp", "GL_EXT_shadow_funcs",
 ]
 
+# The OpenGL 2.0 functions swgl offers (separate stencil and blend equations) and their
+# tokens (with the point sprite origin). glext.h declares them in a block of its own, guarded
+# by GL_VERSION_2_0 but without defining it: swgl is not an OpenGL 2.0 implementation.
+GL20_SUBSET_FUNCTIONS = ["glBlendEquationSeparate", "glStencilFuncSeparate",
+                         "glStencilMaskSeparate", "glStencilOpSeparate"]
+GL20_SUBSET_TOKENS = ["GL_BLEND_EQUATION_RGB", "GL_BLEND_EQUATION_ALPHA", "GL_STENCIL_BACK_FUNC",
+                      "GL_STENCIL_BACK_FAIL", "GL_STENCIL_BACK_PASS_DEPTH_FAIL",
+                      "GL_STENCIL_BACK_PASS_DEPTH_PASS", "GL_POINT_SPRITE_COORD_ORIGIN",
+                      "GL_LOWER_LEFT", "GL_UPPER_LEFT", "GL_STENCIL_BACK_REF",
+                      "GL_STENCIL_BACK_VALUE_MASK", "GL_STENCIL_BACK_WRITEMASK"]
+
 # Extensions whose tokens we declare but whose functions we do not prototype (swgl does not
 # implement them); their PFN typedefs are kept so code that loads them by pointer compiles.
 ENUMS_ONLY = {"GL_ARB_texture_compression"}
@@ -452,6 +463,15 @@ def gen_glext_h(versions, exts, glext_version, seen):
         L += [banner("Pointer types for the %s functions" % title), ""]
         L += [pfn_line(p) for p in pfns_for(protos)]
         L += [""]
+    sub = versions["2.0 subset"]
+    L += [banner("The OpenGL 2.0 functions swgl offers (GL_VERSION_2_0 is not defined)"), "",
+          "#ifndef GL_VERSION_2_0"]
+    L += token_lines(sub["tokens"])
+    protos = sorted(sub["protos"], key=lambda p: p[1])
+    L += [pfn_line(p) for p in pfns_for(protos)]
+    L += ["#ifdef GL_GLEXT_PROTOTYPES"]
+    L += [proto_line(p) for p in protos]
+    L += ["#endif", "#endif /* GL_VERSION_2_0 */", ""]
     for ext in exts:
         name, f = ext
         L += [banner(name),
@@ -590,6 +610,14 @@ def main():
                            if p[1] not in {q[1] for q in f12.protos + fimg.protos}]},
         "1.5": {"tokens": x["1_5"].tokens, "protos": x["1_5"].protos},
     }
+    f20 = read_block(glext_block(glext_text, "GL_VERSION_2_0") or "")
+    versions["2.0 subset"] = {
+        "tokens": [t for t in f20.tokens if t[0] in GL20_SUBSET_TOKENS],
+        "protos": [p for p in f20.protos if p[1] in GL20_SUBSET_FUNCTIONS],
+    }
+    if len(versions["2.0 subset"]["protos"]) != len(GL20_SUBSET_FUNCTIONS) or \
+            len(versions["2.0 subset"]["tokens"]) != len(GL20_SUBSET_TOKENS):
+        sys.exit("gen_headers: GL 2.0 facts not found")
     # Sanity: every 1.2/1.3 function of glext.h is in the gl.h sections.
     for v, key in (("1_2", "1.2"), ("1_3", "1.3")):
         have = {p[1] for p in versions[key]["protos"]}
@@ -632,6 +660,7 @@ def main():
               ("1.2", f12.protos), ("1.2 imaging subset (GL_ARB_imaging)", fimg.protos),
               ("1.3", f13.protos), ("1.4", versions["1.4"]["protos"]),
               ("1.5", versions["1.5"]["protos"]),
+              ("2.0 subset (separate stencil and blend equations)", versions["2.0 subset"]["protos"]),
               ("GL_ARB_multitexture (declared unconditionally by gl.h)", multitex.protos)]
     total = 0
     for title, protos in groups:

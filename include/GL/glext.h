@@ -702,6 +702,33 @@ typedef GLboolean (APIENTRYP PFNGLISQUERYPROC)(GLuint id);
 typedef void *(APIENTRYP PFNGLMAPBUFFERPROC)(GLenum target, GLenum access);
 typedef GLboolean (APIENTRYP PFNGLUNMAPBUFFERPROC)(GLenum target);
 
+/* ---- The OpenGL 2.0 functions swgl offers (GL_VERSION_2_0 is not defined) ------------ */
+
+#ifndef GL_VERSION_2_0
+#define GL_BLEND_EQUATION_RGB                        0x8009
+#define GL_STENCIL_BACK_FUNC                         0x8800
+#define GL_STENCIL_BACK_FAIL                         0x8801
+#define GL_STENCIL_BACK_PASS_DEPTH_FAIL              0x8802
+#define GL_STENCIL_BACK_PASS_DEPTH_PASS              0x8803
+#define GL_BLEND_EQUATION_ALPHA                      0x883D
+#define GL_POINT_SPRITE_COORD_ORIGIN                 0x8CA0
+#define GL_LOWER_LEFT                                0x8CA1
+#define GL_UPPER_LEFT                                0x8CA2
+#define GL_STENCIL_BACK_REF                          0x8CA3
+#define GL_STENCIL_BACK_VALUE_MASK                   0x8CA4
+#define GL_STENCIL_BACK_WRITEMASK                    0x8CA5
+typedef void (APIENTRYP PFNGLBLENDEQUATIONSEPARATEPROC)(GLenum modeRGB, GLenum modeAlpha);
+typedef void (APIENTRYP PFNGLSTENCILFUNCSEPARATEPROC)(GLenum face, GLenum func, GLint ref, GLuint mask);
+typedef void (APIENTRYP PFNGLSTENCILMASKSEPARATEPROC)(GLenum face, GLuint mask);
+typedef void (APIENTRYP PFNGLSTENCILOPSEPARATEPROC)(GLenum face, GLenum sfail, GLenum dpfail, GLenum dppass);
+#ifdef GL_GLEXT_PROTOTYPES
+GLAPI void GLAPIENTRY glBlendEquationSeparate(GLenum modeRGB, GLenum modeAlpha);
+GLAPI void GLAPIENTRY glStencilFuncSeparate(GLenum face, GLenum func, GLint ref, GLuint mask);
+GLAPI void GLAPIENTRY glStencilMaskSeparate(GLenum face, GLuint mask);
+GLAPI void GLAPIENTRY glStencilOpSeparate(GLenum face, GLenum sfail, GLenum dpfail, GLenum dppass);
+#endif
+#endif /* GL_VERSION_2_0 */
+
 /* ---- GL_ARB_depth_texture ------------------------------------------------------------ */
 
 #ifndef GL_ARB_depth_texture

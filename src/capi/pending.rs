@@ -21,12 +21,6 @@ pub extern "C" fn glBitmap(width: i32, height: i32, xorig: f32, yorig: f32, xmov
     static WARNED: AtomicBool = AtomicBool::new(false);
     not_implemented("glBitmap", &WARNED, &[])
 }
-/// `glBlendFunc`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glBlendFunc(sfactor: u32, dfactor: u32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glBlendFunc", &WARNED, &[])
-}
 /// `glClearAccum`: not implemented yet; records GL_INVALID_OPERATION.
 #[no_mangle]
 pub extern "C" fn glClearAccum(red: f32, green: f32, blue: f32, alpha: f32) {
@@ -214,12 +208,6 @@ pub extern "C" fn glLineStipple(factor: i32, pattern: u16) {
 pub extern "C" fn glLoadName(name: u32) {
     static WARNED: AtomicBool = AtomicBool::new(false);
     not_implemented("glLoadName", &WARNED, &[])
-}
-/// `glLogicOp`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glLogicOp(opcode: u32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glLogicOp", &WARNED, &[])
 }
 /// `glMap1d`: not implemented yet; records GL_INVALID_OPERATION.
 #[no_mangle]
@@ -491,41 +479,11 @@ pub extern "C" fn glSelectBuffer(size: i32, buffer: *mut u32) {
     static WARNED: AtomicBool = AtomicBool::new(false);
     not_implemented("glSelectBuffer", &WARNED, &[])
 }
-/// `glStencilFunc`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glStencilFunc(func: u32, ref_: i32, mask: u32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glStencilFunc", &WARNED, &[])
-}
-/// `glStencilMask`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glStencilMask(mask: u32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glStencilMask", &WARNED, &[])
-}
-/// `glStencilOp`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glStencilOp(fail: u32, zfail: u32, zpass: u32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glStencilOp", &WARNED, &[])
-}
 /// `glPolygonOffset`: not implemented yet; records GL_INVALID_OPERATION.
 #[no_mangle]
 pub extern "C" fn glPolygonOffset(factor: f32, units: f32) {
     static WARNED: AtomicBool = AtomicBool::new(false);
     not_implemented("glPolygonOffset", &WARNED, &[])
-}
-/// `glBlendColor`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glBlendColor(red: f32, green: f32, blue: f32, alpha: f32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glBlendColor", &WARNED, &[])
-}
-/// `glBlendEquation`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glBlendEquation(mode: u32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glBlendEquation", &WARNED, &[])
 }
 /// `glColorSubTable`: not implemented yet; records GL_INVALID_OPERATION.
 #[no_mangle]
@@ -740,12 +698,6 @@ pub extern "C" fn glSeparableFilter2D(target: u32, internalformat: u32, width: i
 pub extern "C" fn glSampleCoverage(value: f32, invert: u8) {
     static WARNED: AtomicBool = AtomicBool::new(false);
     not_implemented("glSampleCoverage", &WARNED, &[])
-}
-/// `glBlendFuncSeparate`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glBlendFuncSeparate(sfactorRGB: u32, dfactorRGB: u32, sfactorAlpha: u32, dfactorAlpha: u32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glBlendFuncSeparate", &WARNED, &[])
 }
 /// `glPointParameterf`: not implemented yet; records GL_INVALID_OPERATION.
 #[no_mangle]

@@ -82,8 +82,9 @@
 use super::simd::Simd;
 use super::{Layout, Target, MAX_VARYINGS};
 use crate::lighting::eval::LightSetup;
+use crate::state::Blend;
 use crate::texture::env::UnitStage;
-use crate::types::{CompareFunc, FogMode};
+use crate::types::{BlendEquation, BlendFactor, CompareFunc, FogMode, LogicOp, StencilOp};
 use std::sync::Arc;
 
 /// What changes the code path of the fragment operations.
@@ -108,12 +109,34 @@ pub struct FragmentKey {
     pub fog: Option<FogMode>,
     /// Texturing (§3.8) with [`FragmentState::units`].
     pub texture: bool,
+    /// The stencil test (§4.1.5) runs, with [`FragmentState::stencil`]
+    /// (enabled, and the framebuffer has a stencil buffer).
+    pub stencil: bool,
+    /// Blending (§4.1.7) with these functions, with
+    /// [`FragmentState::blend_color`]; `None` when disabled, replaced by a
+    /// logic op, or the identity (ONE, ZERO, FUNC_ADD on both).
+    pub blend: Option<Blend>,
+    /// The logic op (§4.1.10), `None` when disabled or GL_COPY.
+    pub logic_op: Option<LogicOp>,
 }
 
 impl FragmentKey {
     /// A key with no test, no fragment operation and nothing written.
     pub fn none() -> FragmentKey {
-        FragmentKey { depth_func: None, depth_write: false, alpha_func: None, color_mask: 0, layout: Layout::default(), phong: false, color_sum: false, fog: None, texture: false }
+        FragmentKey {
+            depth_func: None,
+            depth_write: false,
+            alpha_func: None,
+            color_mask: 0,
+            layout: Layout::default(),
+            phong: false,
+            color_sum: false,
+            fog: None,
+            texture: false,
+            stencil: false,
+            blend: None,
+            logic_op: None,
+        }
     }
 }
 
@@ -140,8 +163,23 @@ pub enum Stage {
         /// Write the depth of passing fragments.
         write: bool,
     },
+    /// The stencil test with its updates, then the depth test (if `depth`)
+    /// with these pass bits and write flag; the stencil operation of each
+    /// outcome (stencil fail, depth fail, depth pass) is applied.
+    StencilDepth {
+        /// The depth test runs.
+        depth: bool,
+        /// The depth test's pass bits (see `DepthTest`).
+        pass: u8,
+        /// Write the depth of passing fragments.
+        write: bool,
+    },
     /// Pack and store the colour through the colour mask.
     Store,
+    /// Blend with the destination, then pack and store.
+    BlendStore(Blend),
+    /// Pack, combine with the destination by the logic op, store.
+    LogicStore(LogicOp),
 }
 
 /// The fixed stage sequences compiled as straight-line code (the general
@@ -162,7 +200,7 @@ pub enum Fast {
 /// The stages of a key, in order.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Pipeline {
-    stages: [Stage; 8],
+    stages: [Stage; 12],
     len: u8,
     /// The fast path that does exactly these stages, if there is one.
     pub fast: Option<Fast>,
@@ -190,7 +228,7 @@ pub fn pass_bits(f: CompareFunc) -> u8 {
 impl Pipeline {
     /// Compiles the stage list of `key` (strength-reduced).
     pub fn compile(key: &FragmentKey) -> Pipeline {
-        let mut stages = [Stage::Store; 8];
+        let mut stages = [Stage::Store; 12];
         let mut len = 0;
         let mut push = |s: Stage| {
             stages[len] = s;
@@ -198,8 +236,13 @@ impl Pipeline {
         };
         let alpha = key.alpha_func.filter(|&f| f != CompareFunc::Always);
         let depth = key.depth_func.map(pass_bits).filter(|&p| p != 0b111 || key.depth_write);
-        let never = alpha == Some(CompareFunc::Never) || depth == Some(0);
-        let depth_stage = depth.map(|pass| Stage::DepthTest { pass, write: key.depth_write });
+        // A failing depth test still updates the stencil buffer.
+        let never = alpha == Some(CompareFunc::Never) || (depth == Some(0) && !key.stencil);
+        let depth_stage = if key.stencil {
+            Some(Stage::StencilDepth { depth: depth.is_some(), pass: depth.unwrap_or(0b111), write: depth.is_some() && key.depth_write })
+        } else {
+            depth.map(|pass| Stage::DepthTest { pass, write: key.depth_write })
+        };
         // Early depth when nothing before it can kill a fragment.
         let early = alpha.is_none();
         if early {
@@ -228,17 +271,21 @@ impl Pipeline {
         }
         let writes_color = key.color_mask != 0;
         if writes_color {
-            push(Stage::Store);
+            push(match (key.logic_op, key.blend) {
+                (Some(op), _) => Stage::LogicStore(op),
+                (None, Some(b)) => Stage::BlendStore(b),
+                (None, None) => Stage::Store,
+            });
         }
         let fast = match (alpha, depth) {
-            _ if colour_stages => None,
+            _ if colour_stages || key.stencil || key.blend.is_some() || key.logic_op.is_some() => None,
             (None, None) => Some(Fast::Plain),
             (None, Some(_)) => Some(Fast::Depth),
             (Some(_), d) => Some(Fast::Alpha { depth: d.is_some() }),
         };
         // Without a colour write or a depth write, nothing is written.
         let depth_write = depth.is_some() && key.depth_write;
-        let nothing = never || (!writes_color && !depth_write);
+        let nothing = never || (!writes_color && !depth_write && !key.stencil);
         Pipeline { stages, len: len as u8, fast, nothing, alpha_func: alpha.unwrap_or(CompareFunc::Always), depth_pass: depth.unwrap_or(0b111), depth_write }
     }
 
@@ -268,8 +315,35 @@ pub struct FragmentState {
     /// The window height is odd (the 2x2 quads of the level of detail
     /// pair rows as Mesa's top-down framebuffer does).
     pub quad_odd: bool,
+    /// The stencil state of front- and back-facing fragments (with `key.stencil`).
+    pub stencil: [StencilSide; 2],
+    /// The blend colour in [0, 1] (with `key.blend`).
+    pub blend_color: [f32; 4],
     /// The compiled stages.
     pub pipeline: Pipeline,
+}
+
+/// The stencil test and operations of one facing, for an 8-bit buffer.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct StencilSide {
+    /// The comparison's pass bits of `reference FUNC stored` (see [`pass_bits`]).
+    pub pass: u8,
+    /// The reference, masked by `value_mask`.
+    pub reference: u8,
+    /// The unmasked reference (what GL_REPLACE writes).
+    pub replace: u8,
+    /// The value mask.
+    pub value_mask: u8,
+    /// The write mask.
+    pub write_mask: u8,
+    /// Operations on stencil fail, depth fail, depth pass.
+    pub ops: [StencilOp; 3],
+}
+
+impl Default for StencilSide {
+    fn default() -> StencilSide {
+        StencilSide { pass: 0b111, reference: 0, replace: 0, value_mask: 0xff, write_mask: 0xff, ops: [StencilOp::Keep; 3] }
+    }
 }
 
 /// The values of the fog stage.
@@ -300,6 +374,10 @@ pub struct FragmentValues {
     pub units: Vec<UnitStage>,
     /// The window height is odd.
     pub quad_odd: bool,
+    /// Front and back stencil state.
+    pub stencil: [StencilSide; 2],
+    /// The blend colour in [0, 1].
+    pub blend_color: [f32; 4],
 }
 
 impl FragmentState {
@@ -313,7 +391,10 @@ impl FragmentState {
         let light = if key.phong { v.light } else { None };
         let fog = if key.fog.is_some() { v.fog } else { FogParams::default() };
         let units = if key.texture { v.units } else { Vec::new() };
-        Arc::new(FragmentState { key, bounds: v.bounds, alpha_ref: v.alpha_ref * 255.0, fog, light, units, quad_odd: v.quad_odd, pipeline: Pipeline::compile(&key) })
+        let stencil = if key.stencil { v.stencil } else { Default::default() };
+        let blend_color = if key.blend.is_some() { v.blend_color } else { [0.0; 4] };
+        let pipeline = Pipeline::compile(&key);
+        Arc::new(FragmentState { key, bounds: v.bounds, alpha_ref: v.alpha_ref * 255.0, fog, light, units, quad_odd: v.quad_odd, stencil, blend_color, pipeline })
     }
 
     /// Whether no fragment can change the framebuffer (empty bounds, or a
@@ -387,7 +468,14 @@ impl FragmentState {
                         return;
                     }
                 }
+                Stage::StencilDepth { depth, pass, write } => {
+                    if !stencil_depth(s, t, at, g, &self.stencil[g.back as usize], depth, pass, write) {
+                        return;
+                    }
+                }
                 Stage::Store => store(s, t, at, g, self.key.color_mask),
+                Stage::BlendStore(b) => blend_store(s, t, at, g, &b, &self.blend_color, self.key.color_mask),
+                Stage::LogicStore(op) => logic_store(s, t, at, g, op, self.key.color_mask),
             }
         }
     }
@@ -504,12 +592,14 @@ fn light_stage<S: Simd>(s: S, g: &mut Group<S>, l: &LightSetup, layout: Layout, 
     let (nx, ny, nz) = (v[at], v[at + 1], v[at + 2]);
     let zero = s.splat(0.0);
     let len = s.sqrt(nx * nx + ny * ny + nz * nz);
-    let r = s.select_f(s.lt(zero, len), s.splat(if g.back { -1.0 } else { 1.0 }) / len, zero);
+    // Only two-sided lighting lights back faces differently.
+    let back = g.back && l.two_side;
+    let r = s.select_f(s.lt(zero, len), s.splat(if back { -1.0 } else { 1.0 }) / len, zero);
     let n = [nx * r, ny * r, nz * r];
     let eye = [v[at + 3], v[at + 4], v[at + 5]];
     let inv = s.splat(1.0 / 255.0);
     let col = [g.color[0] * inv, g.color[1] * inv, g.color[2] * inv, g.color[3] * inv];
-    let (p, sp) = l.eval8(s, g.back as usize, &n, &eye, &col);
+    let (p, sp) = l.eval8(s, back as usize, &n, &eye, &col);
     let (one, k255) = (s.splat(1.0), s.splat(255.0));
     let clamp = |x: S::F| s.max(s.min(x, one), zero);
     for k in 0..4 {
@@ -623,15 +713,224 @@ fn depth_test<S: Simd>(s: S, t: &mut Target, at: &Addr, g: &mut Group<S>, pass: 
     true
 }
 
+/// A colour in [0, 255] scale packed to RGBA8 (clamped, rounded to nearest even).
+#[inline(always)]
+fn pack<S: Simd>(s: S, c: &[S::F; 4]) -> S::I {
+    let (r, gr, b, a) = (s.round_u8(c[0]), s.round_u8(c[1]), s.round_u8(c[2]), s.round_u8(c[3]));
+    r | s.shl(gr, 8) | s.shl(b, 16) | s.shl(a, 24)
+}
+
 /// Packs the colour to RGBA8 and writes it through `color_mask`.
 #[inline(always)]
 fn store<S: Simd>(s: S, t: &mut Target, at: &Addr, g: &Group<S>, color_mask: u32) {
-    let [r, gr, b, a] = g.color;
-    let (r, gr, b, a) = (s.round_u8(r), s.round_u8(gr), s.round_u8(b), s.round_u8(a));
-    let px = r | s.shl(gr, 8) | s.shl(b, 16) | s.shl(a, 24);
+    let px = pack(s, &g.color);
     let m = g.mask & s.splat_i(color_mask);
     let dst = load(s, t.color, at);
     store_lanes(s, t.color, at, s.select(m, px, dst));
+}
+
+/// Loads the stencil values of the group's pixels (lanes past the group read 0).
+#[allow(clippy::manual_memcpy)]
+#[inline(always)]
+fn load_stencil<S: Simd>(s: S, plane: &[u8], at: &Addr) -> S::I {
+    let mut a = [0u32; 8];
+    match *at {
+        Addr::Span { base, .. } if base + 8 <= plane.len() => {
+            for j in 0..8 {
+                a[j] = plane[base + j] as u32;
+            }
+        }
+        Addr::Span { base, n } => {
+            for j in 0..n {
+                a[j] = plane[base + j] as u32;
+            }
+        }
+        Addr::Gather { idx, n } => {
+            for j in 0..n {
+                a[j] = plane[idx[j] as usize] as u32;
+            }
+        }
+    }
+    s.set_i(a)
+}
+
+/// Stores stencil values loaded by [`load_stencil`] (changed only inside the mask).
+#[inline(always)]
+fn store_stencil<S: Simd>(s: S, plane: &mut [u8], at: &Addr, v: S::I) {
+    let a = s.to_i(v);
+    match *at {
+        Addr::Span { base, n } => {
+            let n = if base + 8 <= plane.len() { 8 } else { n };
+            for j in 0..n {
+                plane[base + j] = a[j] as u8;
+            }
+        }
+        Addr::Gather { idx, n } => {
+            for j in 0..n {
+                plane[idx[j] as usize] = a[j] as u8;
+            }
+        }
+    }
+}
+
+/// Lanes where `a FUNC b` holds for the pass bits of a comparison.
+#[inline(always)]
+fn compare_u<S: Simd>(s: S, a: S::I, b: S::I, pass: u8) -> S::I {
+    let bit = |k: u8| if pass & k != 0 { u32::MAX } else { 0 };
+    (s.lt_u(a, b) & s.splat_i(bit(1))) | (s.eq_i(a, b) & s.splat_i(bit(2))) | (s.lt_u(b, a) & s.splat_i(bit(4)))
+}
+
+/// A stencil operation on 8-bit values `v` (§4.1.5).
+#[inline(always)]
+fn stencil_op<S: Simd>(s: S, op: StencilOp, v: S::I, replace: u8) -> S::I {
+    let (one, ff, all) = (s.splat_i(1), s.splat_i(0xff), s.splat_i(u32::MAX));
+    match op {
+        StencilOp::Keep => v,
+        StencilOp::Zero => s.splat_i(0),
+        StencilOp::Replace => s.splat_i(replace as u32),
+        // Saturating: add 1 unless 255, add -1 unless 0.
+        StencilOp::Incr => s.add_i(v, s.andnot(s.eq_i(v, ff), one)),
+        StencilOp::Decr => s.add_i(v, s.andnot(s.eq_i(v, s.splat_i(0)), all)),
+        StencilOp::Invert => s.andnot(v, ff),
+        StencilOp::IncrWrap => s.add_i(v, one) & ff,
+        StencilOp::DecrWrap => s.add_i(v, all) & ff,
+    }
+}
+
+/// The stencil test (§4.1.5) and, for the fragments that pass it, the depth
+/// test (§4.1.6, when `depth`) with its write; each outcome's stencil
+/// operation is written through the write mask. False when no fragment is left.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn stencil_depth<S: Simd>(s: S, t: &mut Target, at: &Addr, g: &mut Group<S>, st: &StencilSide, depth: bool, pass: u8, write: bool) -> bool {
+    let old = load_stencil(s, t.stencil, at);
+    let masked = old & s.splat_i(st.value_mask as u32);
+    let spass = g.mask & compare_u(s, s.splat_i(st.reference as u32), masked, st.pass);
+    let sfail = s.andnot(spass, g.mask);
+    let (zpass, zfail) = if depth {
+        let d = load(s, t.depth, at);
+        let dp = spass & compare_u(s, g.z, d, pass);
+        if write && s.any(dp) {
+            store_lanes(s, t.depth, at, s.select(dp, g.z, d));
+        }
+        (dp, s.andnot(dp, spass))
+    } else {
+        (spass, s.splat_i(0))
+    };
+    if st.write_mask != 0 {
+        let mut new = old;
+        for (m, op) in [(sfail, st.ops[0]), (zfail, st.ops[1]), (zpass, st.ops[2])] {
+            if op != StencilOp::Keep && s.any(m) {
+                new = s.select(m, stencil_op(s, op, old, st.replace), new);
+            }
+        }
+        let wm = s.splat_i(st.write_mask as u32);
+        let new = s.andnot(wm, old) | (new & wm);
+        if st.ops.iter().any(|&o| o != StencilOp::Keep) {
+            store_stencil(s, t.stencil, at, new);
+        }
+    }
+    g.mask = zpass;
+    s.any(zpass)
+}
+
+/// The destination colour of the group's pixels, R, G, B, A in [0, 1].
+#[inline(always)]
+fn load_dst<S: Simd>(s: S, dst: S::I) -> [S::F; 4] {
+    let (ff, k) = (s.splat_i(0xff), s.splat(1.0 / 255.0));
+    [s.cvt_i(dst & ff) * k, s.cvt_i(s.shr(dst, 8) & ff) * k, s.cvt_i(s.shr(dst, 16) & ff) * k, s.cvt_i(s.shr(dst, 24)) * k]
+}
+
+/// One blend factor for channel `c` (3: alpha) from table 4.2.
+#[inline(always)]
+fn blend_factor<S: Simd>(s: S, f: BlendFactor, c: usize, src: &[S::F; 4], dst: &[S::F; 4], constant: &[f32; 4]) -> S::F {
+    let one = s.splat(1.0);
+    match f {
+        BlendFactor::Zero => s.splat(0.0),
+        BlendFactor::One => one,
+        BlendFactor::SrcColor => src[c],
+        BlendFactor::OneMinusSrcColor => one - src[c],
+        BlendFactor::DstColor => dst[c],
+        BlendFactor::OneMinusDstColor => one - dst[c],
+        BlendFactor::SrcAlpha => src[3],
+        BlendFactor::OneMinusSrcAlpha => one - src[3],
+        BlendFactor::DstAlpha => dst[3],
+        BlendFactor::OneMinusDstAlpha => one - dst[3],
+        BlendFactor::ConstantColor => s.splat(constant[c]),
+        BlendFactor::OneMinusConstantColor => s.splat(1.0 - constant[c]),
+        BlendFactor::ConstantAlpha => s.splat(constant[3]),
+        BlendFactor::OneMinusConstantAlpha => s.splat(1.0 - constant[3]),
+        BlendFactor::SrcAlphaSaturate if c == 3 => one,
+        BlendFactor::SrcAlphaSaturate => s.min(src[3], one - dst[3]),
+    }
+}
+
+/// Blending (§4.1.7) of the group's colour with the destination, then the
+/// store through `color_mask`. In floating point on [0, 1] values as
+/// softpipe does: the source clamped to [0, 1] (the colour sum and fog
+/// leave it unclamped), the destination's bytes divided by 255, the result
+/// clamped and rounded when packed.
+#[inline(always)]
+fn blend_store<S: Simd>(s: S, t: &mut Target, at: &Addr, g: &Group<S>, b: &Blend, constant: &[f32; 4], color_mask: u32) {
+    let dst_px = load(s, t.color, at);
+    let (zero, one, inv) = (s.splat(0.0), s.splat(1.0), s.splat(1.0 / 255.0));
+    let mut src = g.color;
+    for c in &mut src {
+        *c = s.max(s.min(*c * inv, one), zero);
+    }
+    let dst = load_dst(s, dst_px);
+    let k = s.splat(255.0);
+    let mut out = g.color;
+    for c in 0..4 {
+        let (sf, df, eq) = if c < 3 { (b.src_rgb, b.dst_rgb, b.eq_rgb) } else { (b.src_alpha, b.dst_alpha, b.eq_alpha) };
+        let v = match eq {
+            BlendEquation::Min => s.min(src[c], dst[c]),
+            BlendEquation::Max => s.max(src[c], dst[c]),
+            _ => {
+                let sv = src[c] * blend_factor(s, sf, c, &src, &dst, constant);
+                let dv = dst[c] * blend_factor(s, df, c, &src, &dst, constant);
+                match eq {
+                    BlendEquation::Subtract => sv - dv,
+                    BlendEquation::ReverseSubtract => dv - sv,
+                    _ => sv + dv,
+                }
+            }
+        };
+        out[c] = v * k;
+    }
+    let px = pack(s, &out);
+    let m = g.mask & s.splat_i(color_mask);
+    store_lanes(s, t.color, at, s.select(m, px, dst_px));
+}
+
+/// The logic op (§4.1.10) of the packed colour with the destination, then
+/// the store through `color_mask`.
+#[inline(always)]
+fn logic_store<S: Simd>(s: S, t: &mut Target, at: &Addr, g: &Group<S>, op: LogicOp, color_mask: u32) {
+    let src = pack(s, &g.color);
+    let dst = load(s, t.color, at);
+    let all = s.splat_i(u32::MAX);
+    let xor = s.andnot(src & dst, src | dst);
+    let v = match op {
+        LogicOp::Clear => s.splat_i(0),
+        LogicOp::And => src & dst,
+        LogicOp::AndReverse => s.andnot(dst, src),
+        LogicOp::Copy => src,
+        LogicOp::AndInverted => s.andnot(src, dst),
+        LogicOp::Noop => dst,
+        LogicOp::Xor => xor,
+        LogicOp::Or => src | dst,
+        LogicOp::Nor => s.andnot(src | dst, all),
+        LogicOp::Equiv => s.andnot(xor, all),
+        LogicOp::Invert => s.andnot(dst, all),
+        LogicOp::OrReverse => src | s.andnot(dst, all),
+        LogicOp::CopyInverted => s.andnot(src, all),
+        LogicOp::OrInverted => s.andnot(src, all) | dst,
+        LogicOp::Nand => s.andnot(src & dst, all),
+        LogicOp::Set => all,
+    };
+    let m = g.mask & s.splat_i(color_mask);
+    store_lanes(s, t.color, at, s.select(m, v, dst));
 }
 
 /// What the rasterizers of one band job reuse from primitive to primitive:
@@ -722,6 +1021,7 @@ impl<S: Simd> Gatherer<S> {
         let s = self.s;
         self.g.mask = s.first(self.n);
         self.g.z = s.set_i(self.z);
+        self.g.back = self.lanes.back;
         let at = Addr::Gather { idx: self.idx, n: self.n };
         st.run(s, t, &at, &mut self.g, &Lanes(&self.lanes));
         self.n = 0;

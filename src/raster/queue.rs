@@ -86,11 +86,11 @@ pub enum Prim {
     /// A point of a size; its varyings are at `var` in the arena.
     Point { v: WinVertex, size: f32, var: u32, back: bool },
     /// glClear of the bounds: the packed colour (written through the colour
-    /// mask), the depth value and the stencil value, where present.
+    /// mask), the depth value and the stencil value with its write mask, where present.
     Clear {
         color: Option<u32>,
         depth: Option<u32>,
-        stencil: Option<u8>,
+        stencil: Option<(u8, u8)>,
     },
 }
 
@@ -141,7 +141,7 @@ impl Command {
 ///
 /// glClear is not a fragment operation (§4.2.3): only the scissor (in the
 /// bounds) and the write masks apply, so it fills the planes directly.
-fn clear(t: &mut Target, st: &FragmentState, color: Option<u32>, depth: Option<u32>, stencil: Option<u8>) {
+fn clear(t: &mut Target, st: &FragmentState, color: Option<u32>, depth: Option<u32>, stencil: Option<(u8, u8)>) {
     let b = st.band_bounds(t);
     if b[0] >= b[2] || b[1] >= b[3] {
         return;
@@ -161,8 +161,13 @@ fn clear(t: &mut Target, st: &FragmentState, color: Option<u32>, depth: Option<u
         if let (Some(z), false) = (depth, t.depth.is_empty()) {
             t.depth[row + x0..row + x1].fill(z);
         }
-        if let (Some(s), false) = (stencil, t.stencil.is_empty()) {
-            t.stencil[row + x0..row + x1].fill(s);
+        if let (Some((s, m)), false) = (stencil, t.stencil.is_empty()) {
+            let px = &mut t.stencil[row + x0..row + x1];
+            if m == 0xff {
+                px.fill(s);
+            } else {
+                px.iter_mut().for_each(|d| *d = (*d & !m) | (s & m));
+            }
         }
     }
 }
@@ -406,7 +411,7 @@ impl Queue {
     }
 
     /// Queues a clear of `ops.bounds` through the colour mask of `ops`.
-    pub fn clear(&mut self, fb: &mut Framebuffer, ops: &Arc<FragmentState>, color: Option<u32>, depth: Option<u32>, stencil: Option<u8>) {
+    pub fn clear(&mut self, fb: &mut Framebuffer, ops: &Arc<FragmentState>, color: Option<u32>, depth: Option<u32>, stencil: Option<(u8, u8)>) {
         let b = ops.bounds;
         if b[0] < b[2] && b[1] < b[3] {
             self.make_room(fb);

@@ -241,6 +241,8 @@ pub fn draw<S: Simd>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup, aren
         return;
     }
     let pl = tri.planes();
+    // Facing is known before shading (the stencil test may run first).
+    g.back = tri.back;
     for py in y0..y1 {
         let cy = py * ONE + HALF;
         // Find the covered span [lo, hi) of this row (convex: one span).

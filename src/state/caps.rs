@@ -107,6 +107,7 @@ caps! {
     PolygonStipple = GL_POLYGON_STIPPLE, GL_POLYGON_BIT, false;
     ScissorTest = GL_SCISSOR_TEST, GL_SCISSOR_BIT, false;
     StencilTest = GL_STENCIL_TEST, GL_STENCIL_BUFFER_BIT, false;
+    StencilTestTwoSide = GL_STENCIL_TEST_TWO_SIDE_EXT, GL_STENCIL_BUFFER_BIT, false;
     Texture1D = GL_TEXTURE_1D, GL_TEXTURE_BIT, false;
     Texture2D = GL_TEXTURE_2D, GL_TEXTURE_BIT, false;
     Texture3D = GL_TEXTURE_3D, GL_TEXTURE_BIT, false;

@@ -283,7 +283,8 @@ pub struct Depth {
     pub clear: f64,
 }
 
-/// Colour buffer state (GL_COLOR_BUFFER_BIT).
+/// Colour buffer state (GL_COLOR_BUFFER_BIT; GL_BLEND, GL_COLOR_LOGIC_OP and
+/// GL_DITHER are in [`Caps`]).
 #[derive(Clone, Debug, PartialEq)]
 pub struct ColorBuffer {
     pub clear: [f32; 4],
@@ -292,6 +293,36 @@ pub struct ColorBuffer {
     pub alpha_func: CompareFunc,
     /// glAlphaFunc's reference, clamped to [0, 1].
     pub alpha_ref: f32,
+    /// glBlendFuncSeparate / glBlendEquationSeparate.
+    pub blend: Blend,
+    /// glBlendColor, clamped to [0, 1].
+    pub blend_color: [f32; 4],
+    /// glLogicOp.
+    pub logic_op: LogicOp,
+}
+
+/// The blend functions and equations (§4.1.7).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Blend {
+    pub src_rgb: BlendFactor,
+    pub dst_rgb: BlendFactor,
+    pub src_alpha: BlendFactor,
+    pub dst_alpha: BlendFactor,
+    pub eq_rgb: BlendEquation,
+    pub eq_alpha: BlendEquation,
+}
+
+impl Default for Blend {
+    fn default() -> Blend {
+        Blend {
+            src_rgb: BlendFactor::One,
+            dst_rgb: BlendFactor::Zero,
+            src_alpha: BlendFactor::One,
+            dst_alpha: BlendFactor::Zero,
+            eq_rgb: BlendEquation::Add,
+            eq_alpha: BlendEquation::Add,
+        }
+    }
 }
 
 /// Scissor box (GL_SCISSOR_BIT).
@@ -303,10 +334,40 @@ pub struct Scissor {
     pub height: i32,
 }
 
-/// Stencil buffer state (GL_STENCIL_BUFFER_BIT): only the clear value so far.
+/// Stencil buffer state (GL_STENCIL_BUFFER_BIT; GL_STENCIL_TEST and
+/// GL_STENCIL_TEST_TWO_SIDE_EXT are in [`Caps`]).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Stencil {
     pub clear: i32,
+    /// The state sets, as Mesa keeps them: 0 the front (and, through
+    /// glStencilFunc, also the back), 1 the back of glStencil*Separate
+    /// (GL 2.0), 2 the back of EXT_stencil_two_side. Back-facing polygons
+    /// use set 2 when GL_STENCIL_TEST_TWO_SIDE_EXT is enabled, else set 1.
+    pub faces: [StencilFace; 3],
+    /// glActiveStencilFaceEXT: 0 (GL_FRONT) or 2 (GL_BACK).
+    pub active_face: usize,
+}
+
+/// One face's stencil function, masks and operations (§4.1.5).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct StencilFace {
+    pub func: CompareFunc,
+    /// The reference, clamped to [0, 2^bits - 1] by glStencilFunc (as Mesa).
+    pub reference: i32,
+    pub value_mask: u32,
+    pub write_mask: u32,
+    /// Operation when the stencil test fails.
+    pub fail: StencilOp,
+    /// When the stencil test passes and the depth test fails.
+    pub zfail: StencilOp,
+    /// When both pass (or there is no depth test).
+    pub zpass: StencilOp,
+}
+
+impl Default for StencilFace {
+    fn default() -> StencilFace {
+        StencilFace { func: CompareFunc::Always, reference: 0, value_mask: 0xff, write_mask: 0xff, fail: StencilOp::Keep, zfail: StencilOp::Keep, zpass: StencilOp::Keep }
+    }
 }
 
 /// Hints (GL_HINT_BIT).
@@ -421,9 +482,17 @@ impl State {
                 transform: Transform { matrix_mode: MatrixMode::Modelview, clip_planes: [[0.0; 4]; MAX_CLIP_PLANES] },
                 viewport: Viewport { x: 0, y: 0, width, height, near: 0.0, far: 1.0 },
                 depth: Depth { func: CompareFunc::Less, mask: true, clear: 1.0 },
-                color: ColorBuffer { clear: [0.0; 4], mask: [true; 4], alpha_func: CompareFunc::Always, alpha_ref: 0.0 },
+                color: ColorBuffer {
+                    clear: [0.0; 4],
+                    mask: [true; 4],
+                    alpha_func: CompareFunc::Always,
+                    alpha_ref: 0.0,
+                    blend: Blend::default(),
+                    blend_color: [0.0; 4],
+                    logic_op: LogicOp::Copy,
+                },
                 scissor: Scissor { x: 0, y: 0, width, height },
-                stencil: Stencil { clear: 0 },
+                stencil: Stencil { clear: 0, faces: [StencilFace::default(); 3], active_face: 0 },
                 hints: Hints {
                     perspective_correction: HintMode::DontCare,
                     point_smooth: HintMode::DontCare,

@@ -253,16 +253,19 @@ impl Context {
                     return;
                 }
                 let vs = &self.derived.stages;
-                let back = vs.two_side && !self.front_facing(area);
+                // Facing goes to the fragments (two-sided stencil, lighting);
+                // the back colours are chosen only with two-sided lighting.
+                let facing_back = !self.front_facing(area);
+                let back = vs.two_side && facing_back;
                 if vs.layout.count() == 0 && !back && flat.is_none() {
                     // The common case: the processed vertices as they are.
-                    self.queue.triangle(&mut self.fb, &self.derived.ops, [wa, wb, wc], [&NO_VARY; 3], false);
+                    self.queue.triangle(&mut self.fb, &self.derived.ops, [wa, wb, wc], [&NO_VARY; 3], facing_back);
                     return;
                 }
                 let mut w = [*wa, *wb, *wc];
                 let mut v = [self.vary(a), self.vary(b), self.vary(c)];
                 self.face_colors([a, b, c], &mut w, &mut v, back, flat);
-                self.queue.triangle(&mut self.fb, &self.derived.ops, w.each_ref(), v.each_ref(), back);
+                self.queue.triangle(&mut self.fb, &self.derived.ops, w.each_ref(), v.each_ref(), facing_back);
                 return;
             }
         }
@@ -342,7 +345,7 @@ impl Context {
         match mode {
             PolygonMode::Fill => {
                 for i in 1..n - 1 {
-                    queue.triangle(fb, ops, [&win[0], &win[i], &win[i + 1]], [&var[0], &var[i], &var[i + 1]], back);
+                    queue.triangle(fb, ops, [&win[0], &win[i], &win[i + 1]], [&var[0], &var[i], &var[i + 1]], !front);
                 }
             }
             PolygonMode::Line => {
@@ -356,7 +359,7 @@ impl Context {
                 for &k in order {
                     if edges[k] {
                         let k1 = (k + 1) % n;
-                        queue.line(fb, ops, win[k], win[k1], [&var[k], &var[k1]], wl, back);
+                        queue.line(fb, ops, win[k], win[k1], [&var[k], &var[k1]], wl, !front);
                     }
                 }
             }
@@ -373,7 +376,7 @@ impl Context {
                 };
                 for &k in order {
                     if edges[k] {
-                        queue.point(fb, ops, win[k], &var[k], ps, back);
+                        queue.point(fb, ops, win[k], &var[k], ps, !front);
                     }
                 }
             }
