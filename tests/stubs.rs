@@ -139,10 +139,10 @@ fn stubs_record_invalid_operation() {
     let _c = Current::new(16, 16);
     glAccum(GL_ACCUM, 1.0);
     expect_invalid_operation("glAccum");
-    glLogicOp(GL_XOR);
-    expect_invalid_operation("glLogicOp");
-    glBlendFunc(GL_ONE, GL_ONE);
-    expect_invalid_operation("glBlendFunc");
+    glPixelZoom(2.0, 2.0);
+    expect_invalid_operation("glPixelZoom");
+    glInitNames();
+    expect_invalid_operation("glInitNames");
     assert_eq!(glRenderMode(GL_SELECT), 0);
     expect_invalid_operation("glRenderMode");
     assert_eq!(glIsBuffer(1), 0);
