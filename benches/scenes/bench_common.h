@@ -10,6 +10,8 @@
  *
  *     scene [frames] [WIDTHxHEIGHT | WIDTH HEIGHT] [--warmup N] [--ppm FILE]
  *
+ * A scene may also define SCENE_STENCIL_BITS (default 0) before the include.
+ *
  * main() creates an OSMesa RGBA context with a 24-bit depth buffer, runs
  * the warm-up frames, then times `frames` frames with CLOCK_MONOTONIC,
  * calling glFinish() at the end of every frame. It prints exactly one line
@@ -36,6 +38,10 @@
 
 static void scene_init(int width, int height);
 static void scene_frame(int frame);
+
+#ifndef SCENE_STENCIL_BITS
+#define SCENE_STENCIL_BITS 0
+#endif
 
 /* Deterministic generator so every implementation draws the same data. */
 static uint32_t bench_rng_state = 0x12345678u;
@@ -144,7 +150,7 @@ int main(int argc, char **argv)
     if (warmup < 0)
         warmup = frames >= 10 ? 2 : 1;
 
-    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, SCENE_STENCIL_BITS, 0, NULL);
     if (!ctx) {
         fprintf(stderr, "%s: OSMesaCreateContextExt failed\n", SCENE_NAME);
         return 1;

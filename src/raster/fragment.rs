@@ -248,18 +248,24 @@ impl Pipeline {
         if early {
             depth_stage.into_iter().for_each(&mut push);
         }
-        push(Stage::Shade);
-        if key.phong {
+        // The colour is computed only when something reads it: the alpha
+        // test or the store (a stencil or depth-only pass shades nothing).
+        let writes_color = key.color_mask != 0;
+        let shades = writes_color || alpha.is_some();
+        if shades {
+            push(Stage::Shade);
+        }
+        if key.phong && shades {
             push(Stage::Light);
         }
         let texture = key.texture && key.layout.tex.iter().any(|&n| n > 0);
-        if texture {
+        if texture && shades {
             push(Stage::Texture);
         }
-        if key.color_sum && key.layout.secondary {
+        if key.color_sum && key.layout.secondary && shades {
             push(Stage::ColorSum);
         }
-        if let Some(m) = key.fog.filter(|_| key.layout.fog) {
+        if let Some(m) = key.fog.filter(|_| key.layout.fog && shades) {
             push(Stage::Fog(m));
         }
         let colour_stages = key.phong || key.color_sum || key.fog.is_some() || texture;
@@ -269,7 +275,6 @@ impl Pipeline {
         if !early {
             depth_stage.into_iter().for_each(&mut push);
         }
-        let writes_color = key.color_mask != 0;
         if writes_color {
             push(match (key.logic_op, key.blend) {
                 (Some(op), _) => Stage::LogicStore(op),
@@ -733,41 +738,38 @@ fn store<S: Simd>(s: S, t: &mut Target, at: &Addr, g: &Group<S>, color_mask: u32
 #[allow(clippy::manual_memcpy)]
 #[inline(always)]
 fn load_stencil<S: Simd>(s: S, plane: &[u8], at: &Addr) -> S::I {
-    let mut a = [0u32; 8];
+    let mut a = [0u8; 8];
     match *at {
-        Addr::Span { base, .. } if base + 8 <= plane.len() => {
-            for j in 0..8 {
-                a[j] = plane[base + j] as u32;
-            }
-        }
+        Addr::Span { base, .. } if base + 8 <= plane.len() => a.copy_from_slice(&plane[base..base + 8]),
         Addr::Span { base, n } => {
             for j in 0..n {
-                a[j] = plane[base + j] as u32;
+                a[j] = plane[base + j];
             }
         }
         Addr::Gather { idx, n } => {
             for j in 0..n {
-                a[j] = plane[idx[j] as usize] as u32;
+                a[j] = plane[idx[j] as usize];
             }
         }
     }
-    s.set_i(a)
+    s.load_u8(a)
 }
 
 /// Stores stencil values loaded by [`load_stencil`] (changed only inside the mask).
+#[allow(clippy::manual_memcpy)]
 #[inline(always)]
 fn store_stencil<S: Simd>(s: S, plane: &mut [u8], at: &Addr, v: S::I) {
-    let a = s.to_i(v);
+    let a = s.store_u8(v);
     match *at {
+        Addr::Span { base, .. } if base + 8 <= plane.len() => plane[base..base + 8].copy_from_slice(&a),
         Addr::Span { base, n } => {
-            let n = if base + 8 <= plane.len() { 8 } else { n };
             for j in 0..n {
-                plane[base + j] = a[j] as u8;
+                plane[base + j] = a[j];
             }
         }
         Addr::Gather { idx, n } => {
             for j in 0..n {
-                plane[idx[j] as usize] = a[j] as u8;
+                plane[idx[j] as usize] = a[j];
             }
         }
     }
@@ -818,16 +820,23 @@ fn stencil_depth<S: Simd>(s: S, t: &mut Target, at: &Addr, g: &mut Group<S>, st:
         (spass, s.splat_i(0))
     };
     if st.write_mask != 0 {
-        let mut new = old;
-        for (m, op) in [(sfail, st.ops[0]), (zfail, st.ops[1]), (zpass, st.ops[2])] {
-            if op != StencilOp::Keep && s.any(m) {
-                new = s.select(m, stencil_op(s, op, old, st.replace), new);
-            }
+        let (mut new, mut changed) = (old, false);
+        // Unrolled: an array of (mask, op) pairs would go through memory.
+        if st.ops[0] != StencilOp::Keep && s.any(sfail) {
+            new = s.select(sfail, stencil_op(s, st.ops[0], old, st.replace), new);
+            changed = true;
         }
-        let wm = s.splat_i(st.write_mask as u32);
-        let new = s.andnot(wm, old) | (new & wm);
-        if st.ops.iter().any(|&o| o != StencilOp::Keep) {
-            store_stencil(s, t.stencil, at, new);
+        if st.ops[1] != StencilOp::Keep && s.any(zfail) {
+            new = s.select(zfail, stencil_op(s, st.ops[1], old, st.replace), new);
+            changed = true;
+        }
+        if st.ops[2] != StencilOp::Keep && s.any(zpass) {
+            new = s.select(zpass, stencil_op(s, st.ops[2], old, st.replace), new);
+            changed = true;
+        }
+        if changed {
+            let wm = s.splat_i(st.write_mask as u32);
+            store_stencil(s, t.stencil, at, s.andnot(wm, old) | (new & wm));
         }
     }
     g.mask = zpass;

@@ -124,6 +124,10 @@ pub trait Simd: Copy + 'static {
     /// `z0 + (k + j) * dz + 0.5` in `f64`, clamped to [0, zmax] (NaN: 0) and
     /// truncated.
     fn depth_ramp(self, z0: f64, dz: f64, k: i32, zmax: u32) -> Self::I;
+    /// Lanes from 8 bytes, zero-extended (stencil values).
+    fn load_u8(self, b: [u8; 8]) -> Self::I;
+    /// The low byte of each lane (which must be at most 255).
+    fn store_u8(self, v: Self::I) -> [u8; 8];
 }
 
 /// The reference value of one depth lane (see [`Simd::depth_ramp`]).
@@ -390,6 +394,14 @@ impl Simd for Scalar {
     fn depth_ramp(self, z0: f64, dz: f64, k: i32, zmax: u32) -> SI {
         SI(std::array::from_fn(|j| depth_lane(z0, dz, k + j as i32, zmax)))
     }
+    #[inline(always)]
+    fn load_u8(self, b: [u8; 8]) -> SI {
+        SI(std::array::from_fn(|i| b[i] as u32))
+    }
+    #[inline(always)]
+    fn store_u8(self, v: SI) -> [u8; 8] {
+        std::array::from_fn(|i| v.0[i] as u8)
+    }
 }
 
 // ----- SSE2 and AVX2 ----------------------------------------------------------
@@ -653,6 +665,24 @@ mod x86 {
             unsafe { XI([_mm_cvttps_epi32(a.0[0]), _mm_cvttps_epi32(a.0[1])]) }
         }
         #[inline(always)]
+        fn load_u8(self, b: [u8; 8]) -> XI {
+            // SAFETY: SSE2 is baseline, registers only.
+            unsafe {
+                let z = _mm_setzero_si128();
+                let w = _mm_unpacklo_epi8(_mm_cvtsi64_si128(i64::from_le_bytes(b)), z);
+                XI([_mm_unpacklo_epi16(w, z), _mm_unpackhi_epi16(w, z)])
+            }
+        }
+        #[inline(always)]
+        fn store_u8(self, v: XI) -> [u8; 8] {
+            // SAFETY: SSE2 is baseline, registers only. Lanes are at most 255,
+            // so the signed and unsigned saturating packs keep them exact.
+            unsafe {
+                let w = _mm_packs_epi32(v.0[0], v.0[1]);
+                (_mm_cvtsi128_si64(_mm_packus_epi16(w, w)) as u64).to_le_bytes()
+            }
+        }
+        #[inline(always)]
         fn depth_ramp(self, z0: f64, dz: f64, k: i32, zmax: u32) -> XI {
             if zmax > i32::MAX as u32 {
                 return self.set_i(std::array::from_fn(|j| depth_lane(z0, dz, k + j as i32, zmax)));
@@ -891,6 +921,24 @@ mod x86 {
         fn cvtt(self, a: YF) -> YI {
             // SAFETY: the token proves AVX2; registers only.
             unsafe { YI(_mm256_cvttps_epi32(a.0)) }
+        }
+        #[inline(always)]
+        fn load_u8(self, b: [u8; 8]) -> YI {
+            // SAFETY: the token proves AVX2; registers only.
+            unsafe { YI(_mm256_cvtepu8_epi32(_mm_cvtsi64_si128(i64::from_le_bytes(b)))) }
+        }
+        #[inline(always)]
+        fn store_u8(self, v: YI) -> [u8; 8] {
+            // SAFETY: the token proves AVX2; registers only. Lanes are at most
+            // 255: the packs keep them exact; each 128-bit half then holds its
+            // four bytes first.
+            unsafe {
+                let w = _mm256_packs_epi32(v.0, v.0);
+                let b = _mm256_packus_epi16(w, w);
+                let lo = _mm_cvtsi128_si32(_mm256_castsi256_si128(b)) as u32 as u64;
+                let hi = _mm_cvtsi128_si32(_mm256_extracti128_si256::<1>(b)) as u32 as u64;
+                (lo | hi << 32).to_le_bytes()
+            }
         }
         #[inline(always)]
         fn depth_ramp(self, z0: f64, dz: f64, k: i32, zmax: u32) -> YI {

@@ -243,13 +243,16 @@ pub fn draw<S: Simd>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup, aren
     let pl = tri.planes();
     // Facing is known before shading (the stencil test may run first).
     g.back = tri.back;
+    // The edges' reciprocal x steps: the span ends come from a multiply
+    // and an exact correction, not a 64-bit division per edge and row.
+    let inv = tri.edges.each_ref().map(|e| 1.0 / (e.b as f64 * ONE as f64).abs());
     for py in y0..y1 {
         let cy = py * ONE + HALF;
         // Find the covered span [lo, hi) of this row (convex: one span).
         let (lo, hi) = {
             let mut lo = x0;
             let mut hi = x1;
-            for e in &tri.edges {
+            for (e, &inv) in tri.edges.iter().zip(&inv) {
                 let e_at_x0 = e.eval(x0 * ONE + HALF, cy);
                 let step = e.b as i64 * ONE;
                 if step == 0 {
@@ -259,7 +262,7 @@ pub fn draw<S: Simd>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup, aren
                 } else if step > 0 {
                     if e_at_x0 < 0 {
                         // first px with e_at_x0 + k*step >= 0
-                        let k = (-e_at_x0 + step - 1) / step;
+                        let k = div_ceil_pos(-e_at_x0, step, inv);
                         lo = lo.max(x0 + k);
                     }
                 } else {
@@ -267,7 +270,7 @@ pub fn draw<S: Simd>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup, aren
                     if e_at_x0 < 0 {
                         hi = lo;
                     } else {
-                        let k = e_at_x0 / s; // last k with e - k*s >= 0
+                        let k = div_floor_pos(e_at_x0, s, inv); // last k with e - k*s >= 0
                         hi = hi.min(x0 + k + 1);
                     }
                 }
@@ -317,6 +320,34 @@ pub fn draw<S: Simd>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup, aren
             k += 8;
         }
     }
+}
+
+/// `ceil(n / d)` for `n > 0`, `d > 0`, from `inv` ≈ 1 / d: the estimate is
+/// within one of the quotient for the magnitudes of edge functions (below
+/// 2^53), and the loops make it exact.
+#[inline(always)]
+fn div_ceil_pos(n: i64, d: i64, inv: f64) -> i64 {
+    let mut k = (n as f64 * inv) as i64;
+    while k * d < n {
+        k += 1;
+    }
+    while k > 0 && (k - 1) * d >= n {
+        k -= 1;
+    }
+    k
+}
+
+/// `floor(n / d)` for `n >= 0`, `d > 0`, as [`div_ceil_pos`].
+#[inline(always)]
+fn div_floor_pos(n: i64, d: i64, inv: f64) -> i64 {
+    let mut k = (n as f64 * inv) as i64;
+    while k > 0 && k * d > n {
+        k -= 1;
+    }
+    while (k + 1) * d <= n {
+        k += 1;
+    }
+    k
 }
 
 /// The interpolants of one span of a triangle at its group starting at pixel `k`.
@@ -376,5 +407,36 @@ impl<S: Simd> Shade<S> for SpanShade<'_, S> {
                 g.py = self.y;
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{div_ceil_pos, div_floor_pos};
+
+    /// The reciprocal divisions equal the integer ones, at small values,
+    /// near multiples and at the edge functions' largest magnitudes.
+    #[test]
+    fn reciprocal_division_is_exact() {
+        let mut x: u64 = 0x9e37_79b9_7f4a_7c15;
+        let mut next = || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            x
+        };
+        for i in 0..200_000u64 {
+            let d = (next() % (1 << (1 + i % 40))) as i64 + 1;
+            let n = match i % 3 {
+                0 => (next() % (1 << 53)) as i64 + 1,
+                1 => d * (next() % 1000) as i64 + (next() % 3) as i64 - 1,
+                _ => (next() % 4096) as i64 + 1,
+            }
+            .max(1);
+            let inv = 1.0 / d as f64;
+            assert_eq!(div_ceil_pos(n, d, inv), (n + d - 1) / d, "ceil {n} / {d}");
+            assert_eq!(div_floor_pos(n, d, inv), n / d, "floor {n} / {d}");
+        }
+        assert_eq!(div_floor_pos(0, 7, 1.0 / 7.0), 0);
     }
 }
