@@ -47,7 +47,15 @@ pub struct Planes {
     pub user: [Vec4; crate::state::MAX_CLIP_PLANES],
     /// Number of enabled user planes.
     pub user_count: usize,
+    /// GL_DEPTH_CLAMP: the near and far planes do not clip; plane 4 is
+    /// `w >= W_EPSILON` instead (nothing reaches the perspective division
+    /// with w near 0 or behind the eye), plane 5 clips nothing.
+    pub depth_clamp: bool,
 }
+
+/// The smallest clip w that a vertex keeps when the near plane does not clip
+/// (GL_DEPTH_CLAMP).
+pub const W_EPSILON: f32 = 1e-6;
 
 impl Planes {
     /// The view volume and the given user planes (at most 8).
@@ -86,6 +94,8 @@ impl Planes {
             1 => c.w - c.x,
             2 => c.w + c.y,
             3 => c.w - c.y,
+            4 if self.depth_clamp => c.w - W_EPSILON,
+            5 if self.depth_clamp => 1.0,
             4 => c.w + c.z,
             5 => c.w - c.z,
             _ => self.user[i - VIEW_PLANES].dot(v.eye),
@@ -248,6 +258,32 @@ mod tests {
         let planes = Planes::default();
         for c in [v(2.0, 0.0, 0.0, 1.0), v(0.0, -3.0, 0.5, 1.0), v(0.0, 0.0, 1.5, 1.0), v(f32::NAN, 0.0, 0.0, 1.0), v(0.1, 0.2, 0.3, 1.0)] {
             assert_eq!(view_outcode(c.clip), planes.outcode(&c));
+        }
+    }
+
+    #[test]
+    fn depth_clamp_clips_at_positive_w_only() {
+        let planes = Planes { depth_clamp: true, ..Planes::default() };
+        // In front of the near plane and beyond the far plane: inside.
+        assert_eq!(planes.outcode(&v(0.0, 0.0, -5.0, 1.0)), 0);
+        assert_eq!(planes.outcode(&v(0.0, 0.0, 5.0, 1.0)), 0);
+        // w = 0 and behind the eye: outside plane 4 only.
+        assert_eq!(planes.outcode(&v(0.0, 0.0, 0.0, 0.0)), 1 << 4);
+        assert_eq!(planes.outcode(&v(0.0, 0.0, 1.0, -1.0)) & (1 << 4), 1 << 4);
+        // A segment from behind the eye to the front is cut at w = W_EPSILON:
+        // finite window coordinates.
+        let a = v(0.0, 0.0, 2.0, -1.0);
+        let b = v(0.5, 0.5, -3.0, 2.0);
+        let codes = planes.outcode(&a) | planes.outcode(&b);
+        let (na, nb) = planes.clip_line(&a, &b, codes).unwrap();
+        assert!(na.clip.w >= W_EPSILON * 0.99 && (na.clip.z / na.clip.w).is_finite());
+        assert_eq!(nb, b);
+        let tri = [a, b, v(-0.5, 0.5, -3.0, 2.0)];
+        let mut out = Vec::new();
+        planes.clip_polygon(&tri, codes, &mut out, &mut Vec::new());
+        assert!(out.len() >= 3);
+        for q in &out {
+            assert!(q.clip.w > 0.0 && (q.clip.x / q.clip.w).is_finite() && (q.clip.z / q.clip.w).is_finite());
         }
     }
 

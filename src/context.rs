@@ -952,6 +952,9 @@ impl Context {
         let bounds = self.draw_bounds();
         let ops = self.queue.fragment_state(key, crate::raster::fragment::FragmentValues { bounds, ..Default::default() });
         self.queue.clear(&mut self.fb, &ops, color, depth, stencil);
+        if mask & GL_ACCUM_BUFFER_BIT != 0 {
+            self.clear_accum_plane();
+        }
     }
 
     pub(crate) fn color_mask_bits(&self) -> u32 {
@@ -1063,6 +1066,7 @@ impl Context {
                 }
             }
             d.planes = Planes::with_user(&user[..n]);
+            d.planes.depth_clamp = self.st.caps.has(Cap::DepthClamp);
         }
         if dirty.any(Dirty::TEXTURE) {
             self.derive_textures();
@@ -1074,6 +1078,12 @@ impl Context {
                 u.at = self.derived.stages.layout.tex_at(u.unit);
             }
             self.derived.need_eye = self.derived.planes.user_count > 0 || self.derived.stages.need_eye();
+        }
+        if dirty.any(Dirty::VIEWPORT | Dirty::TRANSFORM) {
+            // GL_DEPTH_CLAMP: fragment depths clamped to the depth range.
+            let v = &self.st.viewport;
+            let range = [v.near.min(v.far) as f32, v.near.max(v.far) as f32];
+            self.queue.set_depth_clamp(self.st.caps.has(Cap::DepthClamp).then_some(range));
         }
         if dirty.any(Dirty::VIEWPORT) {
             let v = &self.st.viewport;

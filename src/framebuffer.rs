@@ -31,8 +31,12 @@ pub struct Framebuffer {
     pub stencil: Vec<u8>,
     /// Bits of the stencil buffer (0 or 8).
     pub stencil_bits: u32,
-    /// Accumulation buffer bits per component (0 or 16); the plane comes with its issue.
+    /// Accumulation buffer bits per component (0 or 16).
     pub accum_bits: u32,
+    /// Accumulation plane (empty without one): RGBA per pixel, signed 16
+    /// bits, 32767 standing for 1. Only glAccum and glClear touch it, on the
+    /// calling thread (it is not one of the planes the queue takes).
+    pub accum: Vec<[i16; 4]>,
     /// Bits of red, green, blue and alpha of the window's format. The plane
     /// always stores 8 bits; without alpha bits, alpha reads as 1.
     pub color_bits: [u32; 4],
@@ -57,6 +61,7 @@ impl Framebuffer {
             stencil: if stencil_bits > 0 { vec![0; n] } else { Vec::new() },
             stencil_bits,
             accum_bits,
+            accum: if accum_bits > 0 { vec![[0; 4]; n] } else { Vec::new() },
             color_bits: [8; 4],
         }
     }
@@ -96,21 +101,28 @@ impl Framebuffer {
         self.stencil = planes.stencil;
     }
 
-    /// New, cleared planes of this framebuffer's shape.
+    /// New, cleared planes of this framebuffer's shape (no accumulation plane:
+    /// the queue never holds it).
     pub fn fresh_planes(&self) -> Framebuffer {
-        let mut f = Framebuffer::new(self.width, self.height, self.depth_bits, self.stencil_bits, self.accum_bits);
+        let mut f = Framebuffer::new(self.width, self.height, self.depth_bits, self.stencil_bits, 0);
+        f.accum_bits = self.accum_bits;
         f.set_color_bits(self.color_bits);
         f
     }
 
     /// This framebuffer's shape and bits with empty planes.
     fn clone_shape(&self) -> Framebuffer {
-        Framebuffer { color: Vec::new(), depth: Vec::new(), stencil: Vec::new(), ..*self }
+        Framebuffer { color: Vec::new(), depth: Vec::new(), stencil: Vec::new(), accum: Vec::new(), color_bits: self.color_bits, ..*self }
     }
 
     /// Whether there is a depth buffer.
     pub fn has_depth(&self) -> bool {
         self.depth_bits > 0
+    }
+
+    /// Whether there is an accumulation buffer.
+    pub fn has_accum(&self) -> bool {
+        self.accum_bits > 0
     }
 
     /// Whether there is a stencil buffer.

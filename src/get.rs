@@ -82,15 +82,15 @@ impl Values {
 /// separated and NUL-terminated for C. docs/extensions.md says why each one is
 /// or is not here; tools/abi-extensions.txt lists the same names so that
 /// tests/abi.rs and tests/extensions.rs require their entry points.
-pub(crate) const EXTENSIONS: &str = "GL_ARB_depth_texture GL_ARB_multitexture GL_ARB_shadow GL_ARB_texture_border_clamp \
+pub(crate) const EXTENSIONS: &str = "GL_ARB_depth_clamp GL_ARB_depth_texture GL_ARB_multitexture GL_ARB_shadow GL_ARB_texture_border_clamp \
 GL_ARB_texture_cube_map GL_ARB_texture_env_add GL_ARB_texture_env_combine \
 GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 GL_ARB_texture_mirrored_repeat \
 GL_ARB_texture_non_power_of_two GL_ARB_transpose_matrix GL_EXT_compiled_vertex_array \
 GL_EXT_copy_texture GL_EXT_draw_range_elements GL_EXT_fog_coord GL_EXT_multi_draw_arrays \
-GL_EXT_rescale_normal GL_EXT_secondary_color GL_EXT_separate_specular_color GL_EXT_shadow_funcs \
+GL_EXT_polygon_offset GL_EXT_rescale_normal GL_EXT_secondary_color GL_EXT_separate_specular_color GL_EXT_shadow_funcs \
 GL_EXT_subtexture GL_EXT_texture3D GL_EXT_texture_edge_clamp GL_EXT_texture_env_add \
 GL_EXT_texture_env_combine GL_EXT_texture_env_dot3 GL_EXT_texture_lod_bias GL_EXT_texture_object \
-GL_EXT_vertex_array GL_NV_fog_distance GL_NV_light_max_exponent GL_SGIS_generate_mipmap \
+GL_EXT_vertex_array GL_NV_depth_clamp GL_NV_fog_distance GL_NV_light_max_exponent GL_SGIS_generate_mipmap \
 GL_SGIS_texture_edge_clamp GL_SGIS_texture_lod GL_SWGL_specular_vector GL_WIN_phong_shading\0";
 
 impl Context {
@@ -160,6 +160,10 @@ impl Context {
                 let s = &st.scissor;
                 Values::int(&[s.x as i64, s.y as i64, s.width as i64, s.height as i64])
             }
+            GL_POLYGON_OFFSET_FACTOR => Values::float(&[st.polygon.offset_factor]),
+            GL_POLYGON_OFFSET_UNITS => Values::float(&[st.polygon.offset_units]),
+            GL_POLYGON_OFFSET_BIAS_EXT => Values::float(&[self.polygon_offset_bias()]),
+            GL_ACCUM_CLEAR_VALUE => Values::norm(&st.accum.clear.map(|c| c as f64)),
             GL_STENCIL_CLEAR_VALUE => Values::int(&[st.stencil.clear as i64]),
             GL_PERSPECTIVE_CORRECTION_HINT => e(st.hints.perspective_correction.to_gl()),
             GL_POINT_SMOOTH_HINT => e(st.hints.point_smooth.to_gl()),

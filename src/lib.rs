@@ -144,6 +144,7 @@
 // `!(x > 0.0)` is the NaN-rejecting test the GL rules need; keep it.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+mod accum;
 mod api;
 #[doc(hidden)]
 pub mod capi;

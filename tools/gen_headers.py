@@ -52,6 +52,7 @@ GLEXT_EXTENSIONS = [
     "GL_EXT_texture3D", "GL_EXT_texture_object", "GL_EXT_copy_texture", "GL_EXT_subtexture",
     "GL_ARB_texture_env_add", "GL_EXT_texture_env_add", "GL_EXT_texture_env_dot3",
     "GL_SGIS_texture_lod", "GL_SGIS_texture_edge_clamp", "GL_EXT_shadow_funcs",
+    "GL_EXT_polygon_offset", "GL_ARB_depth_clamp", "GL_NV_depth_clamp",
 ]
 
 # Extensions whose tokens we declare but whose functions we do not prototype (swgl does not
@@ -62,6 +63,8 @@ ENUMS_ONLY = {"GL_ARB_texture_compression"}
 EXTRA_EXTENSION_TOKENS = {
     "GL_EXT_texture_edge_clamp": [("GL_CLAMP_TO_EDGE_EXT", "0x812F")],
     "GL_EXT_rescale_normal": [("GL_RESCALE_NORMAL_EXT", "0x803A")],
+    # Mesa's glext.h declares GL_DEPTH_CLAMP with OpenGL 3.2, not in this block.
+    "GL_ARB_depth_clamp": [("GL_DEPTH_CLAMP", "0x864F")],
     # swgl's own: the specular form of GL_WIN_phong_shading's per-fragment lighting.
     "GL_SWGL_specular_vector": [("GL_LIGHT_MODEL_SPECULAR_VECTOR_SWGL", "0x19A00"),
                                 ("GL_HALF_VECTOR_SWGL", "0x19A01"),

@@ -702,6 +702,13 @@ typedef GLboolean (APIENTRYP PFNGLISQUERYPROC)(GLuint id);
 typedef void *(APIENTRYP PFNGLMAPBUFFERPROC)(GLenum target, GLenum access);
 typedef GLboolean (APIENTRYP PFNGLUNMAPBUFFERPROC)(GLenum target);
 
+/* ---- GL_ARB_depth_clamp -------------------------------------------------------------- */
+
+#ifndef GL_ARB_depth_clamp
+#define GL_ARB_depth_clamp 1
+#define GL_DEPTH_CLAMP                               0x864F
+#endif /* GL_ARB_depth_clamp */
+
 /* ---- GL_ARB_depth_texture ------------------------------------------------------------ */
 
 #ifndef GL_ARB_depth_texture
@@ -1287,6 +1294,19 @@ GLAPI void APIENTRY glMultiDrawElementsEXT(GLenum mode, const GLsizei *count, GL
 #define GL_UNSIGNED_INT_10_10_10_2_EXT               0x8036
 #endif /* GL_EXT_packed_pixels */
 
+/* ---- GL_EXT_polygon_offset ----------------------------------------------------------- */
+
+#ifndef GL_EXT_polygon_offset
+#define GL_EXT_polygon_offset 1
+#define GL_POLYGON_OFFSET_EXT                        0x8037
+#define GL_POLYGON_OFFSET_FACTOR_EXT                 0x8038
+#define GL_POLYGON_OFFSET_BIAS_EXT                   0x8039
+typedef void (APIENTRYP PFNGLPOLYGONOFFSETEXTPROC)(GLfloat factor, GLfloat bias);
+#ifdef GL_GLEXT_PROTOTYPES
+GLAPI void APIENTRY glPolygonOffsetEXT(GLfloat factor, GLfloat bias);
+#endif
+#endif /* GL_EXT_polygon_offset */
+
 /* ---- GL_EXT_rescale_normal ----------------------------------------------------------- */
 
 #ifndef GL_EXT_rescale_normal
@@ -1564,6 +1584,13 @@ GLAPI void APIENTRY glVertexPointerEXT(GLint size, GLenum type, GLsizei stride, 
 #ifndef GL_NV_blend_square
 #define GL_NV_blend_square 1
 #endif /* GL_NV_blend_square */
+
+/* ---- GL_NV_depth_clamp --------------------------------------------------------------- */
+
+#ifndef GL_NV_depth_clamp
+#define GL_NV_depth_clamp 1
+#define GL_DEPTH_CLAMP_NV                            0x864F
+#endif /* GL_NV_depth_clamp */
 
 /* ---- GL_NV_fog_distance -------------------------------------------------------------- */
 

@@ -364,6 +364,21 @@ pub extern "C" fn glPolygonMode(face: GLenum, mode: GLenum) {
         }
     });
 }
+/// glPolygonOffset.
+#[no_mangle]
+pub extern "C" fn glPolygonOffset(factor: GLfloat, units: GLfloat) {
+    gl(|c| c.polygon_offset(factor, units));
+}
+/// glAccum.
+#[no_mangle]
+pub extern "C" fn glAccum(op: GLenum, value: GLfloat) {
+    gl(|c| c.accum(op, value));
+}
+/// glClearAccum.
+#[no_mangle]
+pub extern "C" fn glClearAccum(r: GLfloat, g: GLfloat, b: GLfloat, a: GLfloat) {
+    gl(|c| c.clear_accum(r, g, b, a));
+}
 /// glCullFace.
 #[no_mangle]
 pub extern "C" fn glCullFace(mode: GLenum) {

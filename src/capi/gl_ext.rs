@@ -129,3 +129,11 @@ pub extern "C" fn glLockArraysEXT(first: GLint, count: GLsizei) {
 pub extern "C" fn glUnlockArraysEXT() {
     gl(|c| c.unlock_arrays());
 }
+
+// ----- GL_EXT_polygon_offset ---------------------------------------------
+
+/// `glPolygonOffsetEXT`: `bias` is in window depth units.
+#[no_mangle]
+pub extern "C" fn glPolygonOffsetEXT(factor: f32, bias: f32) {
+    super::gl(|c| c.polygon_offset_ext(factor, bias));
+}

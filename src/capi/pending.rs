@@ -9,12 +9,6 @@ use super::stub::*;
 use libc::c_void;
 use std::sync::atomic::AtomicBool;
 
-/// `glAccum`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glAccum(op: u32, value: f32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glAccum", &WARNED, &[])
-}
 /// `glBitmap`: not implemented yet; records GL_INVALID_OPERATION.
 #[no_mangle]
 pub extern "C" fn glBitmap(width: i32, height: i32, xorig: f32, yorig: f32, xmove: f32, ymove: f32, bitmap: *const c_void) {
@@ -26,12 +20,6 @@ pub extern "C" fn glBitmap(width: i32, height: i32, xorig: f32, yorig: f32, xmov
 pub extern "C" fn glBlendFunc(sfactor: u32, dfactor: u32) {
     static WARNED: AtomicBool = AtomicBool::new(false);
     not_implemented("glBlendFunc", &WARNED, &[])
-}
-/// `glClearAccum`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glClearAccum(red: f32, green: f32, blue: f32, alpha: f32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glClearAccum", &WARNED, &[])
 }
 /// `glClearIndex`: not implemented yet; records GL_INVALID_OPERATION.
 #[no_mangle]
@@ -508,12 +496,6 @@ pub extern "C" fn glStencilMask(mask: u32) {
 pub extern "C" fn glStencilOp(fail: u32, zfail: u32, zpass: u32) {
     static WARNED: AtomicBool = AtomicBool::new(false);
     not_implemented("glStencilOp", &WARNED, &[])
-}
-/// `glPolygonOffset`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glPolygonOffset(factor: f32, units: f32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glPolygonOffset", &WARNED, &[])
 }
 /// `glBlendColor`: not implemented yet; records GL_INVALID_OPERATION.
 #[no_mangle]

@@ -14,9 +14,11 @@ pub const MAX_LINE_WIDTH: f32 = 255.0;
 
 /// Rasterizes a line from `a` to `b` of (unrounded) `width`; `var` holds
 /// the varyings of `a` then those of `b` (the layout count each); `back`
-/// says it is the edge of a back-facing polygon.
+/// says it is the edge of a back-facing polygon; `zclamp` is GL_DEPTH_CLAMP's
+/// depth range.
 #[inline(always)]
-pub fn draw<S: Simd>(fb: &mut Target, st: &FragmentState, a: &WinVertex, b: &WinVertex, width: f32, var: &[f32], back: bool, out: &mut Gatherer<S>) {
+#[allow(clippy::too_many_arguments)]
+pub fn draw<S: Simd>(fb: &mut Target, st: &FragmentState, a: &WinVertex, b: &WinVertex, width: f32, var: &[f32], back: bool, zclamp: Option<[f32; 2]>, out: &mut Gatherer<S>) {
     let b_ = st.band_bounds(fb);
     if b_[0] >= b_[2] || b_[1] >= b_[3] {
         return;
@@ -76,7 +78,10 @@ pub fn draw<S: Simd>(fb: &mut Target, st: &FragmentState, a: &WinVertex, b: &Win
         // Perspective-correct parameter for attributes.
         let iw = a.inv_w + (b.inv_w - a.inv_w) * t;
         let tp = if iw != 0.0 { t * b.inv_w / iw } else { t };
-        let z = a.z as f64 + (b.z as f64 - a.z as f64) * t as f64;
+        let mut z = a.z as f64 + (b.z as f64 - a.z as f64) * t as f64;
+        if let Some([lo, hi]) = zclamp {
+            z = z.max(lo as f64).min(hi as f64);
+        }
         let color: [f32; 4] = std::array::from_fn(|c| a.color[c] + (b.color[c] - a.color[c]) * tp);
         let zv = if depth { crate::framebuffer::depth_value(z, depth_max) } else { 0 };
         let color = [color[0] * 255.0, color[1] * 255.0, color[2] * 255.0, color[3] * 255.0];

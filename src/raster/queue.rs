@@ -82,6 +82,8 @@ pub enum Prim {
         width: f32,
         var: u32,
         back: bool,
+        /// GL_DEPTH_CLAMP's window depth range.
+        zclamp: Option<[f32; 2]>,
     },
     /// A point of a size; its varyings are at `var` in the arena.
     Point { v: WinVertex, size: f32, var: u32, back: bool },
@@ -130,7 +132,7 @@ impl Command {
         let vars = |at: u32, n: usize| arena.get(at as usize..at as usize + n).unwrap_or(&[]);
         match &self.prim {
             Prim::Triangle(tri) => triangle::draw(s, t, st, tri, arena, &mut scratch.g),
-            Prim::Line { a, b, width, var, back } => line::draw(t, st, a, b, *width, vars(*var, 2 * nv), *back, &mut scratch.gather),
+            Prim::Line { a, b, width, var, back, zclamp } => line::draw(t, st, a, b, *width, vars(*var, 2 * nv), *back, *zclamp, &mut scratch.gather),
             Prim::Point { v, size, var, back } => point::draw(t, st, v, *size, vars(*var, nv), *back, &mut scratch.gather),
             Prim::Clear { color, depth, stencil } => clear(t, st, *color, *depth, *stencil),
         }
@@ -227,6 +229,9 @@ pub struct Queue {
     /// The last wait for the worker blocked: shading, not recording, is
     /// the bottleneck, so the next job gets every thread.
     shading_waits: bool,
+    /// GL_DEPTH_CLAMP: the window depth range the fragments of the
+    /// primitives queued from now on are clamped to.
+    zclamp: Option<[f32; 2]>,
 }
 
 /// A batch for the raster thread and the planes it draws on.
@@ -291,7 +296,7 @@ fn thread_count() -> usize {
 impl Queue {
     /// An empty queue.
     pub fn new() -> Queue {
-        Queue { batch: Batch::default(), threads: thread_count(), level: Level::current(), last_state: None, changed: false, worker: None, in_flight: false, spare: None, shading_waits: false }
+        Queue { batch: Batch::default(), threads: thread_count(), level: Level::current(), last_state: None, changed: false, worker: None, in_flight: false, spare: None, shading_waits: false, zclamp: None }
     }
 
     /// Sets the number of threads that rasterize (at least 1); the queue is
@@ -320,10 +325,21 @@ impl Queue {
         }
     }
 
+    /// Sets the depth range the primitives queued from now on clamp their
+    /// fragments' depths to (GL_DEPTH_CLAMP), or none.
+    pub fn set_depth_clamp(&mut self, range: Option<[f32; 2]>) {
+        self.zclamp = range;
+    }
+
     /// Forgets the last fragment state handed out (it may hold texture
     /// levels the context is about to change).
     pub fn forget_state(&mut self) {
         self.last_state = None;
+    }
+
+    /// Notes that the image changed outside the queue (glAccum's GL_RETURN).
+    pub fn mark_changed(&mut self) {
+        self.changed = true;
     }
 
     /// Whether anything was drawn since the last call (and resets the flag).
@@ -362,7 +378,10 @@ impl Queue {
         let nv = ops.key.layout.count();
         let mark = self.batch.arena.len();
         match triangle::setup(v, var, nv, back, ops.bounds, &mut self.batch.arena) {
-            Some(t) => self.push(fb, ops, Prim::Triangle(t)),
+            Some(mut t) => {
+                t.zclamp = self.zclamp;
+                self.push(fb, ops, Prim::Triangle(t))
+            }
             None => self.batch.arena.truncate(mark),
         }
     }
@@ -375,13 +394,18 @@ impl Queue {
             let at = self.batch.arena.len() as u32;
             self.batch.arena.extend_from_slice(&var[0][..nv]);
             self.batch.arena.extend_from_slice(&var[1][..nv]);
-            self.push(fb, ops, Prim::Line { a, b, width, var: at, back });
+            let zclamp = self.zclamp;
+            self.push(fb, ops, Prim::Line { a, b, width, var: at, back, zclamp });
         }
     }
 
     /// Queues a point of `size` with its varyings.
-    pub fn point(&mut self, fb: &mut Framebuffer, ops: &Arc<FragmentState>, v: WinVertex, var: &Vary, size: f32, back: bool) {
+    pub fn point(&mut self, fb: &mut Framebuffer, ops: &Arc<FragmentState>, mut v: WinVertex, var: &Vary, size: f32, back: bool) {
         if !ops.is_empty() {
+            if let Some([lo, hi]) = self.zclamp {
+                // A point has one depth: clamping it here is exact.
+                v.z = v.z.max(lo).min(hi);
+            }
             self.make_room(fb);
             let nv = ops.key.layout.count();
             let at = self.batch.arena.len() as u32;

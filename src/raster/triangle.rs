@@ -108,6 +108,8 @@ pub struct Setup {
     var: u32,
     /// The triangle faces back (two-sided per-fragment lighting).
     back: bool,
+    /// GL_DEPTH_CLAMP: the window depth range fragment depths are clamped to.
+    pub zclamp: Option<[f32; 2]>,
 }
 
 impl Setup {
@@ -175,7 +177,7 @@ pub fn setup(v: [&WinVertex; 3], var: [&Vary; 3], nv: usize, back: bool, bounds:
     }
     let (x0, x1, y0, y1) = (x0 as i32, x1 as i32, y0 as i32, y1 as i32);
     let (z, col) = ([v[0].z, v[1].z, v[2].z], [v[0].color, v[1].color, v[2].color]);
-    Some(Setup { edges, x0, x1, y0, y1, ox, oy, e: [e1.0, e1.1, e2.0, e2.1], ia, z, w, col, affine, smooth, var: at, back })
+    Some(Setup { edges, x0, x1, y0, y1, ox, oy, e: [e1.0, e1.1, e2.0, e2.1], ia, z, w, col, affine, smooth, var: at, back, zclamp: None })
 }
 
 /// The attribute planes of a set-up triangle: depth (in f64), 1/w and colour.
@@ -241,6 +243,9 @@ pub fn draw<S: Simd>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup, aren
         return;
     }
     let pl = tri.planes();
+    // Depth clamp: clamping the rounded values equals rounding the clamped
+    // depths (rounding is monotonic).
+    let zclamp = tri.zclamp.map(|[lo, hi]| (s.splat_i(t.depth_value(lo as f64)), s.splat_i(t.depth_value(hi as f64))));
     for py in y0..y1 {
         let cy = py * ONE + HALF;
         // Find the covered span [lo, hi) of this row (convex: one span).
@@ -305,7 +310,11 @@ pub fn draw<S: Simd>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup, aren
         let mut k = 0;
         while k < n {
             let cnt = (n - k).min(8);
-            let zl = if depth { s.depth_ramp(z, dz, k as i32, zmax) } else { s.splat_i(0) };
+            let mut zl = if depth { s.depth_ramp(z, dz, k as i32, zmax) } else { s.splat_i(0) };
+            if let (Some((lo, hi)), true) = (zclamp, depth) {
+                zl = s.select(s.lt_u(zl, lo), lo, zl);
+                zl = s.select(s.lt_u(hi, zl), hi, zl);
+            }
             // One group per triangle, its lanes reset per 8 pixels.
             g.mask = s.first(cnt);
             g.z = zl;

@@ -46,6 +46,7 @@ pub fn restore(now: &mut Groups, saved: &Groups, mask: u32) -> Dirty {
     group!(GL_COLOR_BUFFER_BIT, color);
     group!(GL_SCISSOR_BIT, scissor);
     group!(GL_STENCIL_BUFFER_BIT, stencil);
+    group!(GL_ACCUM_BUFFER_BIT, accum);
     group!(GL_HINT_BIT, hints);
     group!(GL_LIST_BIT, list);
     group!(GL_TEXTURE_BIT, texture);

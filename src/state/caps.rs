@@ -61,6 +61,7 @@ caps! {
     PostConvolutionColorTable = GL_POST_CONVOLUTION_COLOR_TABLE, GL_PIXEL_MODE_BIT, false;
     PostColorMatrixColorTable = GL_POST_COLOR_MATRIX_COLOR_TABLE, GL_PIXEL_MODE_BIT, false;
     CullFace = GL_CULL_FACE, GL_POLYGON_BIT, false;
+    DepthClamp = GL_DEPTH_CLAMP, GL_TRANSFORM_BIT, false;
     DepthTest = GL_DEPTH_TEST, GL_DEPTH_BUFFER_BIT, false;
     Dither = GL_DITHER, GL_COLOR_BUFFER_BIT, true;
     Fog = GL_FOG, GL_FOG_BIT, false;

@@ -63,6 +63,8 @@ impl Dirty {
     pub const LIST: Dirty = Dirty(GL_LIST_BIT);
     /// GL_SCISSOR_BIT.
     pub const SCISSOR: Dirty = Dirty(GL_SCISSOR_BIT);
+    /// GL_ACCUM_BUFFER_BIT.
+    pub const ACCUM: Dirty = Dirty(GL_ACCUM_BUFFER_BIT);
     /// The matrix stacks.
     pub const MATRIX: Dirty = Dirty(1 << 30);
     /// The framebuffer changed size.
@@ -180,6 +182,9 @@ pub struct Polygon {
     pub mode_back: PolygonMode,
     pub cull_face: Face,
     pub front_face: FrontFace,
+    /// glPolygonOffset's factor and units.
+    pub offset_factor: f32,
+    pub offset_units: f32,
 }
 
 /// Number of lights (GL_MAX_LIGHTS).
@@ -309,6 +314,12 @@ pub struct Stencil {
     pub clear: i32,
 }
 
+/// Accumulation buffer state (GL_ACCUM_BUFFER_BIT): the clear value, clamped to [-1, 1].
+#[derive(Clone, Debug, PartialEq)]
+pub struct Accum {
+    pub clear: [f32; 4],
+}
+
 /// Hints (GL_HINT_BIT).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Hints {
@@ -344,6 +355,8 @@ pub struct Groups {
     pub color: ColorBuffer,
     pub scissor: Scissor,
     pub stencil: Stencil,
+    /// GL_ACCUM_BUFFER_BIT.
+    pub accum: Accum,
     pub hints: Hints,
     pub list: ListGroup,
     /// GL_TEXTURE_BIT: the texture units (their enables also belong to GL_ENABLE_BIT).
@@ -395,6 +408,8 @@ impl State {
                     mode_back: PolygonMode::Fill,
                     cull_face: Face::Back,
                     front_face: FrontFace::Ccw,
+                    offset_factor: 0.0,
+                    offset_units: 0.0,
                 },
                 lighting: Lighting {
                     shade_model: ShadeModel::Smooth,
@@ -424,6 +439,7 @@ impl State {
                 color: ColorBuffer { clear: [0.0; 4], mask: [true; 4], alpha_func: CompareFunc::Always, alpha_ref: 0.0 },
                 scissor: Scissor { x: 0, y: 0, width, height },
                 stencil: Stencil { clear: 0 },
+                accum: Accum { clear: [0.0; 4] },
                 hints: Hints {
                     perspective_correction: HintMode::DontCare,
                     point_smooth: HintMode::DontCare,

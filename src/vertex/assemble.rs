@@ -254,12 +254,16 @@ impl Context {
                 }
                 let vs = &self.derived.stages;
                 let back = vs.two_side && !self.front_facing(area);
-                if vs.layout.count() == 0 && !back && flat.is_none() {
+                let offset = self.st.caps.has(crate::state::Cap::PolygonOffsetFill);
+                if vs.layout.count() == 0 && !back && flat.is_none() && !offset {
                     // The common case: the processed vertices as they are.
                     self.queue.triangle(&mut self.fb, &self.derived.ops, [wa, wb, wc], [&NO_VARY; 3], false);
                     return;
                 }
                 let mut w = [*wa, *wb, *wc];
+                if offset {
+                    self.offset_polygon(&mut w);
+                }
                 let mut v = [self.vary(a), self.vary(b), self.vary(c)];
                 self.face_colors([a, b, c], &mut w, &mut v, back, flat);
                 self.queue.triangle(&mut self.fb, &self.derived.ops, w.each_ref(), v.each_ref(), back);
@@ -337,6 +341,17 @@ impl Context {
                 var[i][at..at + 3].copy_from_slice(&s);
             }
         }
+        // Polygon offset, from the plane of the whole (clipped) polygon, for
+        // the mode it is drawn in.
+        let offset = match mode {
+            PolygonMode::Fill => crate::state::Cap::PolygonOffsetFill,
+            PolygonMode::Line => crate::state::Cap::PolygonOffsetLine,
+            PolygonMode::Point => crate::state::Cap::PolygonOffsetPoint,
+        };
+        if self.st.caps.has(offset) {
+            self.offset_polygon(&mut win[..n]);
+        }
+        let d = &self.derived;
         let win = &win[..n];
         let (fb, queue, ops) = (&mut self.fb, &mut self.queue, &d.ops);
         match mode {

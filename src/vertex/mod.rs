@@ -11,6 +11,7 @@
 
 pub mod arrays;
 mod assemble;
+pub mod offset;
 pub mod batch;
 pub(crate) mod process;
 

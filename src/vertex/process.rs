@@ -234,11 +234,12 @@ impl Context {
         } else {
             p.edge.resize(n, b.edge.value);
         }
-        if d.planes.user_count == 0 {
+        if d.planes.user_count == 0 && !d.planes.depth_clamp {
             p.outcode.extend(p.clip.iter().map(|c| crate::clip::view_outcode(*c)));
         } else {
             for i in 0..n {
-                let v = ClipVertex { clip: p.clip[i], eye: p.eye[i], ..Default::default() };
+                // Eye coordinates exist when user planes are enabled (not for depth clamp alone).
+                let v = ClipVertex { clip: p.clip[i], eye: p.eye.get(i).copied().unwrap_or(Vec4::ZERO), ..Default::default() };
                 p.outcode.push(d.planes.outcode(&v));
             }
         }
