@@ -109,7 +109,8 @@ int main(int argc, char **argv)
      * offset (1, 1), then their outlines in GL_LINE mode at the same depth
      * with GL_LEQUAL; the back triangle's outline is hidden where the front
      * one covers it. Then GL_POLYGON_OFFSET_LINE pushes the outline of a
-     * third triangle behind its own fill (not drawn), and GL_POINT vertices
+     * third triangle behind a coplanar fill (not drawn even with GL_LEQUAL),
+     * and GL_POINT vertices
      * with GL_POLYGON_OFFSET_POINT pulled in front are drawn. */
     glDepthFunc(GL_LEQUAL);
     glEnable(GL_POLYGON_OFFSET_FILL);
@@ -136,12 +137,7 @@ int main(int argc, char **argv)
     }
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     glColor3f(0.2f, 0.5f, 0.2f);
-    glBegin(GL_TRIANGLES);
-    glVertex3f(50.3f, 50.2f, 0.5f);
-    glVertex3f(62.6f, 52.7f, 0.5f);
-    glVertex3f(56.1f, 91.4f, 0.5f);
-    glEnd();
-    glDepthFunc(GL_LESS);
+    plane_quad(47.3f, 47.6f, 65.4f, 94.3f, 0.5f, 0.0f, 0.0f);
     glEnable(GL_POLYGON_OFFSET_LINE);
     glPolygonOffset(0.0f, 50.0f);
     glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
@@ -152,6 +148,7 @@ int main(int argc, char **argv)
     glVertex3f(56.1f, 91.4f, 0.5f);
     glEnd();
     glDisable(GL_POLYGON_OFFSET_LINE);
+    glDepthFunc(GL_LESS);
     glEnable(GL_POLYGON_OFFSET_POINT);
     glPolygonOffset(0.0f, -50.0f);
     glPolygonMode(GL_FRONT_AND_BACK, GL_POINT);
@@ -220,6 +217,7 @@ int main(int argc, char **argv)
     glPushAttrib(GL_POLYGON_BIT);
     glPolygonOffset(7.0f, 8.0f);
     glDisable(GL_POLYGON_OFFSET_LINE);
+    glDepthFunc(GL_LESS);
     glEnable(GL_POLYGON_OFFSET_POINT);
     glPopAttrib();
     glGetFloatv(GL_POLYGON_OFFSET_FACTOR, f);
