@@ -85,9 +85,10 @@ impl Context {
         }
     }
 
-    /// glAccum with a raw operation: GL_INVALID_ENUM for an unknown one,
+    /// glAccum with a raw operation (the C layer's; Rust callers use
+    /// [`Context::accum`]): GL_INVALID_ENUM for an unknown one,
     /// GL_INVALID_OPERATION without an accumulation buffer.
-    pub fn accum(&mut self, op: u32, value: f32) {
+    pub(crate) fn accum_raw(&mut self, op: u32, value: f32) {
         if self.save(|| Cmd::Accum(op, value)) {
             return;
         }
@@ -169,5 +170,41 @@ mod tests {
         assert_eq!(to_acc(f32::NAN), 0);
         // The clear value 0.3 is 9830, which returns as 76 (0.3 * 255 = 76.5).
         assert_eq!(to_acc(0.3 * ONE), 9830);
+    }
+
+    #[test]
+    fn scissor_mask_and_errors() {
+        use crate::{AccumOp, ClearMask, Context, GlError};
+        let mut ctx = Context::builder(4, 2).accum_bits(16).build().expect("a valid configuration");
+        ctx.clear_color(0.2, 0.4, 0.6, 1.0);
+        ctx.clear(ClearMask::COLOR);
+        ctx.accum(AccumOp::Load, 1.0);
+        ctx.clear_color(0.0, 0.0, 0.0, 0.0);
+        ctx.clear(ClearMask::COLOR);
+        // RETURN inside a scissor box of column 1 only, without green.
+        ctx.enable(crate::Capability::ScissorTest);
+        ctx.scissor(1, 0, 1, 2).expect("a valid box");
+        ctx.color_mask(true, false, true, true);
+        ctx.accum(AccumOp::Return, 1.0);
+        let px = ctx.read_rgba8();
+        assert_eq!(&px[0..4], &[0, 0, 0, 0], "outside the scissor box");
+        assert_eq!(&px[4..8], &[51, 0, 153, 255], "inside, green masked");
+        // The clear applies inside the scissor box too.
+        ctx.color_mask(true, true, true, true);
+        ctx.clear_accum(-1.0, 1.0, 0.5, 2.0);
+        ctx.clear(ClearMask::ACCUM);
+        ctx.disable(crate::Capability::ScissorTest);
+        ctx.accum(AccumOp::Return, 1.0);
+        let px = ctx.read_rgba8();
+        assert_eq!(&px[0..4], &[51, 102, 153, 255], "column 0 kept the loaded colour");
+        assert_eq!(&px[4..8], &[0, 255, 127, 255], "column 1 was cleared (clamped to [-1, 1]; 0.5 is 16383, 127)");
+        assert_eq!(ctx.get_error(), None);
+        ctx.accum_raw(0x1234, 1.0);
+        assert_eq!(ctx.get_error(), Some(GlError::InvalidEnum));
+        let mut plain = Context::new(2, 2);
+        plain.accum(AccumOp::Load, 1.0);
+        assert_eq!(plain.get_error(), Some(GlError::InvalidOperation));
+        plain.clear(ClearMask::ACCUM);
+        assert_eq!(plain.get_error(), None);
     }
 }

@@ -281,6 +281,34 @@ impl StringName {
     }
 }
 
+/// The operations of [`Context::accum`] (glAccum, §4.2.4).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum AccumOp {
+    /// GL_ACCUM: adds the colour buffer times the value.
+    Accum,
+    /// GL_LOAD: replaces the accumulation buffer by the colour buffer times the value.
+    Load,
+    /// GL_RETURN: writes the accumulation buffer times the value, clamped, to the colour buffer.
+    Return,
+    /// GL_MULT: multiplies the accumulation buffer by the value.
+    Mult,
+    /// GL_ADD: adds the value to the accumulation buffer.
+    Add,
+}
+
+impl AccumOp {
+    /// The raw GLenum value.
+    pub fn to_gl(self) -> u32 {
+        match self {
+            AccumOp::Accum => GL_ACCUM,
+            AccumOp::Load => GL_LOAD,
+            AccumOp::Return => GL_RETURN,
+            AccumOp::Mult => GL_MULT,
+            AccumOp::Add => GL_ADD,
+        }
+    }
+}
+
 /// How [`Context::new_list`] compiles a display list.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum ListMode {
@@ -547,6 +575,24 @@ impl Context {
     /// the colour and depth masks.
     pub fn clear(&mut self, mask: ClearMask) {
         self.clear_raw(mask.bits());
+    }
+
+    /// glAccum: `op` on the accumulation buffer within the scissor box
+    /// (GL_INVALID_OPERATION recorded when the context has none: see
+    /// [`ContextBuilder::accum_bits`]).
+    ///
+    /// ```
+    /// use swgl::{AccumOp, ClearMask, Context};
+    /// let mut ctx = Context::builder(8, 8).accum_bits(16).build().expect("a valid configuration");
+    /// ctx.clear_color(1.0, 0.5, 0.0, 1.0);
+    /// ctx.clear(ClearMask::COLOR | ClearMask::ACCUM);
+    /// ctx.accum(AccumOp::Accum, 0.5);
+    /// ctx.accum(AccumOp::Return, 1.0);
+    /// // 1.0 * 0.5 accumulates as 16383 of 32767 and returns as 127 (truncation, as in Mesa).
+/// assert_eq!(&ctx.read_rgba8()[..4], &[127, 64, 0, 127]);
+    /// ```
+    pub fn accum(&mut self, op: AccumOp, value: f32) {
+        self.accum_raw(op.to_gl(), value);
     }
 
     /// glEnable.

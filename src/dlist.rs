@@ -257,7 +257,7 @@ impl Context {
             Cmd::PolygonMode(f, m) => self.polygon_mode(*f, *m),
             Cmd::PolygonOffset(f, u) => self.polygon_offset(*f, *u),
             Cmd::ClearAccum(c) => self.clear_accum(c[0], c[1], c[2], c[3]),
-            Cmd::Accum(op, v) => self.accum(*op, *v),
+            Cmd::Accum(op, v) => self.accum_raw(*op, *v),
             Cmd::CullFace(f) => self.cull_face(*f),
             Cmd::FrontFace(f) => self.front_face(*f),
             Cmd::ShadeModel(m) => self.shade_model(*m),

@@ -172,7 +172,7 @@ mod types;
 #[doc(hidden)]
 pub mod vertex;
 
-pub use api::{AttribMask, BufferSizeError, BuildError, ClearMask, ClientAttribMask, ContextBuilder, ListMode, Primitive, RowOrder, StringName, MAX_SIZE};
+pub use api::{AccumOp, AttribMask, BufferSizeError, BuildError, ClearMask, ClientAttribMask, ContextBuilder, ListMode, Primitive, RowOrder, StringName, MAX_SIZE};
 pub use context::Context;
 pub use error::{GlError, GlResult};
 pub use state::caps::Cap as Capability;

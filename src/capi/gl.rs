@@ -372,7 +372,7 @@ pub extern "C" fn glPolygonOffset(factor: GLfloat, units: GLfloat) {
 /// glAccum.
 #[no_mangle]
 pub extern "C" fn glAccum(op: GLenum, value: GLfloat) {
-    gl(|c| c.accum(op, value));
+    gl(|c| c.accum_raw(op, value));
 }
 /// glClearAccum.
 #[no_mangle]

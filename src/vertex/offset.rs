@@ -130,4 +130,53 @@ mod tests {
         // Seen edge-on: no slope, no NaN.
         assert_eq!(max_slope(&[v(0.0, 0.0, 0.1), v(5.0, 5.0, 0.2), v(10.0, 10.0, 0.3)]), 0.0);
     }
+
+    /// The extension's bias is in window depth units; the query answers it back.
+    #[test]
+    fn ext_bias_is_in_window_units() {
+        for depth in [16u32, 24] {
+            let mut ctx = Context::builder(4, 4).depth_bits(depth).build().expect("a valid configuration");
+            ctx.polygon_offset_ext(1.5, 0.001);
+            assert_eq!(ctx.st.polygon.offset_factor, 1.5);
+            let r = resolvable(ctx.fb.depth_max);
+            assert!((ctx.st.polygon.offset_units as f64 * r - 0.001).abs() < 1e-9);
+            assert!((ctx.polygon_offset_bias() - 0.001).abs() < 1e-8);
+        }
+    }
+
+    /// Offset depths land in the depth buffer 2 steps per unit, clamped to
+    /// [0, 1]; GL_DEPTH_CLAMP clamps fragment depths to the depth range.
+    #[test]
+    fn offset_and_depth_clamp_in_the_depth_buffer() {
+        use crate::{Capability, ClearMask, CompareFunc, PrimitiveMode};
+        let mut ctx = Context::builder(8, 8).depth_bits(16).build().expect("a valid configuration");
+        ctx.enable(Capability::DepthTest);
+        ctx.depth_func(CompareFunc::Always);
+        let draw = |ctx: &mut Context, z: f32| {
+            ctx.clear(ClearMask::DEPTH);
+            let mut p = ctx.begin(PrimitiveMode::Triangles);
+            p.vertex3f(-3.0, -3.0, z).vertex3f(3.0, -3.0, z).vertex3f(0.0, 3.0, z);
+            p.end();
+            ctx.framebuffer().depth[4 * 8 + 4]
+        };
+        // NDC z 0.2 is window depth 0.6: 39321 (no tie).
+        let base = draw(&mut ctx, 0.2);
+        assert_eq!(base, 39321);
+        ctx.enable(Capability::PolygonOffsetFill);
+        ctx.polygon_offset(0.0, 10.0);
+        assert_eq!(draw(&mut ctx, 0.2) - base, 20);
+        ctx.polygon_offset(0.0, 1.0e6);
+        assert_eq!(draw(&mut ctx, 0.0), 0xffff, "clamped to 1");
+        ctx.polygon_offset(0.0, -1.0e6);
+        assert_eq!(draw(&mut ctx, 0.0), 0, "clamped to 0");
+        ctx.disable(Capability::PolygonOffsetFill);
+        // Depth clamp: a triangle beyond the far plane (NDC z 1.5) is drawn at the far end of the range.
+        ctx.depth_range(0.25, 0.75);
+        assert_eq!(draw(&mut ctx, 1.5), 0xffff, "clipped away: the cleared depth");
+        ctx.enable(Capability::DepthClamp);
+        assert_eq!(draw(&mut ctx, 1.5), crate::framebuffer::depth_value(0.75, 0xffff));
+        assert_eq!(draw(&mut ctx, -7.0), crate::framebuffer::depth_value(0.25, 0xffff));
+        ctx.depth_range(0.75, 0.25);
+        assert_eq!(draw(&mut ctx, 1.5), crate::framebuffer::depth_value(0.25, 0xffff), "reversed range: clamped to [min, max]");
+    }
 }
