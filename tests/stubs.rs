@@ -28,7 +28,7 @@ fn stubbed() -> BTreeSet<String> {
         .filter_map(|l| l.split_once("extern \"C\" fn ").map(|(_, rest)| rest))
         .map(|rest| rest.chars().take_while(|c| c.is_alphanumeric() || *c == '_').collect())
         .collect();
-    assert!(names.len() > 100 && names.contains("glAccum"), "could not parse src/capi/pending.rs");
+    assert!(names.len() > 100 && names.contains("glPassThrough"), "could not parse src/capi/pending.rs");
     names
 }
 
@@ -137,8 +137,8 @@ fn expect_invalid_operation(what: &str) {
 #[test]
 fn stubs_record_invalid_operation() {
     let _c = Current::new(16, 16);
-    glAccum(GL_ACCUM, 1.0);
-    expect_invalid_operation("glAccum");
+    glPassThrough(1.0);
+    expect_invalid_operation("glPassThrough");
     glLogicOp(GL_XOR);
     expect_invalid_operation("glLogicOp");
     glBlendFunc(GL_ONE, GL_ONE);
@@ -151,7 +151,7 @@ fn stubs_record_invalid_operation() {
     expect_invalid_operation("glMapBuffer");
     // The first error stays: a stub after a real error does not replace it.
     swgl::capi::gl::glDepthFunc(0x1234);
-    glAccum(GL_ACCUM, 1.0);
+    glPassThrough(1.0);
     assert_eq!(glGetError(), GL_INVALID_ENUM);
     assert_eq!(glGetError(), GL_NO_ERROR);
 }
