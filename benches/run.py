@@ -30,7 +30,7 @@ SWGL_LIB_DIR = os.environ.get("SWGL_LIB_DIR") or os.path.join(ROOT, "target", "r
 SWGL_INCLUDE = os.path.join(ROOT, "include")
 
 SCENES = ["fillrate", "smalltris", "midtris", "lines", "foliage", "mesh_elements", "list_tris",
-          "lit_mesh", "fog_scene", "tex_planes", "tex_lightmap", "tex_upload"]
+          "lit_mesh", "fog_scene", "tex_planes", "tex_lightmap", "tex_upload", "accum_blur"]
 # Cap on timed frames per run, so calibration never asks for absurd counts.
 MAX_FRAMES = 200
 

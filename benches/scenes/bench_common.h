@@ -144,7 +144,10 @@ int main(int argc, char **argv)
     if (warmup < 0)
         warmup = frames >= 10 ? 2 : 1;
 
-    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
+#ifndef SCENE_ACCUM_BITS
+#define SCENE_ACCUM_BITS 0 /* a scene that needs an accumulation buffer defines 16 */
+#endif
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, SCENE_ACCUM_BITS, NULL);
     if (!ctx) {
         fprintf(stderr, "%s: OSMesaCreateContextExt failed\n", SCENE_NAME);
         return 1;
