@@ -144,6 +144,7 @@
 // `!(x > 0.0)` is the NaN-rejecting test the GL rules need; keep it.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+mod accum;
 mod api;
 #[doc(hidden)]
 pub mod capi;
@@ -172,7 +173,7 @@ mod types;
 #[doc(hidden)]
 pub mod vertex;
 
-pub use api::{AttribMask, BufferSizeError, BuildError, ClearMask, ClientAttribMask, ContextBuilder, ListMode, Primitive, RowOrder, StringName, MAX_SIZE};
+pub use api::{AccumOp, AttribMask, BufferSizeError, BuildError, ClearMask, ClientAttribMask, ContextBuilder, ListMode, Primitive, RowOrder, StringName, MAX_SIZE};
 pub use context::Context;
 pub use error::{GlError, GlResult};
 pub use state::caps::Cap as Capability;

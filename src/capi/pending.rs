@@ -9,23 +9,11 @@ use super::stub::*;
 use libc::c_void;
 use std::sync::atomic::AtomicBool;
 
-/// `glAccum`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glAccum(op: u32, value: f32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glAccum", &WARNED, &[])
-}
 /// `glBitmap`: not implemented yet; records GL_INVALID_OPERATION.
 #[no_mangle]
 pub extern "C" fn glBitmap(width: i32, height: i32, xorig: f32, yorig: f32, xmove: f32, ymove: f32, bitmap: *const c_void) {
     static WARNED: AtomicBool = AtomicBool::new(false);
     not_implemented("glBitmap", &WARNED, &[])
-}
-/// `glClearAccum`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glClearAccum(red: f32, green: f32, blue: f32, alpha: f32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glClearAccum", &WARNED, &[])
 }
 /// `glClearIndex`: not implemented yet; records GL_INVALID_OPERATION.
 #[no_mangle]
@@ -478,12 +466,6 @@ pub extern "C" fn glRenderMode(mode: u32) -> i32 {
 pub extern "C" fn glSelectBuffer(size: i32, buffer: *mut u32) {
     static WARNED: AtomicBool = AtomicBool::new(false);
     not_implemented("glSelectBuffer", &WARNED, &[])
-}
-/// `glPolygonOffset`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glPolygonOffset(factor: f32, units: f32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glPolygonOffset", &WARNED, &[])
 }
 /// `glColorSubTable`: not implemented yet; records GL_INVALID_OPERATION.
 #[no_mangle]

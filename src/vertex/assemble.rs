@@ -257,12 +257,16 @@ impl Context {
                 // the back colours are chosen only with two-sided lighting.
                 let facing_back = !self.front_facing(area);
                 let back = vs.two_side && facing_back;
-                if vs.layout.count() == 0 && !back && flat.is_none() {
+                let offset = self.st.caps.has(crate::state::Cap::PolygonOffsetFill);
+                if vs.layout.count() == 0 && !back && flat.is_none() && !offset {
                     // The common case: the processed vertices as they are.
                     self.queue.triangle(&mut self.fb, &self.derived.ops, [wa, wb, wc], [&NO_VARY; 3], facing_back);
                     return;
                 }
                 let mut w = [*wa, *wb, *wc];
+                if offset {
+                    self.offset_polygon(&mut w);
+                }
                 let mut v = [self.vary(a), self.vary(b), self.vary(c)];
                 self.face_colors([a, b, c], &mut w, &mut v, back, flat);
                 self.queue.triangle(&mut self.fb, &self.derived.ops, w.each_ref(), v.each_ref(), facing_back);
@@ -340,6 +344,17 @@ impl Context {
                 var[i][at..at + 3].copy_from_slice(&s);
             }
         }
+        // Polygon offset, from the plane of the whole (clipped) polygon, for
+        // the mode it is drawn in.
+        let offset = match mode {
+            PolygonMode::Fill => crate::state::Cap::PolygonOffsetFill,
+            PolygonMode::Line => crate::state::Cap::PolygonOffsetLine,
+            PolygonMode::Point => crate::state::Cap::PolygonOffsetPoint,
+        };
+        if self.st.caps.has(offset) {
+            self.offset_polygon(&mut win[..n]);
+        }
+        let d = &self.derived;
         let win = &win[..n];
         let (fb, queue, ops) = (&mut self.fb, &mut self.queue, &d.ops);
         match mode {
