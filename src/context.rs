@@ -94,6 +94,8 @@ pub struct Context {
     pub(crate) queue: Queue,
     /// Texture objects.
     pub(crate) textures: crate::texture::Textures,
+    /// Occlusion query objects and the active query.
+    pub(crate) queries: crate::query::Queries,
 }
 
 impl Context {
@@ -136,6 +138,7 @@ impl Context {
             pixel_store: Default::default(),
             queue: Queue::new(),
             textures: Default::default(),
+            queries: Default::default(),
         }
     }
 
@@ -1094,7 +1097,7 @@ impl Context {
             self.derived.vp_scale = [half_w, half_h, (f - n) * 0.5];
             self.derived.vp_offset = [v.x as f32 + half_w, v.y as f32 + half_h, (n + f) * 0.5];
         }
-        if dirty.any(Dirty::FRAGMENT | Dirty::FRAMEBUFFER | Dirty::LIGHTING | Dirty::FOG | Dirty::TEXTURE) {
+        if dirty.any(Dirty::FRAGMENT | Dirty::FRAMEBUFFER | Dirty::LIGHTING | Dirty::FOG | Dirty::TEXTURE | Dirty::QUERY) {
             let depth_present = self.fb.has_depth();
             let d = &self.st.depth;
             let c = &self.st.color;
@@ -1114,6 +1117,7 @@ impl Context {
                 stencil: self.st.caps.has(Cap::StencilTest) && self.fb.has_stencil(),
                 blend: (self.st.caps.has(Cap::Blend) && !logic).then_some(c.blend).filter(|b| *b != crate::state::Blend::default()),
                 logic_op: logic.then_some(c.logic_op).filter(|&o| o != LogicOp::Copy),
+                count: self.queries.active_counter().is_some(),
             };
             let f = &self.st.fog;
             let fog = crate::raster::fragment::FogParams {
@@ -1122,7 +1126,7 @@ impl Context {
                 end: f.end,
                 inv_range: if f.end != f.start { 1.0 / (f.end - f.start) } else { 0.0 },
             };
-            let values = crate::raster::fragment::FragmentValues { bounds: self.draw_bounds(), alpha_ref: c.alpha_ref, fog, light: vs.phong.then(|| vs.light.clone()).flatten(), units: self.derived.tex_units.clone(), quad_odd: self.fb.height & 1 != 0, stencil: self.stencil_sides(), blend_color: c.blend_color };
+            let values = crate::raster::fragment::FragmentValues { bounds: self.draw_bounds(), alpha_ref: c.alpha_ref, fog, light: vs.phong.then(|| vs.light.clone()).flatten(), units: self.derived.tex_units.clone(), quad_odd: self.fb.height & 1 != 0, stencil: self.stencil_sides(), blend_color: c.blend_color, counter: self.queries.active_counter() };
             self.derived.ops = self.queue.fragment_state(key, values);
         }
         &self.derived

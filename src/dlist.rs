@@ -107,6 +107,10 @@ pub enum Cmd {
     BlendEquation(BlendEquation, BlendEquation),
     BlendColor([f32; 4]),
     LogicOp(LogicOp),
+    /// glBeginQuery: target, name.
+    BeginQuery(u32, u32),
+    /// glEndQuery: target.
+    EndQuery(u32),
     Scissor([i32; 4]),
     Clear(u32),
     PushAttrib(u32),
@@ -295,6 +299,8 @@ impl Context {
             Cmd::BlendEquation(rgb, a) => self.blend_equation(*rgb, *a),
             Cmd::BlendColor(c) => self.blend_color(*c),
             Cmd::LogicOp(o) => self.logic_op(*o),
+            Cmd::BeginQuery(t, n) => self.begin_query(*t, *n).unwrap_or(()),
+            Cmd::EndQuery(t) => self.end_query(*t).unwrap_or(()),
             Cmd::Scissor(v) => self.scissor(v[0], v[1], v[2], v[3]).unwrap_or(()),
             Cmd::Clear(m) => self.clear_raw(*m),
             Cmd::PushAttrib(m) => self.push_attrib_raw(*m).unwrap_or(()),

@@ -152,6 +152,7 @@ pub(crate) mod clip;
 mod context;
 mod dlist;
 mod ops;
+mod query;
 #[allow(missing_docs)]
 pub mod enums;
 pub mod error;

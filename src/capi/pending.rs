@@ -801,12 +801,6 @@ pub extern "C" fn glWindowPos3sv(v: *const c_void) {
     static WARNED: AtomicBool = AtomicBool::new(false);
     not_implemented("glWindowPos3sv", &WARNED, &[])
 }
-/// `glBeginQuery`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glBeginQuery(target: u32, id: u32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glBeginQuery", &WARNED, &[])
-}
 /// `glBindBuffer`: not implemented yet; records GL_INVALID_OPERATION.
 #[no_mangle]
 pub extern "C" fn glBindBuffer(target: u32, buffer: u32) {
@@ -831,18 +825,6 @@ pub extern "C" fn glDeleteBuffers(n: i32, buffers: *const c_void) {
     static WARNED: AtomicBool = AtomicBool::new(false);
     not_implemented("glDeleteBuffers", &WARNED, &[])
 }
-/// `glDeleteQueries`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glDeleteQueries(n: i32, ids: *const c_void) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glDeleteQueries", &WARNED, &[])
-}
-/// `glEndQuery`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glEndQuery(target: u32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glEndQuery", &WARNED, &[])
-}
 /// `glGenBuffers`: not implemented yet; records GL_INVALID_OPERATION, writes zeros to `buffers`.
 #[no_mangle]
 pub unsafe extern "C" fn glGenBuffers(n: i32, buffers: *mut u32) {
@@ -850,14 +832,6 @@ pub unsafe extern "C" fn glGenBuffers(n: i32, buffers: *mut u32) {
     // SAFETY: the caller provides room for these values, by the function's contract.
     let outs = unsafe { [Out::n(buffers, n)] };
     not_implemented("glGenBuffers", &WARNED, &outs)
-}
-/// `glGenQueries`: not implemented yet; records GL_INVALID_OPERATION, writes zeros to `ids`.
-#[no_mangle]
-pub unsafe extern "C" fn glGenQueries(n: i32, ids: *mut u32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    // SAFETY: the caller provides room for these values, by the function's contract.
-    let outs = unsafe { [Out::n(ids, n)] };
-    not_implemented("glGenQueries", &WARNED, &outs)
 }
 /// `glGetBufferParameteriv`: not implemented yet; records GL_INVALID_OPERATION, writes zeros to `params`.
 #[no_mangle]
@@ -883,41 +857,11 @@ pub unsafe extern "C" fn glGetBufferSubData(target: u32, offset: isize, size: is
     let outs = unsafe { [Out::bytes(data, size)] };
     not_implemented("glGetBufferSubData", &WARNED, &outs)
 }
-/// `glGetQueryObjectiv`: not implemented yet; records GL_INVALID_OPERATION, writes zeros to `params`.
-#[no_mangle]
-pub unsafe extern "C" fn glGetQueryObjectiv(id: u32, pname: u32, params: *mut i32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    // SAFETY: the caller provides room for these values, by the function's contract.
-    let outs = unsafe { [Out::values(params, query_object_values(pname))] };
-    not_implemented("glGetQueryObjectiv", &WARNED, &outs)
-}
-/// `glGetQueryObjectuiv`: not implemented yet; records GL_INVALID_OPERATION, writes zeros to `params`.
-#[no_mangle]
-pub unsafe extern "C" fn glGetQueryObjectuiv(id: u32, pname: u32, params: *mut u32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    // SAFETY: the caller provides room for these values, by the function's contract.
-    let outs = unsafe { [Out::values(params, query_object_values(pname))] };
-    not_implemented("glGetQueryObjectuiv", &WARNED, &outs)
-}
-/// `glGetQueryiv`: not implemented yet; records GL_INVALID_OPERATION, writes zeros to `params`.
-#[no_mangle]
-pub unsafe extern "C" fn glGetQueryiv(target: u32, pname: u32, params: *mut i32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    // SAFETY: the caller provides room for these values, by the function's contract.
-    let outs = unsafe { [Out::values(params, query_values(pname))] };
-    not_implemented("glGetQueryiv", &WARNED, &outs)
-}
 /// `glIsBuffer`: not implemented yet; records GL_INVALID_OPERATION, returns 0.
 #[no_mangle]
 pub extern "C" fn glIsBuffer(buffer: u32) -> u8 {
     static WARNED: AtomicBool = AtomicBool::new(false);
     not_implemented("glIsBuffer", &WARNED, &[])
-}
-/// `glIsQuery`: not implemented yet; records GL_INVALID_OPERATION, returns 0.
-#[no_mangle]
-pub extern "C" fn glIsQuery(id: u32) -> u8 {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glIsQuery", &WARNED, &[])
 }
 /// `glMapBuffer`: not implemented yet; records GL_INVALID_OPERATION, returns NULL.
 #[no_mangle]

@@ -118,6 +118,9 @@ pub struct FragmentKey {
     pub blend: Option<Blend>,
     /// The logic op (§4.1.10), `None` when disabled or GL_COPY.
     pub logic_op: Option<LogicOp>,
+    /// An occlusion query counts the fragments that pass the tests, into
+    /// [`FragmentState::counter`].
+    pub count: bool,
 }
 
 impl FragmentKey {
@@ -136,6 +139,7 @@ impl FragmentKey {
             stencil: false,
             blend: None,
             logic_op: None,
+            count: false,
         }
     }
 }
@@ -174,6 +178,8 @@ pub enum Stage {
         /// Write the depth of passing fragments.
         write: bool,
     },
+    /// Count the fragments left (occlusion query).
+    Count,
     /// Pack and store the colour through the colour mask.
     Store,
     /// Blend with the destination, then pack and store.
@@ -275,6 +281,10 @@ impl Pipeline {
         if !early {
             depth_stage.into_iter().for_each(&mut push);
         }
+        // The occlusion count: fragments that passed every test.
+        if key.count {
+            push(Stage::Count);
+        }
         if writes_color {
             push(match (key.logic_op, key.blend) {
                 (Some(op), _) => Stage::LogicStore(op),
@@ -283,14 +293,14 @@ impl Pipeline {
             });
         }
         let fast = match (alpha, depth) {
-            _ if colour_stages || key.stencil || key.blend.is_some() || key.logic_op.is_some() => None,
+            _ if colour_stages || key.stencil || key.blend.is_some() || key.logic_op.is_some() || key.count => None,
             (None, None) => Some(Fast::Plain),
             (None, Some(_)) => Some(Fast::Depth),
             (Some(_), d) => Some(Fast::Alpha { depth: d.is_some() }),
         };
         // Without a colour write or a depth write, nothing is written.
         let depth_write = depth.is_some() && key.depth_write;
-        let nothing = never || (!writes_color && !depth_write && !key.stencil);
+        let nothing = never || (!writes_color && !depth_write && !key.stencil && !key.count);
         Pipeline { stages, len: len as u8, fast, nothing, alpha_func: alpha.unwrap_or(CompareFunc::Always), depth_pass: depth.unwrap_or(0b111), depth_write }
     }
 
@@ -324,6 +334,8 @@ pub struct FragmentState {
     pub stencil: [StencilSide; 2],
     /// The blend colour in [0, 1] (with `key.blend`).
     pub blend_color: [f32; 4],
+    /// The active occlusion query's counter (with `key.count`).
+    pub counter: Option<crate::query::Counter>,
     /// The compiled stages.
     pub pipeline: Pipeline,
 }
@@ -383,6 +395,8 @@ pub struct FragmentValues {
     pub stencil: [StencilSide; 2],
     /// The blend colour in [0, 1].
     pub blend_color: [f32; 4],
+    /// The active occlusion query's counter.
+    pub counter: Option<crate::query::Counter>,
 }
 
 impl FragmentState {
@@ -398,8 +412,9 @@ impl FragmentState {
         let units = if key.texture { v.units } else { Vec::new() };
         let stencil = if key.stencil { v.stencil } else { Default::default() };
         let blend_color = if key.blend.is_some() { v.blend_color } else { [0.0; 4] };
+        let counter = if key.count { v.counter } else { None };
         let pipeline = Pipeline::compile(&key);
-        Arc::new(FragmentState { key, bounds: v.bounds, alpha_ref: v.alpha_ref * 255.0, fog, light, units, quad_odd: v.quad_odd, stencil, blend_color, pipeline })
+        Arc::new(FragmentState { key, bounds: v.bounds, alpha_ref: v.alpha_ref * 255.0, fog, light, units, quad_odd: v.quad_odd, stencil, blend_color, counter, pipeline })
     }
 
     /// Whether no fragment can change the framebuffer (empty bounds, or a
@@ -476,6 +491,12 @@ impl FragmentState {
                 Stage::StencilDepth { depth, pass, write } => {
                     if !stencil_depth(s, t, at, g, &self.stencil[g.back as usize], depth, pass, write) {
                         return;
+                    }
+                }
+                Stage::Count => {
+                    if let Some(c) = &self.counter {
+                        let m = s.to_i(g.mask);
+                        c.add(m.iter().filter(|&&v| v != 0).count() as u64);
                     }
                 }
                 Stage::Store => store(s, t, at, g, self.key.color_mask),

@@ -65,6 +65,8 @@ impl Dirty {
     pub const SCISSOR: Dirty = Dirty(GL_SCISSOR_BIT);
     /// GL_ACCUM_BUFFER_BIT.
     pub const ACCUM: Dirty = Dirty(GL_ACCUM_BUFFER_BIT);
+    /// The active occlusion query.
+    pub const QUERY: Dirty = Dirty(1 << 27);
     /// The matrix stacks.
     pub const MATRIX: Dirty = Dirty(1 << 30);
     /// The framebuffer changed size.
