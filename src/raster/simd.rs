@@ -93,6 +93,8 @@ pub trait Simd: Copy + 'static {
     fn from_bits(self, a: Self::I) -> Self::F;
     /// Per lane `a + b` (wrapping).
     fn add_i(self, a: Self::I, b: Self::I) -> Self::I;
+    /// Per lane the low 32 bits of `a * b`.
+    fn mul_lo(self, a: Self::I, b: Self::I) -> Self::I;
     /// Shifts every lane right by `n` bits (logical).
     fn shr(self, a: Self::I, n: u32) -> Self::I;
     /// Signed integer lanes as `f32`.
@@ -104,6 +106,10 @@ pub trait Simd: Copy + 'static {
     /// (so any index is safe); `data` must not be empty and must hold fewer
     /// than 2^31 elements.
     fn gather(self, data: &[u32], idx: Self::I) -> Self::I;
+    /// The four `u32` of `data[idx[j]]` per lane `j` (element k of every
+    /// lane in lanes k of the result), each index first clamped to
+    /// `data.len() - 1` (so any index is safe); all zero if `data` is empty.
+    fn load4(self, data: &[[u32; 4]], idx: Self::I) -> [Self::I; 4];
     /// `floor` of each lane as a signed 32-bit integer, lanes first clamped to
     /// [-2^23, 2^23 - 1] (NaN becomes 2^23 - 1).
     #[inline(always)]
@@ -370,6 +376,10 @@ impl Simd for Scalar {
         SI(std::array::from_fn(|i| a.0[i].wrapping_add(b.0[i])))
     }
     #[inline(always)]
+    fn mul_lo(self, a: SI, b: SI) -> SI {
+        SI(std::array::from_fn(|i| a.0[i].wrapping_mul(b.0[i])))
+    }
+    #[inline(always)]
     fn shr(self, a: SI, n: u32) -> SI {
         SI(a.0.map(|v| v >> n))
     }
@@ -385,6 +395,18 @@ impl Simd for Scalar {
     fn gather(self, data: &[u32], idx: SI) -> SI {
         let last = data.len().saturating_sub(1);
         SI(idx.0.map(|i| data.get((i as usize).min(last)).copied().unwrap_or(0)))
+    }
+    #[inline(always)]
+    fn load4(self, data: &[[u32; 4]], idx: SI) -> [SI; 4] {
+        let last = data.len().saturating_sub(1);
+        let mut o = [[0u32; 8]; 4];
+        for (j, &i) in idx.0.iter().enumerate() {
+            let e = data.get((i as usize).min(last)).copied().unwrap_or([0; 4]);
+            for (ok, ek) in o.iter_mut().zip(e) {
+                ok[j] = ek;
+            }
+        }
+        [SI(o[0]), SI(o[1]), SI(o[2]), SI(o[3])]
     }
     #[inline(always)]
     fn depth_ramp(self, z0: f64, dz: f64, k: i32, zmax: u32) -> SI {
@@ -414,6 +436,35 @@ mod x86 {
             // `wrapping_add` computes the address without a dereference.
             unsafe { _mm_prefetch::<_MM_HINT_T0>(p.wrapping_add(off)) };
             off += 64;
+        }
+    }
+
+    /// The 16 bytes of `e` (SSE2, baseline).
+    #[inline(always)]
+    fn load16(e: &[u32; 4]) -> __m128i {
+        // SAFETY: SSE2 is baseline; `e` is a reference to 16 readable bytes
+        // and the load needs no alignment.
+        unsafe { _mm_loadu_si128(e.as_ptr() as *const __m128i) }
+    }
+
+    /// The 8 elements `data[min(idx[j], len - 1)]` of [`Simd::load4`], as
+    /// 4-lane registers (lane j's element in register j).
+    #[inline(always)]
+    fn load8(data: &[[u32; 4]], i: [u32; 8]) -> [__m128i; 8] {
+        let last = data.len() - 1;
+        let e = |j: usize| load16(&data[(i[j] as usize).min(last)]);
+        [e(0), e(1), e(2), e(3), e(4), e(5), e(6), e(7)]
+    }
+
+    /// Transposes four rows of 4 lanes (SSE2, baseline; the same in-lane
+    /// operations apply to both halves of AVX2 registers).
+    #[inline(always)]
+    fn transpose4(r: [__m128i; 4]) -> [__m128i; 4] {
+        // SAFETY: SSE2 is baseline, registers only.
+        unsafe {
+            let (t0, t1) = (_mm_unpacklo_epi32(r[0], r[1]), _mm_unpackhi_epi32(r[0], r[1]));
+            let (t2, t3) = (_mm_unpacklo_epi32(r[2], r[3]), _mm_unpackhi_epi32(r[2], r[3]));
+            [_mm_unpacklo_epi64(t0, t2), _mm_unpackhi_epi64(t0, t2), _mm_unpacklo_epi64(t1, t3), _mm_unpackhi_epi64(t1, t3)]
         }
     }
 
@@ -629,6 +680,17 @@ mod x86 {
             i2(a, b, |x, y| unsafe { _mm_add_epi32(x, y) })
         }
         #[inline(always)]
+        fn mul_lo(self, a: XI, b: XI) -> XI {
+            // SAFETY: SSE2 is baseline, registers only. SSE2 has no pmulld:
+            // pmuludq multiplies lanes 0 and 2 (and, shifted, 1 and 3) to
+            // 64 bits, whose low halves are put back in lane order.
+            i2(a, b, |x, y| unsafe {
+                let even = _mm_mul_epu32(x, y);
+                let odd = _mm_mul_epu32(_mm_srli_epi64::<32>(x), _mm_srli_epi64::<32>(y));
+                _mm_unpacklo_epi32(_mm_shuffle_epi32::<0b00_00_10_00>(even), _mm_shuffle_epi32::<0b00_00_10_00>(odd))
+            })
+        }
+        #[inline(always)]
         fn shr(self, a: XI, n: u32) -> XI {
             // SAFETY: SSE2 is baseline, registers only.
             unsafe {
@@ -646,6 +708,16 @@ mod x86 {
             let last = data.len().saturating_sub(1);
             let i = self.to_i(idx);
             self.set_i(i.map(|i| data.get((i as usize).min(last)).copied().unwrap_or(0)))
+        }
+        #[inline(always)]
+        fn load4(self, data: &[[u32; 4]], idx: XI) -> [XI; 4] {
+            if data.is_empty() {
+                return [self.splat_i(0); 4];
+            }
+            let e = load8(data, self.to_i(idx));
+            let lo = transpose4([e[0], e[1], e[2], e[3]]);
+            let hi = transpose4([e[4], e[5], e[6], e[7]]);
+            [XI([lo[0], hi[0]]), XI([lo[1], hi[1]]), XI([lo[2], hi[2]]), XI([lo[3], hi[3]])]
         }
         #[inline(always)]
         fn cvtt(self, a: XF) -> XI {
@@ -864,6 +936,11 @@ mod x86 {
             unsafe { YI(_mm256_add_epi32(a.0, b.0)) }
         }
         #[inline(always)]
+        fn mul_lo(self, a: YI, b: YI) -> YI {
+            // SAFETY: the token proves AVX2; registers only.
+            unsafe { YI(_mm256_mullo_epi32(a.0, b.0)) }
+        }
+        #[inline(always)]
         fn shr(self, a: YI, n: u32) -> YI {
             // SAFETY: the token proves AVX2; registers only.
             unsafe { YI(_mm256_srl_epi32(a.0, _mm_cvtsi32_si128(n as i32))) }
@@ -885,6 +962,25 @@ mod x86 {
             unsafe {
                 let i = _mm256_min_epu32(idx.0, _mm256_set1_epi32((data.len() - 1) as i32));
                 YI(_mm256_i32gather_epi32::<4>(data.as_ptr() as *const i32, i))
+            }
+        }
+        #[inline(always)]
+        fn load4(self, data: &[[u32; 4]], idx: YI) -> [YI; 4] {
+            if data.is_empty() {
+                return [self.splat_i(0); 4];
+            }
+            let e = load8(data, self.to_i(idx));
+            // SAFETY: the token proves AVX2; registers only. Rows j and
+            // j + 4 share a register (low and high half), so the in-lane
+            // transpose puts lanes 0..4 low and 4..8 high.
+            unsafe {
+                let r0 = _mm256_inserti128_si256::<1>(_mm256_castsi128_si256(e[0]), e[4]);
+                let r1 = _mm256_inserti128_si256::<1>(_mm256_castsi128_si256(e[1]), e[5]);
+                let r2 = _mm256_inserti128_si256::<1>(_mm256_castsi128_si256(e[2]), e[6]);
+                let r3 = _mm256_inserti128_si256::<1>(_mm256_castsi128_si256(e[3]), e[7]);
+                let (t0, t1) = (_mm256_unpacklo_epi32(r0, r1), _mm256_unpackhi_epi32(r0, r1));
+                let (t2, t3) = (_mm256_unpacklo_epi32(r2, r3), _mm256_unpackhi_epi32(r2, r3));
+                [YI(_mm256_unpacklo_epi64(t0, t2)), YI(_mm256_unpackhi_epi64(t0, t2)), YI(_mm256_unpacklo_epi64(t1, t3)), YI(_mm256_unpackhi_epi64(t1, t3))]
             }
         }
         #[inline(always)]

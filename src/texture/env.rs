@@ -53,25 +53,29 @@ pub fn texture_stage<S: Simd>(s: S, g: &mut Group<S>, units: &[UnitStage], quad_
         let v = &g.var[u.at..u.at + u.n];
         let q = v[u.n - 1];
         let inv_q = one / q;
-        let wf = if g.persp { g.inv_w } else { one };
-        // The planes' values at this pixel, then at the quad's pixels.
-        let gq = g.grad[u.at + u.n - 1];
-        let (qx, qy) = (s.splat(gq[0]), s.splat(gq[1]));
-        let q_bl = q * wf - qx * ox - qy * oy;
-        let (r_bl, r_br, r_tl) = (one / q_bl, one / (q_bl + qx), one / (q_bl + qy));
         let mut c = [zero; 3];
-        let mut d = [[zero; 2]; 3];
         for j in 0..u.n - 1 {
             c[j] = v[j] * inv_q;
-            let ga = g.grad[u.at + j];
-            let (ax, ay) = (s.splat(ga[0]), s.splat(ga[1]));
-            let a_bl = v[j] * wf - ax * ox - ay * oy;
-            let c_bl = a_bl * r_bl;
-            d[j] = [(a_bl + ax) * r_br - c_bl, (a_bl + ay) * r_tl - c_bl];
+        }
+        let mut d = [[zero; 2]; 3];
+        // Without mipmaps (and one filter) the derivatives are not used.
+        if u.sampler.needs_lod() {
+            let wf = if g.persp { g.inv_w } else { one };
+            // The planes' values at this pixel, then at the quad's pixels.
+            let gq = g.grad[u.at + u.n - 1];
+            let (qx, qy) = (s.splat(gq[0]), s.splat(gq[1]));
+            let q_bl = q * wf - qx * ox - qy * oy;
+            let (r_bl, r_br, r_tl) = (one / q_bl, one / (q_bl + qx), one / (q_bl + qy));
+            for j in 0..u.n - 1 {
+                let ga = g.grad[u.at + j];
+                let (ax, ay) = (s.splat(ga[0]), s.splat(ga[1]));
+                let a_bl = v[j] * wf - ax * ox - ay * oy;
+                let c_bl = a_bl * r_bl;
+                d[j] = [(a_bl + ax) * r_br - c_bl, (a_bl + ay) * r_tl - c_bl];
+            }
         }
         let rref = if u.n == 4 { c[2] } else { zero };
-        let t = u.sampler.sample(s, g.mask, c, d, rref);
-        tex[u.unit] = [t[0] * k, t[1] * k, t[2] * k, t[3] * k];
+        tex[u.unit] = u.sampler.sample(s, g.mask, c, d, rref);
     }
     let prim: Rgba<S> = [g.color[0] * k, g.color[1] * k, g.color[2] * k, g.color[3] * k];
     let mut cp = prim;

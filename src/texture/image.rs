@@ -10,7 +10,7 @@
 //! level changes it through `Arc::make_mut`, which copies the texels only
 //! while a queued draw still holds the old ones.
 
-use super::{BaseFormat, Level, TexObject, MAX_LEVELS};
+use super::{BaseFormat, Level, Quads, TexObject, MAX_LEVELS};
 use crate::context::Context;
 use crate::enums::*;
 use crate::error::GlError;
@@ -308,10 +308,10 @@ impl Context {
         };
         let b = border as u32;
         let inner = |s: i32| (s as u32).saturating_sub(2 * b);
-        let mut lv = Level { size: [inner(size[0]), if dims >= 2 { inner(size[1]) } else { 1 }, if dims >= 3 { inner(size[2]) } else { 1 }], border: b, internal: internal as u32, base, bits, dims: dims as u8, texels: Vec::new(), prec: [8; 4], wide: Vec::new() };
+        let mut lv = Level { size: [inner(size[0]), if dims >= 2 { inner(size[1]) } else { 1 }, if dims >= 3 { inner(size[2]) } else { 1 }], border: b, internal: internal as u32, base, bits, dims: dims as u8, texels: Vec::new(), prec: [8; 4], wide: Vec::new(), quads: Quads::default() };
         if it.proxy {
             if !fits {
-                lv = Level { size: [0; 3], border: 0, internal: 0, base, bits: [0; 7], dims: dims as u8, texels: Vec::new(), prec: [8; 4], wide: Vec::new() };
+                lv = Level { size: [0; 3], border: 0, internal: 0, base, bits: [0; 7], dims: dims as u8, texels: Vec::new(), prec: [8; 4], wide: Vec::new(), quads: Quads::default() };
             }
             self.install_level(it, level, lv);
             return;
@@ -426,6 +426,7 @@ impl Context {
             return;
         }
         let lv = Arc::make_mut(slot);
+        lv.quads.clear();
         let st = lv.stored();
         let b = lv.border as i32;
         let (w, h, d) = (size[0] as usize, size[1] as usize, size[2] as usize);
@@ -506,7 +507,7 @@ impl Context {
         };
         let b = border as u32;
         let inner = |s: i32| (s as u32).saturating_sub(2 * b);
-        let lv = Level { size: [inner(w), if dims >= 2 { inner(h) } else { 1 }, 1], border: b, internal: internal as u32, base, bits, dims: dims as u8, texels, prec: [8; 4], wide: Vec::new() };
+        let lv = Level { size: [inner(w), if dims >= 2 { inner(h) } else { 1 }, 1], border: b, internal: internal as u32, base, bits, dims: dims as u8, texels, prec: [8; 4], wide: Vec::new(), quads: Quads::default() };
         self.install_level(it, level, lv);
     }
 
@@ -772,7 +773,7 @@ fn generate_mipmaps(obj: &mut TexObject, face: usize, base: usize) {
                 }
             }
         }
-        let lv = Arc::new(Level { size, border: 0, internal: prev.internal, base: prev.base, bits: prev.bits, dims: prev.dims, texels, prec: [8; 4], wide: Vec::new() });
+        let lv = Arc::new(Level { size, border: 0, internal: prev.internal, base: prev.base, bits: prev.bits, dims: prev.dims, texels, prec: [8; 4], wide: Vec::new(), quads: Quads::default() });
         obj.faces[face][l] = Some(lv.clone());
         prev = lv;
         l += 1;

@@ -191,12 +191,82 @@ pub struct Level {
     /// B, A little-endian, missing components filled per the base format)
     /// or, for depth, f32 bits in [0, 1].
     pub texels: Vec<u32>,
+    /// The texels as 2x2 blocks for the sampler's integer path, built on
+    /// first use; whoever changes `texels` in place clears it.
+    pub quads: Quads,
+}
+
+/// A level's texels as 2x2 blocks ([`sample`]'s integer path reads one
+/// block per fragment instead of gathering four texels): block `y w + x`
+/// of a borderless 2D level `w` x `h` holds the texels (x, y), (x + 1, y),
+/// (x, y + 1), (x + 1, y + 1), where x + 1 = w wraps to 0 and y + 1 = h to
+/// 0. Four times the level's memory, so only levels of at most
+/// [`Quads::MAX_TEXELS`] texels get one.
+///
+/// It is derived from the texels: a clone (what `Arc::make_mut` makes to
+/// change a shared level) starts empty, and two caches always compare equal.
+#[derive(Default)]
+pub struct Quads(std::sync::OnceLock<Vec<[u32; 4]>>);
+
+impl Quads {
+    /// Levels with more texels than this get no blocks.
+    pub const MAX_TEXELS: usize = 1 << 18;
+
+    /// The blocks, if built.
+    #[inline(always)]
+    pub fn get(&self) -> Option<&[[u32; 4]]> {
+        self.0.get().map(Vec::as_slice)
+    }
+
+    /// Builds the blocks of `lv` (whose cache this is) unless built: a
+    /// borderless 2D level of at most [`Quads::MAX_TEXELS`] texels.
+    pub fn build(lv: &Level) {
+        let (w, h) = (lv.size[0] as usize, lv.size[1] as usize);
+        if lv.border != 0 || lv.dims != 2 || w * h > Quads::MAX_TEXELS || lv.texels.len() != w * h || w * h == 0 {
+            return;
+        }
+        lv.quads.0.get_or_init(|| {
+            let t = &lv.texels;
+            let mut q = Vec::with_capacity(w * h);
+            for y in 0..h {
+                let (r0, r1) = (y * w, if y + 1 == h { 0 } else { (y + 1) * w });
+                for x in 0..w {
+                    let x1 = if x + 1 == w { 0 } else { x + 1 };
+                    q.push([t[r0 + x], t[r0 + x1], t[r1 + x], t[r1 + x1]]);
+                }
+            }
+            q
+        });
+    }
+
+    /// Forgets the blocks (the texels changed).
+    pub fn clear(&mut self) {
+        self.0 = std::sync::OnceLock::new();
+    }
+}
+
+impl Clone for Quads {
+    fn clone(&self) -> Quads {
+        Quads::default()
+    }
+}
+
+impl PartialEq for Quads {
+    fn eq(&self, _: &Quads) -> bool {
+        true
+    }
+}
+
+impl std::fmt::Debug for Quads {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "Quads({})", if self.0.get().is_some() { "built" } else { "none" })
+    }
 }
 
 impl Level {
     /// The level's description without its texels.
     pub fn clone_header(l: &Level) -> Level {
-        Level { size: l.size, border: l.border, internal: l.internal, base: l.base, bits: l.bits, dims: l.dims, prec: l.prec, texels: Vec::new(), wide: Vec::new() }
+        Level { size: l.size, border: l.border, internal: l.internal, base: l.base, bits: l.bits, dims: l.dims, prec: l.prec, texels: Vec::new(), wide: Vec::new(), quads: Quads::default() }
     }
 
     /// Stored width, height and depth (border included; 1 for unused dimensions).

@@ -21,9 +21,28 @@
 //!    result of comparing r with it (filtered after the comparison, as
 //!    Mesa does), as luminance, intensity or alpha.
 //!
-//! Texel fetches are scalar per lane (a gather); the rest is SIMD.
+//! Texel fetches are per-lane loads; the rest is SIMD. There are two ways to
+//! filter, both after the same level of detail (steps 1–3):
+//!
+//! * the **integer path** ([`Sampler::sample_int`]), for what applications
+//!   draw most: a 2D colour image with LINEAR filters (LINEAR,
+//!   LINEAR_MIPMAP_NEAREST or LINEAR_MIPMAP_LINEAR; magnification LINEAR),
+//!   REPEAT on power-of-two sizes or CLAMP_TO_EDGE, no border. Texel
+//!   positions are fixed point with 8 fraction bits (weights quantized to
+//!   1/256, as llvmpipe does), the four texels of a lane come in one load
+//!   from the level's cached 2x2 blocks ([`Quads`]; gathers on AMD Zen 3
+//!   are microcoded, about 2.5 times slower), they are blended
+//!   exactly in integer lanes on the packed RGBA8 texels, and only the two
+//!   levels of LINEAR_MIPMAP_LINEAR are blended in float. Results differ
+//!   from the float path by at most about 2/255. Lanes on more than two
+//!   levels (very anisotropic footprints) go to the float path;
+//! * the **float path** ([`Sampler::sample_float`]): everything else —
+//!   1D, 3D and cube maps, NEAREST, the other wraps, borders, depth
+//!   textures — per channel in float lanes, with a gather when all lanes
+//!   read one borderless level ([`Sampler::sample_fast`]) and texel by
+//!   texel otherwise.
 
-use super::{BaseFormat, Level, TexObject, TexParams, MAX_LEVELS, MAX_LOD_BIAS};
+use super::{BaseFormat, Level, Quads, TexObject, TexParams, MAX_LEVELS, MAX_LOD_BIAS};
 use crate::raster::simd::Simd;
 use crate::types::{CompareFunc, DepthMode, TexFilter, TexTarget, TexWrap};
 use std::sync::Arc;
@@ -65,6 +84,8 @@ pub struct Sampler {
     /// Levels from the base level on, per face (faces × nlev).
     levels: Vec<Lv>,
     nlev: usize,
+    /// The integer path applies ([`Sampler::sample_int`]).
+    int2d: bool,
 }
 
 impl PartialEq for Sampler {
@@ -171,6 +192,24 @@ impl Sampler {
             b0.base
         };
         let bc = p.border_color;
+        // The integer path: a 2D colour image, LINEAR filters (mipmapped
+        // or not), REPEAT on power-of-two sizes or CLAMP_TO_EDGE, no border.
+        let int2d = target == TexTarget::D2
+            && !depth
+            && p.mag_filter == TexFilter::Linear
+            && matches!(p.min_filter, TexFilter::Linear | TexFilter::LinearMipmapNearest | TexFilter::LinearMipmapLinear)
+            && (0..2).all(|k| matches!(p.wrap[k], TexWrap::Repeat | TexWrap::ClampToEdge))
+            && levels.iter().all(|l| {
+                l.border == 0
+                    && !l.level.texels.is_empty()
+                    && l.level.texels.len() == l.row * l.isize[1] as usize
+                    && (0..2).all(|k| p.wrap[k] != TexWrap::Repeat || (l.isize[k] as u32).is_power_of_two())
+            });
+        if int2d {
+            for l in &levels {
+                Quads::build(&l.level);
+            }
+        }
         Some(Sampler {
             target,
             base: base_format,
@@ -187,6 +226,7 @@ impl Sampler {
             depth_mode: p.depth_mode,
             levels,
             nlev,
+            int2d,
         })
     }
 
@@ -195,21 +235,35 @@ impl Sampler {
         self.compare.is_some()
     }
 
-    /// Whether sampling needs the level of detail (the filters differ, or mipmaps).
+    /// Whether sampling needs the level of detail (the filters differ, or
+    /// mipmaps): otherwise [`Sampler::sample`] ignores the derivatives.
     #[inline(always)]
-    fn needs_lod(&self) -> bool {
+    pub fn needs_lod(&self) -> bool {
         self.min.is_mipmap() || self.min.is_linear() != self.mag.is_linear()
     }
 
-    /// The texture colours (RGBA in [0, 255] scale, the base format's
-    /// missing components filled in: L as (L, L, L, 255), I as (I, I, I, I),
-    /// A as (0, 0, 0, A)) of the lanes of `mask` at the projected
-    /// coordinates `c` (s, t, r; the direction for cube maps) with their
-    /// derivatives `d[k] = (∂c_k/∂x, ∂c_k/∂y)`. `rref` is the reference of
-    /// a depth comparison (r / q).
+    /// The texture colours (RGBA in [0, 1], the base format's missing
+    /// components filled in: L as (L, L, L, 1), I as (I, I, I, I), A as
+    /// (0, 0, 0, A)) of the lanes of `mask` at the projected coordinates `c`
+    /// (s, t, r; the direction for cube maps) with their derivatives
+    /// `d[k] = (∂c_k/∂x, ∂c_k/∂y)`. `rref` is the reference of a depth
+    /// comparison (r / q).
     #[inline(always)]
     pub fn sample<S: Simd>(&self, s: S, mask: S::I, c: [S::F; 3], d: [[S::F; 2]; 3], rref: S::F) -> [S::F; 4] {
-        let dims = self.target.dims();
+        if self.int2d {
+            if let Some(t) = self.sample_int(s, mask, c, &d) {
+                return t;
+            }
+        }
+        let t = self.sample_float(s, mask, c, d, rref);
+        let k = s.splat(1.0 / 255.0);
+        [t[0] * k, t[1] * k, t[2] * k, t[3] * k]
+    }
+
+    /// [`Sampler::sample`] in float lanes, in [0, 255] scale: every target,
+    /// filter, wrap mode and format.
+    #[inline(always)]
+    fn sample_float<S: Simd>(&self, s: S, mask: S::I, c: [S::F; 3], d: [[S::F; 2]; 3], rref: S::F) -> [S::F; 4] {
         let zero = s.splat(0.0);
         let (mut c, mut d) = (c, d);
         // Face offsets per lane (cube maps).
@@ -253,10 +307,35 @@ impl Sampler {
             }
             d = [m, m, [zero, zero]];
         }
-        let one = s.splat(1.0);
-        // Per lane: level (index into `levels`), second level and its weight, LINEAR.
-        let (l0, l1, frac, lin) = if !self.needs_lod() {
-            (s.splat_i(0), None, zero, if self.mag.is_linear() { s.splat_i(u32::MAX) } else { s.splat_i(0) })
+        let (l0, l1, frac, lin) = self.levels_of(s, &d);
+        let l0 = s.cvtt(l0);
+        // Not `Option::map`: a closure would not inline the intrinsics.
+        #[allow(clippy::manual_map)]
+        let l1 = match l1 {
+            Some(l) => Some(s.cvtt(l)),
+            None => None,
+        };
+        let face_i = s.set_i(face);
+        let a = self.sample_level(s, mask, s.add_i(l0, face_i), lin, c, rref);
+        match l1 {
+            Some(l1) if s.any(s.lt(zero, frac) & mask) => {
+                let b = self.sample_level(s, mask, s.add_i(l1, face_i), lin, c, rref);
+                lerp4(a, b, frac)
+            }
+            _ => a,
+        }
+    }
+
+    /// Per lane from the derivatives `d` (of the face coordinates for cube
+    /// maps): the level (an exact float index into a face's levels), the
+    /// second level of *_MIPMAP_LINEAR and the weight of its texels, and
+    /// whether the filter is LINEAR.
+    #[inline(always)]
+    fn levels_of<S: Simd>(&self, s: S, d: &[[S::F; 2]; 3]) -> (S::F, Option<S::F>, S::F, S::I) {
+        let dims = self.target.dims();
+        let (zero, one) = (s.splat(0.0), s.splat(1.0));
+        if !self.needs_lod() {
+            (zero, None, zero, if self.mag.is_linear() { s.splat_i(u32::MAX) } else { s.splat_i(0) })
         } else {
             let sz = &self.levels[0].size;
             let mut rho = zero;
@@ -281,7 +360,7 @@ impl Sampler {
                     let lv = s.select_f(s.eq(n, x), n - one, n);
                     let lv = s.max(s.min(lv, top), zero);
                     let lv = s.select_f(minify, lv, zero);
-                    (s.cvtt(lv), None, zero, lin)
+                    (lv, None, zero, lin)
                 }
                 TexFilter::NearestMipmapLinear | TexFilter::LinearMipmapLinear => {
                     let fl = s.cvt_i(s.floor_i(lambda));
@@ -290,19 +369,152 @@ impl Sampler {
                     let f = s.select_f(minify, s.max(f, zero), zero);
                     let lv0 = s.select_f(minify, lv0, zero);
                     let lv1 = s.min(lv0 + one, top);
-                    (s.cvtt(lv0), Some(s.cvtt(lv1)), f, lin)
+                    (lv0, Some(lv1), f, lin)
                 }
-                _ => (s.splat_i(0), None, zero, lin),
+                _ => (zero, None, zero, lin),
+            }
+        }
+    }
+
+    /// [`Sampler::sample`] on the integer path (`int2d`: a 2D colour image,
+    /// LINEAR filters, REPEAT on power-of-two sizes or CLAMP_TO_EDGE, no
+    /// border), as Mesa's llvmpipe filters RGBA8: texel positions in
+    /// fixed point with 8 fraction bits, so the weights are quantized to
+    /// 1/256 (truncated), and the four texels of a level blended exactly
+    /// in integers ([`Sampler::bilinear`]); the two levels of
+    /// LINEAR_MIPMAP_LINEAR in float. The level of detail is the float
+    /// path's. Every lane's level must be one of two adjacent levels (two
+    /// 2x2 quads of a group may straddle a level boundary: then three
+    /// levels are filtered and each lane takes its own); else `None`, and
+    /// the float path samples.
+    #[inline(always)]
+    fn sample_int<S: Simd>(&self, s: S, mask: S::I, c: [S::F; 3], d: &[[S::F; 2]; 3]) -> Option<[S::F; 4]> {
+        let zero = s.splat(0.0);
+        let (l0, l1, frac, _) = self.levels_of(s, d);
+        // The lanes' levels (branch-free: the masks are irregular).
+        let lmin = s.to_f(s.select_f(mask, l0, s.splat(f32::MAX)));
+        let lmax = s.to_f(s.select_f(mask, l0, s.splat(-1.0)));
+        let (mut lo, mut hi) = (lmin[0], lmax[0]);
+        for j in 1..8 {
+            lo = lo.min(lmin[j]);
+            hi = hi.max(lmax[j]);
+        }
+        if hi < 0.0 {
+            return Some([zero; 4]);
+        }
+        if hi > lo + 1.0 {
+            return None;
+        }
+        let (lo, hi) = (lo as usize, hi as usize);
+        // REPEAT reads the fractional part of the coordinate (at every level).
+        let mut u = [c[0], c[1]];
+        for k in 0..2 {
+            if self.wrap[k] == TexWrap::Repeat {
+                u[k] = c[k] - s.cvt_i(s.floor_i(c[k]));
+            }
+        }
+        let top = self.nlev - 1;
+        let trilinear = l1.is_some() && s.any(s.lt(zero, frac) & mask);
+        let at_lo = s.eq(l0, s.splat(lo as f32));
+        // Lanes at `lo` read levels lo (and lo + 1), the others lo + 1 (and lo + 2).
+        let n = if hi > lo {
+            if trilinear && s.any(s.andnot(at_lo, mask) & s.lt(zero, frac)) {
+                3
+            } else {
+                2
+            }
+        } else if trilinear {
+            2
+        } else {
+            1
+        };
+        let mut r = [[zero; 4]; 3];
+        for (i, t) in r.iter_mut().enumerate().take(n) {
+            *t = self.bilinear(s, &self.levels[(lo + i).min(top)], &u);
+        }
+        let out = if n == 1 {
+            r[0]
+        } else {
+            let first = if hi > lo { select4(s, at_lo, r[0], r[1]) } else { r[0] };
+            if trilinear {
+                let second = if n == 3 { select4(s, at_lo, r[1], r[2]) } else { r[1] };
+                lerp4(first, second, frac)
+            } else {
+                first
             }
         };
-        let face_i = s.set_i(face);
-        let a = self.sample_level(s, mask, s.add_i(l0, face_i), lin, c, rref);
-        match l1 {
-            Some(l1) if s.any(s.lt(zero, frac) & mask) => {
-                let b = self.sample_level(s, mask, s.add_i(l1, face_i), lin, c, rref);
-                lerp4(a, b, frac)
+        // From 16 fraction bits in [0, 255] scale to [0, 1].
+        let k = s.splat(1.0 / (65536.0 * 255.0));
+        Some([out[0] * k, out[1] * k, out[2] * k, out[3] * k])
+    }
+
+    /// One level of the integer path for all lanes: the texel indices and
+    /// weights per axis ([`Sampler::axis`]), the four texels, then each
+    /// row blended with the weights of x on the packed texels (R and B, G
+    /// and A as two 16-bit fields of a lane: 8.8 fixed point, exact, no
+    /// carry between the fields), the two rows per channel with those of y
+    /// (16 fraction bits, exact; below 2^24, so exact as floats too).
+    ///
+    /// The texels come from the level's 2x2 blocks ([`Quads`], one load
+    /// per lane; its wrap to 0 at the last column and row is REPEAT's, and
+    /// CLAMP_TO_EDGE gives the second texel weight 0 there) or, for levels
+    /// too large to have blocks, from four gathers.
+    #[inline(always)]
+    fn bilinear<S: Simd>(&self, s: S, lv: &Lv, u: &[S::F; 2]) -> [S::F; 4] {
+        let (x0, x1, wx) = self.axis(s, 0, lv, u[0]);
+        let (y0, y1, wy) = self.axis(s, 1, lv, u[1]);
+        let row = s.splat_i(lv.row as u32);
+        let r0 = s.mul_lo(y0, row);
+        let [t00, t10, t01, t11] = match lv.level.quads.get() {
+            Some(q) => s.load4(q, s.add_i(r0, x0)),
+            None => {
+                let r1 = s.mul_lo(y1, row);
+                let data = &lv.level.texels[..];
+                [s.gather(data, s.add_i(r0, x0)), s.gather(data, s.add_i(r0, x1)), s.gather(data, s.add_i(r1, x0)), s.gather(data, s.add_i(r1, x1))]
             }
-            _ => a,
+        };
+        let (c255, one) = (s.splat_i(255), s.splat_i(1));
+        // Weights of the first texel: 256 − w (w ≤ 255).
+        let wx0 = s.add_i(s.andnot(wx, c255), one);
+        let wy0 = s.add_i(s.andnot(wy, c255), one);
+        let m8 = s.splat_i(0x00ff_00ff);
+        let e0 = blend(s, t00 & m8, wx0, t10 & m8, wx);
+        let o0 = blend(s, s.shr(t00, 8) & m8, wx0, s.shr(t10, 8) & m8, wx);
+        let e1 = blend(s, t01 & m8, wx0, t11 & m8, wx);
+        let o1 = blend(s, s.shr(t01, 8) & m8, wx0, s.shr(t11, 8) & m8, wx);
+        let m16 = s.splat_i(0xffff);
+        let r = blend(s, e0 & m16, wy0, e1 & m16, wy);
+        let b = blend(s, s.shr(e0, 16), wy0, s.shr(e1, 16), wy);
+        let g = blend(s, o0 & m16, wy0, o1 & m16, wy);
+        let a = blend(s, s.shr(o0, 16), wy0, s.shr(o1, 16), wy);
+        [s.cvt_i(r), s.cvt_i(g), s.cvt_i(b), s.cvt_i(a)]
+    }
+
+    /// Axis `k` of level `lv` on the integer path for coordinate `u` (the
+    /// fractional part of the coordinate for REPEAT, else the coordinate):
+    /// the two texel indices and the weight of the second in 1/256. The
+    /// position (u w − ½) in 1/256 texels is truncated after a clamp that
+    /// also catches NaN. REPEAT adds a whole image width, so that the
+    /// position is positive, and wraps the indices with the power-of-two
+    /// mask; CLAMP_TO_EDGE clamps the position to [0, w − 1], so that the
+    /// indices need no clamp: at w − 1 the second index is w, but its
+    /// weight is 0 (and the gather clamps the index to the image).
+    #[inline(always)]
+    fn axis<S: Simd>(&self, s: S, k: usize, lv: &Lv, u: S::F) -> (S::I, S::I, S::I) {
+        let w = lv.size[k];
+        let (zero, one) = (s.splat(0.0), s.splat_i(1));
+        let w256 = s.splat(256.0 * w);
+        if self.wrap[k] == TexWrap::Repeat {
+            let x = u * w256 + s.splat(256.0 * w - 128.0);
+            let xi = s.cvtt(s.max(s.min(x, s.splat(16_777_216.0)), zero));
+            let i = s.shr(xi, 8);
+            let m = s.splat_i(lv.isize[k] as u32 - 1);
+            (i & m, s.add_i(i, one) & m, xi & s.splat_i(255))
+        } else {
+            let x = u * w256 - s.splat(128.0);
+            let xi = s.cvtt(s.max(s.min(x, s.splat(256.0 * (w - 1.0))), zero));
+            let i = s.shr(xi, 8);
+            (i, s.add_i(i, one), xi & s.splat_i(255))
         }
     }
 
@@ -572,6 +784,18 @@ fn lerp4<F: Copy + std::ops::Add<Output = F> + std::ops::Sub<Output = F> + std::
     [a[0] + (b[0] - a[0]) * w, a[1] + (b[1] - a[1]) * w, a[2] + (b[2] - a[2]) * w, a[3] + (b[3] - a[3]) * w]
 }
 
+/// `a wa + b wb` per lane (integer).
+#[inline(always)]
+fn blend<S: Simd>(s: S, a: S::I, wa: S::I, b: S::I, wb: S::I) -> S::I {
+    s.add_i(s.mul_lo(a, wa), s.mul_lo(b, wb))
+}
+
+/// `m ? a : b` per channel.
+#[inline(always)]
+fn select4<S: Simd>(s: S, m: S::I, a: [S::F; 4], b: [S::F; 4]) -> [S::F; 4] {
+    [s.select_f(m, a[0], b[0]), s.select_f(m, a[1], b[1]), s.select_f(m, a[2], b[2]), s.select_f(m, a[3], b[3])]
+}
+
 /// |x| per lane.
 #[inline(always)]
 fn abs<S: Simd>(s: S, x: S::F) -> S::F {
@@ -597,5 +821,138 @@ fn compare(f: CompareFunc, r: f32, d: f32) -> bool {
         CompareFunc::Notequal => r != d,
         CompareFunc::Gequal => r >= d,
         CompareFunc::Always => true,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::raster::simd::{dispatch, Kernel, Level as SimdLevel};
+
+    /// One call of [`Sampler::sample`] on 8 lanes, for [`dispatch`].
+    struct Call<'a> {
+        sampler: &'a Sampler,
+        mask: [u32; 8],
+        c: [[f32; 8]; 3],
+        d: [[[f32; 8]; 2]; 3],
+    }
+
+    impl Kernel for Call<'_> {
+        type Out = [[f32; 8]; 4];
+        fn run<S: Simd>(self, s: S) -> [[f32; 8]; 4] {
+            let c = [s.set_f(self.c[0]), s.set_f(self.c[1]), s.set_f(self.c[2])];
+            let mut d = [[s.splat(0.0); 2]; 3];
+            for (dk, sk) in d.iter_mut().zip(&self.d) {
+                for (da, sa) in dk.iter_mut().zip(sk) {
+                    *da = s.set_f(*sa);
+                }
+            }
+            let t = self.sampler.sample(s, s.set_i(self.mask), c, d, s.splat(0.0));
+            [s.to_f(t[0]), s.to_f(t[1]), s.to_f(t[2]), s.to_f(t[3])]
+        }
+    }
+
+    struct Rng(u32);
+    impl Rng {
+        fn next(&mut self) -> u32 {
+            self.0 ^= self.0 << 13;
+            self.0 ^= self.0 >> 17;
+            self.0 ^= self.0 << 5;
+            self.0
+        }
+        fn f(&mut self, lo: f32, hi: f32) -> f32 {
+            lo + (hi - lo) * (self.next() % 1_000_000) as f32 / 1_000_000.0
+        }
+    }
+
+    /// A 2D RGBA8 object of random texels, `w` x `h`, with all its mipmaps.
+    fn object(r: &mut Rng, w: u32, h: u32, params: TexParams) -> TexObject {
+        let mut obj = TexObject { target: Some(TexTarget::D2), params, ..Default::default() };
+        let (mut w, mut h, mut l) = (w, h, 0);
+        loop {
+            let texels = (0..w * h).map(|_| r.next()).collect();
+            obj.faces[0][l] = Some(Arc::new(Level {
+                size: [w, h, 1],
+                border: 0,
+                internal: crate::enums::GL_RGBA8,
+                base: BaseFormat::Rgba,
+                bits: [8, 8, 8, 8, 0, 0, 0],
+                dims: 2,
+                prec: [8; 4],
+                wide: Vec::new(),
+                texels,
+                quads: Quads::default(),
+            }));
+            if w == 1 && h == 1 {
+                break obj;
+            }
+            (w, h, l) = ((w / 2).max(1), (h / 2).max(1), l + 1);
+        }
+    }
+
+    /// The integer path: bit-identical on every SIMD level, and within
+    /// 2/255 of the float path, for random coordinates and derivatives
+    /// (levels of detail from magnification to the smallest level, lanes
+    /// of a group on different levels), filters and wrap modes.
+    #[test]
+    fn integer_path_matches_float_path_and_simd_levels() {
+        let mut r = Rng(0x1234_5678);
+        let filters = [TexFilter::Linear, TexFilter::LinearMipmapNearest, TexFilter::LinearMipmapLinear];
+        let wraps = [TexWrap::Repeat, TexWrap::ClampToEdge];
+        let mut int_calls = 0;
+        for case in 0..48 {
+            let min_filter = filters[case % 3];
+            let wrap = [wraps[(case / 3) % 2], wraps[(case / 6) % 2], TexWrap::Repeat];
+            let (w, h) = if case % 8 == 7 && !wrap[..2].contains(&TexWrap::Repeat) { (5, 3) } else { (1 << (r.next() % 6), 1 << (r.next() % 6)) };
+            let params = TexParams { min_filter, mag_filter: TexFilter::Linear, wrap, ..Default::default() };
+            let obj = object(&mut r, w, h, params);
+            let Some(int) = Sampler::new(&obj, TexTarget::D2, r.f(-0.5, 0.5)) else {
+                // Incomplete (a non-power-of-two chain): nothing to test.
+                continue;
+            };
+            assert!(int.int2d, "case {case}: the integer path applies");
+            let mut float = int.clone();
+            float.int2d = false;
+            // The same sampler on copies of the levels, which have no 2x2 blocks: gathers.
+            let mut gathers = int.clone();
+            for l in &mut gathers.levels {
+                l.level = Arc::new((*l.level).clone());
+                assert!(l.level.quads.get().is_none());
+            }
+            for _ in 0..200 {
+                let spread = r.f(0.0, 1.0);
+                let base = r.f(-8.0, 3.0);
+                let (c0, c1) = (r.f(-3.0, 3.0), r.f(-3.0, 3.0));
+                let call = |r: &mut Rng| {
+                    let mask: [u32; 8] = std::array::from_fn(|_| if r.next() % 5 == 0 { 0 } else { u32::MAX });
+                    let c = [std::array::from_fn(|_| c0 + r.f(-0.1, 0.1)), std::array::from_fn(|_| c1 + r.f(-0.1, 0.1)), [0.0; 8]];
+                    let d = std::array::from_fn(|_| std::array::from_fn(|_| std::array::from_fn(|_| (base + spread * r.f(-2.0, 2.0)).exp2() * if r.next() % 2 == 0 { 1.0 } else { -1.0 })));
+                    (mask, c, d)
+                };
+                let (mask, c, d) = call(&mut r);
+                let want = dispatch(SimdLevel::Scalar, Call { sampler: &float, mask, c, d });
+                let got = dispatch(SimdLevel::Scalar, Call { sampler: &int, mask, c, d });
+                let via_gathers = dispatch(SimdLevel::Scalar, Call { sampler: &gathers, mask, c, d });
+                assert_eq!(got.map(|ch| ch.map(f32::to_bits)), via_gathers.map(|ch| ch.map(f32::to_bits)), "case {case}: blocks and gathers differ");
+                for level in SimdLevel::available() {
+                    let other = dispatch(level, Call { sampler: &int, mask, c, d });
+                    for ch in 0..4 {
+                        for j in 0..8 {
+                            assert_eq!(other[ch][j].to_bits(), got[ch][j].to_bits(), "case {case}: {level:?} differs from scalar");
+                        }
+                    }
+                }
+                for ch in 0..4 {
+                    for j in 0..8 {
+                        if mask[j] != 0 {
+                            let e = (got[ch][j] - want[ch][j]).abs() * 255.0;
+                            assert!(e <= 2.01, "case {case} ({w}x{h}, {min_filter:?}, {wrap:?}): lane {j} channel {ch}: {} against {}", got[ch][j] * 255.0, want[ch][j] * 255.0);
+                        }
+                    }
+                }
+                int_calls += 1;
+            }
+        }
+        assert!(int_calls > 2000);
     }
 }
