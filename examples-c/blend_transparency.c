@@ -27,10 +27,10 @@
  *      but the colours are composited in the wrong order - where spheres
  *      overlap, the farther one is laid over the nearer one.
  *   4  additive blending, glBlendFunc(GL_ONE, GL_ONE) (C_new = C_in +
- *      C_old), depth writes off: a sum does not depend on the order, so the
- *      unsorted order gives the same image as any other (up to rounding) - no sorting
- *      needed, but it only adds light (glows, fire, light beams), it
- *      cannot darken what lies behind.
+ *      C_old), depth writes off: a sum does not depend on the order, so
+ *      the unsorted order gives the same image as any other (up to
+ *      rounding) - no sorting needed, but it only adds light (glows, fire,
+ *      light beams), it cannot darken what lies behind.
  *
  *   ./blend_transparency [out.png]
  */
