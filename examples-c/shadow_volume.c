@@ -32,7 +32,9 @@
  * the other end, "infinity", and that end must be seen: the projection has
  * its far plane at infinity (the slides' matrix, f -> oo), and GL_DEPTH_CLAMP
  * keeps the far cap at w = 0 from being clipped by rounding (its depth is
- * exactly the far plane's).
+ * exactly the far plane's; swgl and Mesa happen to keep it without the
+ * clamp here, so the picture is the same without it, but the clamp is what
+ * makes the method robust - and with it a finite far plane would do too).
  *
  * Four panels: columns z-pass | z-fail, rows: camera outside the volumes
  * (top; both correct), camera under the floating slab, inside its shadow
