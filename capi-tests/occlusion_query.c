@@ -36,10 +36,10 @@ static void half(void) { quad_z(40.0f, 30.0f, 80.0f, 50.0f, -0.5f); }      /* 20
 static void lines(void)
 {
     glBegin(GL_LINES);
-    glVertex3f(5.0f, 70.5f, 0.5f);
-    glVertex3f(45.0f, 70.5f, 0.5f);
-    glVertex3f(30.5f, 5.0f, -0.5f); /* its top 15 pixels are behind the wall */
-    glVertex3f(30.5f, 35.0f, -0.5f);
+    glVertex3f(5.25f, 70.5f, 0.5f);
+    glVertex3f(45.25f, 70.5f, 0.5f);
+    glVertex3f(30.5f, 5.25f, -0.5f); /* its top 15 pixels are behind the wall */
+    glVertex3f(30.5f, 35.25f, -0.5f);
     glEnd();
 }
 static void points(void)

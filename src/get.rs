@@ -82,8 +82,8 @@ impl Values {
 /// separated and NUL-terminated for C. docs/extensions.md says why each one is
 /// or is not here; tools/abi-extensions.txt lists the same names so that
 /// tests/abi.rs and tests/extensions.rs require their entry points.
-pub(crate) const EXTENSIONS: &str = "GL_ARB_depth_clamp GL_ARB_depth_texture GL_ARB_multitexture GL_ARB_shadow \
-GL_ARB_texture_border_clamp GL_ARB_texture_cube_map GL_ARB_texture_env_add \
+pub(crate) const EXTENSIONS: &str = "GL_ARB_depth_clamp GL_ARB_depth_texture GL_ARB_multitexture GL_ARB_occlusion_query \
+GL_ARB_shadow GL_ARB_texture_border_clamp GL_ARB_texture_cube_map GL_ARB_texture_env_add \
 GL_ARB_texture_env_combine GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 \
 GL_ARB_texture_mirrored_repeat GL_ARB_texture_non_power_of_two GL_ARB_transpose_matrix \
 GL_EXT_blend_color GL_EXT_blend_equation_separate GL_EXT_blend_func_separate \

@@ -162,11 +162,11 @@ fn stubs_zero_their_out_parameters() {
     // SAFETY: every pointer points to at least as many values as the call writes.
     unsafe {
         let mut names = [0xdead_beef_u32; 6];
-        glGenQueries(5, names.as_mut_ptr());
-        expect_invalid_operation("glGenQueries");
-        assert_eq!(names, [0, 0, 0, 0, 0, 0xdead_beef], "glGenQueries writes exactly n zeros");
-        glGenQueries(-1, names.as_mut_ptr());
-        expect_invalid_operation("glGenQueries(-1)");
+        glGenBuffers(5, names.as_mut_ptr());
+        expect_invalid_operation("glGenBuffers");
+        assert_eq!(names, [0, 0, 0, 0, 0, 0xdead_beef], "glGenBuffers writes exactly n zeros");
+        glGenBuffers(-1, names.as_mut_ptr());
+        expect_invalid_operation("glGenBuffers(-1)");
         glGenBuffers(2, names.as_mut_ptr().add(4));
         expect_invalid_operation("glGenBuffers");
         assert_eq!(names[5], 0);

@@ -65,9 +65,6 @@ OUTS = {
     "glGetMinmaxParameteriv": {"params": "Out::values(params, minmax_values(pname))"},
     "glGetBufferParameteriv": {"params": "Out::values(params, buffer_values(pname))"},
     "glGetBufferPointerv": {"params": "Out::values(params, buffer_pointer_values(pname))"},
-    "glGetQueryObjectiv": {"params": "Out::values(params, query_object_values(pname))"},
-    "glGetQueryObjectuiv": {"params": "Out::values(params, query_object_values(pname))"},
-    "glGetQueryiv": {"params": "Out::values(params, query_values(pname))"},
     # The caller asks for `size` bytes.
     "glGetBufferSubData": {"data": "Out::bytes(data, size)"},
     # Filled later by rendering in feedback/selection mode, not by this call.

@@ -214,19 +214,3 @@ pub(crate) fn buffer_pointer_values(pname: u32) -> usize {
         _ => 0,
     }
 }
-
-/// Values of a query object parameter (`GetQueryObject*`).
-pub(crate) fn query_object_values(pname: u32) -> usize {
-    match pname {
-        GL_QUERY_RESULT | GL_QUERY_RESULT_AVAILABLE => 1,
-        _ => 0,
-    }
-}
-
-/// Values of a query target parameter (`GetQueryiv`).
-pub(crate) fn query_values(pname: u32) -> usize {
-    match pname {
-        GL_CURRENT_QUERY | GL_QUERY_COUNTER_BITS => 1,
-        _ => 0,
-    }
-}
