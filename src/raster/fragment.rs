@@ -33,16 +33,22 @@
 //!    compares in float but against the unclamped reference, llvmpipe
 //!    clamps but rounds alpha and reference to 8 bits first (reference 0.5
 //!    and alpha 128/255: GREATER in softpipe and here, EQUAL in llvmpipe);
-//! 7. stencil test *(later)*;
-//! 8. **depth test** (§4.1.6), with the depth write of passing fragments;
-//! 9. blending *(later)*, 10. dithering *(a no-op at 8 bits per channel,
-//!    as in Mesa)*, 11. logic op *(later)*;
+//! 7. **stencil test** (§4.1.5) and 8. **depth test** (§4.1.6), one stage
+//!    when the stencil test runs (`StencilDepth`: each outcome's stencil
+//!    operation — stencil fail, depth fail, depth pass — through the write
+//!    mask, with the stencil state of the primitive's facing), else the
+//!    depth test alone, with the depth write of passing fragments;
+//!    then the **occlusion count** (`Count`) of the fragments left;
+//! 9. **blending** (`BlendStore`, §4.1.7), 10. dithering *(a no-op at 8
+//!    bits per channel, as in Mesa)*, 11. **logic op** (`LogicStore`, §4.1.10,
+//!    instead of blending);
 //! 12. **masks and store**: pack to RGBA8 (clamp, round to nearest even) and
-//!     write through the colour mask.
+//!     write through the colour mask (fused with blending or the logic op).
 //!
-//! Depth (and later stencil) runs *early*, before shading, when the key
-//! allows it: no alpha test (and, later, no texture kill), since only then
-//! the depth test sees exactly the fragments that would reach it.
+//! Stencil and depth run *early*, before shading, when the key allows it:
+//! no alpha test, since only then the tests see exactly the fragments that
+//! would reach them. A pipeline that writes no colour and has no alpha test
+//! does not shade at all (stencil volumes, depth-only passes).
 //!
 //! # Keys, state and pipelines
 //!
