@@ -94,6 +94,8 @@ pub struct Context {
     pub(crate) queue: Queue,
     /// Texture objects.
     pub(crate) textures: crate::texture::Textures,
+    /// GL_LINE_STIPPLE's counter: fragments (columns) since it was last reset.
+    pub(crate) stipple_count: u32,
 }
 
 impl Context {
@@ -136,6 +138,7 @@ impl Context {
             pixel_store: Default::default(),
             queue: Queue::new(),
             textures: Default::default(),
+            stipple_count: 0,
         }
     }
 
@@ -1072,7 +1075,11 @@ impl Context {
         if dirty.any(Dirty::TEXTURE) {
             self.derive_textures();
         }
-        if dirty.any(Dirty::MATRIX | Dirty::TRANSFORM | Dirty::LIGHTING | Dirty::FOG | Dirty::TEXTURE) {
+        if dirty.any(Dirty::POLYGON | Dirty::POLYGON_STIPPLE) {
+            let on = self.st.caps.has(Cap::PolygonStipple) && self.st.polygon_stipple.rows.iter().any(|&r| r != u32::MAX);
+            self.queue.set_polygon_stipple(on.then(|| self.st.polygon_stipple.rows.clone()));
+        }
+        if dirty.any(Dirty::MATRIX | Dirty::TRANSFORM | Dirty::LIGHTING | Dirty::FOG | Dirty::TEXTURE | Dirty::POINT) {
             let units: Vec<(usize, usize)> = self.derived.tex_units.iter().map(|u| (u.unit, u.n)).collect();
             self.derived.stages = crate::vertex::process::VertexStages::new(&self.st, &self.derived.stages, dirty, &units);
             for u in self.derived.tex_units.iter_mut() {

@@ -71,6 +71,11 @@ pub enum Cmd {
     ClipPlane(u32, [f64; 4]),
     PointSize(f32),
     LineWidth(f32),
+    /// glPointParameter: pname, values, a vector form.
+    PointParameter(u32, [f32; 3], bool),
+    LineStipple(i32, u16),
+    /// glPolygonStipple, unpacked when compiled.
+    PolygonStipple(Box<[u32; 32]>),
     PolygonMode(Face, PolygonMode),
     PolygonOffset(f32, f32),
     ClearAccum([f32; 4]),
@@ -266,6 +271,9 @@ impl Context {
             Cmd::DepthRange(n, f) => self.depth_range(*n, *f),
             Cmd::ClipPlane(p, eq) => self.clip_plane(*p, eq).unwrap_or(()),
             Cmd::PointSize(s) => self.point_size(*s).unwrap_or(()),
+            Cmd::PointParameter(p, v, vector) => self.point_parameter(*p, if *vector { &v[..] } else { &v[..1] }, *vector),
+            Cmd::LineStipple(f, p) => self.line_stipple(*f, *p),
+            Cmd::PolygonStipple(rows) => self.polygon_stipple_rows(**rows),
             Cmd::LineWidth(w) => self.line_width(*w).unwrap_or(()),
             Cmd::PolygonMode(f, m) => self.polygon_mode(*f, *m),
             Cmd::PolygonOffset(f, u) => self.polygon_offset(*f, *u),

@@ -164,6 +164,7 @@ pub mod lighting;
 pub mod pixels;
 #[doc(hidden)]
 pub mod raster;
+mod rastermodes;
 #[doc(hidden)]
 #[allow(missing_docs)]
 pub mod texture;

@@ -52,7 +52,7 @@ GLEXT_EXTENSIONS = [
     "GL_EXT_texture3D", "GL_EXT_texture_object", "GL_EXT_copy_texture", "GL_EXT_subtexture",
     "GL_ARB_texture_env_add", "GL_EXT_texture_env_add", "GL_EXT_texture_env_dot3",
     "GL_SGIS_texture_lod", "GL_SGIS_texture_edge_clamp", "GL_EXT_shadow_funcs",
-    "GL_EXT_polygon_offset", "GL_ARB_depth_clamp", "GL_NV_depth_clamp",
+    "GL_EXT_polygon_offset", "GL_ARB_depth_clamp", "GL_NV_depth_clamp", "GL_EXT_point_parameters",
 ]
 
 # The OpenGL 2.0 functions swgl offers (separate stencil and blend equations) and their

@@ -45,7 +45,6 @@ OUTS = {
     "glGetPixelMapfv": {"values": "Out::values(values, pixel_map_values(map))"},
     "glGetPixelMapuiv": {"values": "Out::values(values, pixel_map_values(map))"},
     "glGetPixelMapusv": {"values": "Out::values(values, pixel_map_values(map))"},
-    "glGetPolygonStipple": {"mask": "Out::polygon_stipple(mask)"},
     "glGetTexEnvfv": {"params": "Out::values(params, tex_env_values(pname))"},
     "glGetTexEnviv": {"params": "Out::values(params, tex_env_values(pname))"},
     "glGetTexGendv": {"params": "Out::values(params, tex_gen_values(pname))"},

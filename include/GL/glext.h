@@ -1321,6 +1321,22 @@ GLAPI void APIENTRY glMultiDrawElementsEXT(GLenum mode, const GLsizei *count, GL
 #define GL_UNSIGNED_INT_10_10_10_2_EXT               0x8036
 #endif /* GL_EXT_packed_pixels */
 
+/* ---- GL_EXT_point_parameters --------------------------------------------------------- */
+
+#ifndef GL_EXT_point_parameters
+#define GL_EXT_point_parameters 1
+#define GL_POINT_SIZE_MIN_EXT                        0x8126
+#define GL_POINT_SIZE_MAX_EXT                        0x8127
+#define GL_POINT_FADE_THRESHOLD_SIZE_EXT             0x8128
+#define GL_DISTANCE_ATTENUATION_EXT                  0x8129
+typedef void (APIENTRYP PFNGLPOINTPARAMETERFEXTPROC)(GLenum pname, GLfloat param);
+typedef void (APIENTRYP PFNGLPOINTPARAMETERFVEXTPROC)(GLenum pname, const GLfloat *params);
+#ifdef GL_GLEXT_PROTOTYPES
+GLAPI void APIENTRY glPointParameterfEXT(GLenum pname, GLfloat param);
+GLAPI void APIENTRY glPointParameterfvEXT(GLenum pname, const GLfloat *params);
+#endif
+#endif /* GL_EXT_point_parameters */
+
 /* ---- GL_EXT_polygon_offset ----------------------------------------------------------- */
 
 #ifndef GL_EXT_polygon_offset

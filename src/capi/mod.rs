@@ -12,6 +12,7 @@ pub mod gl_arrays;
 pub mod gl_ext;
 pub mod gl_light;
 pub mod gl_ops;
+pub mod gl_raster;
 pub mod gl_tex;
 pub mod glu;
 pub mod osmesa;

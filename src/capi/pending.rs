@@ -165,14 +165,6 @@ pub unsafe extern "C" fn glGetPixelMapusv(map: u32, values: *mut u16) {
     let outs = unsafe { [Out::values(values, pixel_map_values(map))] };
     not_implemented("glGetPixelMapusv", &WARNED, &outs)
 }
-/// `glGetPolygonStipple`: not implemented yet; records GL_INVALID_OPERATION, writes zeros to `mask`.
-#[no_mangle]
-pub unsafe extern "C" fn glGetPolygonStipple(mask: *mut u8) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    // SAFETY: the caller provides room for these values, by the function's contract.
-    let outs = unsafe { [Out::polygon_stipple(mask)] };
-    not_implemented("glGetPolygonStipple", &WARNED, &outs)
-}
 /// `glIndexMask`: not implemented yet; records GL_INVALID_OPERATION.
 #[no_mangle]
 pub extern "C" fn glIndexMask(mask: u32) {
@@ -184,12 +176,6 @@ pub extern "C" fn glIndexMask(mask: u32) {
 pub extern "C" fn glInitNames() {
     static WARNED: AtomicBool = AtomicBool::new(false);
     not_implemented("glInitNames", &WARNED, &[])
-}
-/// `glLineStipple`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glLineStipple(factor: i32, pattern: u16) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glLineStipple", &WARNED, &[])
 }
 /// `glLoadName`: not implemented yet; records GL_INVALID_OPERATION.
 #[no_mangle]
@@ -286,12 +272,6 @@ pub extern "C" fn glPixelTransferi(pname: u32, param: i32) {
 pub extern "C" fn glPixelZoom(xfactor: f32, yfactor: f32) {
     static WARNED: AtomicBool = AtomicBool::new(false);
     not_implemented("glPixelZoom", &WARNED, &[])
-}
-/// `glPolygonStipple`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glPolygonStipple(mask: *const c_void) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glPolygonStipple", &WARNED, &[])
 }
 /// `glPopName`: not implemented yet; records GL_INVALID_OPERATION.
 #[no_mangle]
@@ -680,30 +660,6 @@ pub extern "C" fn glSeparableFilter2D(target: u32, internalformat: u32, width: i
 pub extern "C" fn glSampleCoverage(value: f32, invert: u8) {
     static WARNED: AtomicBool = AtomicBool::new(false);
     not_implemented("glSampleCoverage", &WARNED, &[])
-}
-/// `glPointParameterf`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glPointParameterf(pname: u32, param: f32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glPointParameterf", &WARNED, &[])
-}
-/// `glPointParameterfv`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glPointParameterfv(pname: u32, params: *const c_void) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glPointParameterfv", &WARNED, &[])
-}
-/// `glPointParameteri`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glPointParameteri(pname: u32, param: i32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glPointParameteri", &WARNED, &[])
-}
-/// `glPointParameteriv`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glPointParameteriv(pname: u32, params: *const c_void) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glPointParameteriv", &WARNED, &[])
 }
 /// `glWindowPos2d`: not implemented yet; records GL_INVALID_OPERATION.
 #[no_mangle]

@@ -55,30 +55,6 @@ impl Out {
         unsafe { Out::values(ptr.cast::<u8>(), usize::try_from(size).unwrap_or(0)) }
     }
 
-    /// The 32x32 polygon stipple packed as a bitmap under the current context's
-    /// pack modes (§4.3.2): 32 rows of 4 bytes. Nothing without a current
-    /// context or when GL_PACK_SKIP_PIXELS does not start the rows on a byte
-    /// (the bytes would be shared with pixels outside the image).
-    ///
-    /// # Safety
-    /// A non-null `ptr` must be valid for writing the stipple as those modes lay it out.
-    pub(crate) unsafe fn polygon_stipple(ptr: *mut u8) -> Out {
-        let nothing = Out { ptr, offset: 0, len: 0, stride: 0, rows: 0 };
-        let Some(pack) = with_current_as("", |c| c.pixel_store.pack) else { return nothing };
-        if pack.skip_pixels % 8 != 0 {
-            return nothing;
-        }
-        let width = if pack.row_length > 0 { pack.row_length as usize } else { 32 };
-        let align = pack.alignment.max(1) as usize;
-        let stride = width.div_ceil(8).div_ceil(align) * align;
-        let offset = (pack.skip_rows.max(0) as usize).checked_mul(stride).and_then(|o| o.checked_add(pack.skip_pixels.max(0) as usize / 8));
-        // Absurd pack modes that overflow the address space: the caller cannot hold that.
-        match offset.and_then(|o| stride.checked_mul(31).and_then(|s| s.checked_add(o + 4))) {
-            Some(end) if end <= isize::MAX as usize => Out { ptr, offset: offset.unwrap_or(0), len: 4, stride, rows: 32 },
-            _ => nothing,
-        }
-    }
-
     /// Writes the zeros.
     fn write(&self) {
         if self.ptr.is_null() {

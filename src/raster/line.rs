@@ -12,24 +12,61 @@ use super::{iceil, ifloor, Target, WinVertex, MAX_VARYINGS};
 /// The largest line width (GL_LINE_WIDTH_RANGE's upper end).
 pub const MAX_LINE_WIDTH: f32 = 255.0;
 
-/// Rasterizes a line from `a` to `b` of (unrounded) `width`; `var` holds
-/// the varyings of `a` then those of `b` (the layout count each); `back`
-/// says it is the edge of a back-facing polygon; `zclamp` is GL_DEPTH_CLAMP's
-/// depth range.
-#[inline(always)]
-#[allow(clippy::too_many_arguments)]
-pub fn draw<S: Simd>(fb: &mut Target, st: &FragmentState, a: &WinVertex, b: &WinVertex, width: f32, var: &[f32], back: bool, zclamp: Option<[f32; 2]>, out: &mut Gatherer<S>) {
-    let b_ = st.band_bounds(fb);
-    if b_[0] >= b_[2] || b_[1] >= b_[3] {
-        return;
+/// GL_LINE_STIPPLE of one queued segment (§3.4.2): the pattern, the repeat
+/// factor and the stipple counter s at the segment's first fragment. The
+/// counter is reset at glBegin and before each segment of GL_LINES and runs
+/// on along strips and loops: the caller adds each segment's
+/// [`fragment_count`] to it, so that a segment rasterized later, in any band,
+/// knows where its pattern starts.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Stipple {
+    /// The 16-bit pattern; bit b = floor(s / factor) mod 16 decides fragment s.
+    pub pattern: u16,
+    /// The repeat count, in [1, 256].
+    pub factor: u16,
+    /// The counter at the segment's first fragment.
+    pub start: u32,
+}
+
+impl Stipple {
+    /// Whether the fragments of the segment's `k`-th column (row for y-major) are produced.
+    #[inline(always)]
+    pub fn keeps(&self, k: u32) -> bool {
+        let s = self.start.wrapping_add(k);
+        (self.pattern >> ((s / self.factor.max(1) as u32) % 16)) & 1 != 0
     }
-    let nv = (var.len() / 2).min(MAX_VARYINGS);
-    let (va, vb) = (&var[..nv], &var[nv..2 * nv]);
-    out.start(nv, back);
+}
+
+/// The columns (rows for a y-major line) of fragments `draw` produces for
+/// the segment from `a` to `b`, in the whole window: what the stipple
+/// counter advances by (once per column, whatever the width).
+pub fn fragment_count(a: &WinVertex, b: &WinVertex) -> u32 {
+    match span(a, b) {
+        Some(sp) => ((sp.last - sp.first) * sp.step + 1).max(0) as u32 + sp.start_pixel.is_some() as u32,
+        None => 0,
+    }
+}
+
+/// The major-axis columns of a segment by the diamond-exit rule.
+struct Span {
+    x_major: bool,
+    am: f32,
+    an: f32,
+    dm: f32,
+    dn: f32,
+    first: i64,
+    last: i64,
+    step: i64,
+    /// The pixel (major, minor) produced before `first` when the segment starts inside its diamond.
+    start_pixel: Option<(i64, i64)>,
+}
+
+/// The columns of the segment from `a` to `b` (clamped coordinates); `None` when it produces nothing.
+fn span(a: &WinVertex, b: &WinVertex) -> Option<Span> {
     let lim = 1.0e6f32;
     let (ax, ay, bx, by) = (a.x.clamp(-lim, lim), a.y.clamp(-lim, lim), b.x.clamp(-lim, lim), b.y.clamp(-lim, lim));
     if !(ax.is_finite() && ay.is_finite() && bx.is_finite() && by.is_finite()) {
-        return;
+        return None;
     }
     let dx = bx - ax;
     let dy = by - ay;
@@ -37,7 +74,7 @@ pub fn draw<S: Simd>(fb: &mut Target, st: &FragmentState, a: &WinVertex, b: &Win
     // Major-axis coordinate m, minor-axis coordinate n.
     let (am, an, dm, dn) = if x_major { (ax, ay, dx, dy) } else { (ay, ax, dy, dx) };
     if dm == 0.0 {
-        return;
+        return None;
     }
     // Columns i whose centre i + 0.5 lies in [am, bm) going forward or (bm, am] going backward.
     let bm = am + dm;
@@ -56,6 +93,29 @@ pub fn draw<S: Simd>(fb: &mut Target, st: &FragmentState, a: &WinVertex, b: &Win
     if in_diamond(bm, bn) && behind(ifloor(bm) as f32 + 0.5, bm) && ifloor(bm) == last {
         last -= step;
     }
+    Some(Span { x_major, am, an, dm, dn, first, last, step, start_pixel })
+}
+
+/// Rasterizes a line from `a` to `b` of (unrounded) `width`; `var` holds
+/// the varyings of `a` then those of `b` (the layout count each); `back`
+/// says it is the edge of a back-facing polygon; `zclamp` is GL_DEPTH_CLAMP's
+/// depth range; `stipple` masks whole columns by GL_LINE_STIPPLE.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+pub fn draw<S: Simd>(fb: &mut Target, st: &FragmentState, a: &WinVertex, b: &WinVertex, width: f32, var: &[f32], back: bool, zclamp: Option<[f32; 2]>, stipple: Option<Stipple>, out: &mut Gatherer<S>) {
+    let b_ = st.band_bounds(fb);
+    if b_[0] >= b_[2] || b_[1] >= b_[3] {
+        return;
+    }
+    let nv = (var.len() / 2).min(MAX_VARYINGS);
+    let (va, vb) = (&var[..nv], &var[nv..2 * nv]);
+    out.start(nv, back);
+    let Some(Span { x_major, am, an, dm, dn, first, last, step, start_pixel }) = span(a, b) else {
+        return;
+    };
+    // The stipple counter's offset of column i: the start pixel comes first.
+    let first_k = start_pixel.is_some() as i64;
+    let first0 = first;
     let w = (width.clamp(1.0, MAX_LINE_WIDTH).round() as i64).max(1);
     let (mlo, mhi, nlo, nhi) = if x_major { (b_[0], b_[2], b_[1], b_[3]) } else { (b_[1], b_[3], b_[0], b_[2]) };
     let slope = dn / dm;
@@ -110,8 +170,11 @@ pub fn draw<S: Simd>(fb: &mut Target, st: &FragmentState, a: &WinVertex, b: &Win
             }
         };
     }
+    let kept = |k: i64| stipple.is_none_or(|st| st.keeps(k as u32));
     if let Some((pm, pn)) = start_pixel {
-        emit!(pm, column(pm, pn as f32 + 0.5));
+        if kept(0) {
+            emit!(pm, column(pm, pn as f32 + 0.5));
+        }
     }
     // Skip columns outside the bounds.
     let (first, last) = if step > 0 {
@@ -123,7 +186,9 @@ pub fn draw<S: Simd>(fb: &mut Target, st: &FragmentState, a: &WinVertex, b: &Win
         let mut i = first;
         loop {
             let cm = i as f32 + 0.5;
-            emit!(i, column(i, an + (cm - am) * slope));
+            if kept(first_k + (i - first0) * step) {
+                emit!(i, column(i, an + (cm - am) * slope));
+            }
             if i == last {
                 break;
             }

@@ -84,9 +84,11 @@ pub enum Prim {
         back: bool,
         /// GL_DEPTH_CLAMP's window depth range.
         zclamp: Option<[f32; 2]>,
+        /// GL_LINE_STIPPLE's pattern, factor and the counter at the segment's start.
+        stipple: Option<line::Stipple>,
     },
     /// A point of a size; its varyings are at `var` in the arena.
-    Point { v: WinVertex, size: f32, var: u32, back: bool },
+    Point { v: WinVertex, size: f32, var: u32, back: bool, mode: point::PointMode },
     /// glClear of the bounds: the packed colour (written through the colour
     /// mask), the depth value and the stencil value with its write mask, where present.
     Clear {
@@ -132,8 +134,8 @@ impl Command {
         let vars = |at: u32, n: usize| arena.get(at as usize..at as usize + n).unwrap_or(&[]);
         match &self.prim {
             Prim::Triangle(tri) => triangle::draw(s, t, st, tri, arena, &mut scratch.g),
-            Prim::Line { a, b, width, var, back, zclamp } => line::draw(t, st, a, b, *width, vars(*var, 2 * nv), *back, *zclamp, &mut scratch.gather),
-            Prim::Point { v, size, var, back } => point::draw(t, st, v, *size, vars(*var, nv), *back, &mut scratch.gather),
+            Prim::Line { a, b, width, var, back, zclamp, stipple } => line::draw(t, st, a, b, *width, vars(*var, 2 * nv), *back, *zclamp, *stipple, &mut scratch.gather),
+            Prim::Point { v, size, var, back, mode } => point::draw(s, t, st, v, *size, vars(*var, nv), *back, *mode, &mut scratch.g),
             Prim::Clear { color, depth, stencil } => clear(t, st, *color, *depth, *stencil),
         }
     }
@@ -237,6 +239,8 @@ pub struct Queue {
     /// GL_DEPTH_CLAMP: the window depth range the fragments of the
     /// primitives queued from now on are clamped to.
     zclamp: Option<[f32; 2]>,
+    /// GL_POLYGON_STIPPLE: the pattern of the triangles queued from now on.
+    stipple: Option<Arc<[u32; 32]>>,
 }
 
 /// A batch for the raster thread and the planes it draws on.
@@ -301,7 +305,7 @@ fn thread_count() -> usize {
 impl Queue {
     /// An empty queue.
     pub fn new() -> Queue {
-        Queue { batch: Batch::default(), threads: thread_count(), level: Level::current(), last_state: None, changed: false, worker: None, in_flight: false, spare: None, shading_waits: false, zclamp: None }
+        Queue { batch: Batch::default(), threads: thread_count(), level: Level::current(), last_state: None, changed: false, worker: None, in_flight: false, spare: None, shading_waits: false, zclamp: None, stipple: None }
     }
 
     /// Sets the number of threads that rasterize (at least 1); the queue is
@@ -334,6 +338,11 @@ impl Queue {
     /// fragments' depths to (GL_DEPTH_CLAMP), or none.
     pub fn set_depth_clamp(&mut self, range: Option<[f32; 2]>) {
         self.zclamp = range;
+    }
+
+    /// Sets the polygon stipple of the triangles queued from now on, or none.
+    pub fn set_polygon_stipple(&mut self, rows: Option<Arc<[u32; 32]>>) {
+        self.stipple = rows;
     }
 
     /// Forgets the last fragment state handed out (it may hold texture
@@ -385,6 +394,7 @@ impl Queue {
         match triangle::setup(v, var, nv, back, ops.bounds, &mut self.batch.arena) {
             Some(mut t) => {
                 t.zclamp = self.zclamp;
+                t.stipple = self.stipple.clone();
                 self.push(fb, ops, Prim::Triangle(t))
             }
             None => self.batch.arena.truncate(mark),
@@ -392,7 +402,8 @@ impl Queue {
     }
 
     /// Queues a line segment of `width` with the varyings of its ends.
-    pub fn line(&mut self, fb: &mut Framebuffer, ops: &Arc<FragmentState>, a: WinVertex, b: WinVertex, var: [&Vary; 2], width: f32, back: bool) {
+    #[allow(clippy::too_many_arguments)]
+    pub fn line(&mut self, fb: &mut Framebuffer, ops: &Arc<FragmentState>, a: WinVertex, b: WinVertex, var: [&Vary; 2], width: f32, back: bool, stipple: Option<line::Stipple>) {
         if !ops.is_empty() {
             self.make_room(fb);
             let nv = ops.key.layout.count();
@@ -400,12 +411,13 @@ impl Queue {
             self.batch.arena.extend_from_slice(&var[0][..nv]);
             self.batch.arena.extend_from_slice(&var[1][..nv]);
             let zclamp = self.zclamp;
-            self.push(fb, ops, Prim::Line { a, b, width, var: at, back, zclamp });
+            self.push(fb, ops, Prim::Line { a, b, width, var: at, back, zclamp, stipple });
         }
     }
 
-    /// Queues a point of `size` with its varyings.
-    pub fn point(&mut self, fb: &mut Framebuffer, ops: &Arc<FragmentState>, mut v: WinVertex, var: &Vary, size: f32, back: bool) {
+    /// Queues a point of `size` with its varyings, rasterized by `mode`.
+    #[allow(clippy::too_many_arguments)]
+    pub fn point(&mut self, fb: &mut Framebuffer, ops: &Arc<FragmentState>, mut v: WinVertex, var: &Vary, size: f32, back: bool, mode: point::PointMode) {
         if !ops.is_empty() {
             if let Some([lo, hi]) = self.zclamp {
                 // A point has one depth: clamping it here is exact.
@@ -415,7 +427,7 @@ impl Queue {
             let nv = ops.key.layout.count();
             let at = self.batch.arena.len() as u32;
             self.batch.arena.extend_from_slice(&var[..nv]);
-            self.push(fb, ops, Prim::Point { v, size, var: at, back });
+            self.push(fb, ops, Prim::Point { v, size, var: at, back, mode });
         }
     }
 

@@ -110,6 +110,9 @@ pub struct Setup {
     back: bool,
     /// GL_DEPTH_CLAMP: the window depth range fragment depths are clamped to.
     pub zclamp: Option<[f32; 2]>,
+    /// GL_POLYGON_STIPPLE (§3.5.2): bit x mod 32 of row y mod 32 says
+    /// whether the fragment at window (x, y) is produced.
+    pub stipple: Option<std::sync::Arc<[u32; 32]>>,
 }
 
 impl Setup {
@@ -177,7 +180,7 @@ pub fn setup(v: [&WinVertex; 3], var: [&Vary; 3], nv: usize, back: bool, bounds:
     }
     let (x0, x1, y0, y1) = (x0 as i32, x1 as i32, y0 as i32, y1 as i32);
     let (z, col) = ([v[0].z, v[1].z, v[2].z], [v[0].color, v[1].color, v[2].color]);
-    Some(Setup { edges, x0, x1, y0, y1, ox, oy, e: [e1.0, e1.1, e2.0, e2.1], ia, z, w, col, affine, smooth, var: at, back, zclamp: None })
+    Some(Setup { edges, x0, x1, y0, y1, ox, oy, e: [e1.0, e1.1, e2.0, e2.1], ia, z, w, col, affine, smooth, var: at, back, zclamp: None, stipple: None })
 }
 
 /// The attribute planes of a set-up triangle: depth (in f64), 1/w and colour.
@@ -322,6 +325,15 @@ pub fn draw<S: Simd>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup, aren
             }
             // One group per triangle, its lanes reset per 8 pixels.
             g.mask = s.first(cnt);
+            if let Some(p) = &tri.stipple {
+                let x = lo as usize + k;
+                let bits = p[py as usize & 31].rotate_right((x & 31) as u32);
+                if bits & 0xff == 0 {
+                    k += 8;
+                    continue;
+                }
+                g.mask = g.mask & s.set_i(std::array::from_fn(|j| if bits >> j & 1 != 0 { u32::MAX } else { 0 }));
+            }
             g.z = zl;
             let at = Addr::Span { base: row + lo as usize + k, n: cnt };
             sh.k = k as i32;

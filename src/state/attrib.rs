@@ -38,6 +38,7 @@ pub fn restore(now: &mut Groups, saved: &Groups, mask: u32) -> Dirty {
     group!(GL_POINT_BIT, point);
     group!(GL_LINE_BIT, line);
     group!(GL_POLYGON_BIT, polygon);
+    group!(GL_POLYGON_STIPPLE_BIT, polygon_stipple);
     group!(GL_LIGHTING_BIT, lighting);
     group!(GL_FOG_BIT, fog);
     group!(GL_TRANSFORM_BIT, transform);

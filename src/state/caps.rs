@@ -101,6 +101,7 @@ caps! {
     Normalize = GL_NORMALIZE, GL_TRANSFORM_BIT, false;
     RescaleNormal = GL_RESCALE_NORMAL, GL_TRANSFORM_BIT, false;
     PointSmooth = GL_POINT_SMOOTH, GL_POINT_BIT, false;
+    PointSprite = GL_POINT_SPRITE_ARB, GL_POINT_BIT, false;
     PolygonOffsetFill = GL_POLYGON_OFFSET_FILL, GL_POLYGON_BIT, false;
     PolygonOffsetLine = GL_POLYGON_OFFSET_LINE, GL_POLYGON_BIT, false;
     PolygonOffsetPoint = GL_POLYGON_OFFSET_POINT, GL_POLYGON_BIT, false;

@@ -40,6 +40,8 @@ impl Dirty {
     pub const LINE: Dirty = Dirty(GL_LINE_BIT);
     /// GL_POLYGON_BIT.
     pub const POLYGON: Dirty = Dirty(GL_POLYGON_BIT);
+    /// GL_POLYGON_STIPPLE_BIT.
+    pub const POLYGON_STIPPLE: Dirty = Dirty(GL_POLYGON_STIPPLE_BIT);
     /// GL_LIGHTING_BIT.
     pub const LIGHTING: Dirty = Dirty(GL_LIGHTING_BIT);
     /// GL_FOG_BIT.
@@ -167,12 +169,33 @@ pub struct Viewport {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Point {
     pub size: f32,
+    /// GL_POINT_SIZE_MIN / GL_POINT_SIZE_MAX: the derived size's clamp.
+    pub size_min: f32,
+    pub size_max: f32,
+    /// GL_POINT_FADE_THRESHOLD_SIZE (only multisampling fades; stored).
+    pub fade_threshold: f32,
+    /// GL_POINT_DISTANCE_ATTENUATION: a, b, c of 1 / (a + b d + c d²).
+    pub attenuation: [f32; 3],
+    /// GL_POINT_SPRITE_COORD_ORIGIN is GL_LOWER_LEFT (default GL_UPPER_LEFT).
+    pub sprite_lower_left: bool,
+    /// GL_COORD_REPLACE of each texture unit (bit u), a point attribute (ARB_point_sprite).
+    pub coord_replace: u8,
 }
 
 /// GL_LINE_BIT.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Line {
     pub width: f32,
+    /// glLineStipple's factor (clamped to [1, 256]) and pattern.
+    pub stipple_factor: i32,
+    pub stipple_pattern: u16,
+}
+
+/// GL_POLYGON_STIPPLE_BIT: the 32x32 pattern, row y's bit for x in bit x of
+/// `rows[y]` (bit 0 the leftmost pixel), shared with queued triangles.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PolygonStipple {
+    pub rows: std::sync::Arc<[u32; 32]>,
 }
 
 /// GL_POLYGON_BIT.
@@ -408,6 +431,8 @@ pub struct Groups {
     pub point: Point,
     pub line: Line,
     pub polygon: Polygon,
+    /// GL_POLYGON_STIPPLE_BIT.
+    pub polygon_stipple: PolygonStipple,
     pub lighting: Lighting,
     pub fog: Fog,
     pub transform: Transform,
@@ -462,8 +487,17 @@ impl State {
                     index: 1.0,
                     edge_flag: true,
                 },
-                point: Point { size: 1.0 },
-                line: Line { width: 1.0 },
+                point: Point {
+                    size: 1.0,
+                    size_min: 0.0,
+                    size_max: crate::raster::point::MAX_POINT_SIZE,
+                    fade_threshold: 1.0,
+                    attenuation: [1.0, 0.0, 0.0],
+                    sprite_lower_left: false,
+                    coord_replace: 0,
+                },
+                line: Line { width: 1.0, stipple_factor: 1, stipple_pattern: 0xffff },
+                polygon_stipple: PolygonStipple { rows: std::sync::Arc::new([u32::MAX; 32]) },
                 polygon: Polygon {
                     mode_front: PolygonMode::Fill,
                     mode_back: PolygonMode::Fill,

@@ -694,6 +694,14 @@ impl Context {
             self.record_error(GlError::InvalidValue);
             return;
         };
+        if target == GL_POINT_SPRITE_ARB {
+            // ARB_point_sprite: GL_COORD_REPLACE, a point attribute of the active unit.
+            let r = if pname == GL_COORD_REPLACE_ARB { self.coord_replace(x) } else { Err(GlError::InvalidEnum) };
+            if let Err(err) = r {
+                self.record_error_why(err, || format!("glTexEnv(GL_POINT_SPRITE, 0x{pname:04x}, {x}) is not valid"));
+            }
+            return;
+        }
         let a = self.st.texture.active;
         let mut u = self.st.texture.units[a].clone();
         let e = x as i32 as u32;
@@ -762,7 +770,9 @@ impl Context {
         let u = self.unit();
         let f = |e: u32| vec![e as f32];
         let env = &u.env;
+        let replace = (self.st.point.coord_replace >> self.st.texture.active) & 1;
         let v = match (target, pname) {
+            (GL_POINT_SPRITE_ARB, GL_COORD_REPLACE_ARB) => vec![replace as f32],
             (GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS) => vec![u.lod_bias],
             (GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE) => f(env.mode.to_gl()),
             (GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR) => env.color.to_vec(),

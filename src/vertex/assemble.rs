@@ -41,11 +41,17 @@ impl Context {
             }
             PrimitiveMode::Lines => {
                 for k in 0..n / 2 {
+                    // The stipple counter restarts with each segment.
+                    self.stipple_count = 0;
                     self.line_prim(at(2 * k), at(2 * k + 1));
                 }
             }
             PrimitiveMode::LineStrip | PrimitiveMode::LineLoop => {
                 let start = if carry.loop_cont { 1 } else { 0 };
+                if !carry.loop_cont {
+                    // A new strip or loop (glBegin): the stipple counter restarts.
+                    self.stipple_count = 0;
+                }
                 for k in start..n.saturating_sub(1) {
                     self.line_prim(at(k), at(k + 1));
                 }
@@ -171,7 +177,9 @@ impl Context {
         }
         let w = self.processed.win[i];
         let v = self.vary(i);
-        self.queue.point(&mut self.fb, &self.derived.ops, w, &v, self.st.point.size, false);
+        let size = self.point_size_at(self.processed.size.get(i).copied().unwrap_or(self.st.point.size));
+        let mode = self.point_mode();
+        self.queue.point(&mut self.fb, &self.derived.ops, w, &v, size, false, mode);
     }
 
     fn line_prim(&mut self, a: usize, b: usize) {
@@ -191,8 +199,9 @@ impl Context {
             }
         };
         self.face_colors([a, b], &mut w, &mut v, false, flat);
+        let stipple = self.line_stipple_next(&w[0], &w[1]);
         let d = &self.derived;
-        self.queue.line(&mut self.fb, &d.ops, w[0], w[1], [&v[0], &v[1]], self.st.line.width, false);
+        self.queue.line(&mut self.fb, &d.ops, w[0], w[1], [&v[0], &v[1]], self.st.line.width, false, stipple);
     }
 
     /// A quad `q` (vertex indices in boundary order), split before clipping as
@@ -354,6 +363,7 @@ impl Context {
         if self.st.caps.has(offset) {
             self.offset_polygon(&mut win[..n]);
         }
+        let (ps, pmode) = (self.point_size_at(self.st.point.size), self.point_mode());
         let d = &self.derived;
         let win = &win[..n];
         let (fb, queue, ops) = (&mut self.fb, &mut self.queue, &d.ops);
@@ -370,11 +380,17 @@ impl Context {
                 // in turn from vertex 0.
                 let wl = self.st.line.width;
                 let n = win.len();
+                // The stipple counter runs on around each polygon's outline.
+                let stipple_on = self.st.caps.has(crate::state::Cap::LineStipple);
+                let (factor, pattern) = (self.st.line.stipple_factor.clamp(1, 256) as u16, self.st.line.stipple_pattern);
+                let mut count = 0u32;
                 let order: &[usize] = if was_clipped { &SEQ[..n] } else { &[2, 0, 1] };
                 for &k in order {
                     if edges[k] {
                         let k1 = (k + 1) % n;
-                        queue.line(fb, ops, win[k], win[k1], [&var[k], &var[k1]], wl, !front);
+                        let stipple = stipple_on.then_some(crate::raster::line::Stipple { pattern, factor, start: count });
+                        count = count.wrapping_add(crate::raster::line::fragment_count(&win[k], &win[k1]));
+                        queue.line(fb, ops, win[k], win[k1], [&var[k], &var[k1]], wl, !front, stipple);
                     }
                 }
             }
@@ -382,7 +398,6 @@ impl Context {
                 // Points in Mesa's order: a triangle's v0, v1, v2; a clipped
                 // polygon's, from its fan (i-1, i, 0): vertex 1, vertex 0, then
                 // the rest in turn (1, 2, 0 when it is a triangle).
-                let ps = self.st.point.size;
                 let n = win.len();
                 let order: &[usize] = match (was_clipped, n) {
                     (false, _) => &SEQ[..n],
@@ -391,7 +406,7 @@ impl Context {
                 };
                 for &k in order {
                     if edges[k] {
-                        queue.point(fb, ops, win[k], &var[k], ps, !front);
+                        queue.point(fb, ops, win[k], &var[k], ps, !front, pmode);
                     }
                 }
             }

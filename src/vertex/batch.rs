@@ -256,4 +256,6 @@ pub struct Processed {
     pub win: Vec<WinVertex>,
     /// Edge flags.
     pub edge: Vec<bool>,
+    /// Derived point sizes (with GL_POINT_DISTANCE_ATTENUATION only).
+    pub size: Vec<f32>,
 }

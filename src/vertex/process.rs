@@ -60,6 +60,9 @@ pub(crate) struct VertexStages {
     pub layout: Layout,
     /// Texture coordinates of the texturing units.
     pub tex: Vec<crate::texture::gen::CoordStage>,
+    /// GL_POINT_DISTANCE_ATTENUATION when it is not (1, 0, 0): the point
+    /// size and the coefficients a, b, c.
+    pub point: Option<[f32; 4]>,
 }
 
 impl VertexStages {
@@ -106,12 +109,14 @@ impl VertexStages {
             layout.tex[u] = n as u8;
         }
         let tex = units.iter().map(|&(u, n)| crate::texture::gen::CoordStage::new(u, &st.texture.units[u], st.matrices.texture[u].top(), layout.tex_at(u), n)).collect();
-        VertexStages { two_side: lighting && l.two_side, light, phong, normal_matrix, normalize, fog, layout, tex }
+        let p = &st.point;
+        let point = (p.attenuation != [1.0, 0.0, 0.0]).then(|| [p.size, p.attenuation[0], p.attenuation[1], p.attenuation[2]]);
+        VertexStages { two_side: lighting && l.two_side, light, phong, normal_matrix, normalize, fog, layout, tex, point }
     }
 
-    /// Whether eye coordinates are needed.
+    /// Whether eye coordinates are needed (also for point attenuation).
     pub fn need_eye(&self) -> bool {
-        self.light.is_some() || matches!(self.fog, Some(f) if f != FogFrom::Coord) || self.tex.iter().any(|t| t.needs_eye())
+        self.light.is_some() || matches!(self.fog, Some(f) if f != FogFrom::Coord) || self.tex.iter().any(|t| t.needs_eye()) || self.point.is_some()
     }
 }
 
@@ -132,6 +137,7 @@ impl Context {
         p.outcode.clear();
         p.win.clear();
         p.edge.clear();
+        p.size.clear();
         if d.need_eye {
             let mv = d.modelview;
             let proj = d.projection;
@@ -228,6 +234,12 @@ impl Context {
                 let e = if need_e { p.eye[i] } else { Vec4::ZERO };
                 ts.coords(tc.get(i), b.obj[i], e, nrm, &mut p.var[i][ts.at..ts.at + ts.n]);
             }
+        }
+        if let Some([size, a, b1, c]) = vs.point {
+            // §3.3: size · sqrt(1 / (a + b d + c d²)), d the eye-space
+            // distance to the vertex (Mesa uses |z_eye| instead; the spec's
+            // distance is kept). Clamped where the point is queued.
+            p.size.extend(p.eye.iter().map(|e| attenuated_size(size, [a, b1, c], *e)));
         }
         if b.edge.varying {
             p.edge.extend_from_slice(&b.edge.data);
@@ -337,6 +349,22 @@ pub(crate) fn to_window(d: &Derived, clip: Vec4, color: [f32; 4]) -> WinVertex {
         z: clip.z * inv_w * d.vp_scale[2] + d.vp_offset[2],
         inv_w,
         color,
+    }
+}
+
+/// The attenuated point size of a vertex at eye position `e` (§3.3): `size`
+/// times sqrt(1 / (a + b d + c d²)), d = |e|; the largest size where the
+/// denominator is not positive.
+pub(crate) fn attenuated_size(size: f32, [a, b, c]: [f32; 3], e: Vec4) -> f32 {
+    let w = if e.w != 0.0 { e.w } else { 1.0 };
+    let d = Vec3::new(e.x, e.y, e.z).length() / w.abs();
+    let f = a + b * d + c * d * d;
+    if f > 0.0 && f.is_finite() {
+        size / f.sqrt()
+    } else if f > 0.0 {
+        0.0
+    } else {
+        crate::raster::point::MAX_POINT_SIZE
     }
 }
 
