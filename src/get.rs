@@ -82,13 +82,13 @@ impl Values {
 /// separated and NUL-terminated for C. docs/extensions.md says why each one is
 /// or is not here; tools/abi-extensions.txt lists the same names so that
 /// tests/abi.rs and tests/extensions.rs require their entry points.
-pub(crate) const EXTENSIONS: &str = "GL_ARB_depth_clamp GL_ARB_depth_texture GL_ARB_multitexture GL_ARB_shadow \
+pub(crate) const EXTENSIONS: &str = "GL_ARB_depth_clamp GL_ARB_depth_texture GL_ARB_multitexture GL_ARB_point_parameters GL_ARB_point_sprite GL_ARB_shadow \
 GL_ARB_texture_border_clamp GL_ARB_texture_cube_map GL_ARB_texture_env_add \
 GL_ARB_texture_env_combine GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 \
 GL_ARB_texture_mirrored_repeat GL_ARB_texture_non_power_of_two GL_ARB_transpose_matrix \
 GL_EXT_blend_color GL_EXT_blend_equation_separate GL_EXT_blend_func_separate \
 GL_EXT_blend_minmax GL_EXT_blend_subtract GL_EXT_compiled_vertex_array GL_EXT_copy_texture \
-GL_EXT_draw_range_elements GL_EXT_fog_coord GL_EXT_multi_draw_arrays GL_EXT_polygon_offset \
+GL_EXT_draw_range_elements GL_EXT_fog_coord GL_EXT_multi_draw_arrays GL_EXT_point_parameters GL_EXT_polygon_offset \
 GL_EXT_rescale_normal GL_EXT_secondary_color GL_EXT_separate_specular_color GL_EXT_shadow_funcs \
 GL_EXT_stencil_two_side GL_EXT_stencil_wrap GL_EXT_subtexture GL_EXT_texture3D \
 GL_EXT_texture_edge_clamp GL_EXT_texture_env_add GL_EXT_texture_env_combine \

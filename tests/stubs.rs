@@ -181,19 +181,22 @@ fn stubs_zero_their_out_parameters() {
         glGetError();
         assert_eq!(domain, [0.0, 0.0, 0.0, 0.0, 5.0]);
 
-        // The stipple: 32 rows of 4 bytes under the pack modes.
-        let mut stipple = [0xffu8; 160];
+        // glGetPolygonStipple is implemented now (src/capi/gl_raster.rs): it
+        // writes the initial all-ones pattern, 32 rows of 4 bytes under the
+        // pack modes, and nothing else.
+        use swgl::capi::gl_raster::glGetPolygonStipple;
+        let mut stipple = [0u8; 160];
         glGetPolygonStipple(stipple.as_mut_ptr());
-        expect_invalid_operation("glGetPolygonStipple");
-        assert!(stipple[..128].iter().all(|&b| b == 0) && stipple[128..].iter().all(|&b| b == 0xff));
+        assert_eq!(glGetError(), GL_NO_ERROR);
+        assert!(stipple[..128].iter().all(|&b| b == 0xff) && stipple[128..].iter().all(|&b| b == 0));
         swgl::capi::gl::glPixelStorei(GL_PACK_ROW_LENGTH, 64);
         swgl::capi::gl::glPixelStorei(GL_PACK_SKIP_ROWS, 1);
-        let mut stipple = vec![0xffu8; 8 * 34];
+        let mut stipple = vec![0u8; 8 * 34];
         glGetPolygonStipple(stipple.as_mut_ptr());
-        glGetError();
+        assert_eq!(glGetError(), GL_NO_ERROR);
         for (i, &b) in stipple.iter().enumerate() {
             let inside = (8..8 * 33).contains(&i) && i % 8 < 4;
-            assert_eq!(b, if inside { 0 } else { 0xff }, "stipple byte {i} with row length 64, skip rows 1");
+            assert_eq!(b, if inside { 0xff } else { 0 }, "stipple byte {i} with row length 64, skip rows 1");
         }
     }
 }
