@@ -702,8 +702,8 @@ mod tests {
             for (st, p) in &prims {
                 match p {
                     In::Tri(v, var) => q.triangle(&mut fb, st, v.each_ref(), var.each_ref(), false),
-                    In::Line(a, b, var, width) => q.line(&mut fb, st, *a, *b, var.each_ref(), *width, false),
-                    In::Point(v, var, size) => q.point(&mut fb, st, *v, var, *size, false),
+                    In::Line(a, b, var, width) => q.line(&mut fb, st, *a, *b, var.each_ref(), *width, false, None),
+                    In::Point(v, var, size) => q.point(&mut fb, st, *v, var, *size, false, Default::default()),
                 }
             }
             q.flush(&mut fb);
