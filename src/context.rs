@@ -96,6 +96,8 @@ pub struct Context {
     pub(crate) textures: crate::texture::Textures,
     /// Occlusion query objects and the active query.
     pub(crate) queries: crate::query::Queries,
+    /// GL_LINE_STIPPLE's counter: fragments (columns) since it was last reset.
+    pub(crate) stipple_count: u32,
 }
 
 impl Context {
@@ -139,6 +141,7 @@ impl Context {
             queue: Queue::new(),
             textures: Default::default(),
             queries: Default::default(),
+            stipple_count: 0,
         }
     }
 
@@ -1075,7 +1078,11 @@ impl Context {
         if dirty.any(Dirty::TEXTURE) {
             self.derive_textures();
         }
-        if dirty.any(Dirty::MATRIX | Dirty::TRANSFORM | Dirty::LIGHTING | Dirty::FOG | Dirty::TEXTURE) {
+        if dirty.any(Dirty::POLYGON | Dirty::POLYGON_STIPPLE) {
+            let on = self.st.caps.has(Cap::PolygonStipple) && self.st.polygon_stipple.rows.iter().any(|&r| r != u32::MAX);
+            self.queue.set_polygon_stipple(on.then(|| self.st.polygon_stipple.rows.clone()));
+        }
+        if dirty.any(Dirty::MATRIX | Dirty::TRANSFORM | Dirty::LIGHTING | Dirty::FOG | Dirty::TEXTURE | Dirty::POINT) {
             let units: Vec<(usize, usize)> = self.derived.tex_units.iter().map(|u| (u.unit, u.n)).collect();
             self.derived.stages = crate::vertex::process::VertexStages::new(&self.st, &self.derived.stages, dirty, &units);
             for u in self.derived.tex_units.iter_mut() {

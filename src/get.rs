@@ -83,19 +83,20 @@ impl Values {
 /// or is not here; tools/abi-extensions.txt lists the same names so that
 /// tests/abi.rs and tests/extensions.rs require their entry points.
 pub(crate) const EXTENSIONS: &str = "GL_ARB_depth_clamp GL_ARB_depth_texture GL_ARB_multitexture GL_ARB_occlusion_query \
-GL_ARB_shadow GL_ARB_texture_border_clamp GL_ARB_texture_cube_map GL_ARB_texture_env_add \
-GL_ARB_texture_env_combine GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 \
-GL_ARB_texture_mirrored_repeat GL_ARB_texture_non_power_of_two GL_ARB_transpose_matrix \
-GL_EXT_blend_color GL_EXT_blend_equation_separate GL_EXT_blend_func_separate \
-GL_EXT_blend_minmax GL_EXT_blend_subtract GL_EXT_compiled_vertex_array GL_EXT_copy_texture \
-GL_EXT_draw_range_elements GL_EXT_fog_coord GL_EXT_multi_draw_arrays GL_EXT_polygon_offset \
-GL_EXT_rescale_normal GL_EXT_secondary_color GL_EXT_separate_specular_color GL_EXT_shadow_funcs \
-GL_EXT_stencil_two_side GL_EXT_stencil_wrap GL_EXT_subtexture GL_EXT_texture3D \
-GL_EXT_texture_edge_clamp GL_EXT_texture_env_add GL_EXT_texture_env_combine \
-GL_EXT_texture_env_dot3 GL_EXT_texture_lod_bias GL_EXT_texture_object GL_EXT_vertex_array \
-GL_NV_blend_square GL_NV_depth_clamp GL_NV_fog_distance GL_NV_light_max_exponent \
-GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp GL_SGIS_texture_lod GL_SWGL_specular_vector \
-GL_WIN_phong_shading\0";
+GL_ARB_point_parameters GL_ARB_point_sprite GL_ARB_shadow GL_ARB_texture_border_clamp \
+GL_ARB_texture_cube_map GL_ARB_texture_env_add GL_ARB_texture_env_combine \
+GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 GL_ARB_texture_mirrored_repeat \
+GL_ARB_texture_non_power_of_two GL_ARB_transpose_matrix GL_EXT_blend_color \
+GL_EXT_blend_equation_separate GL_EXT_blend_func_separate GL_EXT_blend_minmax \
+GL_EXT_blend_subtract GL_EXT_compiled_vertex_array GL_EXT_copy_texture \
+GL_EXT_draw_range_elements GL_EXT_fog_coord GL_EXT_multi_draw_arrays GL_EXT_point_parameters \
+GL_EXT_polygon_offset GL_EXT_rescale_normal GL_EXT_secondary_color \
+GL_EXT_separate_specular_color GL_EXT_shadow_funcs GL_EXT_stencil_two_side GL_EXT_stencil_wrap \
+GL_EXT_subtexture GL_EXT_texture3D GL_EXT_texture_edge_clamp GL_EXT_texture_env_add \
+GL_EXT_texture_env_combine GL_EXT_texture_env_dot3 GL_EXT_texture_lod_bias \
+GL_EXT_texture_object GL_EXT_vertex_array GL_NV_blend_square GL_NV_depth_clamp \
+GL_NV_fog_distance GL_NV_light_max_exponent GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp \
+GL_SGIS_texture_lod GL_SWGL_specular_vector GL_WIN_phong_shading\0";
 
 impl Context {
     /// Looks up state `pname`; `None` (and GL_INVALID_ENUM) for unknown names.
@@ -148,6 +149,13 @@ impl Context {
             GL_POINT_SIZE_RANGE | GL_ALIASED_POINT_SIZE_RANGE => Values::float(&[1.0, MAX_POINT_SIZE]),
             GL_POINT_SIZE_GRANULARITY | GL_LINE_WIDTH_GRANULARITY => Values::float(&[1.0]),
             GL_LINE_WIDTH => Values::float(&[st.line.width]),
+            GL_POINT_SIZE_MIN => Values::float(&[st.point.size_min]),
+            GL_POINT_SIZE_MAX => Values::float(&[st.point.size_max]),
+            GL_POINT_FADE_THRESHOLD_SIZE => Values::float(&[st.point.fade_threshold]),
+            GL_POINT_DISTANCE_ATTENUATION => Values::float(&st.point.attenuation),
+            GL_POINT_SPRITE_COORD_ORIGIN => e(if st.point.sprite_lower_left { GL_LOWER_LEFT } else { GL_UPPER_LEFT }),
+            GL_LINE_STIPPLE_PATTERN => Values::int(&[st.line.stipple_pattern as i64]),
+            GL_LINE_STIPPLE_REPEAT => Values::int(&[st.line.stipple_factor as i64]),
             GL_LINE_WIDTH_RANGE | GL_ALIASED_LINE_WIDTH_RANGE => Values::float(&[1.0, MAX_LINE_WIDTH]),
             GL_POLYGON_MODE => Values::int(&[st.polygon.mode_front.to_gl() as i64, st.polygon.mode_back.to_gl() as i64]),
             GL_CULL_FACE_MODE => e(st.polygon.cull_face.to_gl()),
