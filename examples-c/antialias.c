@@ -13,8 +13,9 @@
  *     GL_ONE) on a background of alpha 0, polygons sorted front to back:
  *     each pixel takes as much of a polygon as it has coverage left.
  *     Support is optional in practice: Mesa's softpipe and llvmpipe smooth
- *     lines but ignore GL_POLYGON_SMOOTH (polygons stay aliased), and swgl
- *     implements neither yet (its middle panel equals the left one).
+ *     lines but ignore GL_POLYGON_SMOOTH (polygons stay aliased); swgl
+ *     smooths both (a polygon's coverage is the exact area of each pixel
+ *     square inside it).
  *   - the accumulation buffer: draw everything several times, each time
  *     shifted by a different sub-pixel offset ("jitter", here the Red
  *     Book's 8 offsets) through a translation in front of the projection,

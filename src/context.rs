@@ -1104,7 +1104,10 @@ impl Context {
             self.derived.vp_scale = [half_w, half_h, (f - n) * 0.5];
             self.derived.vp_offset = [v.x as f32 + half_w, v.y as f32 + half_h, (n + f) * 0.5];
         }
-        if dirty.any(Dirty::FRAGMENT | Dirty::FRAMEBUFFER | Dirty::LIGHTING | Dirty::FOG | Dirty::TEXTURE | Dirty::QUERY) {
+        if dirty.any(Dirty::LINE | Dirty::POLYGON) {
+            self.queue.set_smooth(self.st.caps.has(Cap::LineSmooth), self.st.caps.has(Cap::PolygonSmooth));
+        }
+        if dirty.any(Dirty::FRAGMENT | Dirty::FRAMEBUFFER | Dirty::LIGHTING | Dirty::FOG | Dirty::TEXTURE | Dirty::QUERY | Dirty::LINE | Dirty::POLYGON) {
             let depth_present = self.fb.has_depth();
             let d = &self.st.depth;
             let c = &self.st.color;
@@ -1125,6 +1128,7 @@ impl Context {
                 blend: (self.st.caps.has(Cap::Blend) && !logic).then_some(c.blend).filter(|b| *b != crate::state::Blend::default()),
                 logic_op: logic.then_some(c.logic_op).filter(|&o| o != LogicOp::Copy),
                 count: self.queries.active_counter().is_some(),
+                coverage: self.st.caps.has(Cap::LineSmooth) || self.st.caps.has(Cap::PolygonSmooth),
             };
             let f = &self.st.fog;
             let fog = crate::raster::fragment::FogParams {

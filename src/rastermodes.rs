@@ -93,7 +93,12 @@ impl Context {
     #[inline]
     pub(crate) fn point_mode(&self) -> crate::raster::point::PointMode {
         let sprite = self.st.caps.has(crate::state::Cap::PointSprite);
-        crate::raster::point::PointMode { sprite, replace: if sprite { self.st.point.coord_replace } else { 0 }, lower_left: self.st.point.sprite_lower_left }
+        crate::raster::point::PointMode {
+            sprite,
+            replace: if sprite { self.st.point.coord_replace } else { 0 },
+            lower_left: self.st.point.sprite_lower_left,
+            smooth: !sprite && self.st.caps.has(crate::state::Cap::PointSmooth),
+        }
     }
 
     /// The stipple of the next line segment from `a` to `b` (window

@@ -127,6 +127,10 @@ pub struct FragmentKey {
     /// An occlusion query counts the fragments that pass the tests, into
     /// [`FragmentState::counter`].
     pub count: bool,
+    /// Antialiasing (GL_LINE_SMOOTH or GL_POLYGON_SMOOTH, §3.12): the
+    /// fragments' alpha is multiplied by the coverage the rasterizer puts in
+    /// [`Group::cov`] (1 for the primitives that are not antialiased).
+    pub coverage: bool,
 }
 
 impl FragmentKey {
@@ -146,6 +150,7 @@ impl FragmentKey {
             blend: None,
             logic_op: None,
             count: false,
+            coverage: false,
         }
     }
 }
@@ -164,6 +169,8 @@ pub enum Stage {
     ColorSum,
     /// Blend the fog colour in by the fog factor of this equation.
     Fog(FogMode),
+    /// Multiply alpha by the coverage of an antialiased primitive.
+    Coverage,
     /// The alpha test with this function against [`FragmentState::alpha_ref`].
     AlphaTest(CompareFunc),
     /// The depth test with these pass bits (less, equal, greater) and write flag.
@@ -280,7 +287,10 @@ impl Pipeline {
         if let Some(m) = key.fog.filter(|_| key.layout.fog && shades) {
             push(Stage::Fog(m));
         }
-        let colour_stages = key.phong || key.color_sum || key.fog.is_some() || texture;
+        if key.coverage && shades {
+            push(Stage::Coverage);
+        }
+        let colour_stages = key.phong || key.color_sum || key.fog.is_some() || texture || key.coverage;
         if let Some(f) = alpha {
             push(Stage::AlphaTest(f));
         }
@@ -484,6 +494,7 @@ impl FragmentState {
                 Stage::Texture => crate::texture::env::texture_stage(s, g, &self.units, self.quad_odd),
                 Stage::ColorSum => color_sum(s, g, self.key.layout.secondary_at()),
                 Stage::Fog(m) => fog_stage(s, g, m, &self.fog, self.key.layout.fog_at()),
+                Stage::Coverage => g.color[3] = g.color[3] * g.cov,
                 Stage::AlphaTest(f) => {
                     if !alpha_test(s, g, f, self.alpha_ref) {
                         return;
@@ -547,6 +558,9 @@ pub struct Group<S: Simd> {
     pub px: i32,
     /// Window y of the lanes.
     pub py: i32,
+    /// The lanes' coverage in [0, 1] when the key has [`Stage::Coverage`]
+    /// (set by every rasterizer before it runs the pipeline).
+    pub cov: S::F,
 }
 
 impl<S: Simd> Group<S> {
@@ -554,7 +568,7 @@ impl<S: Simd> Group<S> {
     #[inline(always)]
     pub fn new(s: S, mask: S::I, z: S::I) -> Group<S> {
         let zero = s.splat(0.0);
-        Group { mask, z, inv_w: zero, color: [zero; 4], var: [zero; MAX_VARYINGS], back: false, grad: [[0.0; 2]; MAX_VARYINGS], persp: false, px: 0, py: 0 }
+        Group { mask, z, inv_w: zero, color: [zero; 4], var: [zero; MAX_VARYINGS], back: false, grad: [[0.0; 2]; MAX_VARYINGS], persp: false, px: 0, py: 0, cov: s.splat(1.0) }
     }
 }
 
@@ -1006,6 +1020,8 @@ struct GatherLanes {
     nv: usize,
     var: [[f32; 8]; MAX_VARYINGS],
     back: bool,
+    /// Coverage of antialiased fragments.
+    cov: [f32; 8],
 }
 
 impl<S: Simd> Gatherer<S> {
@@ -1013,7 +1029,7 @@ impl<S: Simd> Gatherer<S> {
     #[inline(always)]
     pub fn new(s: S) -> Gatherer<S> {
         let zero = s.splat_i(0);
-        let lanes = GatherLanes { color: [[0.0; 8]; 4], inv_w: [0.0; 8], nv: 0, var: [[0.0; 8]; MAX_VARYINGS], back: false };
+        let lanes = GatherLanes { color: [[0.0; 8]; 4], inv_w: [0.0; 8], nv: 0, var: [[0.0; 8]; MAX_VARYINGS], back: false, cov: [1.0; 8] };
         Gatherer { s, n: 0, idx: [0; 8], z: [0; 8], lanes, g: Group::new(s, zero, zero) }
     }
 
@@ -1031,7 +1047,15 @@ impl<S: Simd> Gatherer<S> {
     /// `color` in [0, 255] scale, 1/w `inv_w` and varyings `var`.
     #[inline(always)]
     pub fn push(&mut self, st: &FragmentState, t: &mut Target, idx: usize, z: u32, color: [f32; 4], inv_w: f32, var: &[f32]) {
+        self.push_covered(st, t, idx, z, color, inv_w, var, 1.0);
+    }
+
+    /// [`Gatherer::push`] of an antialiased fragment with coverage `cov`.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    pub fn push_covered(&mut self, st: &FragmentState, t: &mut Target, idx: usize, z: u32, color: [f32; 4], inv_w: f32, var: &[f32], cov: f32) {
         let j = self.n;
+        self.lanes.cov[j] = cov;
         self.idx[j] = idx as u32;
         self.z[j] = z;
         let l = &mut self.lanes;
@@ -1078,6 +1102,7 @@ impl<S: Simd> Shade<S> for Lanes<'_> {
             g.var[k] = s.set_f(l.var[k]);
         }
         g.back = l.back;
+        g.cov = s.set_f(l.cov);
     }
 }
 

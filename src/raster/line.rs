@@ -197,3 +197,110 @@ pub fn draw<S: Simd>(fb: &mut Target, st: &FragmentState, a: &WinVertex, b: &Win
     }
     out.flush(st, fb);
 }
+
+/// Rasterizes an antialiased line (GL_LINE_SMOOTH, §3.4.4) from `a` to `b`
+/// of `width` (unrounded, at least 1); the arguments are those of [`draw`].
+///
+/// The fragments are the pixels whose centres lie strictly inside the
+/// line's rectangle (length |b − a|, the width across) widened by half a
+/// pixel on every side; a fragment's coverage is the product of three
+/// ramps one pixel wide: across the line, clamp(w/2 + 1/2 − |v|), and at
+/// each end, clamp(1/2 + u) and clamp(1/2 + L − u), where u and v are the
+/// pixel centre's distances along and across the segment. This is the
+/// coverage both Mesa drivers give (measured to within one level of 255 on
+/// horizontal, diagonal and wide lines); the attributes are interpolated
+/// with the parameter (u + 1/2) / (L + 1), over the widened rectangle, as
+/// Mesa does. The stipple pattern masks the unit lengths of the segment,
+/// bit floor(u) counted from the segment's stipple counter.
+// Not inlined: a rare path, kept out of the hot rasterizer loops.
+#[inline(never)]
+#[allow(clippy::too_many_arguments)]
+pub fn draw_smooth<S: Simd>(fb: &mut Target, st: &FragmentState, a: &WinVertex, b: &WinVertex, width: f32, var: &[f32], back: bool, zclamp: Option<[f32; 2]>, stipple: Option<Stipple>, out: &mut Gatherer<S>) {
+    let bb = st.band_bounds(fb);
+    if bb[0] >= bb[2] || bb[1] >= bb[3] {
+        return;
+    }
+    let lim = 1.0e6f32;
+    let (ax, ay, bx, by) = (a.x.clamp(-lim, lim), a.y.clamp(-lim, lim), b.x.clamp(-lim, lim), b.y.clamp(-lim, lim));
+    if !(ax.is_finite() && ay.is_finite() && bx.is_finite() && by.is_finite()) {
+        return;
+    }
+    let (dx, dy) = ((bx - ax) as f64, (by - ay) as f64);
+    let len = (dx * dx + dy * dy).sqrt();
+    if len == 0.0 {
+        return;
+    }
+    let nv = (var.len() / 2).min(MAX_VARYINGS);
+    let (va, vb) = (&var[..nv], &var[nv..2 * nv]);
+    out.start(nv, back);
+    let (ux, uy) = (dx / len, dy / len);
+    let rad = width.clamp(1.0, MAX_LINE_WIDTH) as f64 * 0.5 + 0.5;
+    // The widened rectangle's corners bound the rows.
+    let (ex, ey) = (ux * 0.5, uy * 0.5);
+    let (nx, ny) = (-uy * rad, ux * rad);
+    let (ax, ay, bx, by) = (ax as f64, ay as f64, bx as f64, by as f64);
+    let xs = [ax - ex + nx, ax - ex - nx, bx + ex + nx, bx + ex - nx];
+    let ys = [ay - ey + ny, ay - ey - ny, by + ey + ny, by + ey - ny];
+    let (ylo, yhi) = (ys.iter().copied().fold(f64::MAX, f64::min), ys.iter().copied().fold(f64::MIN, f64::max));
+    let (xlo, xhi) = (xs.iter().copied().fold(f64::MAX, f64::min), xs.iter().copied().fold(f64::MIN, f64::max));
+    let row0 = ((ylo - 0.5).floor() as i64).max(bb[1] as i64);
+    let row1 = ((yhi - 0.5).ceil() as i64 + 1).min(bb[3] as i64);
+    let col0 = ((xlo - 0.5).floor() as i64).max(bb[0] as i64);
+    let col1 = ((xhi - 0.5).ceil() as i64 + 1).min(bb[2] as i64);
+    let depth = st.key.depth_func.is_some();
+    let depth_max = fb.depth_max;
+    for y in row0..row1 {
+        let py = y as f64 + 0.5 - ay;
+        // u(x) = u0 + x ux and v(x) = v0 − x uy at this row (x the pixel centre).
+        let u0 = -ax * ux + py * uy;
+        let v0 = ax * uy + py * ux;
+        let (mut lo, mut hi) = (col0 as f64 + 0.5, col1 as f64 - 0.5);
+        // The open interval of centres where lo_b < f0 + x k < hi_b.
+        let mut clip = |f0: f64, k: f64, lo_b: f64, hi_b: f64| {
+            if k.abs() < 1e-12 {
+                if !(f0 > lo_b && f0 < hi_b) {
+                    hi = f64::MIN;
+                }
+            } else {
+                let (p, q) = ((lo_b - f0) / k, (hi_b - f0) / k);
+                lo = lo.max(p.min(q) - 1e-9);
+                hi = hi.min(p.max(q) + 1e-9);
+            }
+        };
+        clip(u0, ux, -0.5, len + 0.5);
+        clip(v0, -uy, -rad, rad);
+        if lo > hi {
+            continue;
+        }
+        let (c0, c1) = (((lo - 0.5).ceil() as i64).max(col0), ((hi - 0.5).floor() as i64 + 1).min(col1));
+        for x in c0..c1 {
+            let cx = x as f64 + 0.5;
+            let u = u0 + cx * ux;
+            let v = v0 - cx * uy;
+            let cov = (rad - v.abs()).clamp(0.0, 1.0) * (0.5 + u).clamp(0.0, 1.0) * (len + 0.5 - u).clamp(0.0, 1.0);
+            if cov <= 0.0 {
+                continue;
+            }
+            if let Some(sp) = stipple {
+                if !sp.keeps(u.max(0.0) as u32) {
+                    continue;
+                }
+            }
+            let t = (((u + 0.5) / (len + 1.0)) as f32).clamp(0.0, 1.0);
+            let iw = a.inv_w + (b.inv_w - a.inv_w) * t;
+            let tp = if iw != 0.0 { t * b.inv_w / iw } else { t };
+            let mut z = a.z as f64 + (b.z as f64 - a.z as f64) * t as f64;
+            if let Some([lo, hi]) = zclamp {
+                z = z.max(lo as f64).min(hi as f64);
+            }
+            let zv = if depth { crate::framebuffer::depth_value(z, depth_max) } else { 0 };
+            let color: [f32; 4] = std::array::from_fn(|c| (a.color[c] + (b.color[c] - a.color[c]) * tp) * 255.0);
+            let mut vv = [0.0; MAX_VARYINGS];
+            for k in 0..nv {
+                vv[k] = va[k] + (vb[k] - va[k]) * tp;
+            }
+            out.push_covered(st, fb, fb.index(x as i32, y as i32), zv, color, iw, &vv[..nv], cov as f32);
+        }
+    }
+    out.flush(st, fb);
+}

@@ -27,6 +27,54 @@ pub struct PointMode {
     pub replace: u8,
     /// GL_POINT_SPRITE_COORD_ORIGIN is GL_LOWER_LEFT.
     pub lower_left: bool,
+    /// GL_POINT_SMOOTH (and no sprite): a disc, see [`disc_row`].
+    pub smooth: bool,
+}
+
+/// The radius of an antialiased point of (clamped) size `size`.
+///
+/// Both Mesa drivers draw a GL_POINT_SMOOTH point as the pixels whose
+/// centres lie strictly inside the circle of diameter max(size, 2) around
+/// the point, each with the fragment's alpha (measured: no partial
+/// coverage at the rim, and sizes below 2 give the size-2 disc). swgl
+/// draws the same disc with coverage 1, a 0/1 approximation of the
+/// spec's area coverage (§3.3.2). Mesa 22.3 also raises the alpha of the
+/// disc's interior above the fragment's (by (r² − d²) / (2r − 1) where
+/// that exceeds 1); a coverage above 1 is not the spec's, swgl leaves
+/// alpha unchanged there.
+#[inline(always)]
+pub fn smooth_radius(size: f32) -> f32 {
+    size.clamp(2.0, MAX_POINT_SIZE) * 0.5
+}
+
+/// The pixels `[lo, hi)` of the row whose centre is `dy` from the centre
+/// of a disc of radius `r` around x = `cx`: centres strictly inside.
+#[inline(always)]
+pub fn disc_row(cx: f32, dy: f32, r: f32) -> (i64, i64) {
+    let r2 = r * r - dy * dy;
+    if r2 <= 0.0 {
+        return (0, 0);
+    }
+    let inside = |x: i64| {
+        let dx = x as f32 + 0.5 - cx;
+        dx * dx < r2
+    };
+    let h = r2.sqrt();
+    // The square root's rounding may put an end one pixel off: fix it by the exact test.
+    let (mut lo, mut hi) = (iceil(cx - h - 0.5), ifloor(cx + h - 0.5) + 1);
+    while lo < hi && !inside(lo) {
+        lo += 1;
+    }
+    while inside(lo - 1) {
+        lo -= 1;
+    }
+    while hi > lo && !inside(hi - 1) {
+        hi -= 1;
+    }
+    while inside(hi) {
+        hi += 1;
+    }
+    (lo, hi)
 }
 
 /// The first covered pixel index along one axis for a point at `c` of size `size`.
@@ -65,8 +113,11 @@ pub fn draw<S: Simd>(s: S, fb: &mut Target, st: &FragmentState, v: &WinVertex, s
     // Window coordinates snapped to the 1/256 sub-pixel grid first, as Mesa does.
     let snap = |c: f32| (c.clamp(-1e7, 1e7) * 256.0).round() / 256.0;
     let (cx, cy) = (snap(v.x), snap(v.y));
-    let (x0, x1) = extent(cx, size, mode.sprite);
-    let (y0, y1) = extent(cy, size, mode.sprite);
+    let disc = (mode.smooth && !mode.sprite).then(|| smooth_radius(size));
+    let ((x0, x1), (y0, y1)) = match disc {
+        Some(r) => ((iceil(cx - r - 0.5), ifloor(cx + r - 0.5) + 2), (iceil(cy - r - 0.5), ifloor(cy + r - 0.5) + 2)),
+        None => (extent(cx, size, mode.sprite), extent(cy, size, mode.sprite)),
+    };
     let xa = x0.max(b[0] as i64);
     let xb = x1.min(b[2] as i64);
     let ya = y0.max(b[1] as i64);
@@ -80,6 +131,7 @@ pub fn draw<S: Simd>(s: S, fb: &mut Target, st: &FragmentState, v: &WinVertex, s
     sh.var[..nv].copy_from_slice(&var[..nv]);
     g.back = back;
     g.persp = false;
+    g.cov = s.splat(1.0);
     g.grad = [[0.0; 2]; MAX_VARYINGS];
     let layout = st.key.layout;
     let sz = size.clamp(1.0, MAX_POINT_SIZE);
@@ -112,6 +164,13 @@ pub fn draw<S: Simd>(s: S, fb: &mut Target, st: &FragmentState, v: &WinVertex, s
         }
         let row = fb.index(0, y as i32);
         g.py = y as i32;
+        let (xa, xb) = match disc {
+            Some(r) => {
+                let (lo, hi) = disc_row(cx, y as f32 + 0.5 - cy, r);
+                (lo.max(xa), hi.min(xb))
+            }
+            None => (xa, xb),
+        };
         let mut x = xa;
         while x < xb {
             let cnt = ((xb - x) as usize).min(8);

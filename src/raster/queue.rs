@@ -86,6 +86,8 @@ pub enum Prim {
         zclamp: Option<[f32; 2]>,
         /// GL_LINE_STIPPLE's pattern, factor and the counter at the segment's start.
         stipple: Option<line::Stipple>,
+        /// GL_LINE_SMOOTH: drawn by [`line::draw_smooth`].
+        smooth: bool,
     },
     /// A point of a size; its varyings are at `var` in the arena.
     Point { v: WinVertex, size: f32, var: u32, back: bool, mode: point::PointMode },
@@ -133,8 +135,10 @@ impl Command {
         let nv = st.key.layout.count();
         let vars = |at: u32, n: usize| arena.get(at as usize..at as usize + n).unwrap_or(&[]);
         match &self.prim {
+            Prim::Triangle(tri) if tri.aa => triangle::draw_smooth(s, t, st, tri, arena, &mut scratch.g),
             Prim::Triangle(tri) => triangle::draw(s, t, st, tri, arena, &mut scratch.g),
-            Prim::Line { a, b, width, var, back, zclamp, stipple } => line::draw(t, st, a, b, *width, vars(*var, 2 * nv), *back, *zclamp, *stipple, &mut scratch.gather),
+            Prim::Line { a, b, width, var, back, zclamp, stipple, smooth: false } => line::draw(t, st, a, b, *width, vars(*var, 2 * nv), *back, *zclamp, *stipple, &mut scratch.gather),
+            Prim::Line { a, b, width, var, back, zclamp, stipple, smooth: true } => line::draw_smooth(t, st, a, b, *width, vars(*var, 2 * nv), *back, *zclamp, *stipple, &mut scratch.gather),
             Prim::Point { v, size, var, back, mode } => point::draw(s, t, st, v, *size, vars(*var, nv), *back, *mode, &mut scratch.g),
             Prim::Clear { color, depth, stencil } => clear(t, st, *color, *depth, *stencil),
         }
@@ -241,6 +245,10 @@ pub struct Queue {
     zclamp: Option<[f32; 2]>,
     /// GL_POLYGON_STIPPLE: the pattern of the triangles queued from now on.
     stipple: Option<Arc<[u32; 32]>>,
+    /// GL_LINE_SMOOTH and GL_POLYGON_SMOOTH for the lines and the
+    /// triangles queued from now on.
+    smooth_lines: bool,
+    smooth_polygons: bool,
 }
 
 /// A batch for the raster thread and the planes it draws on.
@@ -305,7 +313,7 @@ fn thread_count() -> usize {
 impl Queue {
     /// An empty queue.
     pub fn new() -> Queue {
-        Queue { batch: Batch::default(), threads: thread_count(), level: Level::current(), last_state: None, changed: false, worker: None, in_flight: false, spare: None, shading_waits: false, zclamp: None, stipple: None }
+        Queue { batch: Batch::default(), threads: thread_count(), level: Level::current(), last_state: None, changed: false, worker: None, in_flight: false, spare: None, shading_waits: false, zclamp: None, stipple: None, smooth_lines: false, smooth_polygons: false }
     }
 
     /// Sets the number of threads that rasterize (at least 1); the queue is
@@ -343,6 +351,13 @@ impl Queue {
     /// Sets the polygon stipple of the triangles queued from now on, or none.
     pub fn set_polygon_stipple(&mut self, rows: Option<Arc<[u32; 32]>>) {
         self.stipple = rows;
+    }
+
+    /// Sets whether the lines and the filled polygons queued from now on
+    /// are antialiased (their fragment states must have the coverage stage).
+    pub fn set_smooth(&mut self, lines: bool, polygons: bool) {
+        self.smooth_lines = lines;
+        self.smooth_polygons = polygons;
     }
 
     /// Forgets the last fragment state handed out (it may hold texture
@@ -391,7 +406,8 @@ impl Queue {
         self.make_room(fb);
         let nv = ops.key.layout.count();
         let mark = self.batch.arena.len();
-        match triangle::setup(v, var, nv, back, ops.bounds, &mut self.batch.arena) {
+        let aa = self.smooth_polygons && ops.key.coverage;
+        match triangle::setup(v, var, nv, back, ops.bounds, aa, &mut self.batch.arena) {
             Some(mut t) => {
                 t.zclamp = self.zclamp;
                 t.stipple = self.stipple.clone();
@@ -411,7 +427,8 @@ impl Queue {
             self.batch.arena.extend_from_slice(&var[0][..nv]);
             self.batch.arena.extend_from_slice(&var[1][..nv]);
             let zclamp = self.zclamp;
-            self.push(fb, ops, Prim::Line { a, b, width, var: at, back, zclamp, stipple });
+            let smooth = self.smooth_lines && ops.key.coverage;
+            self.push(fb, ops, Prim::Line { a, b, width, var: at, back, zclamp, stipple, smooth });
         }
     }
 

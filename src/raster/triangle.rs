@@ -113,6 +113,9 @@ pub struct Setup {
     /// GL_POLYGON_STIPPLE (§3.5.2): bit x mod 32 of row y mod 32 says
     /// whether the fragment at window (x, y) is produced.
     pub stipple: Option<std::sync::Arc<[u32; 32]>>,
+    /// GL_POLYGON_SMOOTH: drawn by [`draw_smooth`] (the bounding box holds
+    /// every pixel the triangle touches).
+    pub aa: bool,
 }
 
 impl Setup {
@@ -126,7 +129,9 @@ impl Setup {
 /// pixel centre there. A triangle whose vertices have one colour is shaded
 /// flat (flat shading gives all three the provoking vertex's colour). The
 /// first `nv` values of the varyings `var` get planes, appended to `arena`.
-pub fn setup(v: [&WinVertex; 3], var: [&Vary; 3], nv: usize, back: bool, bounds: [i32; 4], arena: &mut Vec<f32>) -> Option<Setup> {
+/// `aa`: the triangle is antialiased (it covers every pixel its area touches).
+#[allow(clippy::too_many_arguments)]
+pub fn setup(v: [&WinVertex; 3], var: [&Vary; 3], nv: usize, back: bool, bounds: [i32; 4], aa: bool, arena: &mut Vec<f32>) -> Option<Setup> {
     let mut p = [(0i64, 0i64); 3];
     for i in 0..3 {
         if !(v[i].x.is_finite() && v[i].y.is_finite()) {
@@ -147,10 +152,12 @@ pub fn setup(v: [&WinVertex; 3], var: [&Vary; 3], nv: usize, back: bool, bounds:
     let miny = p[0].1.min(p[1].1).min(p[2].1);
     let maxy = p[0].1.max(p[1].1).max(p[2].1);
     let b = bounds;
-    let x0 = ((minx - HALF) >> SUBPIXEL_BITS).max(b[0] as i64);
-    let x1 = (((maxx - HALF) >> SUBPIXEL_BITS) + 1).min(b[2] as i64);
-    let y0 = ((miny - HALF) >> SUBPIXEL_BITS).max(b[1] as i64);
-    let y1 = (((maxy - HALF) >> SUBPIXEL_BITS) + 1).min(b[3] as i64);
+    // Antialiased: the pixels whose squares the box overlaps.
+    let (lo, hi) = if aa { (0, 1) } else { (HALF, HALF) };
+    let x0 = ((minx - lo) >> SUBPIXEL_BITS).max(b[0] as i64);
+    let x1 = (((maxx - hi) >> SUBPIXEL_BITS) + 1).min(b[2] as i64);
+    let y0 = ((miny - lo) >> SUBPIXEL_BITS).max(b[1] as i64);
+    let y1 = (((maxy - hi) >> SUBPIXEL_BITS) + 1).min(b[3] as i64);
     if x0 >= x1 || y0 >= y1 {
         return None;
     }
@@ -180,7 +187,7 @@ pub fn setup(v: [&WinVertex; 3], var: [&Vary; 3], nv: usize, back: bool, bounds:
     }
     let (x0, x1, y0, y1) = (x0 as i32, x1 as i32, y0 as i32, y1 as i32);
     let (z, col) = ([v[0].z, v[1].z, v[2].z], [v[0].color, v[1].color, v[2].color]);
-    Some(Setup { edges, x0, x1, y0, y1, ox, oy, e: [e1.0, e1.1, e2.0, e2.1], ia, z, w, col, affine, smooth, var: at, back, zclamp: None, stipple: None })
+    Some(Setup { edges, x0, x1, y0, y1, ox, oy, e: [e1.0, e1.1, e2.0, e2.1], ia, z, w, col, affine, smooth, var: at, back, zclamp: None, stipple: None, aa })
 }
 
 /// The attribute planes of a set-up triangle: depth (in f64), 1/w and colour.
@@ -248,6 +255,7 @@ pub fn draw<S: Simd>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup, aren
     let pl = tri.planes();
     // Facing is known before shading (the stencil test may run first).
     g.back = tri.back;
+    g.cov = s.splat(1.0);
     // The edges' reciprocal x steps: the span ends come from a multiply
     // and an exact correction, not a 64-bit division per edge and row.
     let inv = tri.edges.each_ref().map(|e| 1.0 / (e.b as f64 * ONE as f64).abs());
@@ -341,6 +349,150 @@ pub fn draw<S: Simd>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup, aren
             k += 8;
         }
     }
+}
+
+/// Rasterizes an antialiased set-up triangle (GL_POLYGON_SMOOTH, §3.5.3)
+/// inside band `t`: every pixel whose square the triangle overlaps is a
+/// fragment, its coverage the exact area of the overlap (the square
+/// clipped by the three edges) where an edge crosses the square, 1 inside;
+/// the attributes are those of the pixel centre, as for aliased triangles
+/// (extrapolated for centres outside). Mesa's drivers ignore
+/// GL_POLYGON_SMOOTH; this follows the spec.
+// Not inlined: a rare path, kept out of the hot rasterizer loops.
+#[inline(never)]
+pub fn draw_smooth<S: Simd>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup, arena: &[f32], g: &mut Group<S>) {
+    let nv = st.key.layout.count();
+    let grad_from = if st.key.texture { st.key.layout.tex_at(0) } else { usize::MAX };
+    let vplanes = arena.get(tri.var as usize..tri.var as usize + 3 * nv).unwrap_or(&[]);
+    let (x0, x1) = (tri.x0.max(0) as i64, tri.x1.min(t.width as i32) as i64);
+    let (y0, y1) = (tri.y0.max(t.y0) as i64, tri.y1.min(t.y1) as i64);
+    if y0 >= y1 || x0 >= x1 {
+        return;
+    }
+    let width = t.width;
+    let zscale = t.depth_max as f64;
+    let zmax = t.depth_max;
+    let depth = st.key.depth_func.is_some();
+    let pl = tri.planes();
+    g.back = tri.back;
+    let zclamp = tri.zclamp.map(|[lo, hi]| (s.splat_i(t.depth_value(lo as f64)), s.splat_i(t.depth_value(hi as f64))));
+    // Each edge's largest change over half a pixel in x and y: a square
+    // whose centre is within it of the edge may be crossed by the edge.
+    let reach = tri.edges.map(|e| (e.a as i64).abs() * HALF + (e.b as i64).abs() * HALF);
+    // The edge functions in pixel units for the exact areas: f = A y + B x + C.
+    let unit = (ONE * ONE) as f64;
+    let fe = tri.edges.map(|e| (e.a as f64 / ONE as f64, e.b as f64 / ONE as f64, e.c as f64 / unit));
+    for py in y0..y1 {
+        let cy = py * ONE + HALF;
+        // The pixels whose centre is within each edge's reach (a superset of those touched).
+        let (mut lo, mut hi) = (x0, x1);
+        for (e, r) in tri.edges.iter().zip(reach) {
+            let at0 = e.eval(x0 * ONE + HALF, cy) + r;
+            let step = e.b as i64 * ONE;
+            if step == 0 {
+                if at0 <= 0 {
+                    hi = lo;
+                }
+            } else if step > 0 {
+                if at0 <= 0 {
+                    lo = lo.max(x0 + (-at0) / step + 1);
+                }
+            } else if at0 <= 0 {
+                hi = lo;
+            } else {
+                hi = hi.min(x0 + (at0 - 1) / -step + 1);
+            }
+        }
+        if lo >= hi {
+            continue;
+        }
+        let fy = (py as f32 + 0.5) - tri.oy;
+        let fx0 = (lo as f32 + 0.5) - tri.ox;
+        let row = (py as i32 - t.y0) as usize * width;
+        let z = (pl.z.0 + pl.z.1 * fx0 as f64 + pl.z.2 * fy as f64) * zscale;
+        let dz = pl.z.1 * zscale;
+        let zero = s.splat(0.0);
+        let mut sh = SpanShade { k: 0, iw: s.splat(pl.w.at(fx0, fy)), diw: s.splat(pl.w.dx), col: [zero; 4], dcol: [zero; 4], smooth: tri.smooth, persp: !tri.affine, vplanes, fx0, fy, back: tri.back, grad_from, x0: lo as i32, y: py as i32 };
+        for (c, p) in pl.color.iter().enumerate() {
+            sh.col[c] = s.splat(if tri.smooth { p.at(fx0, fy) } else { p.a0 } * 255.0);
+            sh.dcol[c] = s.splat(if tri.smooth { p.dx * 255.0 } else { 0.0 });
+        }
+        let n = (hi - lo) as usize;
+        let mut k = 0;
+        while k < n {
+            let cnt = (n - k).min(8);
+            let mut cov = [0.0f32; 8];
+            let mut any = false;
+            for (j, c) in cov.iter_mut().enumerate().take(cnt) {
+                let px = lo + (k + j) as i64;
+                let cx = px * ONE + HALF;
+                let inside = tri.edges.iter().zip(reach).all(|(e, r)| e.eval(cx, cy) - r >= 0);
+                *c = if inside { 1.0 } else { square_coverage(&fe, px as f64, py as f64) };
+                any |= *c > 0.0;
+            }
+            let mut mask = s.first(cnt) & s.set_i(cov.map(|c| if c > 0.0 { u32::MAX } else { 0 }));
+            if let Some(p) = &tri.stipple {
+                let x = lo as usize + k;
+                let bits = p[py as usize & 31].rotate_right((x & 31) as u32);
+                mask = mask & s.set_i(std::array::from_fn(|j| if bits >> j & 1 != 0 { u32::MAX } else { 0 }));
+            }
+            if any {
+                let mut zl = if depth { s.depth_ramp(z, dz, k as i32, zmax) } else { s.splat_i(0) };
+                if let (Some((lo, hi)), true) = (zclamp, depth) {
+                    zl = s.select(s.lt_u(zl, lo), lo, zl);
+                    zl = s.select(s.lt_u(hi, zl), hi, zl);
+                }
+                g.mask = mask;
+                g.z = zl;
+                g.cov = s.set_f(cov);
+                let at = Addr::Span { base: row + lo as usize + k, n: cnt };
+                sh.k = k as i32;
+                st.run(s, t, &at, g, &sh);
+            }
+            k += 8;
+        }
+    }
+}
+
+/// The area of pixel square (x, y) inside the three half-planes
+/// A y + B x + C >= 0 of `edges` (window coordinates in pixels): the
+/// square clipped by each in turn, its area by the shoelace formula.
+#[inline(never)]
+fn square_coverage(edges: &[(f64, f64, f64); 3], x: f64, y: f64) -> f32 {
+    // Square corners relative to (x, y), counter-clockwise.
+    let mut poly = [(0.0f64, 0.0f64); 8];
+    poly[..4].copy_from_slice(&[(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)]);
+    let mut n = 4;
+    for &(a, b, c) in edges {
+        let f0 = a * y + b * x + c;
+        let f = |p: (f64, f64)| f0 + b * p.0 + a * p.1;
+        let mut out = [(0.0f64, 0.0f64); 8];
+        let mut m = 0;
+        for i in 0..n {
+            let (p, q) = (poly[i], poly[(i + 1) % n]);
+            let (fp, fq) = (f(p), f(q));
+            if fp >= 0.0 && m < 8 {
+                out[m] = p;
+                m += 1;
+            }
+            if (fp >= 0.0) != (fq >= 0.0) && m < 8 {
+                let t = fp / (fp - fq);
+                out[m] = (p.0 + (q.0 - p.0) * t, p.1 + (q.1 - p.1) * t);
+                m += 1;
+            }
+        }
+        poly = out;
+        n = m;
+        if n < 3 {
+            return 0.0;
+        }
+    }
+    let mut area = 0.0;
+    for i in 0..n {
+        let (p, q) = (poly[i], poly[(i + 1) % n]);
+        area += p.0 * q.1 - q.0 * p.1;
+    }
+    (area * 0.5).clamp(0.0, 1.0) as f32
 }
 
 /// `ceil(n / d)` for `n > 0`, `d > 0`, from `inv` ≈ 1 / d: the estimate is
