@@ -26,7 +26,10 @@
 //!    interpolated fog coordinate (LINEAR in SIMD, EXP/EXP2 lane by lane),
 //!    blended in on RGB;
 //! 5. **coverage** and **scissor**: the rasterizers clip to
-//!    [`FragmentState::bounds`] (window ∩ scissor) and set the coverage mask;
+//!    [`FragmentState::bounds`] (window ∩ scissor) and set the coverage
+//!    mask; for antialiasing (§3.12, GL_LINE_SMOOTH or GL_POLYGON_SMOOTH in
+//!    the key) the `Coverage` stage multiplies alpha by the rasterizer's
+//!    per-fragment coverage [`Group::cov`];
 //! 6. **alpha test** (§4.1.4): the fragment's alpha, as a float, against the
 //!    reference, which glAlphaFunc clamps to [0, 1]. Mesa's two drivers
 //!    each deviate from that once (measured with a C probe): softpipe
