@@ -11,24 +11,6 @@
  * an accumulation buffer. */
 #include "common.h"
 
-static void init_with_accum(int argc, char **argv, int w, int h)
-{
-    if (argc > 1)
-        g_outdir = argv[1];
-    g_w = w;
-    g_h = h;
-    g_ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 16, NULL);
-    if (!g_ctx)
-        die("OSMesaCreateContextExt failed");
-    g_buf = (unsigned char *)malloc((size_t)w * h * 4);
-    if (!g_buf)
-        die("out of memory");
-    memset(g_buf, 0x5a, (size_t)w * h * 4);
-    if (!OSMesaMakeCurrent(g_ctx, g_buf, GL_UNSIGNED_BYTE, w, h))
-        die("OSMesaMakeCurrent failed");
-    glViewport(0, 0, w, h);
-}
-
 static void box(int x, int y, int w, int h)
 {
     glScissor(x, y, w, h);
@@ -121,7 +103,7 @@ int main(int argc, char **argv)
     OSMesaContext plain;
     unsigned char *pbuf;
 
-    init_with_accum(argc, argv, 128, 128);
+    test_init_buffers(argc, argv, 128, 128, 24, 8, 16);
     glGetIntegerv(GL_ACCUM_RED_BITS, bits);
     glGetIntegerv(GL_ACCUM_GREEN_BITS, bits + 1);
     glGetIntegerv(GL_ACCUM_BLUE_BITS, bits + 2);

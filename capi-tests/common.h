@@ -112,15 +112,15 @@ static void log_error(const char *label)
 }
 
 /* Start a test: read OUTDIR from argv[1], create an RGBA OSMesa context
- * (24-bit depth, 8-bit stencil) of w x h over a malloc'd buffer, make it
- * current. The viewport is then the whole buffer. */
-static void test_init(int argc, char **argv, int w, int h)
+ * with these depth, stencil and accumulation bits, of w x h over a
+ * malloc'd buffer, make it current. The viewport is then the whole buffer. */
+static void test_init_buffers(int argc, char **argv, int w, int h, int depth, int stencil, int accum)
 {
     if (argc > 1)
         g_outdir = argv[1];
     g_w = w;
     g_h = h;
-    g_ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
+    g_ctx = OSMesaCreateContextExt(OSMESA_RGBA, depth, stencil, accum, NULL);
     if (!g_ctx)
         die("OSMesaCreateContextExt failed");
     g_buf = (unsigned char *)malloc((size_t)w * h * 4);
@@ -130,6 +130,12 @@ static void test_init(int argc, char **argv, int w, int h)
     if (!OSMesaMakeCurrent(g_ctx, g_buf, GL_UNSIGNED_BYTE, w, h))
         die("OSMesaMakeCurrent failed");
     glViewport(0, 0, w, h);
+}
+
+/* test_init_buffers with 24-bit depth, 8-bit stencil, no accumulation buffer. */
+static void test_init(int argc, char **argv, int w, int h)
+{
+    test_init_buffers(argc, argv, w, h, 24, 8, 0);
 }
 
 /* Projection = glOrtho(0, w, 0, h, -1, 1), modelview = identity: object
