@@ -2,7 +2,8 @@
  * lines of several widths and slopes with their coverage in alpha,
  * blended (SRC_ALPHA, ONE_MINUS_SRC_ALPHA) over a background and written
  * unblended (the alpha channel holds the coverage); coverage before the
- * alpha test; line strips and polygon-mode lines; smooth points (Mesa
+ * alpha test; line strips and polygon-mode lines; stippled smooth lines
+ * and strips; smooth points (Mesa
  * draws discs of diameter max(size, 2) at full alpha); state queries,
  * GL_LINE_BIT / GL_POINT_BIT and hints (log). Point colours keep alpha 1
  * or sizes up to 2: Mesa 22.3 raises the alpha inside larger discs above
@@ -28,7 +29,7 @@ int main(int argc, char **argv)
 {
     GLfloat f[2];
     GLint hint;
-    test_init(argc, argv, 160, 128);
+    test_init(argc, argv, 160, 160);
     glGetFloatv(GL_SMOOTH_LINE_WIDTH_RANGE, f);
     log_printf("smooth line width range %g %g\n", f[0], f[1]);
     glGetFloatv(GL_SMOOTH_POINT_SIZE_RANGE, f);
@@ -116,6 +117,23 @@ int main(int argc, char **argv)
     glVertex2f(80.4f, 6.2f); glVertex2f(140.6f, 37.3f);
     glEnd();
     glDisable(GL_ALPHA_TEST);
+
+    /* Stippled smooth lines: each dash gets the end ramps of a segment;
+     * along a strip the counter runs on by each segment's length. */
+    glEnable(GL_LINE_STIPPLE);
+    glLineStipple(2, 0x0f0f);
+    glLineWidth(1.0f);
+    glBegin(GL_LINES);
+    glColor4f(1, 1, 1, 1);
+    glVertex2f(3.3f, 132.2f); glVertex2f(90.6f, 134.7f);
+    glEnd();
+    glLineStipple(1, 0x3c3f);
+    glLineWidth(2.6f);
+    glBegin(GL_LINE_STRIP);
+    glColor4f(1, 0.6f, 0.2f, 1);
+    glVertex2f(3.3f, 140.2f); glVertex2f(40.6f, 157.7f); glVertex2f(90.6f, 142.3f); glVertex2f(150.2f, 155.6f);
+    glEnd();
+    glDisable(GL_LINE_STIPPLE);
     glDisable(GL_LINE_SMOOTH);
     finish_frame();
     return test_finish();

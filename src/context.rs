@@ -96,8 +96,9 @@ pub struct Context {
     pub(crate) textures: crate::texture::Textures,
     /// Occlusion query objects and the active query.
     pub(crate) queries: crate::query::Queries,
-    /// GL_LINE_STIPPLE's counter: fragments (columns) since it was last reset.
-    pub(crate) stipple_count: u32,
+    /// GL_LINE_STIPPLE's counter since it was last reset: fragments
+    /// (columns) of aliased lines, the lengths of antialiased ones.
+    pub(crate) stipple_count: f64,
 }
 
 impl Context {
@@ -141,7 +142,7 @@ impl Context {
             queue: Queue::new(),
             textures: Default::default(),
             queries: Default::default(),
-            stipple_count: 0,
+            stipple_count: 0.0,
         }
     }
 

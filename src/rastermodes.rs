@@ -109,8 +109,18 @@ impl Context {
             return None;
         }
         let l = &self.st.line;
-        let st = crate::raster::line::Stipple { pattern: l.stipple_pattern, factor: l.stipple_factor.clamp(1, 256) as u16, start: self.stipple_count };
-        self.stipple_count = self.stipple_count.wrapping_add(crate::raster::line::fragment_count(a, b));
+        let factor = l.stipple_factor.clamp(1, 256) as u16;
+        // The pattern repeats every 16 * factor units: the start within one period.
+        let start = (self.stipple_count % (16.0 * factor as f64)) as u32;
+        let st = crate::raster::line::Stipple { pattern: l.stipple_pattern, factor, start };
+        // An antialiased segment advances the counter by its length (the
+        // units its dashes are measured in) rounded up, as Mesa's drivers
+        // do (measured on a strip), an aliased one by its fragments.
+        self.stipple_count += if self.st.caps.has(crate::state::Cap::LineSmooth) {
+            ((b.x - a.x) as f64).hypot((b.y - a.y) as f64).min(1e9).ceil()
+        } else {
+            crate::raster::line::fragment_count(a, b) as f64
+        };
         Some(st)
     }
 

@@ -210,8 +210,8 @@ pub fn draw<S: Simd>(fb: &mut Target, st: &FragmentState, a: &WinVertex, b: &Win
 /// coverage both Mesa drivers give (measured to within one level of 255 on
 /// horizontal, diagonal and wide lines); the attributes are interpolated
 /// with the parameter (u + 1/2) / (L + 1), over the widened rectangle, as
-/// Mesa does. The stipple pattern masks the unit lengths of the segment,
-/// bit floor(u) counted from the segment's stipple counter.
+/// Mesa does. With GL_LINE_STIPPLE each dash is such a segment: see
+/// [`stippled_coverage`].
 // Not inlined: a rare path, kept out of the hot rasterizer loops.
 #[inline(never)]
 #[allow(clippy::too_many_arguments)]
@@ -277,14 +277,13 @@ pub fn draw_smooth<S: Simd>(fb: &mut Target, st: &FragmentState, a: &WinVertex, 
             let cx = x as f64 + 0.5;
             let u = u0 + cx * ux;
             let v = v0 - cx * uy;
-            let cov = (rad - v.abs()).clamp(0.0, 1.0) * (0.5 + u).clamp(0.0, 1.0) * (len + 0.5 - u).clamp(0.0, 1.0);
+            let along = match stipple {
+                None => (0.5 + u).clamp(0.0, 1.0) * (len + 0.5 - u).clamp(0.0, 1.0),
+                Some(sp) => stippled_coverage(sp, u, len),
+            };
+            let cov = (rad - v.abs()).clamp(0.0, 1.0) * along;
             if cov <= 0.0 {
                 continue;
-            }
-            if let Some(sp) = stipple {
-                if !sp.keeps(u.max(0.0) as u32) {
-                    continue;
-                }
             }
             let t = (((u + 0.5) / (len + 1.0)) as f32).clamp(0.0, 1.0);
             let iw = a.inv_w + (b.inv_w - a.inv_w) * t;
@@ -303,4 +302,30 @@ pub fn draw_smooth<S: Simd>(fb: &mut Target, st: &FragmentState, a: &WinVertex, 
         }
     }
     out.flush(st, fb);
+}
+
+/// The coverage along a stippled antialiased segment of length `len` at
+/// distance `u` along it: the length of [u − 1/2, u + 1/2] inside the
+/// segment's unit lengths whose stipple bit is set (unit k covers
+/// [k, k + 1) and takes bit k counted from the segment's counter, the spec's
+/// division of an antialiased line into unit pieces). A dash then gets
+/// the end ramps of a segment, as Mesa's drivers draw stippled smooth lines
+/// (each dash cut out as its own segment, measured), and a run of set
+/// bits is one dash.
+#[inline]
+fn stippled_coverage(sp: Stipple, u: f64, len: f64) -> f64 {
+    let (lo, hi) = ((u - 0.5).max(0.0), (u + 0.5).min(len));
+    if lo >= hi {
+        return 0.0;
+    }
+    let k0 = lo.floor();
+    let mut sum = 0.0;
+    let mut k = k0;
+    while k < hi {
+        if sp.keeps(k as u32) {
+            sum += (k + 1.0).min(hi) - k.max(lo);
+        }
+        k += 1.0;
+    }
+    sum
 }

@@ -42,7 +42,7 @@ impl Context {
             PrimitiveMode::Lines => {
                 for k in 0..n / 2 {
                     // The stipple counter restarts with each segment.
-                    self.stipple_count = 0;
+                    self.stipple_count = 0.0;
                     self.line_prim(at(2 * k), at(2 * k + 1));
                 }
             }
@@ -50,7 +50,7 @@ impl Context {
                 let start = if carry.loop_cont { 1 } else { 0 };
                 if !carry.loop_cont {
                     // A new strip or loop (glBegin): the stipple counter restarts.
-                    self.stipple_count = 0;
+                    self.stipple_count = 0.0;
                 }
                 for k in start..n.saturating_sub(1) {
                     self.line_prim(at(k), at(k + 1));
