@@ -218,6 +218,10 @@ pub struct Pipeline {
     pub fast: Option<Fast>,
     /// The stage list kills every fragment (a NEVER test) or writes nothing.
     pub nothing: bool,
+    /// The stage list is one `StencilDepth` (no colour written, no alpha
+    /// test, no count): triangles draw it with [`stencil_only`], without
+    /// groups or shading (stencil volumes).
+    pub stencil_only: bool,
     alpha_func: CompareFunc,
     depth_pass: u8,
     depth_write: bool,
@@ -307,7 +311,8 @@ impl Pipeline {
         // Without a colour write or a depth write, nothing is written.
         let depth_write = depth.is_some() && key.depth_write;
         let nothing = never || (!writes_color && !depth_write && !key.stencil && !key.count);
-        Pipeline { stages, len: len as u8, fast, nothing, alpha_func: alpha.unwrap_or(CompareFunc::Always), depth_pass: depth.unwrap_or(0b111), depth_write }
+        let stencil_only = key.stencil && !writes_color && alpha.is_none() && !key.count && len == 1;
+        Pipeline { stages, len: len as u8, fast, nothing, stencil_only, alpha_func: alpha.unwrap_or(CompareFunc::Always), depth_pass: depth.unwrap_or(0b111), depth_write }
     }
 
     /// The stages, in order.
@@ -868,6 +873,47 @@ fn stencil_depth<S: Simd>(s: S, t: &mut Target, at: &Addr, g: &mut Group<S>, st:
     }
     g.mask = zpass;
     s.any(zpass)
+}
+
+/// The pipeline of a stencil-only key ([`Pipeline::stencil_only`]: the
+/// stage `StencilDepth { depth, pass, write }`) on the `n` pixels from `base`
+/// with coverage `mask` and depths `z`, with the stencil state `st` of their
+/// facing. `P` is the depth test's pass bits when known at compile time, or
+/// 0xff to use `pass`. When the stencil test always passes and fragments
+/// that fail the depth test keep their stencil value (z-pass volumes), the
+/// depth test runs first and groups it rejects never touch the stencil
+/// buffer; otherwise this is [`stencil_depth`] (through `g`). The results
+/// are those of the stage either way.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+pub fn stencil_only<S: Simd, const P: u8>(s: S, t: &mut Target, base: usize, n: usize, mask: S::I, z: S::I, st: &StencilSide, depth: bool, pass: u8, write: bool, g: &mut Group<S>) {
+    let at = Addr::Span { base, n };
+    let pass = if P == 0xff { pass } else { P };
+    if st.pass != 0b111 || st.ops[1] != StencilOp::Keep {
+        g.mask = mask;
+        g.z = z;
+        stencil_depth(s, t, &at, g, st, depth, pass, write);
+        return;
+    }
+    let dp = if depth {
+        let d = load(s, t.depth, &at);
+        let dp = mask & compare_u(s, z, d, pass);
+        if !s.any(dp) {
+            return;
+        }
+        if write {
+            store_lanes(s, t.depth, &at, s.select(dp, z, d));
+        }
+        dp
+    } else {
+        mask
+    };
+    if st.write_mask != 0 && st.ops[2] != StencilOp::Keep {
+        let old = load_stencil(s, t.stencil, &at);
+        let new = s.select(dp, stencil_op(s, st.ops[2], old, st.replace), old);
+        let wm = s.splat_i(st.write_mask as u32);
+        store_stencil(s, t.stencil, &at, s.andnot(wm, old) | (new & wm));
+    }
 }
 
 /// The destination colour of the group's pixels, R, G, B, A in [0, 1].

@@ -722,4 +722,84 @@ mod tests {
             }
         }
     }
+
+    /// Stencil-only pipelines (stencil volumes) drawn by the triangles'
+    /// stencil path give the stencil and depth buffers of the general stage
+    /// list, on every SIMD level, with random stencil and depth states
+    /// (z-pass volumes, which test depth first, among them).
+    #[test]
+    fn stencil_only_path_matches_the_stage_list() {
+        use crate::raster::fragment::StencilSide;
+        use crate::types::StencilOp;
+        let mut seed = 0x1234_5677u32;
+        let mut rnd = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            seed
+        };
+        let funcs = [CompareFunc::Never, CompareFunc::Less, CompareFunc::Equal, CompareFunc::Lequal, CompareFunc::Greater, CompareFunc::Notequal, CompareFunc::Gequal, CompareFunc::Always];
+        let ops = [StencilOp::Keep, StencilOp::Zero, StencilOp::Replace, StencilOp::Incr, StencilOp::Decr, StencilOp::Invert, StencilOp::IncrWrap, StencilOp::DecrWrap];
+        let (w, h) = (83, 71);
+        let mut states = Vec::new();
+        for i in 0..32 {
+            let key = FragmentKey {
+                depth_func: (i % 6 != 0).then(|| [CompareFunc::Less, CompareFunc::Lequal, funcs[rnd() as usize % 8]][i % 3]),
+                depth_write: rnd() % 3 == 0,
+                stencil: true,
+                ..FragmentKey::none()
+            };
+            let mut side = || {
+                let volume = rnd() % 2 == 0;
+                let r = (rnd() % 4) as u8;
+                let vm = [0xff, 0x03, 0x01][rnd() as usize % 3];
+                StencilSide {
+                    pass: if volume { 0b111 } else { crate::raster::fragment::pass_bits(funcs[rnd() as usize % 8]) },
+                    reference: r & vm,
+                    replace: r,
+                    value_mask: vm,
+                    write_mask: [0xff, 0xff, 0x0f, 0][rnd() as usize % 4],
+                    ops: [ops[rnd() as usize % 8], if volume { StencilOp::Keep } else { ops[rnd() as usize % 8] }, ops[rnd() as usize % 8]],
+                }
+            };
+            let stencil = [side(), side()];
+            let b = if rnd() % 3 == 0 { [3, 4, 70, 60] } else { [0, 0, w, h] };
+            states.push(FragmentState::with(key, FragmentValues { bounds: b, stencil, ..Default::default() }));
+        }
+        assert!(states.iter().all(|s| s.pipeline.stencil_only));
+        let mut f = |lo: f32, hi: f32| lo + (hi - lo) * (rnd() >> 8) as f32 / 16777216.0;
+        let mut tris = Vec::new();
+        for i in 0..1500 {
+            let v: [WinVertex; 3] = std::array::from_fn(|_| WinVertex { x: f(-10.0, w as f32 + 10.0), y: f(-10.0, h as f32 + 10.0), z: f(0.0, 1.0), inv_w: 1.0, color: [1.0; 4] });
+            tris.push((i % states.len(), v, f(0.0, 1.0) < 0.5));
+        }
+        let render = |level: Level, general: bool| {
+            let mut fb = Framebuffer::new(w, h, 24, 8, 0);
+            let mut q = Queue::new();
+            q.level = level;
+            q.threads = 1;
+            let clear = FragmentState::new(FragmentKey { color_mask: u32::MAX, ..FragmentKey::none() }, [0, 0, w, h], 0.0);
+            q.clear(&mut fb, &clear, Some(0), Some(0x80_0000), Some((1, 0xff)));
+            let states: Vec<Arc<FragmentState>> = states
+                .iter()
+                .map(|s| {
+                    let mut s = (**s).clone();
+                    s.pipeline.stencil_only = !general;
+                    Arc::new(s)
+                })
+                .collect();
+            let var = [0.0f32; crate::raster::MAX_VARYINGS];
+            for (k, v, back) in &tris {
+                q.triangle(&mut fb, &states[*k], v.each_ref(), [&var; 3], *back);
+            }
+            q.flush(&mut fb);
+            (fb.stencil, fb.depth)
+        };
+        let want = render(Level::Scalar, true);
+        assert!(want.0.iter().filter(|&&v| v != 1).count() > 1000, "the stencil buffer changes");
+        for level in Level::available() {
+            assert!(render(level, false) == want, "{level:?}: the stencil path differs from the stage list");
+        }
+    }
+
 }

@@ -9,7 +9,7 @@
 //! inside one band, emitting groups of 8 pixels of a row into the fragment
 //! pipeline.
 
-use super::fragment::{Addr, FragmentState, Group, Shade};
+use super::fragment::{stencil_only, Addr, FragmentState, Group, Shade, Stage};
 use super::simd::{prefetch, Simd};
 use super::{Target, Vary, WinVertex, MAX_VARYINGS};
 
@@ -202,14 +202,7 @@ impl Setup {
         let (e1, e2) = ((self.e[0], self.e[1]), (self.e[2], self.e[3]));
         let ia = self.ia;
         let inv_area = ia as f32;
-        let z = {
-            // Depth in f64: 24 and 32 bit buffers need more than f32's mantissa.
-            let (z0, z1, z2) = (self.z[0] as f64, self.z[1] as f64, self.z[2] as f64);
-            let (e1x, e1y, e2x, e2y) = (e1.0 as f64, e1.1 as f64, e2.0 as f64, e2.1 as f64);
-            let dzdx = ((z1 - z0) * e2y - (z2 - z0) * e1y) * ia;
-            let dzdy = ((z2 - z0) * e1x - (z1 - z0) * e2x) * ia;
-            (z0, dzdx, dzdy)
-        };
+        let z = self.zplane();
         let w = self.w;
         let mut color = [Plane::default(); 4];
         let v = &self.col;
@@ -225,6 +218,62 @@ impl Setup {
             }
         }
         Planes { z, w: Plane::new(w, e1, e2, inv_area), color }
+    }
+}
+
+impl Setup {
+    /// The edges' reciprocal x steps: the span ends come from a multiply
+    /// and an exact correction, not a 64-bit division per edge and row.
+    #[inline(always)]
+    fn inv_steps(&self) -> [f64; 3] {
+        self.edges.each_ref().map(|e| 1.0 / (e.b as f64 * ONE as f64).abs())
+    }
+
+    /// The covered span `[lo, hi)` of row `py` within columns `[x0, x1)`
+    /// (convex: one span; empty when `lo >= hi`), with `inv` from
+    /// [`Setup::inv_steps`].
+    #[inline(always)]
+    fn span(&self, inv: &[f64; 3], x0: i64, x1: i64, py: i64) -> (i64, i64) {
+        let cy = py * ONE + HALF;
+        let mut lo = x0;
+        let mut hi = x1;
+        for (e, &inv) in self.edges.iter().zip(inv.iter()) {
+            let e_at_x0 = e.eval(x0 * ONE + HALF, cy);
+            let step = e.b as i64 * ONE;
+            if step == 0 {
+                if e_at_x0 < 0 {
+                    hi = lo;
+                }
+            } else if step > 0 {
+                if e_at_x0 < 0 {
+                    // first px with e_at_x0 + k*step >= 0
+                    let k = div_ceil_pos(-e_at_x0, step, inv);
+                    lo = lo.max(x0 + k);
+                }
+            } else {
+                let s = -step;
+                if e_at_x0 < 0 {
+                    hi = lo;
+                } else {
+                    let k = div_floor_pos(e_at_x0, s, inv); // last k with e - k*s >= 0
+                    hi = hi.min(x0 + k + 1);
+                }
+            }
+        }
+        (lo, hi)
+    }
+
+    /// The depth plane (z0, dz/dx, dz/dy) in window units, in f64 (24 and
+    /// 32 bit buffers need more than f32's mantissa).
+    #[inline(always)]
+    fn zplane(&self) -> (f64, f64, f64) {
+        let (e1, e2) = ((self.e[0], self.e[1]), (self.e[2], self.e[3]));
+        let ia = self.ia;
+        let (z0, z1, z2) = (self.z[0] as f64, self.z[1] as f64, self.z[2] as f64);
+        let (e1x, e1y, e2x, e2y) = (e1.0 as f64, e1.1 as f64, e2.0 as f64, e2.1 as f64);
+        let dzdx = ((z1 - z0) * e2y - (z2 - z0) * e1y) * ia;
+        let dzdy = ((z2 - z0) * e1x - (z1 - z0) * e2x) * ia;
+        (z0, dzdx, dzdy)
     }
 }
 
@@ -245,46 +294,25 @@ pub fn draw<S: Simd>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup, aren
     if y0 >= y1 || x0 >= x1 {
         return;
     }
-    let pl = tri.planes();
     // Facing is known before shading (the stencil test may run first).
     g.back = tri.back;
-    // The edges' reciprocal x steps: the span ends come from a multiply
-    // and an exact correction, not a 64-bit division per edge and row.
-    let inv = tri.edges.each_ref().map(|e| 1.0 / (e.b as f64 * ONE as f64).abs());
+    if let (true, None, None, Some(&Stage::StencilDepth { depth, pass, write })) = (st.pipeline.stencil_only, &tri.stipple, tri.zclamp, st.pipeline.stages().first()) {
+        // The common depth tests as constants, so their unused compares vanish.
+        let r = (x0, x1, y0, y1);
+        match (depth, pass) {
+            (true, 0b001) => draw_stencil::<S, 0b001>(s, t, st, tri, r, true, pass, write, g),
+            (true, 0b011) => draw_stencil::<S, 0b011>(s, t, st, tri, r, true, pass, write, g),
+            _ => draw_stencil::<S, 0xff>(s, t, st, tri, r, depth, pass, write, g),
+        }
+        return;
+    }
+    let pl = tri.planes();
+    let inv = tri.inv_steps();
     // Depth clamp: clamping the rounded values equals rounding the clamped
     // depths (rounding is monotonic).
     let zclamp = tri.zclamp.map(|[lo, hi]| (s.splat_i(t.depth_value(lo as f64)), s.splat_i(t.depth_value(hi as f64))));
     for py in y0..y1 {
-        let cy = py * ONE + HALF;
-        // Find the covered span [lo, hi) of this row (convex: one span).
-        let (lo, hi) = {
-            let mut lo = x0;
-            let mut hi = x1;
-            for (e, &inv) in tri.edges.iter().zip(&inv) {
-                let e_at_x0 = e.eval(x0 * ONE + HALF, cy);
-                let step = e.b as i64 * ONE;
-                if step == 0 {
-                    if e_at_x0 < 0 {
-                        hi = lo;
-                    }
-                } else if step > 0 {
-                    if e_at_x0 < 0 {
-                        // first px with e_at_x0 + k*step >= 0
-                        let k = div_ceil_pos(-e_at_x0, step, inv);
-                        lo = lo.max(x0 + k);
-                    }
-                } else {
-                    let s = -step;
-                    if e_at_x0 < 0 {
-                        hi = lo;
-                    } else {
-                        let k = div_floor_pos(e_at_x0, s, inv); // last k with e - k*s >= 0
-                        hi = hi.min(x0 + k + 1);
-                    }
-                }
-            }
-            (lo, hi)
-        };
+        let (lo, hi) = tri.span(&inv, x0, x1, py);
         if lo >= hi {
             continue;
         }
@@ -338,6 +366,44 @@ pub fn draw<S: Simd>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup, aren
             let at = Addr::Span { base: row + lo as usize + k, n: cnt };
             sh.k = k as i32;
             st.run(s, t, &at, g, &sh);
+            k += 8;
+        }
+    }
+}
+
+/// The rows of a triangle under a stencil-only pipeline
+/// ([`super::fragment::Pipeline::stencil_only`]) in the box `(x0, x1, y0,
+/// y1)`: spans straight into [`stencil_only`], with no shading set up.
+/// `depth`, `pass`, `write` are the stage's (`P`: see [`stencil_only`]).
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn draw_stencil<S: Simd, const P: u8>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup, (x0, x1, y0, y1): (i64, i64, i64, i64), depth: bool, pass: u8, write: bool, g: &mut Group<S>) {
+    let side = &st.stencil[tri.back as usize];
+    let z = tri.zplane();
+    let (zscale, zmax, width) = (t.depth_max as f64, t.depth_max, t.width);
+    let inv = tri.inv_steps();
+    for py in y0..y1 {
+        let (lo, hi) = tri.span(&inv, x0, x1, py);
+        if lo >= hi {
+            continue;
+        }
+        let row = (py as i32 - t.y0) as usize * width;
+        let next = row + width + lo as usize;
+        if let (Some(d), Some(m)) = (t.depth.get(next), t.stencil.get(next)) {
+            prefetch(d);
+            prefetch(m);
+        }
+        // As in `draw`: the same start and steps, so the same depths.
+        let fy = (py as f32 + 0.5) - tri.oy;
+        let fx0 = (lo as f32 + 0.5) - tri.ox;
+        let zs = (z.0 + z.1 * fx0 as f64 + z.2 * fy as f64) * zscale;
+        let dz = z.1 * zscale;
+        let (n, base) = ((hi - lo) as usize, row + lo as usize);
+        let mut k = 0;
+        while k < n {
+            let cnt = (n - k).min(8);
+            let zl = if depth { s.depth_ramp(zs, dz, k as i32, zmax) } else { s.splat_i(0) };
+            stencil_only::<S, P>(s, t, base + k, cnt, s.first(cnt), zl, side, depth, pass, write, g);
             k += 8;
         }
     }
