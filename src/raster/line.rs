@@ -6,7 +6,7 @@
 //! perspective-correctly.
 
 use super::fragment::{FragmentState, Gatherer};
-use super::simd::{prefetch, Simd};
+use super::simd::{prefetch, Isolated, Simd};
 use super::{iceil, ifloor, Target, WinVertex, MAX_VARYINGS};
 
 /// The largest line width (GL_LINE_WIDTH_RANGE's upper end).
@@ -103,13 +103,9 @@ fn span(a: &WinVertex, b: &WinVertex) -> Option<Span> {
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
 pub fn draw<S: Simd>(fb: &mut Target, st: &FragmentState, a: &WinVertex, b: &WinVertex, width: f32, var: &[f32], back: bool, zclamp: Option<[f32; 2]>, stipple: Option<Stipple>, out: &mut Gatherer<S>) {
-    let b_ = st.band_bounds(fb);
-    if b_[0] >= b_[2] || b_[1] >= b_[3] {
+    let Some((b_, nv, va, vb)) = begin(fb, st, var, back, out) else {
         return;
-    }
-    let nv = (var.len() / 2).min(MAX_VARYINGS);
-    let (va, vb) = (&var[..nv], &var[nv..2 * nv]);
-    out.start(nv, back);
+    };
     let Some(Span { x_major, am, an, dm, dn, first, last, step, start_pixel }) = span(a, b) else {
         return;
     };
@@ -212,14 +208,42 @@ pub fn draw<S: Simd>(fb: &mut Target, st: &FragmentState, a: &WinVertex, b: &Win
 /// with the parameter (u + 1/2) / (L + 1), over the widened rectangle, as
 /// Mesa does. With GL_LINE_STIPPLE each dash is such a segment: see
 /// [`stippled_coverage`].
-// Not inlined: a rare path, kept out of the hot rasterizer loops.
-#[inline(never)]
+///
+/// A rare path kept out of the hot rasterizer loops: a function of its own
+/// ([`Simd::isolate`]), compiled for the SIMD level all the same.
+#[inline(always)]
 #[allow(clippy::too_many_arguments)]
-pub fn draw_smooth<S: Simd>(fb: &mut Target, st: &FragmentState, a: &WinVertex, b: &WinVertex, width: f32, var: &[f32], back: bool, zclamp: Option<[f32; 2]>, stipple: Option<Stipple>, out: &mut Gatherer<S>) {
-    let bb = st.band_bounds(fb);
-    if bb[0] >= bb[2] || bb[1] >= bb[3] {
-        return;
+pub fn draw_smooth<S: Simd>(s: S, fb: &mut Target, st: &FragmentState, a: &WinVertex, b: &WinVertex, width: f32, var: &[f32], back: bool, zclamp: Option<[f32; 2]>, stipple: Option<Stipple>, out: &mut Gatherer<S>) {
+    s.isolate(SmoothLine { fb, st, a, b, width, var, back, zclamp, stipple, out });
+}
+
+/// The arguments of [`draw_smooth`].
+struct SmoothLine<'a, 't, S: Simd> {
+    fb: &'a mut Target<'t>,
+    st: &'a FragmentState,
+    a: &'a WinVertex,
+    b: &'a WinVertex,
+    width: f32,
+    var: &'a [f32],
+    back: bool,
+    zclamp: Option<[f32; 2]>,
+    stipple: Option<Stipple>,
+    out: &'a mut Gatherer<S>,
+}
+
+impl<S: Simd> Isolated<S> for SmoothLine<'_, '_, S> {
+    type Out = ();
+    #[inline(always)]
+    fn run(self, _: S) {
+        let SmoothLine { fb, st, a, b, width, var, back, zclamp, stipple, out } = self;
+        smooth(fb, st, a, b, width, var, back, zclamp, stipple, out);
     }
+}
+
+/// The body of [`draw_smooth`].
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn smooth<S: Simd>(fb: &mut Target, st: &FragmentState, a: &WinVertex, b: &WinVertex, width: f32, var: &[f32], back: bool, zclamp: Option<[f32; 2]>, stipple: Option<Stipple>, out: &mut Gatherer<S>) {
     let lim = 1.0e6f32;
     let (ax, ay, bx, by) = (a.x.clamp(-lim, lim), a.y.clamp(-lim, lim), b.x.clamp(-lim, lim), b.y.clamp(-lim, lim));
     if !(ax.is_finite() && ay.is_finite() && bx.is_finite() && by.is_finite()) {
@@ -230,9 +254,9 @@ pub fn draw_smooth<S: Simd>(fb: &mut Target, st: &FragmentState, a: &WinVertex, 
     if len == 0.0 {
         return;
     }
-    let nv = (var.len() / 2).min(MAX_VARYINGS);
-    let (va, vb) = (&var[..nv], &var[nv..2 * nv]);
-    out.start(nv, back);
+    let Some((bb, nv, va, vb)) = begin(fb, st, var, back, out) else {
+        return;
+    };
     let (ux, uy) = (dx / len, dy / len);
     let rad = width.clamp(1.0, MAX_LINE_WIDTH) as f64 * 0.5 + 0.5;
     // The widened rectangle's corners bound the rows.
@@ -302,6 +326,21 @@ pub fn draw_smooth<S: Simd>(fb: &mut Target, st: &FragmentState, a: &WinVertex, 
         }
     }
     out.flush(st, fb);
+}
+
+/// The start of both line rasterizers: the band's bounds (None if the
+/// band is outside them), the varying count and the varyings of the two
+/// ends; starts `out` on the line.
+#[inline(always)]
+#[allow(clippy::type_complexity)]
+fn begin<'v, S: Simd>(fb: &Target, st: &FragmentState, var: &'v [f32], back: bool, out: &mut Gatherer<S>) -> Option<([i32; 4], usize, &'v [f32], &'v [f32])> {
+    let b = st.band_bounds(fb);
+    if b[0] >= b[2] || b[1] >= b[3] {
+        return None;
+    }
+    let nv = (var.len() / 2).min(MAX_VARYINGS);
+    out.start(nv, back);
+    Some((b, nv, &var[..nv], &var[nv..2 * nv]))
 }
 
 /// The coverage along a stippled antialiased segment of length `len` at

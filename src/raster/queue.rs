@@ -138,7 +138,7 @@ impl Command {
             Prim::Triangle(tri) if tri.aa => triangle::draw_smooth(s, t, st, tri, arena, &mut scratch.g),
             Prim::Triangle(tri) => triangle::draw(s, t, st, tri, arena, &mut scratch.g),
             Prim::Line { a, b, width, var, back, zclamp, stipple, smooth: false } => line::draw(t, st, a, b, *width, vars(*var, 2 * nv), *back, *zclamp, *stipple, &mut scratch.gather),
-            Prim::Line { a, b, width, var, back, zclamp, stipple, smooth: true } => line::draw_smooth(t, st, a, b, *width, vars(*var, 2 * nv), *back, *zclamp, *stipple, &mut scratch.gather),
+            Prim::Line { a, b, width, var, back, zclamp, stipple, smooth: true } => line::draw_smooth(s, t, st, a, b, *width, vars(*var, 2 * nv), *back, *zclamp, *stipple, &mut scratch.gather),
             Prim::Point { v, size, var, back, mode } => point::draw(s, t, st, v, *size, vars(*var, nv), *back, *mode, &mut scratch.g),
             Prim::Clear { color, depth, stencil } => clear(t, st, *color, *depth, *stencil),
         }

@@ -12,7 +12,9 @@
 //! would call the intrinsics out of line (use a trait with an inline
 //! method instead, like `fragment::Shade`). It is instantiated once per
 //! implementation inside the entry points of [`dispatch`], which the queue
-//! calls once per band of a batch. AVX2 code only runs
+//! calls once per band of a batch (a rare path that should stay out of the
+//! hot loops is made a function of its own with [`Simd::isolate`], which
+//! keeps the target features). AVX2 code only runs
 //! inside a `#[target_feature(enable = "avx2,fma")]` function, entered after
 //! `is_x86_feature_detected!`: a value of type [`Avx2`] (a token) exists only
 //! when the CPU has AVX2 and FMA, and lane values are made only through a
@@ -35,6 +37,11 @@ pub trait Simd: Copy + 'static {
     /// 8 lanes of `u32`; masks are all ones (true) or zero (false).
     type I: Copy + BitAnd<Output = Self::I> + BitOr<Output = Self::I>;
 
+    /// Runs `k` as a function of its own (not inlined into the caller)
+    /// that is still compiled for this implementation's instructions: for
+    /// rare paths kept out of the hot loops, whose lane code must not turn
+    /// into calls of out-of-line intrinsics.
+    fn isolate<K: Isolated<Self>>(self, k: K) -> K::Out;
     /// Every lane `v`.
     fn splat(self, v: f32) -> Self::F;
     /// Every lane `v`.
@@ -210,6 +217,20 @@ pub trait Kernel {
     fn run<S: Simd>(self, s: S) -> Self::Out;
 }
 
+/// Code for one implementation `S`, run out of line by [`Simd::isolate`].
+pub trait Isolated<S: Simd> {
+    /// What the code returns.
+    type Out;
+    /// Runs with `s` (implementations are `#[inline(always)]`).
+    fn run(self, s: S) -> Self::Out;
+}
+
+/// [`Simd::isolate`] for the implementations that need no target features.
+#[inline(never)]
+fn isolated<S: Simd, K: Isolated<S>>(s: S, k: K) -> K::Out {
+    k.run(s)
+}
+
 /// Runs `k` with the implementation of `level` (the best available if the
 /// CPU lacks it), its code compiled for that level's instructions.
 pub fn dispatch<K: Kernel>(level: Level, k: K) -> K::Out {
@@ -271,6 +292,10 @@ fn mask(b: bool) -> u32 {
 impl Simd for Scalar {
     type F = SF;
     type I = SI;
+    #[inline(always)]
+    fn isolate<K: Isolated<Self>>(self, k: K) -> K::Out {
+        isolated(self, k)
+    }
     #[inline(always)]
     fn splat(self, v: f32) -> SF {
         SF([v; 8])
@@ -434,7 +459,7 @@ pub use x86::{Avx2, Sse2};
 #[cfg(target_arch = "x86_64")]
 #[allow(unsafe_code)]
 mod x86 {
-    use super::{depth_lane, Kernel, Simd};
+    use super::{depth_lane, Isolated, Kernel, Simd};
     use std::arch::x86_64::*;
     use std::ops::{Add, BitAnd, BitOr, Div, Mul, Sub};
 
@@ -531,6 +556,10 @@ mod x86 {
     impl Simd for Sse2 {
         type F = XF;
         type I = XI;
+        #[inline(always)]
+        fn isolate<K: Isolated<Self>>(self, k: K) -> K::Out {
+            super::isolated(self, k)
+        }
         #[inline(always)]
         fn splat(self, v: f32) -> XF {
             // SAFETY: SSE2 is baseline, registers only.
@@ -830,6 +859,16 @@ mod x86 {
     impl Simd for Avx2 {
         type F = YF;
         type I = YI;
+        #[inline(always)]
+        fn isolate<K: Isolated<Self>>(self, k: K) -> K::Out {
+            #[target_feature(enable = "avx2,fma")]
+            #[inline(never)]
+            unsafe fn run<K: Isolated<Avx2>>(t: Avx2, k: K) -> K::Out {
+                k.run(t)
+            }
+            // SAFETY: an `Avx2` value exists only when `detect` found AVX2 and FMA.
+            unsafe { run(self, k) }
+        }
         #[inline(always)]
         fn splat(self, v: f32) -> YF {
             // SAFETY: the token proves AVX2; registers only.

@@ -10,7 +10,7 @@
 //! pipeline.
 
 use super::fragment::{stencil_only, Addr, FragmentState, Group, Shade, Stage};
-use super::simd::{prefetch, Simd};
+use super::simd::{prefetch, Isolated, Simd};
 use super::{Target, Vary, WinVertex, MAX_VARYINGS};
 
 /// Sub-pixel bits of the fixed-point vertex positions.
@@ -512,9 +512,34 @@ impl<S: Simd> Shade<S> for SpanShade<'_, S> {
 /// the attributes are those of the pixel centre, as for aliased triangles
 /// (extrapolated for centres outside). Mesa's drivers ignore
 /// GL_POLYGON_SMOOTH; this follows the spec.
-// Not inlined: a rare path, kept out of the hot rasterizer loops.
-#[inline(never)]
+///
+/// A rare path kept out of the hot rasterizer loops: a function of its own
+/// ([`Simd::isolate`]), compiled for the SIMD level all the same.
+#[inline(always)]
 pub fn draw_smooth<S: Simd>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup, arena: &[f32], g: &mut Group<S>) {
+    s.isolate(SmoothTriangle { t, st, tri, arena, g });
+}
+
+/// The arguments of [`draw_smooth`].
+struct SmoothTriangle<'a, 't, S: Simd> {
+    t: &'a mut Target<'t>,
+    st: &'a FragmentState,
+    tri: &'a Setup,
+    arena: &'a [f32],
+    g: &'a mut Group<S>,
+}
+
+impl<S: Simd> Isolated<S> for SmoothTriangle<'_, '_, S> {
+    type Out = ();
+    #[inline(always)]
+    fn run(self, s: S) {
+        smooth(s, self.t, self.st, self.tri, self.arena, self.g);
+    }
+}
+
+/// The body of [`draw_smooth`].
+#[inline(always)]
+fn smooth<S: Simd>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup, arena: &[f32], g: &mut Group<S>) {
     let nv = st.key.layout.count();
     let grad_from = if st.key.texture { st.key.layout.tex_at(0) } else { usize::MAX };
     let vplanes = arena.get(tri.var as usize..tri.var as usize + 3 * nv).unwrap_or(&[]);
