@@ -99,6 +99,13 @@ pub struct Context {
     /// GL_LINE_STIPPLE's counter since it was last reset: fragments
     /// (columns) of aliased lines, the lengths of antialiased ones.
     pub(crate) stipple_count: f64,
+    /// The render mode, selection and feedback (see [`crate::select`]).
+    pub(crate) render: crate::select::RenderState,
+    /// The next polygon outline edge starts a polygon (feedback's
+    /// GL_LINE_RESET_TOKEN).
+    pub(crate) outline_start: bool,
+    /// The evaluator maps (see [`crate::eval`]).
+    pub(crate) eval: crate::eval::Evaluators,
 }
 
 impl Context {
@@ -143,6 +150,9 @@ impl Context {
             textures: Default::default(),
             queries: Default::default(),
             stipple_count: 0.0,
+            render: Default::default(),
+            outline_start: false,
+            eval: Default::default(),
         }
     }
 
@@ -1084,7 +1094,14 @@ impl Context {
             self.queue.set_polygon_stipple(on.then(|| self.st.polygon_stipple.rows.clone()));
         }
         if dirty.any(Dirty::MATRIX | Dirty::TRANSFORM | Dirty::LIGHTING | Dirty::FOG | Dirty::TEXTURE | Dirty::POINT) {
-            let units: Vec<(usize, usize)> = self.derived.tex_units.iter().map(|u| (u.unit, u.n)).collect();
+            let mut units: Vec<(usize, usize)> = self.derived.tex_units.iter().map(|u| (u.unit, u.n)).collect();
+            if self.feedback_texture() {
+                // Feedback reports unit 0's s, t, r, q, textured or not.
+                match units.iter_mut().find(|u| u.0 == 0) {
+                    Some(u) => u.1 = 4,
+                    None => units.insert(0, (0, 4)),
+                }
+            }
             self.derived.stages = crate::vertex::process::VertexStages::new(&self.st, &self.derived.stages, dirty, &units);
             for u in self.derived.tex_units.iter_mut() {
                 u.at = self.derived.stages.layout.tex_at(u.unit);

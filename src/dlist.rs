@@ -116,6 +116,21 @@ pub enum Cmd {
     BeginQuery(u32, u32),
     /// glEndQuery: target.
     EndQuery(u32),
+    InitNames,
+    PushName(u32),
+    PopName,
+    LoadName(u32),
+    PassThrough(f32),
+    /// glMap1/glMap2: target, domain, orders, control points (packed).
+    Map(u32, [f32; 4], [i32; 2], Arc<[f32]>),
+    /// glEvalCoord1/2: u, v and the dimension.
+    EvalCoord([f32; 2], u8),
+    /// glMapGrid1/2: n (un, vn), the domain and the dimension.
+    MapGrid([i32; 2], [f32; 4], u8),
+    /// glEvalPoint1/2.
+    EvalPoint([i32; 2], u8),
+    /// glEvalMesh1/2: mode, i1, i2, j1, j2 and the dimension.
+    EvalMesh(u32, [i32; 4], u8),
     Scissor([i32; 4]),
     Clear(u32),
     PushAttrib(u32),
@@ -309,6 +324,20 @@ impl Context {
             Cmd::LogicOp(o) => self.logic_op(*o),
             Cmd::BeginQuery(t, n) => self.begin_query(*t, *n).unwrap_or(()),
             Cmd::EndQuery(t) => self.end_query(*t).unwrap_or(()),
+            Cmd::InitNames => self.init_names(),
+            Cmd::PushName(n) => self.push_name(*n),
+            Cmd::PopName => self.pop_name(),
+            Cmd::LoadName(n) => self.load_name(*n),
+            Cmd::PassThrough(t) => self.pass_through(*t),
+            Cmd::Map(t, d, o, p) => self.map(*t, *d, *o, p.to_vec()),
+            Cmd::EvalCoord([u, _], 1) => self.eval_coord1(*u),
+            Cmd::EvalCoord([u, v], _) => self.eval_coord2(*u, *v),
+            Cmd::MapGrid([n, _], [u1, u2, ..], 1) => self.map_grid1(*n, *u1, *u2),
+            Cmd::MapGrid([un, vn], [u1, u2, v1, v2], _) => self.map_grid2(*un, *u1, *u2, *vn, *v1, *v2),
+            Cmd::EvalPoint([i, _], 1) => self.eval_point1(*i),
+            Cmd::EvalPoint([i, j], _) => self.eval_point2(*i, *j),
+            Cmd::EvalMesh(m, [i1, i2, ..], 1) => self.eval_mesh1(*m, *i1, *i2),
+            Cmd::EvalMesh(m, [i1, i2, j1, j2], _) => self.eval_mesh2(*m, *i1, *i2, *j1, *j2),
             Cmd::Scissor(v) => self.scissor(v[0], v[1], v[2], v[3]).unwrap_or(()),
             Cmd::Clear(m) => self.clear_raw(*m),
             Cmd::PushAttrib(m) => self.push_attrib_raw(*m).unwrap_or(()),

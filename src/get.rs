@@ -218,8 +218,11 @@ impl Context {
                 Values::int(&[self.fb.accum_bits as i64])
             }
             GL_INDEX_BITS => Values::int(&[0]),
-            // Selection and feedback come later; rendering is the only mode so far.
-            GL_RENDER_MODE => e(GL_RENDER),
+            GL_RENDER_MODE => e(self.render.mode.to_gl()),
+            GL_NAME_STACK_DEPTH => Values::int(&[self.render.select.names.len() as i64]),
+            GL_SELECTION_BUFFER_SIZE => Values::int(&[self.render.select.size as i64]),
+            GL_FEEDBACK_BUFFER_SIZE => Values::int(&[self.render.feedback.size as i64]),
+            GL_FEEDBACK_BUFFER_TYPE => e(self.render.feedback.kind.to_gl()),
             // Limits of stacks and tables that later features fill; programs size their data by them.
             GL_MAX_ATTRIB_STACK_DEPTH => Values::int(&[attrib::MAX_ATTRIB_STACK_DEPTH as i64]),
             GL_MAX_CLIENT_ATTRIB_STACK_DEPTH => Values::int(&[attrib::MAX_CLIENT_ATTRIB_STACK_DEPTH as i64]),
@@ -268,7 +271,7 @@ impl Context {
             c if crate::vertex::arrays::ArrayKind::from_cap(c).is_some() => {
                 Values::bool(&[arr.get(crate::vertex::arrays::ArrayKind::from_cap(c).unwrap_or(crate::vertex::arrays::ArrayKind::Vertex)).enabled])
             }
-            GL_MAX_NAME_STACK_DEPTH => Values::int(&[64]),
+            GL_MAX_NAME_STACK_DEPTH => Values::int(&[crate::select::MAX_NAME_STACK_DEPTH as i64]),
             GL_MAX_LIGHTS => Values::int(&[8]),
             GL_MAX_TEXTURE_SIZE => Values::int(&[crate::texture::MAX_TEXTURE_SIZE as i64]),
             GL_MAX_3D_TEXTURE_SIZE => Values::int(&[crate::texture::MAX_3D_TEXTURE_SIZE as i64]),
@@ -285,7 +288,14 @@ impl Context {
                 Values::int(&[st.texture.units[st.texture.active].bound[t.index()] as i64])
             }
             c if self.texture_enabled(c).is_some() => Values::bool(&[self.texture_enabled(c).unwrap_or(false)]),
-            GL_MAX_EVAL_ORDER => Values::int(&[30]),
+            GL_MAX_EVAL_ORDER => Values::int(&[crate::eval::MAX_EVAL_ORDER as i64]),
+            GL_MAP1_GRID_DOMAIN => Values::float(&[st.eval.grid1.1, st.eval.grid1.2]),
+            GL_MAP1_GRID_SEGMENTS => Values::int(&[st.eval.grid1.0 as i64]),
+            GL_MAP2_GRID_DOMAIN => {
+                let g = &st.eval.grid2;
+                Values::float(&[g.1, g.2, g.4, g.5])
+            }
+            GL_MAP2_GRID_SEGMENTS => Values::int(&[st.eval.grid2.0 as i64, st.eval.grid2.3 as i64]),
             GL_MAX_PIXEL_MAP_TABLE => Values::int(&[256]),
             GL_RGBA_MODE => Values::bool(&[true]),
             GL_INDEX_MODE | GL_DOUBLEBUFFER | GL_STEREO => Values::bool(&[false]),

@@ -153,6 +153,8 @@ mod context;
 mod dlist;
 mod ops;
 mod query;
+pub mod select;
+pub mod eval;
 #[allow(missing_docs)]
 pub mod enums;
 pub mod error;

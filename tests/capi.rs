@@ -238,11 +238,10 @@ fn log_lines_match(e: &str, a: &str) -> bool {
 
 /// Tests a Mesa driver itself gets wrong, so they cannot calibrate the
 /// metric: (driver, test, reason). Skipped in that mode only.
-const KNOWN_MESA_BUGS: &[(&str, &str, &str)] = &[(
-    "llvmpipe",
-    "osmesa_formats_rgb",
-    "Mesa 22.3 llvmpipe renders garbage into 3-byte-per-pixel OSMESA_RGB buffers",
-)];
+const KNOWN_MESA_BUGS: &[(&str, &str, &str)] = &[
+    ("llvmpipe", "osmesa_formats_rgb", "Mesa 22.3 llvmpipe renders garbage into 3-byte-per-pixel OSMESA_RGB buffers"),
+    ("softpipe", "feedback", "Mesa 22.3 softpipe crashes on lit primitives in feedback mode (its reference is llvmpipe's)"),
+];
 
 /// Which implementation the programs are built against.
 #[derive(Clone, Debug)]

@@ -137,21 +137,19 @@ fn expect_invalid_operation(what: &str) {
 #[test]
 fn stubs_record_invalid_operation() {
     let _c = Current::new(16, 16);
-    glPassThrough(1.0);
-    expect_invalid_operation("glPassThrough");
+    glPixelTransferf(GL_RED_SCALE, 2.0);
+    expect_invalid_operation("glPixelTransferf");
     glPixelZoom(2.0, 2.0);
     expect_invalid_operation("glPixelZoom");
-    glInitNames();
-    expect_invalid_operation("glInitNames");
-    assert_eq!(glRenderMode(GL_SELECT), 0);
-    expect_invalid_operation("glRenderMode");
+    glCopyPixels(0, 0, 1, 1, GL_COLOR);
+    expect_invalid_operation("glCopyPixels");
     assert_eq!(glIsBuffer(1), 0);
     expect_invalid_operation("glIsBuffer");
     assert!(glMapBuffer(GL_ARRAY_BUFFER, GL_READ_ONLY).is_null());
     expect_invalid_operation("glMapBuffer");
     // The first error stays: a stub after a real error does not replace it.
     swgl::capi::gl::glDepthFunc(0x1234);
-    glPassThrough(1.0);
+    glPixelZoom(1.0, 1.0);
     assert_eq!(glGetError(), GL_INVALID_ENUM);
     assert_eq!(glGetError(), GL_NO_ERROR);
 }
@@ -176,10 +174,12 @@ fn stubs_zero_their_out_parameters() {
         expect_invalid_operation("glGetBufferPointerv");
         assert!(ptr.is_null(), "glGetBufferPointerv writes NULL");
 
+        // glGetMapdv is implemented now (src/capi/gl_eval.rs): the initial
+        // domain, four values and nothing else.
         let mut domain = [5.0f64; 5];
-        glGetMapdv(GL_MAP2_VERTEX_3, GL_DOMAIN, domain.as_mut_ptr());
-        glGetError();
-        assert_eq!(domain, [0.0, 0.0, 0.0, 0.0, 5.0]);
+        swgl::capi::gl_eval::glGetMapdv(GL_MAP2_VERTEX_3, GL_DOMAIN, domain.as_mut_ptr());
+        assert_eq!(glGetError(), GL_NO_ERROR);
+        assert_eq!(domain, [0.0, 1.0, 0.0, 1.0, 5.0]);
 
         // glGetPolygonStipple is implemented now (src/capi/gl_raster.rs): it
         // writes the initial all-ones pattern, 32 rows of 4 bytes under the
@@ -207,6 +207,7 @@ fn stubs_without_a_context_still_write_their_out_parameters() {
     // SAFETY: room for 2 names.
     unsafe { swgl::capi::gl_tex::glGenTextures(2, names.as_mut_ptr()) };
     assert_eq!(names, [0, 0]);
-    assert_eq!(glRenderMode(GL_RENDER), 0);
+    // SAFETY: no context: nothing is written.
+    assert_eq!(unsafe { swgl::capi::gl_select::glRenderMode(GL_RENDER) }, 0);
     assert_eq!(glGetError(), GL_NO_ERROR);
 }

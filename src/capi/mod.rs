@@ -14,6 +14,8 @@ pub mod gl_light;
 pub mod gl_ops;
 pub mod gl_query;
 pub mod gl_raster;
+pub mod gl_eval;
+pub mod gl_select;
 pub mod gl_tex;
 pub mod glu;
 pub mod osmesa;

@@ -39,108 +39,6 @@ pub extern "C" fn glDrawPixels(width: i32, height: i32, format: u32, type_: u32,
     static WARNED: AtomicBool = AtomicBool::new(false);
     not_implemented("glDrawPixels", &WARNED, &[])
 }
-/// `glEvalCoord1d`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glEvalCoord1d(u: f64) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glEvalCoord1d", &WARNED, &[])
-}
-/// `glEvalCoord1dv`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glEvalCoord1dv(u: *const c_void) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glEvalCoord1dv", &WARNED, &[])
-}
-/// `glEvalCoord1f`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glEvalCoord1f(u: f32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glEvalCoord1f", &WARNED, &[])
-}
-/// `glEvalCoord1fv`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glEvalCoord1fv(u: *const c_void) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glEvalCoord1fv", &WARNED, &[])
-}
-/// `glEvalCoord2d`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glEvalCoord2d(u: f64, v: f64) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glEvalCoord2d", &WARNED, &[])
-}
-/// `glEvalCoord2dv`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glEvalCoord2dv(u: *const c_void) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glEvalCoord2dv", &WARNED, &[])
-}
-/// `glEvalCoord2f`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glEvalCoord2f(u: f32, v: f32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glEvalCoord2f", &WARNED, &[])
-}
-/// `glEvalCoord2fv`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glEvalCoord2fv(u: *const c_void) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glEvalCoord2fv", &WARNED, &[])
-}
-/// `glEvalMesh1`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glEvalMesh1(mode: u32, i1: i32, i2: i32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glEvalMesh1", &WARNED, &[])
-}
-/// `glEvalMesh2`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glEvalMesh2(mode: u32, i1: i32, i2: i32, j1: i32, j2: i32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glEvalMesh2", &WARNED, &[])
-}
-/// `glEvalPoint1`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glEvalPoint1(i: i32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glEvalPoint1", &WARNED, &[])
-}
-/// `glEvalPoint2`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glEvalPoint2(i: i32, j: i32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glEvalPoint2", &WARNED, &[])
-}
-/// `glFeedbackBuffer`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glFeedbackBuffer(size: i32, type_: u32, buffer: *mut f32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glFeedbackBuffer", &WARNED, &[])
-}
-/// `glGetMapdv`: not implemented yet; records GL_INVALID_OPERATION, writes zeros to `v`.
-#[no_mangle]
-pub unsafe extern "C" fn glGetMapdv(target: u32, query: u32, v: *mut f64) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    // SAFETY: the caller provides room for these values, by the function's contract.
-    let outs = unsafe { [Out::values(v, map_values(target, query))] };
-    not_implemented("glGetMapdv", &WARNED, &outs)
-}
-/// `glGetMapfv`: not implemented yet; records GL_INVALID_OPERATION, writes zeros to `v`.
-#[no_mangle]
-pub unsafe extern "C" fn glGetMapfv(target: u32, query: u32, v: *mut f32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    // SAFETY: the caller provides room for these values, by the function's contract.
-    let outs = unsafe { [Out::values(v, map_values(target, query))] };
-    not_implemented("glGetMapfv", &WARNED, &outs)
-}
-/// `glGetMapiv`: not implemented yet; records GL_INVALID_OPERATION, writes zeros to `v`.
-#[no_mangle]
-pub unsafe extern "C" fn glGetMapiv(target: u32, query: u32, v: *mut i32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    // SAFETY: the caller provides room for these values, by the function's contract.
-    let outs = unsafe { [Out::values(v, map_values(target, query))] };
-    not_implemented("glGetMapiv", &WARNED, &outs)
-}
 /// `glGetPixelMapfv`: not implemented yet; records GL_INVALID_OPERATION, writes zeros to `values`.
 #[no_mangle]
 pub unsafe extern "C" fn glGetPixelMapfv(map: u32, values: *mut f32) {
@@ -170,72 +68,6 @@ pub unsafe extern "C" fn glGetPixelMapusv(map: u32, values: *mut u16) {
 pub extern "C" fn glIndexMask(mask: u32) {
     static WARNED: AtomicBool = AtomicBool::new(false);
     not_implemented("glIndexMask", &WARNED, &[])
-}
-/// `glInitNames`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glInitNames() {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glInitNames", &WARNED, &[])
-}
-/// `glLoadName`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glLoadName(name: u32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glLoadName", &WARNED, &[])
-}
-/// `glMap1d`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glMap1d(target: u32, u1: f64, u2: f64, stride: i32, order: i32, points: *const c_void) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glMap1d", &WARNED, &[])
-}
-/// `glMap1f`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glMap1f(target: u32, u1: f32, u2: f32, stride: i32, order: i32, points: *const c_void) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glMap1f", &WARNED, &[])
-}
-/// `glMap2d`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glMap2d(target: u32, u1: f64, u2: f64, ustride: i32, uorder: i32, v1: f64, v2: f64, vstride: i32, vorder: i32, points: *const c_void) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glMap2d", &WARNED, &[])
-}
-/// `glMap2f`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glMap2f(target: u32, u1: f32, u2: f32, ustride: i32, uorder: i32, v1: f32, v2: f32, vstride: i32, vorder: i32, points: *const c_void) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glMap2f", &WARNED, &[])
-}
-/// `glMapGrid1d`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glMapGrid1d(un: i32, u1: f64, u2: f64) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glMapGrid1d", &WARNED, &[])
-}
-/// `glMapGrid1f`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glMapGrid1f(un: i32, u1: f32, u2: f32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glMapGrid1f", &WARNED, &[])
-}
-/// `glMapGrid2d`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glMapGrid2d(un: i32, u1: f64, u2: f64, vn: i32, v1: f64, v2: f64) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glMapGrid2d", &WARNED, &[])
-}
-/// `glMapGrid2f`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glMapGrid2f(un: i32, u1: f32, u2: f32, vn: i32, v1: f32, v2: f32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glMapGrid2f", &WARNED, &[])
-}
-/// `glPassThrough`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glPassThrough(token: f32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glPassThrough", &WARNED, &[])
 }
 /// `glPixelMapfv`: not implemented yet; records GL_INVALID_OPERATION.
 #[no_mangle]
@@ -272,18 +104,6 @@ pub extern "C" fn glPixelTransferi(pname: u32, param: i32) {
 pub extern "C" fn glPixelZoom(xfactor: f32, yfactor: f32) {
     static WARNED: AtomicBool = AtomicBool::new(false);
     not_implemented("glPixelZoom", &WARNED, &[])
-}
-/// `glPopName`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glPopName() {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glPopName", &WARNED, &[])
-}
-/// `glPushName`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glPushName(name: u32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glPushName", &WARNED, &[])
 }
 /// `glRasterPos2d`: not implemented yet; records GL_INVALID_OPERATION.
 #[no_mangle]
@@ -434,18 +254,6 @@ pub extern "C" fn glRasterPos4sv(v: *const c_void) {
 pub extern "C" fn glReadBuffer(mode: u32) {
     static WARNED: AtomicBool = AtomicBool::new(false);
     not_implemented("glReadBuffer", &WARNED, &[])
-}
-/// `glRenderMode`: not implemented yet; records GL_INVALID_OPERATION, returns 0.
-#[no_mangle]
-pub extern "C" fn glRenderMode(mode: u32) -> i32 {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glRenderMode", &WARNED, &[])
-}
-/// `glSelectBuffer`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glSelectBuffer(size: i32, buffer: *mut u32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glSelectBuffer", &WARNED, &[])
 }
 /// `glColorSubTable`: not implemented yet; records GL_INVALID_OPERATION.
 #[no_mangle]

@@ -106,23 +106,6 @@ pub(crate) fn not_implemented<R: Zero>(name: &'static str, warned: &AtomicBool, 
 
 // ----- how many values a query returns, per pname (0: unknown) --------------
 
-/// Values of an evaluator map query (`GetMap*`): GL_ORDER and GL_DOMAIN have
-/// one and two per dimension; GL_COEFF depends on the map's order (unknown).
-pub(crate) fn map_values(target: u32, query: u32) -> usize {
-    let dims = match target {
-        GL_MAP1_COLOR_4 | GL_MAP1_INDEX | GL_MAP1_NORMAL | GL_MAP1_TEXTURE_COORD_1 | GL_MAP1_TEXTURE_COORD_2
-        | GL_MAP1_TEXTURE_COORD_3 | GL_MAP1_TEXTURE_COORD_4 | GL_MAP1_VERTEX_3 | GL_MAP1_VERTEX_4 => 1,
-        GL_MAP2_COLOR_4 | GL_MAP2_INDEX | GL_MAP2_NORMAL | GL_MAP2_TEXTURE_COORD_1 | GL_MAP2_TEXTURE_COORD_2
-        | GL_MAP2_TEXTURE_COORD_3 | GL_MAP2_TEXTURE_COORD_4 | GL_MAP2_VERTEX_3 | GL_MAP2_VERTEX_4 => 2,
-        _ => return 0,
-    };
-    match query {
-        GL_ORDER => dims,
-        GL_DOMAIN => 2 * dims,
-        _ => 0,
-    }
-}
-
 /// Values of a pixel map (`GetPixelMap*`): its size, which is at least 1 and
 /// is 1 until a map is loaded (none can be yet).
 pub(crate) fn pixel_map_values(map: u32) -> usize {

@@ -447,6 +447,8 @@ pub struct Groups {
     pub accum: Accum,
     pub hints: Hints,
     pub list: ListGroup,
+    /// GL_EVAL_BIT's grids.
+    pub eval: crate::eval::EvalGrid,
     /// GL_TEXTURE_BIT: the texture units (their enables also belong to GL_ENABLE_BIT).
     pub texture: crate::texture::Texturing,
     /// GL_ENABLE_BIT (each flag also belongs to its group).
@@ -556,6 +558,7 @@ impl State {
                     phong: HintMode::DontCare,
                 },
                 list: ListGroup { base: 0 },
+                eval: Default::default(),
                 texture: Default::default(),
                 caps: Caps::default(),
             },

@@ -556,8 +556,8 @@ impl crate::context::Context {
             GL_INDEX_ARRAY_POINTER => ArrayKind::Index,
             GL_TEXTURE_COORD_ARRAY_POINTER => ArrayKind::TexCoord,
             GL_EDGE_FLAG_ARRAY_POINTER => ArrayKind::EdgeFlag,
-            // Feedback and selection come with their issue; no buffer is set.
-            GL_FEEDBACK_BUFFER_POINTER | GL_SELECTION_BUFFER_POINTER => return 0,
+            GL_FEEDBACK_BUFFER_POINTER => return self.render.feedback.buffer,
+            GL_SELECTION_BUFFER_POINTER => return self.render.select.buffer,
             _ => {
                 self.record_error(GlError::InvalidEnum);
                 return 0;

@@ -62,6 +62,7 @@ impl Context {
             PrimitiveMode::Triangles => {
                 for k in 0..n / 3 {
                     let (a, b, c) = (at(3 * k), at(3 * k + 1), at(3 * k + 2));
+                    self.outline_start = true;
                     self.tri(a, b, c, [true; 3], self.flat_color(c));
                 }
             }
@@ -71,6 +72,7 @@ impl Context {
                     // Odd triangles swap their first two vertices to keep the winding.
                     let odd = (k % 2 == 1) != carry.strip_odd;
                     let flat = self.flat_color(c);
+                    self.outline_start = true;
                     if odd {
                         self.tri(b, a, c, [true; 3], flat);
                     } else {
@@ -81,6 +83,7 @@ impl Context {
             PrimitiveMode::TriangleFan => {
                 for k in 1..n.saturating_sub(1) {
                     let c = at(k + 1);
+                    self.outline_start = true;
                     self.tri(at(0), at(k), c, [true; 3], self.flat_color(c));
                 }
             }
@@ -98,9 +101,13 @@ impl Context {
             }
             PrimitiveMode::Polygon => {
                 if at_end && n >= 3 {
+                    // The fan (i, i + 1, 0), as Mesa splits a polygon: its
+                    // outline edges in order 0→1, 1→2, … in GL_LINE mode,
+                    // its points 1, 0, 2, 3, … in GL_POINT mode.
                     let flat = self.flat_color(at(0));
+                    self.outline_start = true;
                     for i in 1..n - 1 {
-                        self.tri(at(0), at(i), at(i + 1), [i == 1, true, i + 1 == n - 1], flat);
+                        self.tri(at(i), at(i + 1), at(0), [true, i + 1 == n - 1, i == 1], flat);
                     }
                 }
             }
@@ -177,6 +184,9 @@ impl Context {
         }
         let w = self.processed.win[i];
         let v = self.vary(i);
+        if self.reporting() {
+            return self.sink_point(&w, &v);
+        }
         let size = self.point_size_at(self.processed.size.get(i).copied().unwrap_or(self.st.point.size));
         let mode = self.point_mode();
         self.queue.point(&mut self.fb, &self.derived.ops, w, &v, size, false, mode);
@@ -199,6 +209,9 @@ impl Context {
             }
         };
         self.face_colors([a, b], &mut w, &mut v, false, flat);
+        if self.reporting() {
+            return self.sink_line([&w[0], &w[1]], [&v[0], &v[1]], false);
+        }
         let stipple = self.line_stipple_next(&w[0], &w[1]);
         let d = &self.derived;
         self.queue.line(&mut self.fb, &d.ops, w[0], w[1], [&v[0], &v[1]], self.st.line.width, false, stipple);
@@ -211,6 +224,7 @@ impl Context {
     /// flat shading uses.
     fn quad_prim(&mut self, q: [usize; 4], provoking: usize, strip: bool) {
         let flat = self.flat_color(provoking);
+        self.outline_start = true;
         if strip {
             self.tri(q[0], q[1], q[2], [true, true, false], flat);
             self.tri(q[0], q[2], q[3], [false, true, true], flat);
@@ -251,7 +265,7 @@ impl Context {
     #[inline]
     fn tri(&mut self, a: usize, b: usize, c: usize, outline: [bool; 3], flat: Option<usize>) {
         let p = &self.processed;
-        if p.outcode[a] | p.outcode[b] | p.outcode[c] == 0 {
+        if p.outcode[a] | p.outcode[b] | p.outcode[c] == 0 && !self.reporting() {
             let r = &self.st.polygon;
             if r.mode_front == PolygonMode::Fill && r.mode_back == PolygonMode::Fill {
                 let [wa, wb, wc] = [&p.win[a], &p.win[b], &p.win[c]];
@@ -363,6 +377,30 @@ impl Context {
         if self.st.caps.has(offset) {
             self.offset_polygon(&mut win[..n]);
         }
+        let outline_start = std::mem::take(&mut self.outline_start);
+        if self.reporting() {
+            let (win, var) = (&win[..n], &var[..n]);
+            match mode {
+                PolygonMode::Fill => self.sink_polygon(win, var, was_clipped),
+                PolygonMode::Line => {
+                    let mut reset = outline_start;
+                    for &k in outline_order(was_clipped, n) {
+                        if edges[k] {
+                            let k1 = (k + 1) % n;
+                            self.sink_line([&win[k], &win[k1]], [&var[k], &var[k1]], std::mem::take(&mut reset));
+                        }
+                    }
+                }
+                PolygonMode::Point => {
+                    for &k in point_order(was_clipped, n) {
+                        if edges[k] {
+                            self.sink_point(&win[k], &var[k]);
+                        }
+                    }
+                }
+            }
+            return;
+        }
         let (ps, pmode) = (self.point_size_at(self.st.point.size), self.point_mode());
         let d = &self.derived;
         let win = &win[..n];
@@ -374,18 +412,13 @@ impl Context {
                 }
             }
             PolygonMode::Line => {
-                // Edges in Mesa's order, visible where edges of degenerate
-                // polygons overlap: a triangle's as v2→v0, v0→v1, v1→v2; a
-                // clipped polygon's (emitted by Mesa as the fan (i-1, i, 0))
-                // in turn from vertex 0.
                 let wl = self.st.line.width;
                 let n = win.len();
                 // The stipple counter runs on around each polygon's outline.
                 let stipple_on = self.st.caps.has(crate::state::Cap::LineStipple);
                 let (factor, pattern) = (self.st.line.stipple_factor.clamp(1, 256) as u16, self.st.line.stipple_pattern);
                 let mut count = 0u32;
-                let order: &[usize] = if was_clipped { &SEQ[..n] } else { &[2, 0, 1] };
-                for &k in order {
+                for &k in outline_order(was_clipped, n) {
                     if edges[k] {
                         let k1 = (k + 1) % n;
                         let stipple = stipple_on.then_some(crate::raster::line::Stipple { pattern, factor, start: count });
@@ -395,22 +428,38 @@ impl Context {
                 }
             }
             PolygonMode::Point => {
-                // Points in Mesa's order: a triangle's v0, v1, v2; a clipped
-                // polygon's, from its fan (i-1, i, 0): vertex 1, vertex 0, then
-                // the rest in turn (1, 2, 0 when it is a triangle).
-                let n = win.len();
-                let order: &[usize] = match (was_clipped, n) {
-                    (false, _) => &SEQ[..n],
-                    (true, 3) => &[1, 2, 0],
-                    (true, _) => &CLIPPED_POINT_ORDER[..n],
-                };
-                for &k in order {
+                for &k in point_order(was_clipped, win.len()) {
                     if edges[k] {
                         queue.point(fb, ops, win[k], &var[k], ps, !front, pmode);
                     }
                 }
             }
         }
+    }
+}
+
+/// The order of the edges of a polygon drawn in GL_LINE mode (edge k runs
+/// from vertex k to k + 1), as Mesa draws them (visible where edges of
+/// degenerate polygons overlap, in stipples and in feedback): a triangle's
+/// as v2→v0, v0→v1, v1→v2; a clipped polygon's (emitted by Mesa as the fan
+/// (i-1, i, 0)) in turn from vertex 0.
+fn outline_order(was_clipped: bool, n: usize) -> &'static [usize] {
+    if was_clipped {
+        &SEQ[..n.min(MAX_CLIPPED)]
+    } else {
+        &[2, 0, 1]
+    }
+}
+
+/// The order of the vertices of a polygon drawn in GL_POINT mode, as Mesa
+/// draws them: a triangle's v0, v1, v2; a clipped polygon's, from its fan
+/// (i-1, i, 0): vertex 1, vertex 0, then the rest in turn (1, 2, 0 when it
+/// is a triangle).
+fn point_order(was_clipped: bool, n: usize) -> &'static [usize] {
+    match (was_clipped, n.min(MAX_CLIPPED)) {
+        (false, n) => &SEQ[..n],
+        (true, 3) => &[1, 2, 0],
+        (true, n) => &CLIPPED_POINT_ORDER[..n],
     }
 }
 
