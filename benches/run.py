@@ -31,7 +31,7 @@ SWGL_INCLUDE = os.path.join(ROOT, "include")
 
 SCENES = ["fillrate", "smalltris", "midtris", "lines", "foliage", "mesh_elements", "list_tris",
           "lit_mesh", "fog_scene", "tex_planes", "tex_lightmap", "tex_upload", "accum_blur",
-          "blend_quads", "shadow_volumes", "particles", "aa_lines"]
+          "blend_quads", "shadow_volumes", "particles", "aa_lines", "gears", "lit_torus"]
 # Cap on timed frames per run, so calibration never asks for absurd counts.
 MAX_FRAMES = 200
 
@@ -302,7 +302,7 @@ def main():
             row += [fmt_ratio(med(s, "swgl"), med(s, n)) for n in others]
         rows.append(row)
     print()
-    print("median ms/frame over %d run(s), 1024x768; ratio < 1 means swgl is faster" % runs)
+    print("median ms/frame over %d run(s), 1024x768 unless the scene says otherwise; ratio < 1 means swgl is faster" % runs)
     print()
     print_table(headers, rows)
 

@@ -10,7 +10,8 @@
  *
  *     scene [frames] [WIDTHxHEIGHT | WIDTH HEIGHT] [--warmup N] [--ppm FILE]
  *
- * A scene may also define SCENE_STENCIL_BITS (default 0) before the include.
+ * A scene may also define SCENE_STENCIL_BITS (default 0) and SCENE_WIDTH,
+ * SCENE_HEIGHT (default 1024x768) before the include.
  *
  * main() creates an OSMesa RGBA context with a 24-bit depth buffer, runs
  * the warm-up frames, then times `frames` frames with CLOCK_MONOTONIC,
@@ -41,6 +42,13 @@ static void scene_frame(int frame);
 
 #ifndef SCENE_STENCIL_BITS
 #define SCENE_STENCIL_BITS 0
+#endif
+/* The default size (a scene may define its own). */
+#ifndef SCENE_WIDTH
+#define SCENE_WIDTH 1024
+#endif
+#ifndef SCENE_HEIGHT
+#define SCENE_HEIGHT 768
 #endif
 
 /* Deterministic generator so every implementation draws the same data. */
@@ -109,7 +117,7 @@ static int bench_write_ppm(const char *path, const unsigned char *rgba, int w, i
 int main(int argc, char **argv)
 {
     int frames = SCENE_DEFAULT_FRAMES;
-    int width = 1024, height = 768;
+    int width = SCENE_WIDTH, height = SCENE_HEIGHT;
     int warmup = -1;
     const char *ppm = getenv("BENCH_PPM");
     int positional = 0;
