@@ -96,6 +96,8 @@ pub struct Context {
     pub(crate) textures: crate::texture::Textures,
     /// Occlusion query objects and the active query.
     pub(crate) queries: crate::query::Queries,
+    /// Buffer objects (their bindings are in `arrays`).
+    pub(crate) buffers: crate::buffer::Buffers,
     /// GL_LINE_STIPPLE's counter since it was last reset: fragments
     /// (columns) of aliased lines, the lengths of antialiased ones.
     pub(crate) stipple_count: f64,
@@ -142,6 +144,7 @@ impl Context {
             queue: Queue::new(),
             textures: Default::default(),
             queries: Default::default(),
+            buffers: Default::default(),
             stipple_count: 0.0,
         }
     }

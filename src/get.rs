@@ -249,6 +249,17 @@ impl Context {
             GL_TEXTURE_COORD_ARRAY_TYPE => e(arr.tex_coords[arr.client_active].ty),
             GL_TEXTURE_COORD_ARRAY_STRIDE => Values::int(&[arr.tex_coords[arr.client_active].stride as i64]),
             GL_EDGE_FLAG_ARRAY_STRIDE => Values::int(&[arr.edge_flag.stride as i64]),
+            // Buffer objects (§2.9, table 6.8).
+            GL_ARRAY_BUFFER_BINDING => Values::int(&[arr.array_buffer as i64]),
+            GL_ELEMENT_ARRAY_BUFFER_BINDING => Values::int(&[arr.element_buffer as i64]),
+            GL_VERTEX_ARRAY_BUFFER_BINDING => Values::int(&[arr.vertex.buffer as i64]),
+            GL_NORMAL_ARRAY_BUFFER_BINDING => Values::int(&[arr.normal.buffer as i64]),
+            GL_COLOR_ARRAY_BUFFER_BINDING => Values::int(&[arr.color.buffer as i64]),
+            GL_INDEX_ARRAY_BUFFER_BINDING => Values::int(&[arr.index.buffer as i64]),
+            GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING => Values::int(&[arr.tex_coords[arr.client_active].buffer as i64]),
+            GL_EDGE_FLAG_ARRAY_BUFFER_BINDING => Values::int(&[arr.edge_flag.buffer as i64]),
+            GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING => Values::int(&[arr.secondary_color.buffer as i64]),
+            GL_FOG_COORD_ARRAY_BUFFER_BINDING => Values::int(&[arr.fog_coord.buffer as i64]),
             // GL_EXT_vertex_array and GL_EXT_compiled_vertex_array.
             GL_VERTEX_ARRAY_COUNT_EXT | GL_NORMAL_ARRAY_COUNT_EXT | GL_COLOR_ARRAY_COUNT_EXT | GL_INDEX_ARRAY_COUNT_EXT
             | GL_TEXTURE_COORD_ARRAY_COUNT_EXT | GL_EDGE_FLAG_ARRAY_COUNT_EXT => {

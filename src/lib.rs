@@ -146,6 +146,7 @@
 
 mod accum;
 mod api;
+pub mod buffer;
 #[doc(hidden)]
 pub mod capi;
 pub(crate) mod clip;

@@ -79,7 +79,7 @@ fn render(limit: usize, mode: PrimitiveMode, n: usize, how: usize, variant: usiz
         _ => {
             let vb: Vec<u8> = v.iter().flatten().flat_map(|f| f.to_ne_bytes()).collect();
             let cb: Vec<u8> = c.iter().flatten().flat_map(|f| f.to_ne_bytes()).collect();
-            let p = ArrayPointer { enabled: true, size: 4, ty: GL_FLOAT, stride: 0, ptr: 0 };
+            let p = ArrayPointer { enabled: true, size: 4, ty: GL_FLOAT, stride: 0, ptr: 0, buffer: 0 };
             let arrays = ClientArrays {
                 vertex: Some(ArrayView::new(&vb, &p)),
                 color: Some(ArrayView::new(&cb, &p)),
@@ -139,7 +139,7 @@ fn indexed_vertices_are_shared() {
     a.set_batch_limit(10);
     let vb: Vec<u8> = verts.iter().flatten().flat_map(|f| f.to_ne_bytes()).collect();
     let cb: Vec<u8> = (0..verts.len()).flat_map(col).flat_map(|f: f32| f.to_ne_bytes()).collect();
-    let p = ArrayPointer { enabled: true, size: 4, ty: GL_FLOAT, stride: 0, ptr: 0 };
+    let p = ArrayPointer { enabled: true, size: 4, ty: GL_FLOAT, stride: 0, ptr: 0, buffer: 0 };
     let arrays = ClientArrays { vertex: Some(ArrayView::new(&vb, &p)), color: Some(ArrayView::new(&cb, &p)), ..Default::default() };
     a.draw_elements(PrimitiveMode::Quads, &idx, &arrays);
     let mut b = Context::new(64, 64);

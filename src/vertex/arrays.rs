@@ -78,7 +78,8 @@ pub fn type_size(ty: u32) -> usize {
     }
 }
 
-/// One array's state: enabled, size, type, stride and the client address.
+/// One array's state: enabled, size, type, stride, the client address or the
+/// offset into a buffer object, and that buffer.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ArrayPointer {
     /// glEnableClientState.
@@ -89,13 +90,17 @@ pub struct ArrayPointer {
     pub ty: u32,
     /// Stride as given (0: tightly packed).
     pub stride: i32,
-    /// The client address (never dereferenced by the core).
+    /// The client address (never dereferenced by the core), or with a
+    /// nonzero `buffer` the offset into that buffer object.
     pub ptr: usize,
+    /// GL_*_ARRAY_BUFFER_BINDING: the buffer bound to GL_ARRAY_BUFFER when
+    /// gl*Pointer was called (0: client memory).
+    pub buffer: u32,
 }
 
 impl ArrayPointer {
     fn new(size: i32, ty: u32) -> ArrayPointer {
-        ArrayPointer { enabled: false, size, ty, stride: 0, ptr: 0 }
+        ArrayPointer { enabled: false, size, ty, stride: 0, ptr: 0, buffer: 0 }
     }
     /// Bytes of one element.
     pub fn elem_bytes(&self) -> usize {
@@ -142,6 +147,10 @@ pub struct ArrayState {
     pub lock_first: i32,
     /// GL_ARRAY_ELEMENT_LOCK_COUNT_EXT; 0 when the arrays are not locked.
     pub lock_count: i32,
+    /// GL_ARRAY_BUFFER_BINDING (see [`crate::buffer`]).
+    pub array_buffer: u32,
+    /// GL_ELEMENT_ARRAY_BUFFER_BINDING.
+    pub element_buffer: u32,
 }
 
 impl Default for ArrayState {
@@ -159,6 +168,8 @@ impl Default for ArrayState {
             ext_count: [0; 8],
             lock_first: 0,
             lock_count: 0,
+            array_buffer: 0,
+            element_buffer: 0,
         }
     }
 }
@@ -205,17 +216,20 @@ impl ArrayState {
         if !k.size_ok(size) {
             return Err(GlError::InvalidValue);
         }
+        let buffer = self.array_buffer;
         let a = self.get_mut(k);
         a.size = size;
         a.ty = ty;
         a.stride = stride;
         a.ptr = ptr;
+        a.buffer = buffer;
         Ok(())
     }
 
     /// glInterleavedArrays (§2.8, table 2.5): sets the vertex, colour, normal
-    /// and texture coordinate arrays for `format` at `ptr`, enables those it
-    /// uses and disables the others.
+    /// and texture coordinate arrays for `format` at `ptr` (an offset into
+    /// the buffer bound to GL_ARRAY_BUFFER, if any), enables those it uses and
+    /// disables the others.
     pub fn interleaved(&mut self, format: u32, stride: i32, ptr: usize) -> Result<(), GlError> {
         if stride < 0 {
             return Err(GlError::InvalidValue);
@@ -241,6 +255,7 @@ impl ArrayState {
             _ => return Err(GlError::InvalidEnum),
         };
         let stride = if stride == 0 { s as i32 } else { stride };
+        let buffer = self.array_buffer;
         self.edge_flag.enabled = false;
         self.index.enabled = false;
         self.secondary_color.enabled = false;
@@ -248,17 +263,17 @@ impl ArrayState {
         let u = self.client_active;
         self.tex_coords[u].enabled = st > 0;
         if st > 0 {
-            self.tex_coords[u] = ArrayPointer { enabled: true, size: st, ty: GL_FLOAT, stride, ptr };
+            self.tex_coords[u] = ArrayPointer { enabled: true, size: st, ty: GL_FLOAT, stride, ptr, buffer };
         }
         self.color.enabled = sc > 0;
         if sc > 0 {
-            self.color = ArrayPointer { enabled: true, size: sc, ty: tc, stride, ptr: ptr.wrapping_add(pc) };
+            self.color = ArrayPointer { enabled: true, size: sc, ty: tc, stride, ptr: ptr.wrapping_add(pc), buffer };
         }
         self.normal.enabled = en;
         if en {
-            self.normal = ArrayPointer { enabled: true, size: 3, ty: GL_FLOAT, stride, ptr: ptr.wrapping_add(pn) };
+            self.normal = ArrayPointer { enabled: true, size: 3, ty: GL_FLOAT, stride, ptr: ptr.wrapping_add(pn), buffer };
         }
-        self.vertex = ArrayPointer { enabled: true, size: sv, ty: GL_FLOAT, stride, ptr: ptr.wrapping_add(pv) };
+        self.vertex = ArrayPointer { enabled: true, size: sv, ty: GL_FLOAT, stride, ptr: ptr.wrapping_add(pv), buffer };
         Ok(())
     }
 }
@@ -431,16 +446,16 @@ mod tests {
     #[test]
     fn views_read_every_type_and_stay_in_bounds() {
         let bytes: Vec<u8> = [1.5f32, -2.0, 3.25].iter().flat_map(|f| f.to_ne_bytes()).collect();
-        let p = ArrayPointer { enabled: true, size: 3, ty: GL_FLOAT, stride: 0, ptr: 0 };
+        let p = ArrayPointer { enabled: true, size: 3, ty: GL_FLOAT, stride: 0, ptr: 0, buffer: 0 };
         let v = ArrayView::new(&bytes, &p);
         assert_eq!(v.get4(0, false, [0.0, 0.0, 0.0, 1.0]), [1.5, -2.0, 3.25, 1.0]);
         assert_eq!(v.get4(5, false, [9.0; 4]), [0.0; 4]);
         let ub = [255u8, 0, 51, 255];
-        let p = ArrayPointer { enabled: true, size: 4, ty: GL_UNSIGNED_BYTE, stride: 0, ptr: 0 };
+        let p = ArrayPointer { enabled: true, size: 4, ty: GL_UNSIGNED_BYTE, stride: 0, ptr: 0, buffer: 0 };
         let v = ArrayView::new(&ub, &p);
         assert_eq!(v.get4(0, true, [0.0; 4]), [1.0, 0.0, 0.2, 1.0]);
         let d: Vec<u8> = [0.5f64, 2.0].iter().flat_map(|f| f.to_ne_bytes()).collect();
-        let p = ArrayPointer { enabled: true, size: 2, ty: GL_DOUBLE, stride: 0, ptr: 0 };
+        let p = ArrayPointer { enabled: true, size: 2, ty: GL_DOUBLE, stride: 0, ptr: 0, buffer: 0 };
         assert_eq!(ArrayView::new(&d, &p).get4(0, false, [0.0, 0.0, 0.0, 1.0]), [0.5, 2.0, 0.0, 1.0]);
     }
 
