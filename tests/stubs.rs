@@ -9,7 +9,6 @@
 mod osmesa_shim;
 use osmesa_shim::Current;
 use std::collections::BTreeSet;
-use std::ffi::c_void;
 use std::path::Path;
 use swgl::capi::gl::glGetError;
 use swgl::capi::pending::*;
@@ -145,10 +144,8 @@ fn stubs_record_invalid_operation() {
     expect_invalid_operation("glInitNames");
     assert_eq!(glRenderMode(GL_SELECT), 0);
     expect_invalid_operation("glRenderMode");
-    assert_eq!(glIsBuffer(1), 0);
-    expect_invalid_operation("glIsBuffer");
-    assert!(glMapBuffer(GL_ARRAY_BUFFER, GL_READ_ONLY).is_null());
-    expect_invalid_operation("glMapBuffer");
+    assert_eq!(glRenderMode(GL_FEEDBACK), 0);
+    expect_invalid_operation("glRenderMode(GL_FEEDBACK)");
     // The first error stays: a stub after a real error does not replace it.
     swgl::capi::gl::glDepthFunc(0x1234);
     glPassThrough(1.0);
@@ -161,20 +158,13 @@ fn stubs_zero_their_out_parameters() {
     let _c = Current::new(16, 16);
     // SAFETY: every pointer points to at least as many values as the call writes.
     unsafe {
-        let mut names = [0xdead_beef_u32; 6];
-        glGenBuffers(5, names.as_mut_ptr());
-        expect_invalid_operation("glGenBuffers");
-        assert_eq!(names, [0, 0, 0, 0, 0, 0xdead_beef], "glGenBuffers writes exactly n zeros");
-        glGenBuffers(-1, names.as_mut_ptr());
-        expect_invalid_operation("glGenBuffers(-1)");
-        glGenBuffers(2, names.as_mut_ptr().add(4));
-        expect_invalid_operation("glGenBuffers");
-        assert_eq!(names[5], 0);
-
-        let mut ptr: *mut c_void = 0x1234 as *mut c_void;
-        glGetBufferPointerv(GL_ARRAY_BUFFER, GL_BUFFER_MAP_POINTER, &mut ptr);
-        expect_invalid_operation("glGetBufferPointerv");
-        assert!(ptr.is_null(), "glGetBufferPointerv writes NULL");
+        let mut map = [5.0f32; 2];
+        glGetPixelMapfv(GL_PIXEL_MAP_R_TO_R, map.as_mut_ptr());
+        expect_invalid_operation("glGetPixelMapfv");
+        assert_eq!(map, [0.0, 5.0], "glGetPixelMapfv writes exactly one zero");
+        glGetPixelMapfv(GL_RGBA, map.as_mut_ptr());
+        expect_invalid_operation("glGetPixelMapfv of a bad map");
+        assert_eq!(map, [0.0, 5.0], "nothing is written for an unknown map");
 
         let mut domain = [5.0f64; 5];
         glGetMapdv(GL_MAP2_VERTEX_3, GL_DOMAIN, domain.as_mut_ptr());

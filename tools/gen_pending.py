@@ -62,8 +62,6 @@ OUTS = {
     "glGetHistogramParameteriv": {"params": "Out::values(params, histogram_values(pname))"},
     "glGetMinmaxParameterfv": {"params": "Out::values(params, minmax_values(pname))"},
     "glGetMinmaxParameteriv": {"params": "Out::values(params, minmax_values(pname))"},
-    "glGetBufferParameteriv": {"params": "Out::values(params, buffer_values(pname))"},
-    "glGetBufferPointerv": {"params": "Out::values(params, buffer_pointer_values(pname))"},
     # The caller asks for `size` bytes.
     "glGetBufferSubData": {"data": "Out::bytes(data, size)"},
     # Filled later by rendering in feedback/selection mode, not by this call.

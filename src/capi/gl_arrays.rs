@@ -1,15 +1,18 @@
 //! GL entry points of client vertex arrays (§2.8), glPushClientAttrib and
 //! the attribute stacks. Client pointers are turned into bounded slices here,
 //! once the count or the largest index of a draw is known; the core never
-//! sees a raw pointer.
+//! sees a raw pointer. Arrays and indices in buffer objects (§2.9) are
+//! slices of the buffers' stores, held for the draw.
 
 use super::{gl, with_current};
 use crate::enums::*;
 use crate::error::GlError;
 use crate::types::PrimitiveMode;
+use crate::buffer::enabled_array_buffers;
 use crate::vertex::arrays::{ArrayKind, ArrayPointer, ArrayView, ClientArrays};
 use crate::Context;
 use libc::c_void;
+use std::sync::Arc;
 
 type GLenum = u32;
 type GLint = i32;
@@ -80,21 +83,45 @@ pub unsafe extern "C" fn glGetPointerv(pname: GLenum, params: *mut *mut c_void) 
     }
 }
 
+/// The stores of the buffer objects a draw's enabled arrays read, held
+/// for the draw (the arrays' slices borrow them, not the context).
+struct Held(Vec<(u32, Arc<Vec<u8>>)>);
+
+impl Held {
+    /// Holds every buffer the enabled arrays of `c` name:
+    /// GL_INVALID_OPERATION when one of them is mapped or gone.
+    fn arrays(c: &Context) -> Result<Held, GlError> {
+        let b = c.buffer_objects();
+        enabled_array_buffers(c.array_state()).into_iter().map(|n| Ok((n, b.for_draw(n)?))).collect::<Result<_, _>>().map(Held)
+    }
+
+    fn get(&self, name: u32) -> &[u8] {
+        self.0.iter().find(|(n, _)| *n == name).map_or(&[], |(_, d)| d.as_slice())
+    }
+}
+
 /// Elements `first .. first + n` of one enabled array as a slice (element
-/// `first` becomes element 0); `Err` for a NULL pointer or a span beyond the
-/// address space.
+/// `first` becomes element 0); `Err` for a NULL client pointer or a span
+/// beyond the address space. An array in a buffer object is cut to the
+/// buffer's end: elements past it read as zeros.
 ///
 /// # Safety
-/// The caller of the GL draw guarantees that the enabled arrays hold the
-/// elements the draw reads.
-unsafe fn view<'a>(p: &ArrayPointer, first: usize, n: usize) -> Result<Option<ArrayView<'a>>, GlError> {
+/// The caller of the GL draw guarantees that the enabled client arrays hold
+/// the elements the draw reads.
+unsafe fn view<'a>(p: &ArrayPointer, held: &'a Held, first: usize, n: usize) -> Result<Option<ArrayView<'a>>, GlError> {
     if !p.enabled {
         return Ok(None);
+    }
+    let len = p.span(n).ok_or(GlError::InvalidValue)?;
+    if p.buffer != 0 {
+        let data = held.get(p.buffer);
+        let start = first.checked_mul(p.step()).and_then(|o| p.ptr.checked_add(o)).unwrap_or(usize::MAX).min(data.len());
+        let end = start.saturating_add(len).min(data.len());
+        return Ok(Some(ArrayView::new(&data[start..end], p)));
     }
     if p.ptr == 0 {
         return Err(GlError::InvalidOperation);
     }
-    let len = p.span(n).ok_or(GlError::InvalidValue)?;
     let start = first.checked_mul(p.step()).and_then(|o| p.ptr.checked_add(o)).ok_or(GlError::InvalidValue)?;
     if start.checked_add(len).is_none() || len > isize::MAX as usize {
         return Err(GlError::InvalidValue);
@@ -108,20 +135,39 @@ unsafe fn view<'a>(p: &ArrayPointer, first: usize, n: usize) -> Result<Option<Ar
 ///
 /// # Safety
 /// As [`view`].
-unsafe fn bounded<'a>(c: &Context, first: usize, n: usize) -> Result<ClientArrays<'a>, GlError> {
+unsafe fn bounded<'a>(c: &Context, held: &'a Held, first: usize, n: usize) -> Result<ClientArrays<'a>, GlError> {
     let s = c.array_state();
+    let v = |p: &ArrayPointer| {
+        // SAFETY: as this function's contract.
+        unsafe { view(p, held, first, n) }
+    };
+    Ok(ClientArrays {
+        vertex: v(&s.vertex)?,
+        normal: v(&s.normal)?,
+        color: v(&s.color)?,
+        secondary_color: v(&s.secondary_color)?,
+        fog_coord: v(&s.fog_coord)?,
+        tex_coord: v(&s.tex_coords[0])?,
+        tex_units: [v(&s.tex_coords[1])?, v(&s.tex_coords[2])?, v(&s.tex_coords[3])?],
+        edge_flag: v(&s.edge_flag)?,
+    })
+}
+
+/// Holds the buffers of the enabled arrays and bounds them to elements
+/// `first .. first + n`, then runs `draw`; records the error of an array
+/// that cannot be read (`name`: the entry point).
+///
+/// # Safety
+/// As [`view`].
+unsafe fn with_arrays(c: &mut Context, name: &str, first: usize, n: usize, draw: impl FnOnce(&mut Context, &ClientArrays)) {
+    let held = match Held::arrays(c) {
+        Ok(h) => h,
+        Err(e) => return c.gl_error(e, &format!("{name}: an enabled array's buffer object is mapped")),
+    };
     // SAFETY: as this function's contract.
-    unsafe {
-        Ok(ClientArrays {
-            vertex: view(&s.vertex, first, n)?,
-            normal: view(&s.normal, first, n)?,
-            color: view(&s.color, first, n)?,
-            secondary_color: view(&s.secondary_color, first, n)?,
-            fog_coord: view(&s.fog_coord, first, n)?,
-            tex_coord: view(&s.tex_coords[0], first, n)?,
-            tex_units: [view(&s.tex_coords[1], first, n)?, view(&s.tex_coords[2], first, n)?, view(&s.tex_coords[3], first, n)?],
-            edge_flag: view(&s.edge_flag, first, n)?,
-        })
+    match unsafe { bounded(c, &held, first, n) } {
+        Ok(a) => draw(c, &a),
+        Err(e) => c.gl_error(e, &format!("{name}: an enabled array has a NULL pointer or an impossible size")),
     }
 }
 
@@ -156,10 +202,7 @@ pub extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
             return;
         }
         // SAFETY: the arrays hold elements `first .. first + count`, by the GL contract.
-        match unsafe { bounded(c, first as usize, count as usize) } {
-            Ok(a) => c.draw_arrays(m, 0, count, &a).unwrap_or(()),
-            Err(e) => c.gl_error(e, "glDrawArrays: an enabled array has a NULL pointer or an impossible size"),
-        }
+        unsafe { with_arrays(c, "glDrawArrays", first as usize, count as usize, |c, a| c.draw_arrays(m, 0, count, a).unwrap_or(())) };
     });
 }
 
@@ -196,7 +239,17 @@ unsafe fn read_indices(ty: GLenum, count: usize, p: *const c_void) -> Option<Vec
     }
 }
 
-/// Checks and runs one glDrawElements-style draw.
+/// The indices of `ty` in `b` (a whole number of them), widened.
+fn indices_from_bytes(ty: GLenum, b: &[u8]) -> Vec<u32> {
+    match ty {
+        GL_UNSIGNED_BYTE => b.iter().map(|&i| i as u32).collect(),
+        GL_UNSIGNED_SHORT => b.chunks_exact(2).map(|d| u16::from_ne_bytes([d[0], d[1]]) as u32).collect(),
+        _ => b.chunks_exact(4).map(|d| u32::from_ne_bytes([d[0], d[1], d[2], d[3]])).collect(),
+    }
+}
+
+/// Checks and runs one glDrawElements-style draw: `indices` is an address,
+/// or an offset into the buffer bound to GL_ELEMENT_ARRAY_BUFFER.
 ///
 /// # Safety
 /// `indices` holds `count` indices of `ty`, and the arrays every element they name.
@@ -216,21 +269,36 @@ unsafe fn draw_elements(c: &mut Context, name: &str, mode: GLenum, count: GLsize
             return draw_error(c, GlError::InvalidValue, &format!("{name}: end < start"));
         }
     }
-    if count == 0 || indices.is_null() {
+    if count == 0 {
         return;
     }
-    // SAFETY: `indices` holds `count` indices of `ty`, by this function's contract.
-    let Some(mut idx) = (unsafe { read_indices(ty, count as usize, indices) }) else { return };
+    let element_buffer = c.array_state().element_buffer;
+    let mut idx = if element_buffer != 0 {
+        // `indices` is an offset into the element array buffer.
+        let data = match c.buffer_objects().for_draw(element_buffer) {
+            Ok(d) => d,
+            Err(e) => return c.gl_error(e, &format!("{name}: the element array buffer is mapped")),
+        };
+        let at = indices as usize;
+        let bytes = (count as usize).checked_mul(crate::vertex::arrays::type_size(ty)).and_then(|n| data.get(at..at.checked_add(n)?));
+        match bytes {
+            Some(b) => indices_from_bytes(ty, b),
+            None => return c.gl_error(GlError::InvalidOperation, &format!("{name}: the indices are past the end of the element array buffer")),
+        }
+    } else if indices.is_null() {
+        return c.gl_error(GlError::InvalidOperation, &format!("{name}: NULL indices and no element array buffer"));
+    } else {
+        // SAFETY: `indices` holds `count` indices of `ty`, by this function's contract.
+        let Some(idx) = (unsafe { read_indices(ty, count as usize, indices) }) else { return };
+        idx
+    };
     // The arrays are bounded to the elements min ..= max the indices name,
     // and the indices rebased to min.
     let lo = idx.iter().copied().min().unwrap_or(0);
     let hi = idx.iter().copied().max().unwrap_or(0);
     idx.iter_mut().for_each(|i| *i -= lo);
     // SAFETY: the arrays hold every element the indices name, by contract.
-    match unsafe { bounded(c, lo as usize, (hi - lo) as usize + 1) } {
-        Ok(a) => c.draw_elements(m, &idx, &a),
-        Err(e) => c.gl_error(e, &format!("{name}: an enabled array has a NULL pointer or an impossible size")),
-    }
+    unsafe { with_arrays(c, name, lo as usize, (hi - lo) as usize + 1, |c, a| c.draw_elements(m, &idx, a)) };
 }
 
 /// `glDrawElements`.
@@ -281,10 +349,7 @@ pub extern "C" fn glArrayElement(i: GLint) {
             return;
         }
         // SAFETY: the arrays hold element `i`, by the GL contract.
-        match unsafe { bounded(c, i as usize, 1) } {
-            Ok(a) => c.array_element(0, &a),
-            Err(e) => c.gl_error(e, "glArrayElement: an enabled array has a NULL pointer or an impossible size"),
-        }
+        unsafe { with_arrays(c, "glArrayElement", i as usize, 1, |c, a| c.array_element(0, a)) };
     });
 }
 

@@ -9,6 +9,7 @@
 
 pub mod gl;
 pub mod gl_arrays;
+pub mod gl_buffer;
 pub mod gl_ext;
 pub mod gl_light;
 pub mod gl_ops;

@@ -38,18 +38,23 @@ impl Out {
     }
 
     /// `n` values of `T` at `ptr`, `n` a GLsizei argument (nothing when negative).
+    /// (tools/gen_pending.py's table uses it for the glGen* calls; none is
+    /// pending now.)
     ///
     /// # Safety
     /// As for [`Out::values`] with `n` values.
+    #[allow(dead_code)]
     pub(crate) unsafe fn n<T>(ptr: *mut T, n: i32) -> Out {
         // SAFETY: forwarded contract.
         unsafe { Out::values(ptr, usize::try_from(n).unwrap_or(0)) }
     }
 
     /// `size` bytes at `ptr`, `size` a GLsizeiptr argument (nothing when negative).
+    /// (For glGetBufferSubData-like calls; none is pending now.)
     ///
     /// # Safety
     /// A non-null `ptr` must be valid for writing `size` bytes.
+    #[allow(dead_code)]
     pub(crate) unsafe fn bytes(ptr: *mut c_void, size: isize) -> Out {
         // SAFETY: forwarded contract.
         unsafe { Out::values(ptr.cast::<u8>(), usize::try_from(size).unwrap_or(0)) }
@@ -175,18 +180,3 @@ pub(crate) fn minmax_values(pname: u32) -> usize {
     }
 }
 
-/// Values of a buffer object parameter (`GetBufferParameteriv`).
-pub(crate) fn buffer_values(pname: u32) -> usize {
-    match pname {
-        GL_BUFFER_SIZE | GL_BUFFER_USAGE | GL_BUFFER_ACCESS | GL_BUFFER_MAPPED => 1,
-        _ => 0,
-    }
-}
-
-/// Pointers of a buffer object pointer query (`GetBufferPointerv`).
-pub(crate) fn buffer_pointer_values(pname: u32) -> usize {
-    match pname {
-        GL_BUFFER_MAP_POINTER => 1,
-        _ => 0,
-    }
-}
