@@ -311,7 +311,9 @@ impl Context {
     /// glMapBuffer: the address of the whole store of the buffer bound to
     /// `target`, which stays valid until glUnmapBuffer, glBufferData or
     /// glDeleteBuffers. GL_INVALID_ENUM for a bad access; GL_INVALID_OPERATION
-    /// when the buffer is mapped already or empty (as Mesa).
+    /// when the buffer is mapped already or empty (as Mesa). The address is
+    /// for the C boundary, which hands it to the client.
+    #[doc(hidden)]
     pub fn map_buffer(&mut self, target: u32, access: u32) -> Option<usize> {
         let name = self.bound_buffer(target).ok()?;
         if !matches!(access, GL_READ_ONLY | GL_WRITE_ONLY | GL_READ_WRITE) {
@@ -364,7 +366,8 @@ impl Context {
     }
 
     /// glGetBufferPointerv(GL_BUFFER_MAP_POINTER): the mapping's address, or
-    /// NULL when the buffer is not mapped.
+    /// NULL when the buffer is not mapped (an address for the C boundary).
+    #[doc(hidden)]
     pub fn get_buffer_pointer(&mut self, target: u32, pname: u32) -> Option<usize> {
         let b = self.bound_buffer_object(target).ok()?;
         if pname != GL_BUFFER_MAP_POINTER {
