@@ -25,7 +25,7 @@ use crate::context::Context;
 use crate::enums::*;
 use crate::error::GlError;
 use crate::vertex::arrays::{ArrayKind, ArrayState};
-use std::collections::{HashMap, HashSet};
+use std::collections::HashMap;
 use std::sync::Arc;
 
 /// The binding points of buffer objects.
@@ -81,8 +81,7 @@ impl Default for BufferObject {
 pub struct Buffers {
     objects: HashMap<u32, BufferObject>,
     /// Names given out by glGenBuffers, not bound yet (glIsBuffer is false for them).
-    reserved: HashSet<u32>,
-    next_name: u32,
+    names: crate::names::Names,
 }
 
 impl Buffers {
@@ -144,26 +143,9 @@ impl Context {
 
     /// glGenBuffers: `n` unused names; GL_INVALID_VALUE for `n` < 0.
     pub fn gen_buffers(&mut self, n: i32) -> Result<Vec<u32>, GlError> {
-        if !self.outside() {
-            return Err(GlError::InvalidOperation);
-        }
-        if n < 0 {
-            self.reject(GlError::InvalidValue)?;
-        }
-        let mut names = Vec::new();
-        if names.try_reserve(n as usize).is_err() {
-            self.reject(GlError::OutOfMemory)?;
-        }
+        let n = self.gen_count(n)?;
         let b = &mut self.buffers;
-        while names.len() < n as usize {
-            b.next_name = b.next_name.wrapping_add(1).max(1);
-            let name = b.next_name;
-            if !b.objects.contains_key(&name) && !b.reserved.contains(&name) {
-                b.reserved.insert(name);
-                names.push(name);
-            }
-        }
-        Ok(names)
+        Ok(b.names.generate(n, |name| b.objects.contains_key(&name)))
     }
 
     /// glDeleteBuffers: unused names and 0 are ignored. A deleted buffer is
@@ -177,7 +159,7 @@ impl Context {
             if name == 0 {
                 continue;
             }
-            self.buffers.reserved.remove(&name);
+            self.buffers.names.release(name);
             if self.buffers.objects.remove(&name).is_none() {
                 continue;
             }
@@ -215,7 +197,7 @@ impl Context {
         }
         let Some(t) = self.enum_arg::<BufferTarget>(target) else { return };
         if name != 0 {
-            self.buffers.reserved.remove(&name);
+            self.buffers.names.release(name);
             self.buffers.objects.entry(name).or_default();
         }
         match t {

@@ -153,6 +153,7 @@ pub(crate) mod clip;
 mod context;
 mod dlist;
 mod ops;
+mod names;
 mod query;
 pub mod select;
 pub mod eval;

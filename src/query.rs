@@ -52,8 +52,7 @@ pub struct Queries {
     objects: HashMap<u32, Query>,
     /// Names given out by glGenQueries and not deleted (they are queries
     /// once begun).
-    reserved: std::collections::HashSet<u32>,
-    next_name: u32,
+    names: crate::names::Names,
     /// The active GL_SAMPLES_PASSED query: its name and counter.
     active: Option<(u32, Counter)>,
 }
@@ -71,26 +70,9 @@ pub const QUERY_COUNTER_BITS: i32 = 64;
 impl Context {
     /// glGenQueries: `n` unused names; GL_INVALID_VALUE for `n` < 0.
     pub fn gen_queries(&mut self, n: i32) -> Result<Vec<u32>, GlError> {
-        if !self.outside() {
-            return Err(GlError::InvalidOperation);
-        }
-        if n < 0 {
-            self.reject(GlError::InvalidValue)?;
-        }
-        let mut names = Vec::new();
-        if names.try_reserve(n as usize).is_err() {
-            self.reject(GlError::OutOfMemory)?;
-        }
+        let n = self.gen_count(n)?;
         let q = &mut self.queries;
-        while names.len() < n as usize {
-            q.next_name = q.next_name.wrapping_add(1).max(1);
-            let name = q.next_name;
-            if !q.objects.contains_key(&name) && !q.reserved.contains(&name) {
-                q.reserved.insert(name);
-                names.push(name);
-            }
-        }
-        Ok(names)
+        Ok(q.names.generate(n, |name| q.objects.contains_key(&name)))
     }
 
     /// glDeleteQueries: unused names and 0 are ignored; deleting the active
@@ -108,7 +90,7 @@ impl Context {
                 self.mark(Dirty::QUERY);
             }
             self.queries.objects.remove(&name);
-            self.queries.reserved.remove(&name);
+            self.queries.names.release(name);
         }
     }
 
@@ -138,7 +120,7 @@ impl Context {
         let q = self.queries.objects.entry(name).or_default();
         q.counter = counter.clone();
         q.ever_begun = true;
-        self.queries.reserved.remove(&name);
+        self.queries.names.release(name);
         self.queries.active = Some((name, counter));
         self.mark(Dirty::QUERY);
         Ok(())

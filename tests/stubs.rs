@@ -27,7 +27,8 @@ fn stubbed() -> BTreeSet<String> {
         .filter_map(|l| l.split_once("extern \"C\" fn ").map(|(_, rest)| rest))
         .map(|rest| rest.chars().take_while(|c| c.is_alphanumeric() || *c == '_').collect())
         .collect();
-    assert!(names.len() > 100 && names.contains("glPassThrough"), "could not parse src/capi/pending.rs");
+    // The generated file always holds some stubs (the features of later issues).
+    assert!(names.len() > 10 && names.iter().all(|n| n.starts_with("gl")), "could not parse src/capi/pending.rs");
     names
 }
 
