@@ -645,19 +645,26 @@ mod tests {
     use super::*;
     use crate::types::{CompareFunc, FogMode};
 
+    /// A reproducible xorshift generator from `seed` (not 0).
+    fn xorshift(mut seed: u32) -> impl FnMut() -> u32 {
+        move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            seed
+        }
+    }
+
+    /// The eight comparison functions.
+    const ALL_FUNCS: [CompareFunc; 8] = [CompareFunc::Never, CompareFunc::Less, CompareFunc::Equal, CompareFunc::Lequal, CompareFunc::Greater, CompareFunc::Notequal, CompareFunc::Gequal, CompareFunc::Always];
+
     /// Random triangles, lines, points and clears under random fragment
     /// states, rendered with every SIMD level and 1 or 3 threads: every
     /// image (colour and depth) must equal the scalar single-threaded one.
     #[test]
     fn every_simd_level_renders_the_same_scene() {
-        let mut seed = 0x2545_f491u32;
-        let mut rnd = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 17;
-            seed ^= seed << 5;
-            seed
-        };
-        let funcs = [CompareFunc::Never, CompareFunc::Less, CompareFunc::Equal, CompareFunc::Lequal, CompareFunc::Greater, CompareFunc::Notequal, CompareFunc::Gequal, CompareFunc::Always];
+        let mut rnd = xorshift(0x2545_f491u32);
+        let funcs = ALL_FUNCS;
         let (w, h) = (97, 75);
         let mut states = Vec::new();
         for i in 0..24 {
@@ -748,14 +755,8 @@ mod tests {
     fn stencil_only_path_matches_the_stage_list() {
         use crate::raster::fragment::StencilSide;
         use crate::types::StencilOp;
-        let mut seed = 0x1234_5677u32;
-        let mut rnd = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 17;
-            seed ^= seed << 5;
-            seed
-        };
-        let funcs = [CompareFunc::Never, CompareFunc::Less, CompareFunc::Equal, CompareFunc::Lequal, CompareFunc::Greater, CompareFunc::Notequal, CompareFunc::Gequal, CompareFunc::Always];
+        let mut rnd = xorshift(0x1234_5677u32);
+        let funcs = ALL_FUNCS;
         let ops = [StencilOp::Keep, StencilOp::Zero, StencilOp::Replace, StencilOp::Incr, StencilOp::Decr, StencilOp::Invert, StencilOp::IncrWrap, StencilOp::DecrWrap];
         let (w, h) = (83, 71);
         let mut states = Vec::new();
