@@ -300,18 +300,6 @@ impl Context {
         }
     }
 
-    /// The values glGetMap writes for `target` and `query` (0 when invalid).
-    pub fn get_map_len(&self, target: u32, query: u32) -> usize {
-        let Some((dims, kind)) = MapKind::from_target(target) else { return 0 };
-        let m = if dims == 1 { &self.eval.map1[kind.slot()] } else { &self.eval.map2[kind.slot()] };
-        match query {
-            GL_COEFF => m.points.len(),
-            GL_ORDER => dims,
-            GL_DOMAIN => 2 * dims,
-            _ => 0,
-        }
-    }
-
     /// The highest-dimension enabled map among `kinds`.
     fn enabled_map(&self, dims: usize, kinds: &[MapKind]) -> Option<MapKind> {
         kinds.iter().copied().find(|k| self.st.caps.has(k.cap(dims)))
