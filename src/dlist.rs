@@ -52,6 +52,9 @@ pub enum Cmd {
     /// glDrawArrays / glDrawElements, dereferenced; the mask says which
     /// attributes came from enabled arrays.
     Draw(PrimitiveMode, Arc<Batch>, u16),
+    /// glDrawElements: the distinct vertices, the indices into them, and
+    /// the attributes that came from arrays.
+    DrawElements(PrimitiveMode, Arc<Batch>, Arc<[u32]>, u16),
     Enable(u32, bool),
     MatrixMode(MatrixMode),
     LoadIdentity,
@@ -271,6 +274,7 @@ impl Context {
             Cmd::EdgeFlag(f) => self.edge_flag(*f),
             Cmd::Rect(r) => self.rect(r[0], r[1], r[2], r[3]),
             Cmd::Draw(m, b, touched) => self.draw_batch(*m, b, *touched),
+            Cmd::DrawElements(m, b, idx, touched) => self.draw_stored_elements(*m, b, idx, *touched),
             Cmd::Prims(m, b, touched) => self.draw_compiled(*m, b, *touched, true),
             Cmd::Enable(cap, on) => self.set_enabled(*cap, *on),
             Cmd::MatrixMode(m) => self.matrix_mode(*m),

@@ -6,7 +6,8 @@
  * positional with constant + linear + quadratic attenuation, light 1
  * directional; smooth shaded, depth tested, culled, perspective, rotating.
  * With TORUS_VBO defined (lit_torus_vbo.c) the arrays and the indices come
- * from buffer objects instead.
+ * from buffer objects instead; with TORUS_LIST (lit_torus_list.c) the draw
+ * is compiled into a display list once and called each frame.
  */
 #ifndef SCENE_NAME
 #define SCENE_NAME "lit_torus"
@@ -19,6 +20,9 @@
 #define NTRI (2 * NU * NV)
 
 static float *vtx; /* NU * NV * (position xyz, normal xyz), interleaved */
+#ifdef TORUS_LIST
+static GLuint list;
+#endif
 static GLuint *idx; /* NTRI * 3 */
 
 static void scene_init(int width, int height)
@@ -97,6 +101,12 @@ static void scene_init(int width, int height)
     glEnable(GL_DEPTH_TEST);
     glEnable(GL_CULL_FACE);
     glClearColor(0.05f, 0.05f, 0.08f, 1.0f);
+#ifdef TORUS_LIST
+    list = glGenLists(1);
+    glNewList(list, GL_COMPILE);
+    glDrawElements(GL_TRIANGLES, 3 * NTRI, GL_UNSIGNED_INT, idx);
+    glEndList();
+#endif
 }
 
 static void scene_frame(int frame)
@@ -105,8 +115,10 @@ static void scene_frame(int frame)
     glPushMatrix();
     glTranslatef(0.0f, 0.0f, -4.2f);
     glRotatef(25.0f + 4.0f * (float)frame, 1.0f, 0.3f, 0.1f);
-#ifdef TORUS_VBO
+#if defined(TORUS_VBO)
     glDrawElements(GL_TRIANGLES, 3 * NTRI, GL_UNSIGNED_INT, (const GLvoid *)0);
+#elif defined(TORUS_LIST)
+    glCallList(list);
 #else
     glDrawElements(GL_TRIANGLES, 3 * NTRI, GL_UNSIGNED_INT, idx);
 #endif

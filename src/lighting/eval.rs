@@ -237,9 +237,8 @@ impl LightSetup {
             _ => None,
         };
         let (zero, one) = (s.splat(0.0), s.splat(1.0));
-        let clamp01 = |x: S::F| s.max(s.min(x, one), zero);
         // The scene colour and alpha (per lane under colour material).
-        let mut sum: [S::F; 3] = std::array::from_fn(|k| s.splat(fc.scene[k]));
+        let mut sum: [S::F; 3] = [s.splat(fc.scene[0]), s.splat(fc.scene[1]), s.splat(fc.scene[2])];
         let mut alpha = s.splat(fc.alpha);
         // Which of ambient, diffuse, specular follow the vertex colour.
         let mut track = [false; 3];
@@ -255,18 +254,15 @@ impl LightSetup {
                 sum[k] = e + a * s.splat(self.model_ambient[k]);
             }
             if track[1] {
-                alpha = clamp01(color[3]);
+                alpha = s.max(s.min(color[3], one), zero);
             }
         }
-        let dot = |a: &[S::F; 3], b: &[S::F; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-        // 1/|v| (0 for a zero vector).
-        let inv_len = |v: &[S::F; 3]| {
-            let len = s.sqrt(dot(v, v));
-            s.select_f(s.lt(zero, len), one / len, zero)
-        };
+        // (Free functions, not closures: a closure would not inherit the
+        // SIMD level's target features and its intrinsics would become calls.)
+        let dot = dot3::<S>;
         // The unit vector to the eye.
         let view: [S::F; 3] = if self.local_viewer {
-            let r = zero - inv_len(eye);
+            let r = zero - inv_len3(s, eye);
             [eye[0] * r, eye[1] * r, eye[2] * r]
         } else {
             [zero, zero, one]
@@ -308,14 +304,20 @@ impl LightSetup {
                 dot(n, &[s.splat(l.half.x), s.splat(l.half.y), s.splat(l.half.z)])
             } else {
                 let h = [vp[0] + view[0], vp[1] + view[1], vp[2] + view[2]];
-                dot(n, &h) * inv_len(&h)
+                dot(n, &h) * inv_len3(s, &h)
             };
             let sf = s.select_f(lit, power8(s, x, shin), zero) * att;
             let p = &fc.products[i];
             for c in 0..3 {
-                let prod = |k: usize| if track[k] { color[c] * s.splat(l.colors[k][c]) } else { s.splat(p[k][c]) };
-                sum[c] = sum[c] + (prod(0) + prod(1) * dif) * att;
-                spec[c] = spec[c] + prod(2) * sf;
+                let mut pk = [s.splat(p[0][c]), s.splat(p[1][c]), s.splat(p[2][c])];
+                for k in 0..3 {
+                    if track[k] {
+                        pk[k] = color[c] * s.splat(l.colors[k][c]);
+                    }
+                }
+                let [p0, p1, p2] = pk;
+                sum[c] = sum[c] + (p0 + p1 * dif) * att;
+                spec[c] = spec[c] + p2 * sf;
             }
         }
         if self.separate {
@@ -324,6 +326,20 @@ impl LightSetup {
             ([sum[0] + spec[0], sum[1] + spec[1], sum[2] + spec[2], alpha], [zero; 3])
         }
     }
+}
+
+/// The dot products of 8 pairs of 3-vectors.
+#[inline(always)]
+fn dot3<S: Simd>(a: &[S::F; 3], b: &[S::F; 3]) -> S::F {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+/// 1/|v| of 8 vectors (0 for a zero vector).
+#[inline(always)]
+fn inv_len3<S: Simd>(s: S, v: &[S::F; 3]) -> S::F {
+    let (zero, one) = (s.splat(0.0), s.splat(1.0));
+    let len = s.sqrt(dot3::<S>(v, v));
+    s.select_f(s.lt(zero, len), one / len, zero)
 }
 
 /// Lanes of [`LightSetup::eval8`].

@@ -1040,6 +1040,8 @@ pub struct Scratch<S: Simd> {
     pub g: Group<S>,
     /// The collector of line and point fragments.
     pub gather: Gatherer<S>,
+    /// The varyings' planes of the triangle being drawn (a0, dx, dy each).
+    pub planes: [f32; 3 * super::MAX_VARYINGS],
 }
 
 impl<S: Simd> Scratch<S> {
@@ -1047,7 +1049,7 @@ impl<S: Simd> Scratch<S> {
     #[inline(always)]
     pub fn new(s: S) -> Scratch<S> {
         let zero = s.splat_i(0);
-        Scratch { g: Group::new(s, zero, zero), gather: Gatherer::new(s) }
+        Scratch { g: Group::new(s, zero, zero), gather: Gatherer::new(s), planes: [0.0; 3 * super::MAX_VARYINGS] }
     }
 }
 

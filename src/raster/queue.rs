@@ -15,13 +15,14 @@
 //!   grows only when the fragment state changes (a new `Arc`; the context
 //!   gets its states from [`Queue::fragment_state`], which returns the
 //!   previous `Arc` for an equal state), never per primitive.
-//! * **Setup at binning, planes in the bands.** A triangle's edge functions
-//!   and bounding box ([`triangle::setup`]) are computed once, when it is
-//!   queued (binning needs them); its attribute planes (depth, 1/w, colour)
-//!   are made from the stored vertex values by each band that draws it, on
-//!   a raster thread, which takes that work off the calling thread (which
-//!   also transforms and lights). The varyings' planes are made at queueing
-//!   into the batch's arena.
+//! * **Binning on the calling thread, setup in the bands.** A triangle's
+//!   fixed-point positions, winding and bounding box ([`triangle::queue`])
+//!   are computed once, when it is queued (binning needs them); its edge
+//!   functions and attribute planes (depth, 1/w, colour, the varyings) are
+//!   made from the stored vertex values by each band that draws it
+//!   ([`triangle::Queued::setup`]), on a raster thread, which takes that
+//!   work off the calling thread (which also transforms and lights). The
+//!   varyings of the vertices are stored in the batch's arena.
 //! * **The framebuffer belongs to the queue until synced.** While a batch
 //!   is on the raster thread, the framebuffer's planes are *taken* (moved
 //!   into the job, leaving empty planes). Anything that reads or writes the
@@ -68,29 +69,48 @@ const MAX_ARENA: usize = 1 << 20;
 /// Flushes with fewer (command, band) pairs than this run on the calling thread.
 const MIN_PARALLEL_ENTRIES: usize = 64;
 
-/// What a command draws.
+/// A line segment of a width; its varyings (a's, then b's) are at `var`
+/// in the batch's arena.
+#[derive(Clone, Debug)]
+#[allow(missing_docs)]
+pub struct LineCmd {
+    pub a: WinVertex,
+    pub b: WinVertex,
+    pub width: f32,
+    pub var: u32,
+    pub back: bool,
+    /// GL_DEPTH_CLAMP's window depth range.
+    pub zclamp: Option<[f32; 2]>,
+    /// GL_LINE_STIPPLE's pattern, factor and the counter at the segment's start.
+    pub stipple: Option<line::Stipple>,
+    /// GL_LINE_SMOOTH: drawn by [`line::draw_smooth`].
+    pub smooth: bool,
+}
+
+/// A point of a size; its varyings are at `var` in the arena.
+#[derive(Clone, Debug)]
+#[allow(missing_docs)]
+pub struct PointCmd {
+    pub v: WinVertex,
+    pub size: f32,
+    pub var: u32,
+    pub back: bool,
+    pub mode: point::PointMode,
+}
+
+/// What a command draws. The primitives live in tables of their own in
+/// the batch, so a command is small (the calling thread writes it and a
+/// raster thread reads it from another core's cache).
 #[derive(Clone, Debug)]
 #[allow(missing_docs)]
 pub enum Prim {
-    /// A set-up triangle.
-    Triangle(triangle::Setup),
-    /// A line segment of a width; its varyings (a's, then b's) are at
-    /// `var` in the batch's arena.
-    Line {
-        a: WinVertex,
-        b: WinVertex,
-        width: f32,
-        var: u32,
-        back: bool,
-        /// GL_DEPTH_CLAMP's window depth range.
-        zclamp: Option<[f32; 2]>,
-        /// GL_LINE_STIPPLE's pattern, factor and the counter at the segment's start.
-        stipple: Option<line::Stipple>,
-        /// GL_LINE_SMOOTH: drawn by [`line::draw_smooth`].
-        smooth: bool,
-    },
+    /// A set-up triangle: its index in the batch's triangles.
+    Triangle(u32),
+    /// A line segment: its index in the batch's lines.
+    Line(u32),
     /// A point of a size; its varyings are at `var` in the arena.
-    Point { v: WinVertex, size: f32, var: u32, back: bool, mode: point::PointMode },
+    /// A point: its index in the batch's points.
+    Point(u32),
     /// glClear of the bounds: the packed colour (written through the colour
     /// mask), the depth value and the stencil value with its write mask, where present.
     Clear {
@@ -111,7 +131,7 @@ pub struct Command {
 
 impl Command {
     /// The window rows `[y0, y1)` the command may touch.
-    fn rows(&self, st: &FragmentState) -> (i32, i32) {
+    fn rows(&self, st: &FragmentState, batch: &Batch) -> (i32, i32) {
         let b = st.bounds;
         let span = |lo: f32, hi: f32, pad: f32| {
             let lo = ifloor(lo - pad).clamp(-1 << 30, 1 << 30) as i32;
@@ -119,27 +139,49 @@ impl Command {
             (lo.max(b[1]), hi.min(b[3]))
         };
         match &self.prim {
-            Prim::Triangle(t) => t.rows(),
-            Prim::Line { a, b, width, .. } => {
+            Prim::Triangle(t) => batch.tris.get(*t as usize).map_or((0, 0), triangle::Queued::rows),
+            Prim::Line(l) => {
+                let Some(LineCmd { a, b, width, .. }) = batch.lines.get(*l as usize) else { return (0, 0) };
                 let (lo, hi) = (a.y.min(b.y), a.y.max(b.y));
                 span(lo, hi, width.clamp(1.0, line::MAX_LINE_WIDTH) * 0.5 + 1.0)
             }
-            Prim::Point { v, size, .. } => span(v.y, v.y, size.clamp(1.0, point::MAX_POINT_SIZE) * 0.5 + 1.0),
+            Prim::Point(i) => {
+                let Some(PointCmd { v, size, .. }) = batch.points.get(*i as usize) else { return (0, 0) };
+                span(v.y, v.y, size.clamp(1.0, point::MAX_POINT_SIZE) * 0.5 + 1.0)
+            }
             Prim::Clear { .. } => (b[1], b[3]),
         }
     }
 
     /// Executes the command on one band; `arena` holds the varyings.
     #[inline(always)]
-    fn run<S: Simd>(&self, s: S, t: &mut Target, st: &FragmentState, arena: &[f32], scratch: &mut Scratch<S>) {
+    fn run<S: Simd>(&self, s: S, t: &mut Target, st: &FragmentState, batch: &Batch, scratch: &mut Scratch<S>) {
         let nv = st.key.layout.count();
+        let arena = &batch.arena[..];
         let vars = |at: u32, n: usize| arena.get(at as usize..at as usize + n).unwrap_or(&[]);
         match &self.prim {
-            Prim::Triangle(tri) if tri.aa => triangle::draw_smooth(s, t, st, tri, arena, &mut scratch.g),
-            Prim::Triangle(tri) => triangle::draw(s, t, st, tri, arena, &mut scratch.g),
-            Prim::Line { a, b, width, var, back, zclamp, stipple, smooth: false } => line::draw(t, st, a, b, *width, vars(*var, 2 * nv), *back, *zclamp, *stipple, &mut scratch.gather),
-            Prim::Line { a, b, width, var, back, zclamp, stipple, smooth: true } => line::draw_smooth(s, t, st, a, b, *width, vars(*var, 2 * nv), *back, *zclamp, *stipple, &mut scratch.gather),
-            Prim::Point { v, size, var, back, mode } => point::draw(s, t, st, v, *size, vars(*var, nv), *back, *mode, &mut scratch.g),
+            Prim::Triangle(i) => {
+                let Some(q) = batch.tris.get(*i as usize) else { return };
+                let tri = q.setup(arena, nv, &mut scratch.planes);
+                let vplanes = &scratch.planes[..3 * nv.min(super::MAX_VARYINGS)];
+                if q.aa {
+                    triangle::draw_smooth(s, t, st, &tri, vplanes, &mut scratch.g)
+                } else {
+                    triangle::draw(s, t, st, &tri, vplanes, &mut scratch.g)
+                }
+            }
+            Prim::Line(i) => {
+                let Some(LineCmd { a, b, width, var, back, zclamp, stipple, smooth }) = batch.lines.get(*i as usize) else { return };
+                if *smooth {
+                    line::draw_smooth(s, t, st, a, b, *width, vars(*var, 2 * nv), *back, *zclamp, *stipple, &mut scratch.gather)
+                } else {
+                    line::draw(t, st, a, b, *width, vars(*var, 2 * nv), *back, *zclamp, *stipple, &mut scratch.gather)
+                }
+            }
+            Prim::Point(i) => {
+                let Some(PointCmd { v, size, var, back, mode }) = batch.points.get(*i as usize) else { return };
+                point::draw(s, t, st, v, *size, vars(*var, nv), *back, *mode, &mut scratch.g)
+            }
             Prim::Clear { color, depth, stencil } => clear(t, st, *color, *depth, *stencil),
         }
     }
@@ -185,6 +227,12 @@ fn clear(t: &mut Target, st: &FragmentState, color: Option<u32>, depth: Option<u
 #[derive(Debug, Default)]
 pub struct Batch {
     cmds: Vec<Command>,
+    /// The set-up triangles ([`Prim::Triangle`]).
+    tris: Vec<triangle::Queued>,
+    /// The line segments ([`Prim::Line`]).
+    lines: Vec<LineCmd>,
+    /// The points ([`Prim::Point`]).
+    points: Vec<PointCmd>,
     /// The fragment states of the batch; grows only when the state changes.
     states: Vec<Arc<FragmentState>>,
     bins: Vec<Vec<u32>>,
@@ -196,6 +244,9 @@ pub struct Batch {
 impl Batch {
     fn clear(&mut self) {
         self.cmds.clear();
+        self.tris.clear();
+        self.lines.clear();
+        self.points.clear();
         self.states.clear();
         self.arena.clear();
         self.bins.iter_mut().for_each(Vec::clear);
@@ -383,8 +434,9 @@ impl Queue {
         self.changed = true;
         let state = self.batch.state_index(st);
         let cmd = Command { prim, state };
-        let (y0, y1) = cmd.rows(st);
+        let (y0, y1) = cmd.rows(st, &self.batch);
         if y0 >= y1 {
+            // (A triangle or line of no rows stays in its table unused.)
             return;
         }
         let idx = self.batch.cmds.len() as u32;
@@ -405,15 +457,10 @@ impl Queue {
         }
         self.make_room(fb);
         let nv = ops.key.layout.count();
-        let mark = self.batch.arena.len();
         let aa = self.smooth_polygons && ops.key.coverage;
-        match triangle::setup(v, var, nv, back, ops.bounds, aa, &mut self.batch.arena) {
-            Some(mut t) => {
-                t.zclamp = self.zclamp;
-                t.stipple = self.stipple.clone();
-                self.push(fb, ops, Prim::Triangle(t))
-            }
-            None => self.batch.arena.truncate(mark),
+        let i = self.batch.tris.len() as u32;
+        if triangle::queue(v, var, nv, back, ops.bounds, aa, (self.zclamp, &self.stipple), &mut self.batch.arena, &mut self.batch.tris) {
+            self.push(fb, ops, Prim::Triangle(i))
         }
     }
 
@@ -428,7 +475,9 @@ impl Queue {
             self.batch.arena.extend_from_slice(&var[1][..nv]);
             let zclamp = self.zclamp;
             let smooth = self.smooth_lines && ops.key.coverage;
-            self.push(fb, ops, Prim::Line { a, b, width, var: at, back, zclamp, stipple, smooth });
+            let i = self.batch.lines.len() as u32;
+            self.batch.lines.push(LineCmd { a, b, width, var: at, back, zclamp, stipple, smooth });
+            self.push(fb, ops, Prim::Line(i));
         }
     }
 
@@ -444,7 +493,9 @@ impl Queue {
             let nv = ops.key.layout.count();
             let at = self.batch.arena.len() as u32;
             self.batch.arena.extend_from_slice(&var[..nv]);
-            self.push(fb, ops, Prim::Point { v, size, var: at, back, mode });
+            let i = self.batch.points.len() as u32;
+            self.batch.points.push(PointCmd { v, size, var: at, back, mode });
+            self.push(fb, ops, Prim::Point(i));
         }
     }
 
@@ -597,12 +648,14 @@ impl Kernel for BandKernel<'_, '_> {
             // The commands of a band are scattered over the batch: fetch the
             // one after next while this one is shaded.
             if let Some(&n) = self.bin.get(i + 2) {
-                if let Some(next) = b.cmds.get(n as usize) {
-                    prefetch(next);
+                match b.cmds.get(n as usize).map(|c| &c.prim) {
+                    Some(Prim::Triangle(t)) => b.tris.get(*t as usize).map_or((), |t| prefetch(t)),
+                    Some(Prim::Line(l)) => b.lines.get(*l as usize).map_or((), |l| prefetch(l)),
+                    Some(_) | None => {}
                 }
             }
             let cmd = &b.cmds[c as usize];
-            cmd.run(s, self.t, &b.states[cmd.state as usize], &b.arena, &mut scratch);
+            cmd.run(s, self.t, &b.states[cmd.state as usize], b, &mut scratch);
         }
     }
 }

@@ -4,10 +4,11 @@
 //! triangles that share an edge cover each pixel once. Colours are
 //! interpolated perspective-correctly, depth linearly in window space.
 //!
-//! [`setup`] (edge functions, attribute planes, bounding box) runs once per
-//! triangle, when it is queued; [`draw`] rasterizes a set-up triangle
-//! inside one band, emitting groups of 8 pixels of a row into the fragment
-//! pipeline.
+//! [`queue`] (fixed-point positions, winding, bounding box) runs once per
+//! triangle on the calling thread, when it is queued; [`Queued::setup`]
+//! (edge functions, attribute planes) runs in each band that draws it, on
+//! a raster thread; [`draw`] rasterizes a set-up triangle inside one band,
+//! emitting groups of 8 pixels of a row into the fragment pipeline.
 
 use super::fragment::{stencil_only, Addr, FragmentState, Group, Shade, Stage};
 use super::simd::{prefetch, Isolated, Simd};
@@ -78,11 +79,49 @@ impl Edge {
     }
 }
 
-/// A triangle ready to rasterize: what [`setup`] computes once.
+/// A triangle as queued ([`queue`], on the calling thread): what binning
+/// needs and what the bands set it up from ([`Queued::setup`], on the
+/// raster threads). Kept small: the calling thread writes one per
+/// triangle and a raster thread reads it from another core's cache.
 #[derive(Clone, Debug)]
-pub struct Setup {
-    edges: [Edge; 3],
+pub struct Queued {
+    /// Fixed-point window positions, counter-clockwise.
+    p: [[i32; 2]; 3],
     /// Pixel rectangle `[x0, x1) x [y0, y1)` of the bounding box of centres, clipped to the bounds.
+    x0: i32,
+    x1: i32,
+    y0: i32,
+    y1: i32,
+    /// The vertices' window depths, 1/w and colours, in the order of `p`.
+    z: [f32; 3],
+    w: [f32; 3],
+    col: [[f32; 4]; 3],
+    /// Offset of the vertices' varyings (the fragment state's layout count
+    /// of each, in the order of `p`) in the queue's arena.
+    var: u32,
+    /// The triangle faces back (two-sided per-fragment lighting).
+    back: bool,
+    /// GL_POLYGON_SMOOTH: drawn by [`draw_smooth`] (the bounding box holds
+    /// every pixel the triangle touches).
+    pub aa: bool,
+    /// GL_DEPTH_CLAMP: the window depth range fragment depths are clamped to.
+    pub zclamp: Option<[f32; 2]>,
+    /// GL_POLYGON_STIPPLE (§3.5.2): bit x mod 32 of row y mod 32 says
+    /// whether the fragment at window (x, y) is produced.
+    pub stipple: Option<std::sync::Arc<[u32; 32]>>,
+}
+
+impl Queued {
+    /// Window rows `[y0, y1)` the triangle covers.
+    pub fn rows(&self) -> (i32, i32) {
+        (self.y0, self.y1)
+    }
+}
+
+/// A triangle ready to rasterize in a band: [`Queued::setup`].
+#[derive(Clone, Debug)]
+pub struct Setup<'q> {
+    edges: [Edge; 3],
     x0: i32,
     x1: i32,
     y0: i32,
@@ -94,57 +133,37 @@ pub struct Setup {
     /// area) in fixed-point units: what the attribute planes are made of.
     e: [f32; 4],
     ia: f64,
-    /// The vertices' window depths, 1/w and colours (the planes are made
-    /// from them where the triangle is drawn, see [`Setup::planes`]).
     z: [f32; 3],
     w: [f32; 3],
-    col: [[f32; 4]; 3],
+    col: &'q [[f32; 4]; 3],
     affine: bool,
     /// The colour is interpolated (else flat: `col[0]`).
     smooth: bool,
-    /// Offset of the varyings' planes (a0, dx, dy each, divided by w when
-    /// perspective-correct) in the queue's arena; their number is the
-    /// fragment state's layout count.
-    var: u32,
-    /// The triangle faces back (two-sided per-fragment lighting).
     back: bool,
-    /// GL_DEPTH_CLAMP: the window depth range fragment depths are clamped to.
-    pub zclamp: Option<[f32; 2]>,
-    /// GL_POLYGON_STIPPLE (§3.5.2): bit x mod 32 of row y mod 32 says
-    /// whether the fragment at window (x, y) is produced.
-    pub stipple: Option<std::sync::Arc<[u32; 32]>>,
-    /// GL_POLYGON_SMOOTH: drawn by [`draw_smooth`] (the bounding box holds
-    /// every pixel the triangle touches).
-    pub aa: bool,
+    zclamp: Option<[f32; 2]>,
+    stipple: Option<&'q [u32; 32]>,
 }
 
-impl Setup {
-    /// Window rows `[y0, y1)` the triangle covers.
-    pub fn rows(&self) -> (i32, i32) {
-        (self.y0, self.y1)
-    }
-}
-
-/// Sets up a triangle for the pixels of `bounds`; `None` when it covers no
-/// pixel centre there. A triangle whose vertices have one colour is shaded
-/// flat (flat shading gives all three the provoking vertex's colour). The
-/// first `nv` values of the varyings `var` get planes, appended to `arena`.
-/// `aa`: the triangle is antialiased (it covers every pixel its area touches).
+/// Prepares a triangle for the pixels of `bounds` and appends it to
+/// `out`; false (and nothing appended) when it covers no pixel centre
+/// there. The first `nv` values of the varyings `var` of its vertices are
+/// appended to `arena`. `aa`: the triangle is antialiased (it covers every
+/// pixel its area touches); `(zclamp, stipple)`: see [`Queued`].
 #[allow(clippy::too_many_arguments)]
-pub fn setup(v: [&WinVertex; 3], var: [&Vary; 3], nv: usize, back: bool, bounds: [i32; 4], aa: bool, arena: &mut Vec<f32>) -> Option<Setup> {
+#[inline]
+pub fn queue(v: [&WinVertex; 3], var: [&Vary; 3], nv: usize, back: bool, bounds: [i32; 4], aa: bool, (zclamp, stipple): (Option<[f32; 2]>, &Option<std::sync::Arc<[u32; 32]>>), arena: &mut Vec<f32>, out: &mut Vec<Queued>) -> bool {
     let mut p = [(0i64, 0i64); 3];
     for i in 0..3 {
         if !(v[i].x.is_finite() && v[i].y.is_finite()) {
-            return None;
+            return false;
         }
         p[i] = (fixed(v[i].x), fixed(v[i].y));
     }
     let area = (p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[2].0 - p[0].0) * (p[1].1 - p[0].1);
     if area == 0 {
-        return None;
+        return false;
     }
     let (v, var, p) = if area < 0 { ([v[0], v[2], v[1]], [var[0], var[2], var[1]], [p[0], p[2], p[1]]) } else { (v, var, p) };
-    let area = area.abs();
 
     // Bounding box of pixel centres, clipped to the fragment bounds.
     let minx = p[0].0.min(p[1].0).min(p[2].0);
@@ -159,35 +178,96 @@ pub fn setup(v: [&WinVertex; 3], var: [&Vary; 3], nv: usize, back: bool, bounds:
     let y0 = ((miny - lo) >> SUBPIXEL_BITS).max(b[1] as i64);
     let y1 = (((maxy - hi) >> SUBPIXEL_BITS) + 1).min(b[3] as i64);
     if x0 >= x1 || y0 >= y1 {
-        return None;
+        return false;
     }
-
-    let edges = [
-        Edge::new(p[1].0, p[1].1, p[2].0, p[2].1),
-        Edge::new(p[2].0, p[2].1, p[0].0, p[0].1),
-        Edge::new(p[0].0, p[0].1, p[1].0, p[1].1),
-    ];
-    // Attribute planes relative to vertex 0 in pixel units.
-    let ox = p[0].0 as f32 / ONE as f32;
-    let oy = p[0].1 as f32 / ONE as f32;
-    let e1 = ((p[1].0 - p[0].0) as f32 / ONE as f32, (p[1].1 - p[0].1) as f32 / ONE as f32);
-    let e2 = ((p[2].0 - p[0].0) as f32 / ONE as f32, (p[2].1 - p[0].1) as f32 / ONE as f32);
-    // One division (its latency is much of a small triangle's setup).
-    let ia = (ONE * ONE) as f64 / area as f64;
-    let inv_area = ia as f32;
-    let w = [v[0].inv_w, v[1].inv_w, v[2].inv_w];
-    let affine = w[0] == w[1] && w[1] == w[2];
-    // A triangle of one colour is shaded flat: exact, and cheaper.
-    let smooth = !(v[0].color == v[1].color && v[1].color == v[2].color);
     let at = arena.len() as u32;
-    for k in 0..nv.min(MAX_VARYINGS) {
-        let a = if affine { [var[0][k], var[1][k], var[2][k]] } else { [var[0][k] * w[0], var[1][k] * w[1], var[2][k] * w[2]] };
-        let pl = Plane::new(a, e1, e2, inv_area);
-        arena.extend_from_slice(&[pl.a0, pl.dx, pl.dy]);
+    let nv = nv.min(MAX_VARYINGS);
+    if nv > 0 {
+        for vr in var {
+            arena.extend_from_slice(&vr[..nv]);
+        }
     }
+    // |fixed| <= 2^28, so the positions fit in i32.
+    let p = p.map(|(x, y)| [x as i32, y as i32]);
     let (x0, x1, y0, y1) = (x0 as i32, x1 as i32, y0 as i32, y1 as i32);
-    let (z, col) = ([v[0].z, v[1].z, v[2].z], [v[0].color, v[1].color, v[2].color]);
-    Some(Setup { edges, x0, x1, y0, y1, ox, oy, e: [e1.0, e1.1, e2.0, e2.1], ia, z, w, col, affine, smooth, var: at, back, zclamp: None, stipple: None, aa })
+    out.push(Queued {
+        p,
+        x0,
+        x1,
+        y0,
+        y1,
+        z: [v[0].z, v[1].z, v[2].z],
+        w: [v[0].inv_w, v[1].inv_w, v[2].inv_w],
+        col: [v[0].color, v[1].color, v[2].color],
+        var: at,
+        back,
+        aa,
+        zclamp,
+        stipple: stipple.clone(),
+    });
+    true
+}
+
+impl Queued {
+    /// Sets the triangle up where it is drawn: edge functions, the
+    /// geometry of its planes, and the planes of its `nv` varyings (a0, dx,
+    /// dy each, divided by w when perspective-correct) into `planes`, from
+    /// the values at its offset in `arena`. A triangle whose vertices have
+    /// one colour is shaded flat (flat shading gives all three the
+    /// provoking vertex's colour).
+    #[inline(always)]
+    pub fn setup<'q>(&'q self, arena: &[f32], nv: usize, planes: &mut [f32; 3 * MAX_VARYINGS]) -> Setup<'q> {
+        let p = self.p.map(|[x, y]| (x as i64, y as i64));
+        let area = (p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[2].0 - p[0].0) * (p[1].1 - p[0].1);
+        let edges = [
+            Edge::new(p[1].0, p[1].1, p[2].0, p[2].1),
+            Edge::new(p[2].0, p[2].1, p[0].0, p[0].1),
+            Edge::new(p[0].0, p[0].1, p[1].0, p[1].1),
+        ];
+        // Attribute planes relative to vertex 0 in pixel units.
+        let ox = p[0].0 as f32 / ONE as f32;
+        let oy = p[0].1 as f32 / ONE as f32;
+        let e1 = ((p[1].0 - p[0].0) as f32 / ONE as f32, (p[1].1 - p[0].1) as f32 / ONE as f32);
+        let e2 = ((p[2].0 - p[0].0) as f32 / ONE as f32, (p[2].1 - p[0].1) as f32 / ONE as f32);
+        // One division (its latency is much of a small triangle's setup).
+        let ia = (ONE * ONE) as f64 / area.max(1) as f64;
+        let inv_area = ia as f32;
+        let w = self.w;
+        let affine = w[0] == w[1] && w[1] == w[2];
+        // A triangle of one colour is shaded flat: exact, and cheaper.
+        let v = &self.col;
+        let smooth = !(v[0] == v[1] && v[1] == v[2]);
+        let nv = nv.min(MAX_VARYINGS);
+        let at = self.var as usize;
+        if let Some(var) = arena.get(at..at + 3 * nv) {
+            let (v0, rest) = var.split_at(nv);
+            let (v1, v2) = rest.split_at(nv);
+            for k in 0..nv {
+                let a = if affine { [v0[k], v1[k], v2[k]] } else { [v0[k] * w[0], v1[k] * w[1], v2[k] * w[2]] };
+                let pl = Plane::new(a, e1, e2, inv_area);
+                planes[3 * k..3 * k + 3].copy_from_slice(&[pl.a0, pl.dx, pl.dy]);
+            }
+        }
+        Setup {
+            edges,
+            x0: self.x0,
+            x1: self.x1,
+            y0: self.y0,
+            y1: self.y1,
+            ox,
+            oy,
+            e: [e1.0, e1.1, e2.0, e2.1],
+            ia,
+            z: self.z,
+            w,
+            col: &self.col,
+            affine,
+            smooth,
+            back: self.back,
+            zclamp: self.zclamp,
+            stipple: self.stipple.as_deref(),
+        }
+    }
 }
 
 /// The attribute planes of a set-up triangle: depth (in f64), 1/w and colour.
@@ -200,7 +280,7 @@ struct Planes {
     color: [Plane; 4],
 }
 
-impl Setup {
+impl Setup<'_> {
     /// The planes, computed where the triangle is drawn (on a raster
     /// thread: the calling thread, which also transforms and lights the
     /// vertices, does only what binning needs).
@@ -228,7 +308,7 @@ impl Setup {
     }
 }
 
-impl Setup {
+impl Setup<'_> {
     /// The edges' reciprocal x steps: the span ends come from a multiply
     /// and an exact correction, not a 64-bit division per edge and row.
     #[inline(always)]
@@ -286,10 +366,8 @@ impl Setup {
 
 /// Rasterizes the part of set-up triangle `tri` inside band `t` through the fragment pipeline of `st`.
 #[inline(always)]
-pub fn draw<S: Simd>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup, arena: &[f32], g: &mut Group<S>) {
-    let nv = st.key.layout.count();
+pub fn draw<S: Simd>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup, vplanes: &[f32], g: &mut Group<S>) {
     let grad_from = if st.key.texture { st.key.layout.tex_at(0) } else { usize::MAX };
-    let vplanes = arena.get(tri.var as usize..tri.var as usize + 3 * nv).unwrap_or(&[]);
     // The bounding box was clipped to the state's bounds at setup; the band
     // clips it again (rows, and columns in case the state is older than the window).
     let (x0, x1) = (tri.x0.max(0) as i64, tri.x1.min(t.width as i32) as i64);
@@ -516,16 +594,16 @@ impl<S: Simd> Shade<S> for SpanShade<'_, S> {
 /// A rare path kept out of the hot rasterizer loops: a function of its own
 /// ([`Simd::isolate`]), compiled for the SIMD level all the same.
 #[inline(always)]
-pub fn draw_smooth<S: Simd>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup, arena: &[f32], g: &mut Group<S>) {
-    s.isolate(SmoothTriangle { t, st, tri, arena, g });
+pub fn draw_smooth<S: Simd>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup, vplanes: &[f32], g: &mut Group<S>) {
+    s.isolate(SmoothTriangle { t, st, tri, vplanes, g });
 }
 
 /// The arguments of [`draw_smooth`].
 struct SmoothTriangle<'a, 't, S: Simd> {
     t: &'a mut Target<'t>,
     st: &'a FragmentState,
-    tri: &'a Setup,
-    arena: &'a [f32],
+    tri: &'a Setup<'a>,
+    vplanes: &'a [f32],
     g: &'a mut Group<S>,
 }
 
@@ -533,16 +611,14 @@ impl<S: Simd> Isolated<S> for SmoothTriangle<'_, '_, S> {
     type Out = ();
     #[inline(always)]
     fn run(self, s: S) {
-        smooth(s, self.t, self.st, self.tri, self.arena, self.g);
+        smooth(s, self.t, self.st, self.tri, self.vplanes, self.g);
     }
 }
 
 /// The body of [`draw_smooth`].
 #[inline(always)]
-fn smooth<S: Simd>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup, arena: &[f32], g: &mut Group<S>) {
-    let nv = st.key.layout.count();
+fn smooth<S: Simd>(s: S, t: &mut Target, st: &FragmentState, tri: &Setup, vplanes: &[f32], g: &mut Group<S>) {
     let grad_from = if st.key.texture { st.key.layout.tex_at(0) } else { usize::MAX };
-    let vplanes = arena.get(tri.var as usize..tri.var as usize + 3 * nv).unwrap_or(&[]);
     let (x0, x1) = (tri.x0.max(0) as i64, tri.x1.min(t.width as i32) as i64);
     let (y0, y1) = (tri.y0.max(t.y0) as i64, tri.y1.min(t.y1) as i64);
     if y0 >= y1 || x0 >= x1 {

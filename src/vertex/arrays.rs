@@ -353,6 +353,34 @@ impl<'a> ArrayView<'a> {
     pub fn flag(&self, i: usize) -> bool {
         self.data.get(i.wrapping_mul(self.step)).is_some_and(|&b| b != 0)
     }
+
+    /// Appends elements `elems` as up to four floats over `default` to
+    /// `out`, keeping the first `N` components: [`Self::get4`] for many
+    /// elements, with the component type and count decided once.
+    #[inline]
+    fn column<const N: usize>(&self, elems: impl Iterator<Item = usize>, norm: bool, default: [f32; 4], out: &mut Vec<[f32; N]>) {
+        let keep = |v: [f32; 4]| std::array::from_fn::<f32, N, _>(|k| v[k]);
+        match (self.ty, self.size) {
+            (GL_FLOAT, 1) => out.extend(elems.map(|i| keep(self.floats::<1>(i, default)))),
+            (GL_FLOAT, 2) => out.extend(elems.map(|i| keep(self.floats::<2>(i, default)))),
+            (GL_FLOAT, 3) => out.extend(elems.map(|i| keep(self.floats::<3>(i, default)))),
+            (GL_FLOAT, 4) => out.extend(elems.map(|i| keep(self.floats::<4>(i, default)))),
+            _ => out.extend(elems.map(|i| keep(self.get4(i, norm, default)))),
+        }
+    }
+
+    /// Element `i` of a float array of `S` components over `default`
+    /// (outside the data: zeros, as [`Self::get4`]).
+    #[inline(always)]
+    fn floats<const S: usize>(&self, i: usize, default: [f32; 4]) -> [f32; 4] {
+        let at = i.wrapping_mul(self.step);
+        let Some(b) = self.data.get(at..at.wrapping_add(4 * S)) else { return [0.0; 4] };
+        let mut v = default;
+        for (k, c) in v.iter_mut().enumerate().take(S) {
+            *c = f32::from_ne_bytes([b[4 * k], b[4 * k + 1], b[4 * k + 2], b[4 * k + 3]]);
+        }
+        v
+    }
 }
 
 /// The enabled arrays of a draw, bounded.
@@ -394,37 +422,42 @@ impl ClientArrays<'_> {
         m
     }
 
-    /// Appends array element `i` to `b` (§2.8: the arrays enabled give the
-    /// attributes, the others keep the batch's values).
-    #[inline]
-    pub fn fetch(&self, b: &mut Batch, i: usize) {
+    /// Appends array elements `elems` to `b` (§2.8: the arrays enabled give
+    /// the attributes, the others keep the batch's values), one array at a
+    /// time; the enabled arrays' attributes become varying.
+    pub fn fetch_many(&self, b: &mut Batch, elems: impl Iterator<Item = usize> + Clone) {
         let n = b.len();
+        let (ones, zeros) = ([0.0, 0.0, 0.0, 1.0], [0.0; 4]);
         if let Some(a) = &self.color {
-            b.color.set(a.get4(i, true, [0.0, 0.0, 0.0, 1.0]), n);
+            a.column(elems.clone(), true, ones, b.color.varying_from(n));
         }
         if let Some(a) = &self.secondary_color {
-            b.secondary.set(a.get4(i, true, [0.0, 0.0, 0.0, 1.0]), n);
+            a.column(elems.clone(), true, ones, b.secondary.varying_from(n));
         }
         if let Some(a) = &self.normal {
-            let v = a.get4(i, true, [0.0; 4]);
-            b.normal.set([v[0], v[1], v[2]], n);
+            a.column(elems.clone(), true, zeros, b.normal.varying_from(n));
         }
         if let Some(a) = &self.tex_coord {
-            b.tex[0].set(a.get4(i, false, [0.0, 0.0, 0.0, 1.0]), n);
+            a.column(elems.clone(), false, ones, b.tex[0].varying_from(n));
         }
         for (u, a) in self.tex_units.iter().enumerate() {
             if let Some(a) = a {
-                b.tex[u + 1].set(a.get4(i, false, [0.0, 0.0, 0.0, 1.0]), n);
+                a.column(elems.clone(), false, ones, b.tex[u + 1].varying_from(n));
             }
         }
         if let Some(a) = &self.fog_coord {
-            b.fog.set(a.get4(i, false, [0.0; 4])[0], n);
+            let out = b.fog.varying_from(n);
+            out.extend(elems.clone().map(|i| a.get4(i, false, zeros)[0]));
         }
         if let Some(a) = &self.edge_flag {
-            b.edge.set(a.flag(i), n);
+            let out = b.edge.varying_from(n);
+            out.extend(elems.clone().map(|i| a.flag(i)));
         }
-        let v = self.vertex.map_or([0.0, 0.0, 0.0, 1.0], |a| a.get4(i, false, [0.0, 0.0, 0.0, 1.0]));
-        b.push(v);
+        match &self.vertex {
+            Some(a) => a.column(elems, false, ones, &mut b.obj),
+            None => b.obj.extend(elems.map(|_| ones)),
+        }
+        b.fill_unset();
     }
 }
 

@@ -60,11 +60,17 @@ impl Context {
                 }
             }
             PrimitiveMode::Triangles => {
+                // Triangles already found culled or outside (before lighting) are skipped.
+                let keep = std::mem::take(&mut self.processed.tri_keep);
                 for k in 0..n / 3 {
+                    if keep.get(k) == Some(&false) {
+                        continue;
+                    }
                     let (a, b, c) = (at(3 * k), at(3 * k + 1), at(3 * k + 2));
                     self.outline_start = true;
                     self.tri(a, b, c, [true; 3], self.flat_color(c));
                 }
+                self.processed.tri_keep = keep;
             }
             PrimitiveMode::TriangleStrip => {
                 for k in 0..n.saturating_sub(2) {
@@ -238,25 +244,13 @@ impl Context {
     /// zero area is back-facing for either winding.
     #[inline]
     fn front_facing(&self, area: f64) -> bool {
-        if self.st.polygon.front_face == FrontFace::Ccw {
-            area > 0.0
-        } else {
-            area < 0.0
-        }
+        front_facing(&self.st, area)
     }
 
     /// Whether face culling discards a polygon of signed window area `area`.
     #[inline]
     fn culled(&self, area: f64) -> bool {
-        if !self.st.caps.has(crate::state::Cap::CullFace) {
-            return false;
-        }
-        let front = self.front_facing(area);
-        match self.st.polygon.cull_face {
-            Face::Front => front,
-            Face::Back => !front,
-            Face::FrontAndBack => true,
-        }
+        culled(&self.st, area)
     }
 
     /// One triangle of the batch; `outline[k]` says whether the edge that
@@ -269,9 +263,7 @@ impl Context {
             let r = &self.st.polygon;
             if r.mode_front == PolygonMode::Fill && r.mode_back == PolygonMode::Fill {
                 let [wa, wb, wc] = [&p.win[a], &p.win[b], &p.win[c]];
-                let area = (wa.x as f64 * wb.y as f64 - wb.x as f64 * wa.y as f64)
-                    + (wb.x as f64 * wc.y as f64 - wc.x as f64 * wb.y as f64)
-                    + (wc.x as f64 * wa.y as f64 - wa.x as f64 * wc.y as f64);
+                let area = window_area(wa, wb, wc);
                 if self.culled(area) {
                     return;
                 }
@@ -443,6 +435,74 @@ impl Context {
 /// degenerate polygons overlap, in stipples and in feedback): a triangle's
 /// as v2→v0, v0→v1, v1→v2; a clipped polygon's (emitted by Mesa as the fan
 /// (i-1, i, 0)) in turn from vertex 0.
+/// Twice the signed window area of triangle (a, b, c), in f64.
+#[inline]
+fn window_area(a: &WinVertex, b: &WinVertex, c: &WinVertex) -> f64 {
+    (a.x as f64 * b.y as f64 - b.x as f64 * a.y as f64) + (b.x as f64 * c.y as f64 - c.x as f64 * b.y as f64) + (c.x as f64 * a.y as f64 - a.x as f64 * c.y as f64)
+}
+
+/// Whether a polygon of signed window area `area` faces front (§2.14.1);
+/// zero area is back-facing for either winding.
+#[inline]
+fn front_facing(st: &crate::state::State, area: f64) -> bool {
+    if st.polygon.front_face == FrontFace::Ccw {
+        area > 0.0
+    } else {
+        area < 0.0
+    }
+}
+
+/// Whether face culling discards a polygon of signed window area `area`.
+#[inline]
+fn culled(st: &crate::state::State, area: f64) -> bool {
+    if !st.caps.has(crate::state::Cap::CullFace) {
+        return false;
+    }
+    let front = front_facing(st, area);
+    match st.polygon.cull_face {
+        Face::Front => front,
+        Face::Back => !front,
+        Face::FrontAndBack => true,
+    }
+}
+
+/// The vertices that lighting needs when culling will discard some of the
+/// batch's triangles (GL_TRIANGLES, filled, lit per vertex, one material):
+/// those of the triangles that are not culled, in increasing order; `None`
+/// to light them all. The test is [`Context::assemble`]'s own: a triangle
+/// inside the view volume is culled by the sign of its window area; one
+/// that needs clipping keeps its vertices.
+pub(crate) fn lit_vertices(st: &crate::state::State, d: &crate::context::Derived, b: &crate::vertex::batch::Batch, p: &mut crate::vertex::batch::Processed, mode: PrimitiveMode, n: usize, elts: Option<&[u32]>) -> Option<Vec<u32>> {
+    let lit = d.stages.light.is_some() && !d.stages.phong;
+    let fill = st.polygon.mode_front == PolygonMode::Fill && st.polygon.mode_back == PolygonMode::Fill;
+    if !(lit && fill && mode == PrimitiveMode::Triangles && st.caps.has(crate::state::Cap::CullFace) && !b.material.varying) {
+        return None;
+    }
+    let nv = p.win.len();
+    if elts.is_some_and(|e| e.iter().any(|&i| i as usize >= nv)) || elts.is_none() && n > nv {
+        return None;
+    }
+    let mut need = vec![false; nv];
+    let (win, outcode) = (&p.win[..], &p.outcode[..]);
+    let keep = &mut p.tri_keep;
+    keep.clear();
+    keep.extend((0..n / 3).map(|t| {
+        let [a, bb, c] = match elts {
+            Some(e) => [e[3 * t] as usize, e[3 * t + 1] as usize, e[3 * t + 2] as usize],
+            None => [3 * t, 3 * t + 1, 3 * t + 2],
+        };
+        let (oa, ob, oc) = (outcode[a], outcode[bb], outcode[c]);
+        let gone = oa & ob & oc != 0 || oa | ob | oc == 0 && culled(st, window_area(&win[a], &win[bb], &win[c]));
+        if !gone {
+            need[a] = true;
+            need[bb] = true;
+            need[c] = true;
+        }
+        !gone
+    }));
+    Some((0..nv as u32).filter(|&i| need[i as usize]).collect())
+}
+
 fn outline_order(was_clipped: bool, n: usize) -> &'static [usize] {
     if was_clipped {
         &SEQ[..n.min(MAX_CLIPPED)]

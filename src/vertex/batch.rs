@@ -89,6 +89,42 @@ impl<T: Copy + PartialEq> Attr<T> {
         }
     }
 
+    /// The per-vertex values, made varying first (the first `n` vertices
+    /// take the value so far), for a caller that appends its own.
+    pub fn varying_from(&mut self, n: usize) -> &mut Vec<T> {
+        if !self.varying {
+            self.data.clear();
+            self.data.resize(n, self.value);
+            self.varying = true;
+        }
+        &mut self.data
+    }
+
+    /// Appends the values of `src`'s vertices `elems` after this batch's
+    /// first `n` vertices (a constant `src` gives its value to all).
+    pub fn gather(&mut self, src: &Attr<T>, elems: impl Iterator<Item = usize>, n: usize) {
+        if src.varying {
+            let out = self.varying_from(n);
+            out.extend(elems.map(|i| src.get(i)));
+        } else {
+            self.set(src.value, n);
+            if self.varying {
+                let v = self.value;
+                self.data.extend(elems.map(|_| v));
+            }
+        }
+    }
+
+    /// After values were appended through [`Self::varying_from`] for the
+    /// vertices up to `len`: the last one is the value the next vertex takes.
+    fn settle(&mut self, len: usize) {
+        if self.varying {
+            if let Some(&last) = self.data.get(len.wrapping_sub(1)) {
+                self.value = last;
+            }
+        }
+    }
+
     /// Appends `count` vertices that take the current value.
     #[inline]
     pub fn extend_const(&mut self, count: usize) {
@@ -217,6 +253,26 @@ impl Batch {
         self.material.push();
     }
 
+    /// After vertices were appended one attribute at a time
+    /// ([`Attr::varying_from`]): the varying attributes that got no values
+    /// get the current one, and each varying attribute's value becomes its
+    /// last.
+    pub(crate) fn fill_unset(&mut self) {
+        let n = self.len();
+        macro_rules! each {
+            ($($a:expr),*) => {$(
+                if $a.varying && $a.data.len() < n {
+                    $a.extend_const(n - $a.data.len());
+                }
+                $a.settle(n);
+            )*};
+        }
+        each!(self.color, self.secondary, self.normal, self.fog, self.edge, self.material);
+        for a in self.tex.iter_mut() {
+            each!(a);
+        }
+    }
+
     /// Keeps only the vertices `keep` (in that order), for a primitive that
     /// goes on into the next batch.
     pub fn keep(&mut self, keep: &[usize]) {
@@ -258,4 +314,8 @@ pub struct Processed {
     pub edge: Vec<bool>,
     /// Derived point sizes (with GL_POINT_DISTANCE_ATTENUATION only).
     pub size: Vec<f32>,
+    /// Per triangle of a GL_TRIANGLES batch whose culling was decided
+    /// before lighting ([`crate::vertex::assemble::lit_vertices`]): whether
+    /// it survived (empty when not decided).
+    pub tri_keep: Vec<bool>,
 }

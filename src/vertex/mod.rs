@@ -153,8 +153,8 @@ impl Context {
         if self.batch.is_empty() {
             return;
         }
-        self.process_batch();
         let n = elts.map_or(self.batch.len(), |e| e.len());
+        self.process_batch(mode, n, elts);
         self.assemble(mode, n, elts, carry, at_end, count);
     }
 
@@ -217,30 +217,32 @@ impl Context {
             // Dereferenced now: the list keeps the vertices.
             let mut b = Batch::default();
             b.reset(&self.st.current);
-            for i in first..first + count {
-                arrays.fetch(&mut b, i);
-            }
+            arrays.fetch_many(&mut b, first..first + count);
             let touched = arrays.attributes();
             let executes = self.save(|| crate::dlist::Cmd::Draw(mode, std::sync::Arc::new(b), touched));
             if executes {
                 return Ok(());
             }
         }
-        self.draw_from(mode, count, |b, k| arrays.fetch(b, first + k));
+        self.draw_from(mode, count, |b, r| arrays.fetch_many(b, first + r.start..first + r.end));
         Ok(())
     }
 
-    /// Draws `count` vertices produced by `fetch(batch, k)` as one primitive
-    /// of `mode`, in batches.
-    pub(crate) fn draw_from(&mut self, mode: PrimitiveMode, count: usize, mut fetch: impl FnMut(&mut Batch, usize)) {
+    /// Draws `count` vertices as one primitive of `mode`, in batches;
+    /// `fetch(batch, range)` appends the vertices `range` of the `count`.
+    pub(crate) fn draw_from(&mut self, mode: PrimitiveMode, count: usize, mut fetch: impl FnMut(&mut Batch, std::ops::Range<usize>)) {
         self.derive();
         self.batch.reset(&self.st.current);
         self.imm = Some(Immediate { mode, count: 0, carry: Carry::default() });
-        for k in 0..count {
-            fetch(&mut self.batch, k);
+        let mut k = 0;
+        while k < count {
+            let room = if mode == PrimitiveMode::Polygon { count } else { self.batch_limit.saturating_sub(self.batch.len()).max(1) };
+            let end = (k + room).min(count);
+            fetch(&mut self.batch, k..end);
             if let Some(imm) = self.imm.as_mut() {
-                imm.count += 1;
+                imm.count += end - k;
             }
+            k = end;
             if self.batch.len() >= self.batch_limit && mode != PrimitiveMode::Polygon {
                 self.continue_batch();
             }
@@ -345,20 +347,40 @@ impl Context {
             return;
         }
         if self.compiling() {
+            // The list keeps the distinct vertices once and the indices
+            // into them: it replays as this draw does, vertex for vertex.
+            let (uniq, local) = distinct(indices);
             let mut b = Batch::default();
             b.reset(&self.st.current);
-            for &i in indices {
-                arrays.fetch(&mut b, i as usize);
-            }
+            arrays.fetch_many(&mut b, uniq.iter().map(|&i| i as usize));
             let touched = arrays.attributes();
-            if self.save(|| crate::dlist::Cmd::Draw(mode, std::sync::Arc::new(b), touched)) {
+            if self.save(|| crate::dlist::Cmd::DrawElements(mode, std::sync::Arc::new(b), local.into(), touched)) {
                 return;
             }
+        }
+        self.draw_indexed(mode, indices, arrays);
+    }
+
+    /// A display list's glDrawElements: `indices` into the vertices of `b`,
+    /// whose attributes in `touched` came from enabled arrays.
+    pub(crate) fn draw_stored_elements(&mut self, mode: PrimitiveMode, b: &Batch, indices: &[u32], touched: u16) {
+        if !self.outside() {
+            return;
+        }
+        self.draw_indexed(mode, indices, &Stored { b, touched });
+    }
+
+    /// Draws the vertices `indices` of `src` as one primitive of `mode`, in
+    /// batches of distinct vertices.
+    fn draw_indexed(&mut self, mode: PrimitiveMode, indices: &[u32], src: &impl Source) {
+        if indices.is_empty() {
+            return;
         }
         self.derive();
         let mut carry = Carry::default();
         let mut elts: Vec<u32> = Vec::new();
         let mut local: Vec<u32> = Vec::new();
+        let (mut uniq, mut map): (Vec<u32>, Vec<u32>) = (Vec::new(), Vec::new());
         let mut pos = 0;
         // Batches of positions; each keeps the positions the next one needs.
         let chunk = if mode == PrimitiveMode::Polygon { usize::MAX } else { self.batch_limit };
@@ -372,25 +394,25 @@ impl Context {
             let hi = *elts.iter().max().unwrap_or(&0);
             self.batch.reset(&self.st.current);
             local.clear();
+            uniq.clear();
             if (hi - lo) as usize <= 2 * elts.len() {
-                let mut map = vec![u32::MAX; (hi - lo) as usize + 1];
+                map.clear();
+                map.resize((hi - lo) as usize + 1, u32::MAX);
                 for &e in &elts {
                     let slot = &mut map[(e - lo) as usize];
                     if *slot == u32::MAX {
-                        *slot = self.batch.len() as u32;
-                        arrays.fetch(&mut self.batch, e as usize);
+                        *slot = uniq.len() as u32;
+                        uniq.push(e);
                     }
                     local.push(*slot);
                 }
             } else {
-                let mut sorted: Vec<u32> = elts.clone();
-                sorted.sort_unstable();
-                sorted.dedup();
-                for &e in &sorted {
-                    arrays.fetch(&mut self.batch, e as usize);
-                }
-                local.extend(elts.iter().map(|e| sorted.binary_search(e).unwrap_or(0) as u32));
+                uniq.extend_from_slice(&elts);
+                uniq.sort_unstable();
+                uniq.dedup();
+                local.extend(elts.iter().map(|e| uniq.binary_search(e).unwrap_or(0) as u32));
             }
+            src.fetch_many(&mut self.batch, uniq.iter().map(|&e| e as usize));
             let carry_in = carry;
             let keep = if at_end { Vec::new() } else { carried(mode, elts.len(), &mut carry) };
             self.run_batch(mode, indices.len(), carry_in, at_end, Some(&local));
@@ -438,9 +460,78 @@ impl Context {
     }
 }
 
+/// The distinct values of `indices` in the order they first appear, and
+/// `indices` as positions among them.
+fn distinct(indices: &[u32]) -> (Vec<u32>, Vec<u32>) {
+    let mut first: std::collections::HashMap<u32, u32> = std::collections::HashMap::with_capacity(indices.len() / 2);
+    let mut uniq = Vec::new();
+    let local = indices
+        .iter()
+        .map(|&i| {
+            *first.entry(i).or_insert_with(|| {
+                uniq.push(i);
+                (uniq.len() - 1) as u32
+            })
+        })
+        .collect();
+    (uniq, local)
+}
+
+/// Where [`Context::draw_indexed`] takes vertices from.
+pub(crate) trait Source {
+    /// Appends elements `elems` to `b`.
+    fn fetch_many(&self, b: &mut Batch, elems: impl Iterator<Item = usize> + Clone);
+}
+
+impl Source for ClientArrays<'_> {
+    fn fetch_many(&self, b: &mut Batch, elems: impl Iterator<Item = usize> + Clone) {
+        ClientArrays::fetch_many(self, b, elems)
+    }
+}
+
+/// The vertices a display list stored; the attributes in `touched` came
+/// from arrays, the others take the current values.
+struct Stored<'a> {
+    b: &'a Batch,
+    touched: u16,
+}
+
+impl Source for Stored<'_> {
+    fn fetch_many(&self, b: &mut Batch, elems: impl Iterator<Item = usize> + Clone) {
+        use batch::attr_bits::*;
+        let (src, n) = (self.b, b.len());
+        macro_rules! attr {
+            ($bit:expr, $f:ident) => {
+                if self.touched & $bit != 0 {
+                    b.$f.gather(&src.$f, elems.clone(), n);
+                }
+            };
+        }
+        attr!(COLOR, color);
+        attr!(SECONDARY, secondary);
+        attr!(NORMAL, normal);
+        for u in 0..crate::texture::MAX_UNITS {
+            if self.touched & tex_unit(u) != 0 {
+                b.tex[u].gather(&src.tex[u], elems.clone(), n);
+            }
+        }
+        attr!(FOG, fog);
+        attr!(EDGE, edge);
+        b.obj.extend(elems.map(|i| src.obj.get(i).copied().unwrap_or([0.0, 0.0, 0.0, 1.0])));
+        b.fill_unset();
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn distinct_indices_in_first_use_order() {
+        let (u, l) = distinct(&[7, 3, 7, 9, 3]);
+        assert_eq!(u, vec![7, 3, 9]);
+        assert_eq!(l, vec![0, 1, 0, 2, 1]);
+    }
 
     #[test]
     fn carried_vertices_per_mode() {

@@ -121,9 +121,13 @@ impl VertexStages {
 }
 
 impl Context {
-    /// Runs the vertex stages over the whole batch into `self.processed`.
-    pub(crate) fn process_batch(&mut self) {
+    /// Runs the vertex stages over the whole batch into `self.processed`;
+    /// the batch will be assembled as `n` positions of `mode` (through
+    /// `elts` if given), so lighting can skip the vertices of culled
+    /// triangles only.
+    pub(crate) fn process_batch(&mut self, mode: crate::types::PrimitiveMode, n_pos: usize, elts: Option<&[u32]>) {
         self.derive();
+        let reporting = self.reporting();
         let d = &self.derived;
         let b = &self.batch;
         let p = &mut self.processed;
@@ -138,6 +142,7 @@ impl Context {
         p.win.clear();
         p.edge.clear();
         p.size.clear();
+        p.tri_keep.clear();
         if d.need_eye {
             let mv = d.modelview;
             let proj = d.projection;
@@ -147,6 +152,8 @@ impl Context {
             let mvp = d.mvp;
             p.clip.extend(b.obj.iter().map(|o| mvp * Vec4::from_array(*o)));
         }
+        fill_positions(d, p);
+        let only = if reporting { None } else { crate::vertex::assemble::lit_vertices(&self.st, d, b, p, mode, n_pos, elts) };
         let vs = &d.stages;
         let layout = vs.layout;
         let nv = layout.count();
@@ -186,7 +193,11 @@ impl Context {
                             &own
                         }
                     };
-                    dispatch(self.queue.level(), LightKernel { vs, ls, b, eye: &p.eye, range: start..end, color: &mut p.color, back: &mut p.back, var: &mut p.var, back_sec: &mut p.back_sec, sec_at: layout.secondary.then_some(layout.secondary_at()) });
+                    let verts = match &only {
+                        Some(list) => Verts::List(list),
+                        None => Verts::Range(start..end),
+                    };
+                    dispatch(self.queue.level(), LightKernel { vs, ls, b, eye: &p.eye, verts, color: &mut p.color, back: &mut p.back, var: &mut p.var, back_sec: &mut p.back_sec, sec_at: layout.secondary.then_some(layout.secondary_at()) });
                     start = end;
                 }
             }
@@ -246,19 +257,33 @@ impl Context {
         } else {
             p.edge.resize(n, b.edge.value);
         }
-        if d.planes.user_count == 0 && !d.planes.depth_clamp {
-            p.outcode.extend(p.clip.iter().map(|c| crate::clip::view_outcode(*c)));
-        } else {
-            for i in 0..n {
-                // Eye coordinates exist when user planes are enabled (not for depth clamp alone).
-                let v = ClipVertex { clip: p.clip[i], eye: p.eye.get(i).copied().unwrap_or(Vec4::ZERO), ..Default::default() };
-                p.outcode.push(d.planes.outcode(&v));
-            }
-        }
-        for i in 0..n {
-            p.win.push(to_window(d, p.clip[i], p.color[i]));
+        for (w, c) in p.win.iter_mut().zip(&p.color) {
+            w.color = *c;
         }
     }
+}
+
+/// The clip coordinates' outcodes and the window coordinates of every
+/// vertex of the batch (colours follow once lit).
+fn fill_positions(d: &Derived, p: &mut crate::vertex::batch::Processed) {
+    if d.planes.user_count == 0 && !d.planes.depth_clamp {
+        p.outcode.extend(p.clip.iter().map(|c| crate::clip::view_outcode(*c)));
+    } else {
+        for i in 0..p.clip.len() {
+            // Eye coordinates exist when user planes are enabled (not for depth clamp alone).
+            let v = ClipVertex { clip: p.clip[i], eye: p.eye.get(i).copied().unwrap_or(Vec4::ZERO), ..Default::default() };
+            p.outcode.push(d.planes.outcode(&v));
+        }
+    }
+    p.win.extend(p.clip.iter().map(|c| to_window(d, *c, [0.0; 4])));
+}
+
+/// The vertices a [`LightKernel`] lights.
+enum Verts<'a> {
+    /// A run of one material.
+    Range(std::ops::Range<usize>),
+    /// These (increasing) vertices, all of the state's material.
+    List(&'a [u32]),
 }
 
 /// Lights a run of vertices of one material, 8 at a time (the lane loops
@@ -268,7 +293,7 @@ struct LightKernel<'a> {
     ls: &'a LightSetup,
     b: &'a crate::vertex::batch::Batch,
     eye: &'a [Vec4],
-    range: std::ops::Range<usize>,
+    verts: Verts<'a>,
     color: &'a mut [[f32; 4]],
     back: &'a mut [[f32; 4]],
     var: &'a mut [Vary],
@@ -281,15 +306,30 @@ impl Kernel for LightKernel<'_> {
     #[inline(always)]
     fn run<S: Simd>(self, s: S) {
         let clamp = |c: f32| if c > 0.0 { c.min(1.0) } else { 0.0 };
-        let mut i = self.range.start;
-        while i < self.range.end {
-            let cnt = (self.range.end - i).min(LANES);
+        let (list, len) = match &self.verts {
+            Verts::Range(r) => (None, r.len()),
+            Verts::List(l) => (Some(*l), l.len()),
+        };
+        let first = match &self.verts {
+            Verts::Range(r) => r.start,
+            Verts::List(_) => 0,
+        };
+        // Vertex k of the run.
+        let vert = |k: usize| match list {
+            Some(l) => l[k] as usize,
+            None => first + k,
+        };
+        let mut k0 = 0;
+        while k0 < len {
+            let cnt = (len - k0).min(LANES);
             let mut nrm = [[0.0; LANES]; 3];
             let mut eye = [[0.0; LANES]; 3];
             let mut col = [[0.0; LANES]; 4];
+            let mut at = [0usize; LANES];
             for j in 0..LANES {
                 // Lanes past the end repeat the last vertex.
-                let v = i + j.min(cnt - 1);
+                let v = vert(k0 + j.min(cnt - 1));
+                at[j] = v;
                 let nv = normal(self.vs, self.b.normal.get(v));
                 let e = self.eye[v];
                 let w = if e.w != 0.0 && e.w != 1.0 { 1.0 / e.w } else { 1.0 };
@@ -306,9 +346,10 @@ impl Kernel for LightKernel<'_> {
             let (c, sc) = self.ls.eval8(s, 0, &nrm, &eye, &col);
             let (c, sc) = (c.map(|l| s.to_f(l)), sc.map(|l| s.to_f(l)));
             for j in 0..cnt {
-                self.color[i + j] = [clamp(c[0][j]), clamp(c[1][j]), clamp(c[2][j]), clamp(c[3][j])];
-                if let Some(at) = self.sec_at {
-                    self.var[i + j][at..at + 3].copy_from_slice(&[clamp(sc[0][j]), clamp(sc[1][j]), clamp(sc[2][j])]);
+                let i = at[j];
+                self.color[i] = [clamp(c[0][j]), clamp(c[1][j]), clamp(c[2][j]), clamp(c[3][j])];
+                if let Some(a) = self.sec_at {
+                    self.var[i][a..a + 3].copy_from_slice(&[clamp(sc[0][j]), clamp(sc[1][j]), clamp(sc[2][j])]);
                 }
             }
             if self.vs.two_side {
@@ -316,13 +357,14 @@ impl Kernel for LightKernel<'_> {
                 let (c, sc) = self.ls.eval8(s, 1, &neg, &eye, &col);
                 let (c, sc) = (c.map(|l| s.to_f(l)), sc.map(|l| s.to_f(l)));
                 for j in 0..cnt {
-                    self.back[i + j] = [clamp(c[0][j]), clamp(c[1][j]), clamp(c[2][j]), clamp(c[3][j])];
+                    let i = at[j];
+                    self.back[i] = [clamp(c[0][j]), clamp(c[1][j]), clamp(c[2][j]), clamp(c[3][j])];
                     if self.sec_at.is_some() {
-                        self.back_sec[i + j] = [clamp(sc[0][j]), clamp(sc[1][j]), clamp(sc[2][j])];
+                        self.back_sec[i] = [clamp(sc[0][j]), clamp(sc[1][j]), clamp(sc[2][j])];
                     }
                 }
             }
-            i += cnt;
+            k0 += cnt;
         }
     }
 }
