@@ -53,7 +53,7 @@
 //! (`midtris`, `fillrate`). The flush the caller waits for uses them all.
 
 use super::fragment::{FragmentKey, FragmentState, FragmentValues, Scratch};
-use super::simd::{dispatch, prefetch, Kernel, Level, Simd};
+use super::simd::{dispatch, prefetch, prefetch_write_ahead, Kernel, Level, Simd};
 use super::{iceil, ifloor, line, point, pool, triangle, Target, Vary, WinVertex};
 use crate::context::Context;
 use crate::framebuffer::Framebuffer;
@@ -458,6 +458,8 @@ impl Queue {
         self.make_room(fb);
         let nv = ops.key.layout.count();
         let aa = self.smooth_polygons && ops.key.coverage;
+        prefetch_write_ahead(&self.batch.tris, 6);
+        prefetch_write_ahead(&self.batch.cmds, 12);
         let i = self.batch.tris.len() as u32;
         if triangle::queue(v, var, nv, back, ops.bounds, aa, (self.zclamp, &self.stipple), &mut self.batch.arena, &mut self.batch.tris) {
             self.push(fb, ops, Prim::Triangle(i))

@@ -162,6 +162,25 @@ pub fn prefetch<T>(r: &T) {
     let _ = r;
 }
 
+/// Asks the CPU for the cache lines of the `n` unused slots of `v` past
+/// its length that fit its capacity, ready to be written (a hint: the
+/// queue's buffers were last used by another core, and writing a line that
+/// core holds waits for it).
+#[inline(always)]
+pub fn prefetch_write_ahead<T>(v: &Vec<T>, n: usize) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        let (len, cap) = (v.len(), v.capacity());
+        if len + n <= cap && std::mem::size_of::<T>() > 0 {
+            let at = v.as_ptr().wrapping_add(len + n - 1) as *const u8;
+            x86::prefetch_write(at);
+            x86::prefetch_write(at.wrapping_add(std::mem::size_of::<T>() - 1));
+        }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = (v, n);
+}
+
 /// The SIMD level used for rendering.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Level {
@@ -474,6 +493,16 @@ mod x86 {
             unsafe { _mm_prefetch::<_MM_HINT_T0>(p.wrapping_add(off)) };
             off += 64;
         }
+    }
+
+    /// Asks for the cache line at `p` in a state ready to be written
+    /// (`prefetchw`; a no-op on CPUs without it, whose decoders treat the
+    /// opcode as a NOP).
+    #[inline(always)]
+    pub(super) fn prefetch_write(p: *const u8) {
+        // SAFETY: a prefetch is a hint that never faults or reads or writes
+        // memory architecturally; it has no other effect on registers or flags.
+        unsafe { std::arch::asm!("prefetchw [{0}]", in(reg) p, options(nostack, preserves_flags, readonly)) };
     }
 
     /// The 16 bytes of `e` (SSE2, baseline).
