@@ -31,7 +31,8 @@ SWGL_INCLUDE = os.path.join(ROOT, "include")
 
 SCENES = ["fillrate", "smalltris", "midtris", "lines", "foliage", "mesh_elements", "list_tris",
           "lit_mesh", "fog_scene", "tex_planes", "tex_lightmap", "tex_upload", "accum_blur",
-          "blend_quads", "shadow_volumes", "particles", "aa_lines", "gears", "lit_torus", "lit_torus_vbo", "lit_torus_list"]
+          "blend_quads", "shadow_volumes", "particles", "aa_lines", "gears", "lit_torus", "lit_torus_vbo", "lit_torus_list",
+          "draw_pixels", "bitmap_text"]
 # Cap on timed frames per run, so calibration never asks for absurd counts.
 MAX_FRAMES = 200
 

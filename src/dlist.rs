@@ -46,6 +46,15 @@ pub enum Cmd {
     Index(f32),
     EdgeFlag(bool),
     Rect([f32; 4]),
+    RasterPos([f32; 4]),
+    WindowPos([f32; 4]),
+    /// glBitmap with the bitmap unpacked when compiled.
+    Bitmap(Box<crate::pixels::draw::BitmapCmd>),
+    /// glDrawPixels with a copy of the client bytes and their unpack modes.
+    DrawPixels(Box<crate::pixels::draw::DrawPixelsCmd>),
+    /// glCopyPixels: x, y, width, height and the type.
+    CopyPixels([i32; 4], u32),
+    PixelZoom(f32, f32),
     /// glBegin … glEnd holding only attribute and vertex calls, compiled
     /// into a batch; the mask says which attributes it sets.
     Prims(PrimitiveMode, Arc<Batch>, u16),
@@ -273,6 +282,12 @@ impl Context {
             Cmd::Index(i) => self.index(*i),
             Cmd::EdgeFlag(f) => self.edge_flag(*f),
             Cmd::Rect(r) => self.rect(r[0], r[1], r[2], r[3]),
+            Cmd::RasterPos(v) => self.raster_pos(*v),
+            Cmd::WindowPos(v) => self.window_pos4(*v),
+            Cmd::Bitmap(b) => self.bitmap_cmd((**b).clone()),
+            Cmd::DrawPixels(d) => self.draw_pixels_cmd(d),
+            Cmd::CopyPixels([x, y, w, h], t) => self.copy_pixels(*x, *y, *w, *h, *t),
+            Cmd::PixelZoom(x, y) => self.pixel_zoom(*x, *y),
             Cmd::Draw(m, b, touched) => self.draw_batch(*m, b, *touched),
             Cmd::DrawElements(m, b, idx, touched) => self.draw_stored_elements(*m, b, idx, *touched),
             Cmd::Prims(m, b, touched) => self.draw_compiled(*m, b, *touched, true),

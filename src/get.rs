@@ -86,7 +86,7 @@ pub(crate) const EXTENSIONS: &str = "GL_ARB_depth_clamp GL_ARB_depth_texture GL_
 GL_ARB_point_parameters GL_ARB_point_sprite GL_ARB_shadow GL_ARB_texture_border_clamp \
 GL_ARB_texture_cube_map GL_ARB_texture_env_add GL_ARB_texture_env_combine \
 GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 GL_ARB_texture_mirrored_repeat \
-GL_ARB_texture_non_power_of_two GL_ARB_transpose_matrix GL_ARB_vertex_buffer_object GL_EXT_blend_color \
+GL_ARB_texture_non_power_of_two GL_ARB_transpose_matrix GL_ARB_vertex_buffer_object GL_ARB_window_pos GL_EXT_blend_color \
 GL_EXT_blend_equation_separate GL_EXT_blend_func_separate GL_EXT_blend_minmax \
 GL_EXT_blend_subtract GL_EXT_compiled_vertex_array GL_EXT_copy_texture \
 GL_EXT_draw_range_elements GL_EXT_fog_coord GL_EXT_multi_draw_arrays GL_EXT_point_parameters \
@@ -94,7 +94,7 @@ GL_EXT_polygon_offset GL_EXT_rescale_normal GL_EXT_secondary_color \
 GL_EXT_separate_specular_color GL_EXT_shadow_funcs GL_EXT_stencil_two_side GL_EXT_stencil_wrap \
 GL_EXT_subtexture GL_EXT_texture3D GL_EXT_texture_edge_clamp GL_EXT_texture_env_add \
 GL_EXT_texture_env_combine GL_EXT_texture_env_dot3 GL_EXT_texture_lod_bias \
-GL_EXT_texture_object GL_EXT_vertex_array GL_NV_blend_square GL_NV_depth_clamp \
+GL_EXT_texture_object GL_EXT_vertex_array GL_MESA_window_pos GL_NV_blend_square GL_NV_depth_clamp \
 GL_NV_fog_distance GL_NV_light_max_exponent GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp \
 GL_SGIS_texture_lod GL_SWGL_specular_vector GL_WIN_phong_shading\0";
 
@@ -316,6 +316,15 @@ impl Context {
             GL_CURRENT_SECONDARY_COLOR => Values::norm(&st.current.secondary_color.map(|c| c as f64)),
             GL_CURRENT_FOG_COORD => Values::float(&[st.current.fog_coord]),
             GL_CURRENT_INDEX => Values::float(&[st.current.index]),
+            GL_CURRENT_RASTER_POSITION => Values::float(&st.current.raster.pos),
+            GL_CURRENT_RASTER_POSITION_VALID => Values::bool(&[st.current.raster.valid]),
+            GL_CURRENT_RASTER_DISTANCE => Values::float(&[st.current.raster.distance]),
+            GL_CURRENT_RASTER_COLOR => Values::norm(&st.current.raster.color.map(|c| c as f64)),
+            GL_CURRENT_RASTER_SECONDARY_COLOR => Values::norm(&st.current.raster.secondary.map(|c| c as f64)),
+            GL_CURRENT_RASTER_INDEX => Values::float(&[st.current.raster.index]),
+            GL_CURRENT_RASTER_TEXTURE_COORDS => Values::float(&st.current.raster.tex[st.texture.active]),
+            GL_ZOOM_X => Values::float(&[st.pixel.zoom[0]]),
+            GL_ZOOM_Y => Values::float(&[st.pixel.zoom[1]]),
             GL_LIGHT_MODEL_AMBIENT => Values::norm(&st.lighting.model_ambient.map(|c| c as f64)),
             GL_LIGHT_MODEL_LOCAL_VIEWER => Values::bool(&[st.lighting.local_viewer]),
             GL_LIGHT_MODEL_TWO_SIDE => Values::bool(&[st.lighting.two_side]),

@@ -424,6 +424,28 @@ impl Context {
         FeedbackVertex { pos: [w.x, w.y, w.z, w_clip], color: w.color, tex }
     }
 
+    /// A raster position was set at window depth `z`: a hit in selection
+    /// mode (§5.2).
+    pub(crate) fn raster_hit(&mut self, z: f32) {
+        if self.render.mode == RenderMode::Select {
+            self.render.select.hit(z);
+        }
+    }
+
+    /// glBitmap, glDrawPixels or glCopyPixels in feedback mode (§5.3):
+    /// `token` and the raster position as a vertex. Nothing in selection
+    /// mode (no hit, as Mesa).
+    pub(crate) fn sink_pixels(&mut self, token: u32) {
+        if self.render.mode != RenderMode::Feedback {
+            return;
+        }
+        let r = &self.st.current.raster;
+        let fv = FeedbackVertex { pos: r.pos, color: r.color, tex: r.tex[0] };
+        let f = &mut self.render.feedback;
+        f.value(token as f32);
+        f.vertex(&fv);
+    }
+
     /// A point that survived clipping, in a reporting mode.
     pub(crate) fn sink_point(&mut self, w: &WinVertex, v: &Vary) {
         match self.render.mode {

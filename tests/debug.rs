@@ -32,8 +32,8 @@ fn child_makes_errors() {
     glDepthFunc(GL_LESS);
     glEnd();
     assert_eq!(glGetError(), GL_INVALID_OPERATION);
-    swgl::capi::pending::glPixelZoom(1.0, 1.0);
-    swgl::capi::pending::glPixelZoom(1.0, 1.0);
+    swgl::capi::pending::glResetMinmax(0x802E);
+    swgl::capi::pending::glResetMinmax(0x802E);
     assert_eq!(glGetError(), GL_INVALID_OPERATION);
     glEnable(GL_DEPTH_TEST); // no error, no message
 
@@ -69,9 +69,9 @@ fn swgl_debug_prints_each_error_with_its_entry_point_and_reason() {
         Some("swgl: GL_INVALID_ENUM in glDepthFunc: 0x1234 is not a valid CompareFunc"),
         None, // glViewport, at the check's source location
         Some("swgl: GL_INVALID_OPERATION in glDepthFunc: not allowed between glBegin and glEnd"),
-        Some("swgl: glPixelZoom is not implemented yet"),
-        Some("swgl: GL_INVALID_OPERATION in glPixelZoom: not implemented yet"),
-        Some("swgl: GL_INVALID_OPERATION in glPixelZoom: not implemented yet (not recorded: GL_INVALID_OPERATION is still unread)"),
+        Some("swgl: glResetMinmax is not implemented yet"),
+        Some("swgl: GL_INVALID_OPERATION in glResetMinmax: not implemented yet"),
+        Some("swgl: GL_INVALID_OPERATION in glResetMinmax: not implemented yet (not recorded: GL_INVALID_OPERATION is still unread)"),
         None, // the Rust API
     ];
     assert_eq!(lines.len(), want_exact.len(), "stderr lines:\n{}", lines.join("\n"));
@@ -87,7 +87,7 @@ fn swgl_debug_prints_each_error_with_its_entry_point_and_reason() {
 #[test]
 fn without_swgl_debug_only_the_stub_message_is_printed() {
     for debug in [None, Some("0"), Some("")] {
-        assert_eq!(child_lines(debug), ["swgl: glPixelZoom is not implemented yet"], "SWGL_DEBUG={debug:?}");
+        assert_eq!(child_lines(debug), ["swgl: glResetMinmax is not implemented yet"], "SWGL_DEBUG={debug:?}");
     }
 }
 

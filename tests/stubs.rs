@@ -139,13 +139,13 @@ fn stubs_record_invalid_operation() {
     let _c = Current::new(16, 16);
     glPixelTransferf(GL_RED_SCALE, 2.0);
     expect_invalid_operation("glPixelTransferf");
-    glPixelZoom(2.0, 2.0);
-    expect_invalid_operation("glPixelZoom");
-    glCopyPixels(0, 0, 1, 1, GL_COLOR);
-    expect_invalid_operation("glCopyPixels");
+    glResetMinmax(0x802E);
+    expect_invalid_operation("glResetMinmax");
+    glResetHistogram(0x8024);
+    expect_invalid_operation("glResetHistogram");
     // The first error stays: a stub after a real error does not replace it.
     swgl::capi::gl::glDepthFunc(0x1234);
-    glPixelZoom(1.0, 1.0);
+    glResetMinmax(0x802E);
     assert_eq!(glGetError(), GL_INVALID_ENUM);
     assert_eq!(glGetError(), GL_NO_ERROR);
 }

@@ -39,7 +39,7 @@ GLEXT_EXTENSIONS = [
     "GL_ARB_texture_border_clamp", "GL_ARB_texture_compression", "GL_ARB_texture_cube_map",
     "GL_ARB_texture_env_combine", "GL_ARB_texture_env_crossbar", "GL_ARB_texture_env_dot3",
     "GL_ARB_texture_mirrored_repeat", "GL_ARB_texture_non_power_of_two",
-    "GL_ARB_transpose_matrix", "GL_ARB_vertex_buffer_object", "GL_ARB_window_pos",
+    "GL_ARB_transpose_matrix", "GL_ARB_vertex_buffer_object", "GL_ARB_window_pos", "GL_MESA_window_pos",
     "GL_EXT_abgr", "GL_EXT_bgra", "GL_EXT_blend_color", "GL_EXT_blend_equation_separate",
     "GL_EXT_blend_func_separate", "GL_EXT_blend_minmax", "GL_EXT_blend_subtract",
     "GL_EXT_compiled_vertex_array", "GL_EXT_draw_range_elements", "GL_EXT_fog_coord", "GL_EXT_framebuffer_object",
@@ -65,6 +65,9 @@ GL20_SUBSET_TOKENS = ["GL_BLEND_EQUATION_RGB", "GL_BLEND_EQUATION_ALPHA", "GL_ST
                       "GL_STENCIL_BACK_PASS_DEPTH_PASS", "GL_POINT_SPRITE_COORD_ORIGIN",
                       "GL_LOWER_LEFT", "GL_UPPER_LEFT", "GL_STENCIL_BACK_REF",
                       "GL_STENCIL_BACK_VALUE_MASK", "GL_STENCIL_BACK_WRITEMASK"]
+# OpenGL 2.1's query of the raster position's secondary colour, which swgl answers; declared
+# in the same block.
+GL21_SUBSET_TOKENS = ["GL_CURRENT_RASTER_SECONDARY_COLOR"]
 
 # Extensions whose tokens we declare but whose functions we do not prototype (swgl does not
 # implement them); their PFN typedefs are kept so code that loads them by pointer compiles.
@@ -614,12 +617,14 @@ def main():
         "1.5": {"tokens": x["1_5"].tokens, "protos": x["1_5"].protos},
     }
     f20 = read_block(glext_block(glext_text, "GL_VERSION_2_0") or "")
+    f21 = read_block(glext_block(glext_text, "GL_VERSION_2_1") or "")
     versions["2.0 subset"] = {
-        "tokens": [t for t in f20.tokens if t[0] in GL20_SUBSET_TOKENS],
+        "tokens": [t for t in f20.tokens if t[0] in GL20_SUBSET_TOKENS]
+                  + [t for t in f21.tokens if t[0] in GL21_SUBSET_TOKENS],
         "protos": [p for p in f20.protos if p[1] in GL20_SUBSET_FUNCTIONS],
     }
     if len(versions["2.0 subset"]["protos"]) != len(GL20_SUBSET_FUNCTIONS) or \
-            len(versions["2.0 subset"]["tokens"]) != len(GL20_SUBSET_TOKENS):
+            len(versions["2.0 subset"]["tokens"]) != len(GL20_SUBSET_TOKENS) + len(GL21_SUBSET_TOKENS):
         sys.exit("gen_headers: GL 2.0 facts not found")
     # Sanity: every 1.2/1.3 function of glext.h is in the gl.h sections.
     for v, key in (("1_2", "1.2"), ("1_3", "1.3")):

@@ -706,6 +706,7 @@ typedef GLboolean (APIENTRYP PFNGLUNMAPBUFFERPROC)(GLenum target);
 
 #ifndef GL_VERSION_2_0
 #define GL_BLEND_EQUATION_RGB                        0x8009
+#define GL_CURRENT_RASTER_SECONDARY_COLOR            0x845F
 #define GL_STENCIL_BACK_FUNC                         0x8800
 #define GL_STENCIL_BACK_FAIL                         0x8801
 #define GL_STENCIL_BACK_PASS_DEPTH_FAIL              0x8802
@@ -1621,6 +1622,62 @@ GLAPI void APIENTRY glTexCoordPointerEXT(GLint size, GLenum type, GLsizei stride
 GLAPI void APIENTRY glVertexPointerEXT(GLint size, GLenum type, GLsizei stride, GLsizei count, const void *pointer);
 #endif
 #endif /* GL_EXT_vertex_array */
+
+/* ---- GL_MESA_window_pos -------------------------------------------------------------- */
+
+#ifndef GL_MESA_window_pos
+#define GL_MESA_window_pos 1
+typedef void (APIENTRYP PFNGLWINDOWPOS2DMESAPROC)(GLdouble x, GLdouble y);
+typedef void (APIENTRYP PFNGLWINDOWPOS2DVMESAPROC)(const GLdouble *v);
+typedef void (APIENTRYP PFNGLWINDOWPOS2FMESAPROC)(GLfloat x, GLfloat y);
+typedef void (APIENTRYP PFNGLWINDOWPOS2FVMESAPROC)(const GLfloat *v);
+typedef void (APIENTRYP PFNGLWINDOWPOS2IMESAPROC)(GLint x, GLint y);
+typedef void (APIENTRYP PFNGLWINDOWPOS2IVMESAPROC)(const GLint *v);
+typedef void (APIENTRYP PFNGLWINDOWPOS2SMESAPROC)(GLshort x, GLshort y);
+typedef void (APIENTRYP PFNGLWINDOWPOS2SVMESAPROC)(const GLshort *v);
+typedef void (APIENTRYP PFNGLWINDOWPOS3DMESAPROC)(GLdouble x, GLdouble y, GLdouble z);
+typedef void (APIENTRYP PFNGLWINDOWPOS3DVMESAPROC)(const GLdouble *v);
+typedef void (APIENTRYP PFNGLWINDOWPOS3FMESAPROC)(GLfloat x, GLfloat y, GLfloat z);
+typedef void (APIENTRYP PFNGLWINDOWPOS3FVMESAPROC)(const GLfloat *v);
+typedef void (APIENTRYP PFNGLWINDOWPOS3IMESAPROC)(GLint x, GLint y, GLint z);
+typedef void (APIENTRYP PFNGLWINDOWPOS3IVMESAPROC)(const GLint *v);
+typedef void (APIENTRYP PFNGLWINDOWPOS3SMESAPROC)(GLshort x, GLshort y, GLshort z);
+typedef void (APIENTRYP PFNGLWINDOWPOS3SVMESAPROC)(const GLshort *v);
+typedef void (APIENTRYP PFNGLWINDOWPOS4DMESAPROC)(GLdouble x, GLdouble y, GLdouble z, GLdouble w);
+typedef void (APIENTRYP PFNGLWINDOWPOS4DVMESAPROC)(const GLdouble *v);
+typedef void (APIENTRYP PFNGLWINDOWPOS4FMESAPROC)(GLfloat x, GLfloat y, GLfloat z, GLfloat w);
+typedef void (APIENTRYP PFNGLWINDOWPOS4FVMESAPROC)(const GLfloat *v);
+typedef void (APIENTRYP PFNGLWINDOWPOS4IMESAPROC)(GLint x, GLint y, GLint z, GLint w);
+typedef void (APIENTRYP PFNGLWINDOWPOS4IVMESAPROC)(const GLint *v);
+typedef void (APIENTRYP PFNGLWINDOWPOS4SMESAPROC)(GLshort x, GLshort y, GLshort z, GLshort w);
+typedef void (APIENTRYP PFNGLWINDOWPOS4SVMESAPROC)(const GLshort *v);
+#ifdef GL_GLEXT_PROTOTYPES
+GLAPI void APIENTRY glWindowPos2dMESA(GLdouble x, GLdouble y);
+GLAPI void APIENTRY glWindowPos2dvMESA(const GLdouble *v);
+GLAPI void APIENTRY glWindowPos2fMESA(GLfloat x, GLfloat y);
+GLAPI void APIENTRY glWindowPos2fvMESA(const GLfloat *v);
+GLAPI void APIENTRY glWindowPos2iMESA(GLint x, GLint y);
+GLAPI void APIENTRY glWindowPos2ivMESA(const GLint *v);
+GLAPI void APIENTRY glWindowPos2sMESA(GLshort x, GLshort y);
+GLAPI void APIENTRY glWindowPos2svMESA(const GLshort *v);
+GLAPI void APIENTRY glWindowPos3dMESA(GLdouble x, GLdouble y, GLdouble z);
+GLAPI void APIENTRY glWindowPos3dvMESA(const GLdouble *v);
+GLAPI void APIENTRY glWindowPos3fMESA(GLfloat x, GLfloat y, GLfloat z);
+GLAPI void APIENTRY glWindowPos3fvMESA(const GLfloat *v);
+GLAPI void APIENTRY glWindowPos3iMESA(GLint x, GLint y, GLint z);
+GLAPI void APIENTRY glWindowPos3ivMESA(const GLint *v);
+GLAPI void APIENTRY glWindowPos3sMESA(GLshort x, GLshort y, GLshort z);
+GLAPI void APIENTRY glWindowPos3svMESA(const GLshort *v);
+GLAPI void APIENTRY glWindowPos4dMESA(GLdouble x, GLdouble y, GLdouble z, GLdouble w);
+GLAPI void APIENTRY glWindowPos4dvMESA(const GLdouble *v);
+GLAPI void APIENTRY glWindowPos4fMESA(GLfloat x, GLfloat y, GLfloat z, GLfloat w);
+GLAPI void APIENTRY glWindowPos4fvMESA(const GLfloat *v);
+GLAPI void APIENTRY glWindowPos4iMESA(GLint x, GLint y, GLint z, GLint w);
+GLAPI void APIENTRY glWindowPos4ivMESA(const GLint *v);
+GLAPI void APIENTRY glWindowPos4sMESA(GLshort x, GLshort y, GLshort z, GLshort w);
+GLAPI void APIENTRY glWindowPos4svMESA(const GLshort *v);
+#endif
+#endif /* GL_MESA_window_pos */
 
 /* ---- GL_NV_blend_square -------------------------------------------------------------- */
 

@@ -13,6 +13,7 @@ pub mod gl_buffer;
 pub mod gl_ext;
 pub mod gl_light;
 pub mod gl_ops;
+pub mod gl_pixels;
 pub mod gl_query;
 pub mod gl_raster;
 pub mod gl_eval;

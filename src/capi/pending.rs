@@ -9,35 +9,17 @@ use super::stub::*;
 use libc::c_void;
 use std::sync::atomic::AtomicBool;
 
-/// `glBitmap`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glBitmap(width: i32, height: i32, xorig: f32, yorig: f32, xmove: f32, ymove: f32, bitmap: *const c_void) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glBitmap", &WARNED, &[])
-}
 /// `glClearIndex`: not implemented yet; records GL_INVALID_OPERATION.
 #[no_mangle]
 pub extern "C" fn glClearIndex(c: f32) {
     static WARNED: AtomicBool = AtomicBool::new(false);
     not_implemented("glClearIndex", &WARNED, &[])
 }
-/// `glCopyPixels`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glCopyPixels(x: i32, y: i32, width: i32, height: i32, type_: u32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glCopyPixels", &WARNED, &[])
-}
 /// `glDrawBuffer`: not implemented yet; records GL_INVALID_OPERATION.
 #[no_mangle]
 pub extern "C" fn glDrawBuffer(mode: u32) {
     static WARNED: AtomicBool = AtomicBool::new(false);
     not_implemented("glDrawBuffer", &WARNED, &[])
-}
-/// `glDrawPixels`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glDrawPixels(width: i32, height: i32, format: u32, type_: u32, pixels: *const c_void) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glDrawPixels", &WARNED, &[])
 }
 /// `glGetPixelMapfv`: not implemented yet; records GL_INVALID_OPERATION, writes zeros to `values`.
 #[no_mangle]
@@ -98,156 +80,6 @@ pub extern "C" fn glPixelTransferf(pname: u32, param: f32) {
 pub extern "C" fn glPixelTransferi(pname: u32, param: i32) {
     static WARNED: AtomicBool = AtomicBool::new(false);
     not_implemented("glPixelTransferi", &WARNED, &[])
-}
-/// `glPixelZoom`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glPixelZoom(xfactor: f32, yfactor: f32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glPixelZoom", &WARNED, &[])
-}
-/// `glRasterPos2d`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glRasterPos2d(x: f64, y: f64) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glRasterPos2d", &WARNED, &[])
-}
-/// `glRasterPos2dv`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glRasterPos2dv(v: *const c_void) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glRasterPos2dv", &WARNED, &[])
-}
-/// `glRasterPos2f`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glRasterPos2f(x: f32, y: f32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glRasterPos2f", &WARNED, &[])
-}
-/// `glRasterPos2fv`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glRasterPos2fv(v: *const c_void) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glRasterPos2fv", &WARNED, &[])
-}
-/// `glRasterPos2i`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glRasterPos2i(x: i32, y: i32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glRasterPos2i", &WARNED, &[])
-}
-/// `glRasterPos2iv`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glRasterPos2iv(v: *const c_void) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glRasterPos2iv", &WARNED, &[])
-}
-/// `glRasterPos2s`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glRasterPos2s(x: i16, y: i16) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glRasterPos2s", &WARNED, &[])
-}
-/// `glRasterPos2sv`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glRasterPos2sv(v: *const c_void) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glRasterPos2sv", &WARNED, &[])
-}
-/// `glRasterPos3d`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glRasterPos3d(x: f64, y: f64, z: f64) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glRasterPos3d", &WARNED, &[])
-}
-/// `glRasterPos3dv`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glRasterPos3dv(v: *const c_void) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glRasterPos3dv", &WARNED, &[])
-}
-/// `glRasterPos3f`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glRasterPos3f(x: f32, y: f32, z: f32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glRasterPos3f", &WARNED, &[])
-}
-/// `glRasterPos3fv`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glRasterPos3fv(v: *const c_void) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glRasterPos3fv", &WARNED, &[])
-}
-/// `glRasterPos3i`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glRasterPos3i(x: i32, y: i32, z: i32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glRasterPos3i", &WARNED, &[])
-}
-/// `glRasterPos3iv`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glRasterPos3iv(v: *const c_void) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glRasterPos3iv", &WARNED, &[])
-}
-/// `glRasterPos3s`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glRasterPos3s(x: i16, y: i16, z: i16) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glRasterPos3s", &WARNED, &[])
-}
-/// `glRasterPos3sv`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glRasterPos3sv(v: *const c_void) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glRasterPos3sv", &WARNED, &[])
-}
-/// `glRasterPos4d`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glRasterPos4d(x: f64, y: f64, z: f64, w: f64) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glRasterPos4d", &WARNED, &[])
-}
-/// `glRasterPos4dv`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glRasterPos4dv(v: *const c_void) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glRasterPos4dv", &WARNED, &[])
-}
-/// `glRasterPos4f`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glRasterPos4f(x: f32, y: f32, z: f32, w: f32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glRasterPos4f", &WARNED, &[])
-}
-/// `glRasterPos4fv`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glRasterPos4fv(v: *const c_void) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glRasterPos4fv", &WARNED, &[])
-}
-/// `glRasterPos4i`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glRasterPos4i(x: i32, y: i32, z: i32, w: i32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glRasterPos4i", &WARNED, &[])
-}
-/// `glRasterPos4iv`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glRasterPos4iv(v: *const c_void) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glRasterPos4iv", &WARNED, &[])
-}
-/// `glRasterPos4s`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glRasterPos4s(x: i16, y: i16, z: i16, w: i16) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glRasterPos4s", &WARNED, &[])
-}
-/// `glRasterPos4sv`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glRasterPos4sv(v: *const c_void) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glRasterPos4sv", &WARNED, &[])
 }
 /// `glReadBuffer`: not implemented yet; records GL_INVALID_OPERATION.
 #[no_mangle]
@@ -468,100 +300,4 @@ pub extern "C" fn glSeparableFilter2D(target: u32, internalformat: u32, width: i
 pub extern "C" fn glSampleCoverage(value: f32, invert: u8) {
     static WARNED: AtomicBool = AtomicBool::new(false);
     not_implemented("glSampleCoverage", &WARNED, &[])
-}
-/// `glWindowPos2d`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glWindowPos2d(x: f64, y: f64) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glWindowPos2d", &WARNED, &[])
-}
-/// `glWindowPos2dv`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glWindowPos2dv(v: *const c_void) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glWindowPos2dv", &WARNED, &[])
-}
-/// `glWindowPos2f`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glWindowPos2f(x: f32, y: f32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glWindowPos2f", &WARNED, &[])
-}
-/// `glWindowPos2fv`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glWindowPos2fv(v: *const c_void) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glWindowPos2fv", &WARNED, &[])
-}
-/// `glWindowPos2i`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glWindowPos2i(x: i32, y: i32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glWindowPos2i", &WARNED, &[])
-}
-/// `glWindowPos2iv`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glWindowPos2iv(v: *const c_void) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glWindowPos2iv", &WARNED, &[])
-}
-/// `glWindowPos2s`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glWindowPos2s(x: i16, y: i16) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glWindowPos2s", &WARNED, &[])
-}
-/// `glWindowPos2sv`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glWindowPos2sv(v: *const c_void) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glWindowPos2sv", &WARNED, &[])
-}
-/// `glWindowPos3d`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glWindowPos3d(x: f64, y: f64, z: f64) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glWindowPos3d", &WARNED, &[])
-}
-/// `glWindowPos3dv`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glWindowPos3dv(v: *const c_void) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glWindowPos3dv", &WARNED, &[])
-}
-/// `glWindowPos3f`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glWindowPos3f(x: f32, y: f32, z: f32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glWindowPos3f", &WARNED, &[])
-}
-/// `glWindowPos3fv`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glWindowPos3fv(v: *const c_void) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glWindowPos3fv", &WARNED, &[])
-}
-/// `glWindowPos3i`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glWindowPos3i(x: i32, y: i32, z: i32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glWindowPos3i", &WARNED, &[])
-}
-/// `glWindowPos3iv`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glWindowPos3iv(v: *const c_void) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glWindowPos3iv", &WARNED, &[])
-}
-/// `glWindowPos3s`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glWindowPos3s(x: i16, y: i16, z: i16) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glWindowPos3s", &WARNED, &[])
-}
-/// `glWindowPos3sv`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glWindowPos3sv(v: *const c_void) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glWindowPos3sv", &WARNED, &[])
 }

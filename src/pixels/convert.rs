@@ -278,6 +278,14 @@ fn each_bit(img: &ClientImage, lsb_first: bool, src: &[u8], mut f: impl FnMut(us
 
 // ----- unpacking ---------------------------------------------------------------
 
+/// Unpacks a BITMAP image (glBitmap's) into one byte per pixel, row-major:
+/// 1 where the bit is set, in the order `lsb_first` says. No pixel
+/// transfer applies (§3.7).
+pub(crate) fn unpack_bits(img: &ClientImage, lsb_first: bool, src: &[u8], out: &mut [u8]) {
+    check(img, src.len(), out.len());
+    each_bit(img, lsb_first, src, |i, b| out[i] = b as u8);
+}
+
 /// Unpacks a colour (or colour index) image into RGBA floats in [0, 1],
 /// row-major (x fastest, then y, then z): components converted to floating
 /// point (see the module notes), missing R, G, B = 0 and A = 1, LUMINANCE

@@ -4,6 +4,7 @@
 //! share ([`format`], [`convert`]), and glReadPixels (§4.3.2) on top of them.
 
 mod convert;
+pub mod draw;
 mod format;
 #[cfg(test)]
 mod tests;

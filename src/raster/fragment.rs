@@ -434,7 +434,8 @@ impl FragmentState {
         let light = if key.phong { v.light } else { None };
         let fog = if key.fog.is_some() { v.fog } else { FogParams::default() };
         let units = if key.texture { v.units } else { Vec::new() };
-        let stencil = if key.stencil { v.stencil } else { Default::default() };
+        // Without the stencil test only the write mask is read (stencil pixel rectangles).
+        let stencil = if key.stencil { v.stencil } else { v.stencil.map(|s| StencilSide { write_mask: s.write_mask, ..Default::default() }) };
         let blend_color = if key.blend.is_some() { v.blend_color } else { [0.0; 4] };
         let counter = if key.count { v.counter } else { None };
         let pipeline = Pipeline::compile(&key);

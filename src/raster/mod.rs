@@ -11,6 +11,7 @@ pub mod line;
 pub mod point;
 mod pool;
 pub mod queue;
+pub mod rect;
 pub mod simd;
 pub mod triangle;
 

@@ -54,7 +54,7 @@
 
 use super::fragment::{FragmentKey, FragmentState, FragmentValues, Scratch};
 use super::simd::{dispatch, prefetch, prefetch_write_ahead, Kernel, Level, Simd};
-use super::{iceil, ifloor, line, point, pool, triangle, Target, Vary, WinVertex};
+use super::{iceil, ifloor, line, point, pool, rect, triangle, Target, Vary, WinVertex};
 use crate::context::Context;
 use crate::framebuffer::Framebuffer;
 use std::sync::Arc;
@@ -111,6 +111,9 @@ pub enum Prim {
     /// A point of a size; its varyings are at `var` in the arena.
     /// A point: its index in the batch's points.
     Point(u32),
+    /// A pixel rectangle (glDrawPixels, glCopyPixels, glBitmap): its index
+    /// in the batch's rectangles.
+    Rect(u32),
     /// glClear of the bounds: the packed colour (written through the colour
     /// mask), the depth value and the stencil value with its write mask, where present.
     Clear {
@@ -149,6 +152,11 @@ impl Command {
                 let Some(PointCmd { v, size, .. }) = batch.points.get(*i as usize) else { return (0, 0) };
                 span(v.y, v.y, size.clamp(1.0, point::MAX_POINT_SIZE) * 0.5 + 1.0)
             }
+            Prim::Rect(i) => {
+                let Some(r) = batch.rects.get(*i as usize) else { return (0, 0) };
+                let (lo, hi) = r.rows();
+                (lo.clamp(-1 << 30, 1 << 30).max(b[1] as i64) as i32, hi.clamp(-1 << 30, 1 << 30).min(b[3] as i64) as i32)
+            }
             Prim::Clear { .. } => (b[1], b[3]),
         }
     }
@@ -181,6 +189,10 @@ impl Command {
             Prim::Point(i) => {
                 let Some(PointCmd { v, size, var, back, mode }) = batch.points.get(*i as usize) else { return };
                 point::draw(s, t, st, v, *size, vars(*var, nv), *back, *mode, &mut scratch.g)
+            }
+            Prim::Rect(i) => {
+                let Some(r) = batch.rects.get(*i as usize) else { return };
+                rect::draw(s, t, st, r, vars(r.var, nv), &mut scratch.g)
             }
             Prim::Clear { color, depth, stencil } => clear(t, st, *color, *depth, *stencil),
         }
@@ -233,6 +245,8 @@ pub struct Batch {
     lines: Vec<LineCmd>,
     /// The points ([`Prim::Point`]).
     points: Vec<PointCmd>,
+    /// The pixel rectangles ([`Prim::Rect`]).
+    rects: Vec<rect::RectCmd>,
     /// The fragment states of the batch; grows only when the state changes.
     states: Vec<Arc<FragmentState>>,
     bins: Vec<Vec<u32>>,
@@ -247,6 +261,7 @@ impl Batch {
         self.tris.clear();
         self.lines.clear();
         self.points.clear();
+        self.rects.clear();
         self.states.clear();
         self.arena.clear();
         self.bins.iter_mut().for_each(Vec::clear);
@@ -499,6 +514,27 @@ impl Queue {
             self.batch.points.push(PointCmd { v, size, var: at, back, mode });
             self.push(fb, ops, Prim::Point(i));
         }
+    }
+
+    /// Queues a pixel rectangle; `var` are the raster position's varyings.
+    /// A stencil rectangle is written whatever the pipeline (only the
+    /// bounds and the stencil write mask apply).
+    pub fn rect(&mut self, fb: &mut Framebuffer, ops: &Arc<FragmentState>, mut r: rect::RectCmd, var: &Vary) {
+        let b = ops.bounds;
+        let stencil = matches!(r.data, rect::RectData::Stencil(_));
+        if b[0] >= b[2] || b[1] >= b[3] || (ops.pipeline.nothing && !stencil) {
+            return;
+        }
+        if let Some([lo, hi]) = self.zclamp {
+            r.z = r.z.max(lo).min(hi);
+        }
+        self.make_room(fb);
+        let nv = ops.key.layout.count();
+        r.var = self.batch.arena.len() as u32;
+        self.batch.arena.extend_from_slice(&var[..nv]);
+        let i = self.batch.rects.len() as u32;
+        self.batch.rects.push(r);
+        self.push(fb, ops, Prim::Rect(i));
     }
 
     /// Makes the batch ready for one more command: bins for the

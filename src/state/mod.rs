@@ -115,6 +115,31 @@ pub struct Current {
     pub fog_coord: f32,
     pub index: f32,
     pub edge_flag: bool,
+    /// The current raster position and its data (§2.13).
+    pub raster: RasterPos,
+}
+
+/// The current raster position (OpenGL 1.5 §2.13), part of GL_CURRENT_BIT.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RasterPos {
+    /// Window x, y, z and the clip w.
+    pub pos: [f32; 4],
+    /// GL_CURRENT_RASTER_POSITION_VALID.
+    pub valid: bool,
+    /// GL_CURRENT_RASTER_DISTANCE: the fog coordinate of pixel fragments.
+    pub distance: f32,
+    /// Colours clamped to [0, 1] (lit, when lighting is on).
+    pub color: [f32; 4],
+    pub secondary: [f32; 4],
+    pub index: f32,
+    /// Texture coordinates of each unit (texgen and texture matrix applied).
+    pub tex: [[f32; 4]; crate::texture::MAX_UNITS],
+}
+
+impl Default for RasterPos {
+    fn default() -> Self {
+        RasterPos { pos: [0.0, 0.0, 0.0, 1.0], valid: true, distance: 0.0, color: [1.0; 4], secondary: [0.0, 0.0, 0.0, 1.0], index: 1.0, tex: [[0.0, 0.0, 0.0, 1.0]; crate::texture::MAX_UNITS] }
+    }
 }
 
 /// A matrix stack; the top is the last element, never empty.
@@ -426,6 +451,13 @@ pub struct ListGroup {
     pub base: u32,
 }
 
+/// GL_PIXEL_MODE_BIT: how pixel rectangles are drawn (§3.6.3, §3.6.5).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PixelMode {
+    /// glPixelZoom's x and y factors.
+    pub zoom: [f32; 2],
+}
+
 /// The state glPushAttrib can save: one field per group.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Groups {
@@ -449,6 +481,8 @@ pub struct Groups {
     pub list: ListGroup,
     /// GL_EVAL_BIT's grids.
     pub eval: crate::eval::EvalGrid,
+    /// GL_PIXEL_MODE_BIT.
+    pub pixel: PixelMode,
     /// GL_TEXTURE_BIT: the texture units (their enables also belong to GL_ENABLE_BIT).
     pub texture: crate::texture::Texturing,
     /// GL_ENABLE_BIT (each flag also belongs to its group).
@@ -490,6 +524,7 @@ impl State {
                     fog_coord: 0.0,
                     index: 1.0,
                     edge_flag: true,
+                    raster: RasterPos::default(),
                 },
                 point: Point {
                     size: 1.0,
@@ -559,6 +594,7 @@ impl State {
                 },
                 list: ListGroup { base: 0 },
                 eval: Default::default(),
+                pixel: PixelMode { zoom: [1.0, 1.0] },
                 texture: Default::default(),
                 caps: Caps::default(),
             },

@@ -14,6 +14,7 @@ mod assemble;
 pub mod offset;
 pub mod batch;
 pub(crate) mod process;
+mod rasterpos;
 
 use crate::context::Context;
 use crate::error::{GlError, GlResult};
