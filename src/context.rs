@@ -979,6 +979,9 @@ impl Context {
     }
 
     pub(crate) fn color_mask_bits(&self) -> u32 {
+        if self.st.color.draw_buffer == GL_NONE {
+            return 0;
+        }
         let m = self.st.color.mask;
         u32::from_le_bytes([m[0] as u8 * 0xff, m[1] as u8 * 0xff, m[2] as u8 * 0xff, m[3] as u8 * 0xff]) & self.fb.format_mask()
     }

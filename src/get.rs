@@ -323,6 +323,8 @@ impl Context {
             GL_CURRENT_RASTER_SECONDARY_COLOR => Values::norm(&st.current.raster.secondary.map(|c| c as f64)),
             GL_CURRENT_RASTER_INDEX => Values::float(&[st.current.raster.index]),
             GL_CURRENT_RASTER_TEXTURE_COORDS => Values::float(&st.current.raster.tex[st.texture.active]),
+            GL_DRAW_BUFFER => e(st.color.draw_buffer),
+            GL_READ_BUFFER => e(st.pixel.read_buffer),
             GL_ZOOM_X => Values::float(&[st.pixel.zoom[0]]),
             GL_ZOOM_Y => Values::float(&[st.pixel.zoom[1]]),
             GL_LIGHT_MODEL_AMBIENT => Values::norm(&st.lighting.model_ambient.map(|c| c as f64)),

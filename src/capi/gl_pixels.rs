@@ -115,3 +115,15 @@ pub extern "C" fn glCopyPixels(x: i32, y: i32, width: i32, height: i32, ty: u32)
 pub extern "C" fn glPixelZoom(xfactor: f32, yfactor: f32) {
     gl(|c| c.pixel_zoom(xfactor, yfactor));
 }
+
+/// glDrawBuffer.
+#[no_mangle]
+pub extern "C" fn glDrawBuffer(mode: u32) {
+    gl(|c| c.draw_buffer(mode));
+}
+
+/// glReadBuffer.
+#[no_mangle]
+pub extern "C" fn glReadBuffer(mode: u32) {
+    gl(|c| c.read_buffer(mode));
+}

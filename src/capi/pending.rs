@@ -15,12 +15,6 @@ pub extern "C" fn glClearIndex(c: f32) {
     static WARNED: AtomicBool = AtomicBool::new(false);
     not_implemented("glClearIndex", &WARNED, &[])
 }
-/// `glDrawBuffer`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glDrawBuffer(mode: u32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glDrawBuffer", &WARNED, &[])
-}
 /// `glGetPixelMapfv`: not implemented yet; records GL_INVALID_OPERATION, writes zeros to `values`.
 #[no_mangle]
 pub unsafe extern "C" fn glGetPixelMapfv(map: u32, values: *mut f32) {
@@ -80,12 +74,6 @@ pub extern "C" fn glPixelTransferf(pname: u32, param: f32) {
 pub extern "C" fn glPixelTransferi(pname: u32, param: i32) {
     static WARNED: AtomicBool = AtomicBool::new(false);
     not_implemented("glPixelTransferi", &WARNED, &[])
-}
-/// `glReadBuffer`: not implemented yet; records GL_INVALID_OPERATION.
-#[no_mangle]
-pub extern "C" fn glReadBuffer(mode: u32) {
-    static WARNED: AtomicBool = AtomicBool::new(false);
-    not_implemented("glReadBuffer", &WARNED, &[])
 }
 /// `glColorSubTable`: not implemented yet; records GL_INVALID_OPERATION.
 #[no_mangle]

@@ -175,14 +175,14 @@ impl Context {
                 RectData::Depth(z.iter().map(|&z| crate::framebuffer::depth_value(z as f64, max)).collect())
             }
             Kind::Stencil => {
-                let mut s = vec![0u8; n];
-                unpack_stencil(&img, &cmd.modes, src, &mut s);
-                RectData::Stencil(Arc::from(s))
+                let mut s = zeroed::<u8>(n);
+                unpack_stencil(&img, &cmd.modes, src, slice_mut(&mut s));
+                RectData::Stencil(s)
             }
             _ => {
-                let mut c = vec![0u32; n];
-                unpack_rgba8(&img, &cmd.modes, src, &mut c);
-                RectData::Color(Arc::from(c))
+                let mut c = zeroed::<u32>(n);
+                unpack_rgba8(&img, &cmd.modes, src, slice_mut(&mut c));
+                RectData::Color(c)
             }
         };
         let r = &self.st.current.raster;
@@ -210,6 +210,9 @@ impl Context {
         }
         if (ty == GL_DEPTH && !self.fb.has_depth()) || (ty == GL_STENCIL && !self.fb.has_stencil()) {
             self.record_error_why(GlError::InvalidOperation, || "the framebuffer has no such buffer".into());
+            return;
+        }
+        if ty == GL_COLOR && !self.color_readable() {
             return;
         }
         if !self.st.current.raster.valid {
@@ -254,6 +257,61 @@ impl Context {
         self.st.g.pixel.zoom = [zx, zy];
     }
 
+    /// glDrawBuffer. The context has one colour buffer, the front left one
+    /// (single-buffered, mono, no aux buffers); GL_BACK and GL_BACK_LEFT name
+    /// it too (as Mesa's OSMesa contexts accept them), GL_NONE writes no
+    /// colour; a buffer the context lacks is GL_INVALID_OPERATION.
+    pub fn draw_buffer(&mut self, mode: u32) {
+        if self.save(|| Cmd::DrawBuffer(mode)) {
+            return;
+        }
+        if self.in_begin_end() {
+            self.record_error_why(GlError::InvalidOperation, || "glDrawBuffer between glBegin and glEnd".into());
+            return;
+        }
+        if let Some(m) = self.color_buffer_arg(mode, false) {
+            self.set(crate::state::Dirty::COLOR, |g| &mut g.color.draw_buffer, m);
+        }
+    }
+
+    /// glReadBuffer: as glDrawBuffer (GL_FRONT_AND_BACK and GL_NONE accepted,
+    /// as Mesa; colours cannot be read or copied from GL_NONE).
+    pub fn read_buffer(&mut self, mode: u32) {
+        if self.in_begin_end() {
+            self.record_error_why(GlError::InvalidOperation, || "glReadBuffer between glBegin and glEnd".into());
+            return;
+        }
+        if let Some(m) = self.color_buffer_arg(mode, true) {
+            self.st.g.pixel.read_buffer = m;
+        }
+    }
+
+    /// The buffer `mode` of glDrawBuffer / glReadBuffer names, or the error.
+    fn color_buffer_arg(&mut self, mode: u32, read: bool) -> Option<u32> {
+        match mode {
+            GL_FRONT | GL_FRONT_LEFT | GL_LEFT | GL_BACK | GL_BACK_LEFT | GL_FRONT_AND_BACK | GL_NONE => Some(mode),
+            GL_RIGHT | GL_FRONT_RIGHT | GL_BACK_RIGHT | GL_AUX0..=GL_AUX3 => {
+                self.record_error_why(GlError::InvalidOperation, || format!("the context has no buffer 0x{mode:04x} (single-buffered, mono, no aux buffers)"));
+                None
+            }
+            _ => {
+                let what = if read { "glReadBuffer" } else { "glDrawBuffer" };
+                self.record_error_why(GlError::InvalidEnum, || format!("0x{mode:04x} is not a buffer for {what}"));
+                None
+            }
+        }
+    }
+
+    /// GL_INVALID_OPERATION (and `false`) when colours are read with
+    /// glReadBuffer(GL_NONE).
+    pub(crate) fn color_readable(&mut self) -> bool {
+        if self.st.pixel.read_buffer == GL_NONE {
+            self.record_error_why(GlError::InvalidOperation, || "the read buffer is GL_NONE".into());
+            return false;
+        }
+        true
+    }
+
     /// Queues a rectangle of `data` at window position `origin` with the
     /// raster position's data and the current fragment state.
     fn queue_rect(&mut self, origin: [f32; 2], zoom: [f32; 2], size: [usize; 2], data: RectData) {
@@ -294,4 +352,15 @@ impl Context {
         st.pipeline = crate::raster::fragment::Pipeline::compile(&st.key);
         Arc::new(st)
     }
+}
+
+/// A shared slice of `n` zeros, allocated once (unpacking writes into it
+/// through [`slice_mut`] before anything else holds it).
+fn zeroed<T: Copy + Default>(n: usize) -> Arc<[T]> {
+    std::iter::repeat(T::default()).take(n).collect()
+}
+
+/// The contents of a slice made by [`zeroed`], not yet shared.
+fn slice_mut<T>(a: &mut Arc<[T]>) -> &mut [T] {
+    Arc::get_mut(a).expect("a fresh slice has one owner")
 }

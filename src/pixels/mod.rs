@@ -168,6 +168,9 @@ impl Context {
             self.record_error_why(GlError::InvalidOperation, || why.into());
             return None;
         }
+        if img.kind == Kind::Color && !self.color_readable() {
+            return None;
+        }
         Some(img)
     }
 

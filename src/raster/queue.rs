@@ -66,8 +66,10 @@ pub const BAND_ROWS: i32 = 32;
 const MAX_QUEUED: usize = 4096;
 /// Nor more varying values than this.
 const MAX_ARENA: usize = 1 << 20;
-/// Flushes with fewer (command, band) pairs than this run on the calling thread.
+/// Flushes with fewer (command, band) pairs than this run on the calling
+/// thread, unless their pixel rectangles cover this many pixels.
 const MIN_PARALLEL_ENTRIES: usize = 64;
+const MIN_PARALLEL_PIXELS: usize = 1 << 16;
 
 /// A line segment of a width; its varyings (a's, then b's) are at `var`
 /// in the batch's arena.
@@ -247,6 +249,9 @@ pub struct Batch {
     points: Vec<PointCmd>,
     /// The pixel rectangles ([`Prim::Rect`]).
     rects: Vec<rect::RectCmd>,
+    /// The window pixels the rectangles cover (few commands can still be
+    /// much work: a full-window glDrawPixels).
+    rect_pixels: usize,
     /// The fragment states of the batch; grows only when the state changes.
     states: Vec<Arc<FragmentState>>,
     bins: Vec<Vec<u32>>,
@@ -262,6 +267,7 @@ impl Batch {
         self.lines.clear();
         self.points.clear();
         self.rects.clear();
+        self.rect_pixels = 0;
         self.states.clear();
         self.arena.clear();
         self.bins.iter_mut().for_each(Vec::clear);
@@ -532,6 +538,9 @@ impl Queue {
         let nv = ops.key.layout.count();
         r.var = self.batch.arena.len() as u32;
         self.batch.arena.extend_from_slice(&var[..nv]);
+        let ((x0, x1), (y0, y1)) = (r.columns(), r.rows());
+        let area = (x1 - x0).clamp(0, 1 << 20) as usize * (y1 - y0).clamp(0, 1 << 20) as usize;
+        self.batch.rect_pixels = self.batch.rect_pixels.saturating_add(area);
         let i = self.batch.rects.len() as u32;
         self.batch.rects.push(r);
         self.push(fb, ops, Prim::Rect(i));
@@ -708,7 +717,7 @@ fn replay(batch: &Batch, threads: usize, level: Level, fb: &mut Framebuffer) {
     // Small flushes (a program calling glFlush after every primitive) stay on
     // this thread: waking workers costs more than they save.
     let entries: usize = bins.iter().map(Vec::len).sum();
-    let threads = if entries < MIN_PARALLEL_ENTRIES { 1 } else { threads };
+    let threads = if entries < MIN_PARALLEL_ENTRIES && batch.rect_pixels < MIN_PARALLEL_PIXELS { 1 } else { threads };
     let mut depth = fb.depth.chunks_mut(band_len.max(1));
     let mut stencil = fb.stencil.chunks_mut(band_len.max(1));
     let mut jobs: Vec<Box<dyn FnOnce() + Send + '_>> = Vec::new();

@@ -16,7 +16,7 @@
 //! fragments that are tested: they are written through the stencil
 //! write mask inside the scissor rectangle (§4.3.1).
 
-use super::fragment::{Addr, FragmentState, Group, Shade};
+use super::fragment::{Addr, Fast, FragmentState, Group, Shade};
 use super::simd::Simd;
 use super::{Target, MAX_VARYINGS};
 use std::sync::Arc;
@@ -94,6 +94,11 @@ impl RectCmd {
 }
 
 /// Draws the part of rectangle `r` inside band `t` and the state's bounds.
+///
+/// Not `#[inline(always)]` (so its SIMD operations are calls, not inlined
+/// for the level it runs on): inlined into every level's band kernel it made
+/// the release build four times longer (measured, 45 minutes). The
+/// unzoomed, untested colour path is a row copy either way.
 pub fn draw<S: Simd>(s: S, t: &mut Target, st: &FragmentState, r: &RectCmd, var: &[f32], g: &mut Group<S>) {
     let b = st.band_bounds(t);
     let ((x0, x1), (y0, y1)) = (r.columns(), r.rows());
@@ -105,6 +110,19 @@ pub fn draw<S: Simd>(s: S, t: &mut Target, st: &FragmentState, r: &RectCmd, var:
     let [w, h] = r.size;
     if let RectData::Stencil(v) = &r.data {
         return stencil(t, st, r, v, (xa, xb), (ya, yb));
+    }
+    if let RectData::Color(px) = &r.data {
+        // Unzoomed colours under a pipeline that only stores them: row copies.
+        if r.zoom == [1.0, 1.0] && st.pipeline.fast == Some(Fast::Plain) && st.key.color_mask == u32::MAX {
+            let n0 = source(xa, r.origin[0], 1.0, w);
+            let len = (xb - xa) as usize;
+            for y in ya..yb {
+                let src = source(y, r.origin[1], 1.0, h) * w + n0;
+                let row = t.index(xa as i32, y as i32);
+                t.color[row..row + len].copy_from_slice(&px[src..src + len]);
+            }
+            return;
+        }
     }
     let nv = var.len().min(MAX_VARYINGS);
     let mut sh = RectShade { color: [s.splat(0.0); 4], var: [0.0; MAX_VARYINGS], nv };

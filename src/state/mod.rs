@@ -354,6 +354,8 @@ pub struct ColorBuffer {
     pub blend_color: [f32; 4],
     /// glLogicOp.
     pub logic_op: LogicOp,
+    /// glDrawBuffer's buffer (GL_FRONT, or GL_NONE: no colour is written).
+    pub draw_buffer: u32,
 }
 
 /// The blend functions and equations (§4.1.7).
@@ -456,6 +458,8 @@ pub struct ListGroup {
 pub struct PixelMode {
     /// glPixelZoom's x and y factors.
     pub zoom: [f32; 2],
+    /// glReadBuffer's buffer (GL_FRONT, or GL_NONE: colours cannot be read).
+    pub read_buffer: u32,
 }
 
 /// The state glPushAttrib can save: one field per group.
@@ -578,6 +582,7 @@ impl State {
                     blend: Blend::default(),
                     blend_color: [0.0; 4],
                     logic_op: LogicOp::Copy,
+                    draw_buffer: crate::enums::GL_FRONT,
                 },
                 scissor: Scissor { x: 0, y: 0, width, height },
                 stencil: Stencil { clear: 0, faces: [StencilFace::default(); 3], active_face: 0 },
@@ -594,7 +599,7 @@ impl State {
                 },
                 list: ListGroup { base: 0 },
                 eval: Default::default(),
-                pixel: PixelMode { zoom: [1.0, 1.0] },
+                pixel: PixelMode { zoom: [1.0, 1.0], read_buffer: crate::enums::GL_FRONT },
                 texture: Default::default(),
                 caps: Caps::default(),
             },
