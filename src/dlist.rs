@@ -56,6 +56,7 @@ pub enum Cmd {
     CopyPixels([i32; 4], u32),
     PixelZoom(f32, f32),
     DrawBuffer(u32),
+    ReadBuffer(u32),
     /// glBegin … glEnd holding only attribute and vertex calls, compiled
     /// into a batch; the mask says which attributes it sets.
     Prims(PrimitiveMode, Arc<Batch>, u16),
@@ -290,6 +291,7 @@ impl Context {
             Cmd::CopyPixels([x, y, w, h], t) => self.copy_pixels(*x, *y, *w, *h, *t),
             Cmd::PixelZoom(x, y) => self.pixel_zoom(*x, *y),
             Cmd::DrawBuffer(m) => self.draw_buffer(*m),
+            Cmd::ReadBuffer(m) => self.read_buffer(*m),
             Cmd::Draw(m, b, touched) => self.draw_batch(*m, b, *touched),
             Cmd::DrawElements(m, b, idx, touched) => self.draw_stored_elements(*m, b, idx, *touched),
             Cmd::Prims(m, b, touched) => self.draw_compiled(*m, b, *touched, true),

@@ -2,6 +2,7 @@
 //! glWindowPos* (GL 1.4, ARB_window_pos, MESA_window_pos), glBitmap,
 //! glDrawPixels, glCopyPixels, glPixelZoom.
 
+use super::gl_tex::image_slice;
 use super::{gl, read_array};
 use libc::c_void;
 
@@ -70,25 +71,13 @@ window4!(i32, glWindowPos4iMESA, glWindowPos4ivMESA);
 window4!(f32, glWindowPos4fMESA, glWindowPos4fvMESA);
 window4!(f64, glWindowPos4dMESA, glWindowPos4dvMESA);
 
-/// Client bytes `p` of `len` bytes (`None` for NULL or an invalid request).
-///
-/// # Safety
-/// `p` must be NULL or point to `len` readable bytes.
-unsafe fn client_bytes<'a>(p: *const c_void, len: Option<usize>) -> Option<&'a [u8]> {
-    match (p.is_null(), len) {
-        // SAFETY: the caller's contract: the image's bytes are readable.
-        (false, Some(n)) => Some(unsafe { std::slice::from_raw_parts(p as *const u8, n) }),
-        _ => None,
-    }
-}
-
 /// glBitmap.
 #[no_mangle]
 pub unsafe extern "C" fn glBitmap(width: i32, height: i32, xorig: f32, yorig: f32, xmove: f32, ymove: f32, bitmap: *const c_void) {
     gl(|c| {
         let len = c.bitmap_size(width, height);
         // SAFETY: the caller's contract for `bitmap`: the bytes the unpack modes describe.
-        let data = unsafe { client_bytes(bitmap, len) };
+        let data = unsafe { image_slice(bitmap, len) };
         c.bitmap(width, height, [xorig, yorig], [xmove, ymove], data)
     });
 }
@@ -99,7 +88,7 @@ pub unsafe extern "C" fn glDrawPixels(width: i32, height: i32, format: u32, ty: 
     gl(|c| {
         let len = c.draw_pixels_size(width, height, format, ty);
         // SAFETY: the caller's contract for `pixels`: the bytes the unpack modes describe.
-        let data = unsafe { client_bytes(pixels, len) };
+        let data = unsafe { image_slice(pixels, len) };
         c.draw_pixels(width, height, format, ty, data)
     });
 }

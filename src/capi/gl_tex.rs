@@ -93,7 +93,7 @@ unsafe fn write_out<T: Copy + Default>(out: *mut T, pname: GLenum, vals: Option<
 /// # Safety
 /// A non-null `p` points to at least `len` readable bytes (the image the
 /// format, type, size and unpack modes describe).
-unsafe fn image_slice<'a>(p: *const c_void, len: Option<usize>) -> Option<&'a [u8]> {
+pub(super) unsafe fn image_slice<'a>(p: *const c_void, len: Option<usize>) -> Option<&'a [u8]> {
     match (p.is_null(), len) {
         (false, Some(n)) => {
             // SAFETY: the caller's contract: the image's bytes are readable.

@@ -277,6 +277,9 @@ impl Context {
     /// glReadBuffer: as glDrawBuffer (GL_FRONT_AND_BACK and GL_NONE accepted,
     /// as Mesa; colours cannot be read or copied from GL_NONE).
     pub fn read_buffer(&mut self, mode: u32) {
+        if self.save(|| Cmd::ReadBuffer(mode)) {
+            return;
+        }
         if self.in_begin_end() {
             self.record_error_why(GlError::InvalidOperation, || "glReadBuffer between glBegin and glEnd".into());
             return;
