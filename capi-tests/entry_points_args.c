@@ -8,7 +8,13 @@
  * The other arguments are as in entry_points.c: every pointer points to a
  * static zeroed buffer, every other parameter is 0 (often an invalid enum
  * or value itself: then two errors are possible and Mesa's choice is the
- * reference). Pending errors are drained before each call; N counts from 1.
+ * reference), except for the texture image, evaluator map and pixel map
+ * commands: they are first called with valid arguments ("F valid: <error>")
+ * and the lines vary those. Pending errors are drained before each call; N
+ * counts from 1. After a call that raises an error, a snapshot of the state
+ * (the tables of state_vars.h) is compared with the one before it: a
+ * command that raises an error has no other effect (GL 1.5 section 2.5),
+ * and a change is logged as "  state changed by the failing call: NAME".
  *
  * Not called:
  *  the GL 1.2 imaging subset (GL_ARB_imaging, not offered by Mesa's OSMesa);
@@ -24,8 +30,7 @@
  * do not edit. Regenerate with `python3 tools/gen_entry_points_test.py`, then
  * the reference with `capi-tests/gen-refs.sh entry_points_args`. */
 #define GL_GLEXT_PROTOTYPES
-#include "common.h"
-#include <GL/glext.h>
+#include "state_vars.h"
 
 static double scratch[4096];
 
@@ -37,10 +42,89 @@ static void drain(void)
         ;
 }
 
-/* Log the first error after one call. */
+/* A snapshot of the state: every variable of these tables of state_vars.h
+ * (for the active texture unit and the 2D texture bound to it) and the
+ * polygon stipple, as floats. */
+static const struct {
+    const struct var *v;
+    int n;
+} snap_tables[] = {
+#define T(a) {a, COUNT(a)}
+    T(v_enables), T(v_client_enables), T(v_current), T(v_current_unit), T(v_arrays),
+    T(v_arrays_unit), T(v_transform), T(v_transform_unit), T(v_viewport), T(v_fog),
+    T(v_lighting), T(v_point), T(v_line), T(v_polygon), T(v_multisample), T(v_texture_unit),
+    T(v_texlevel_empty), T(v_active_texture), T(v_scissor), T(v_color_buffer), T(v_depth),
+    T(v_stencil), T(v_accum), T(v_pixel_store), T(v_pixel_mode), T(v_pixel_map_sizes),
+    T(v_pixel_maps), T(v_maps_initial), T(v_eval), T(v_hints), T(v_lists), T(v_misc),
+#undef T
+};
+
+#define SNAP_MAX 8192
+static GLfloat snaps[2][SNAP_MAX];
+static const char *snap_names[SNAP_MAX];
+static int snap_len, snap_cur;
+
+static void snapshot(GLfloat *out)
+{
+    GLfloat tmp[VAR_FLOATS_MAX];
+    GLubyte stipple[128];
+    unsigned t;
+    int i, k, n = 0;
+    for (t = 0; t < sizeof snap_tables / sizeof snap_tables[0]; t++)
+        for (i = 0; i < snap_tables[t].n; i++) {
+            const struct var *v = &snap_tables[t].v[i];
+            int m = var_floats(v, tmp);
+            for (k = 0; k < m && n < SNAP_MAX; k++) {
+                snap_names[n] = v->name;
+                out[n++] = tmp[k];
+            }
+        }
+    memset(stipple, 0, sizeof stipple);
+    glGetPolygonStipple(stipple);
+    for (k = 0; k < 128 && n < SNAP_MAX; k++) {
+        snap_names[n] = "polygon stipple";
+        out[n++] = stipple[k];
+    }
+    snap_len = n;
+    drain();
+}
+
+/* Log the first error after one call; after an error, also the first state
+ * variable whose value differs from the snapshot before the call (a command
+ * that raises an error has no other effect, GL 1.5 section 2.5). */
 static void check(const char *name, int arg, const char *value)
 {
+    GLenum e = glGetError();
+    const GLfloat *before = snaps[snap_cur];
+    GLfloat *after = snaps[snap_cur ^ 1];
+    int i;
+    log_printf("%s arg %d = %s: %s\n", name, arg, value, gl_error_name(e));
+    drain();
+    snapshot(after);
+    if (e != GL_NO_ERROR)
+        for (i = 0; i < snap_len; i++)
+            if (before[i] != after[i]) {
+                log_printf("  state changed by the failing call: %s\n", snap_names[i]);
+                break;
+            }
+    snap_cur ^= 1;
+}
+
+/* The same without the state comparison (where Mesa departs from the spec). */
+static void check_no_state(const char *name, int arg, const char *value)
+{
     log_printf("%s arg %d = %s: %s\n", name, arg, value, gl_error_name(glGetError()));
+    drain();
+    snapshot(snaps[snap_cur]);
+}
+
+/* After the call with valid arguments that the lines after it vary. */
+static void check_valid(const char *name)
+{
+    GLenum e = glGetError();
+    log_printf("%s valid: %s\n", name, gl_error_name(e));
+    drain();
+    snapshot(snaps[snap_cur]);
 }
 
 static void arg_tests(void)
@@ -134,10 +218,14 @@ static void arg_tests(void)
     drain(); glLightiv(0x1234, 0, (const GLint *)scratch); check("glLightiv", 1, "0x1234");
     drain(); glLightiv(0, 0x1234, (const GLint *)scratch); check("glLightiv", 2, "0x1234");
     drain(); glLogicOp(0x1234); check("glLogicOp", 1, "0x1234");
-    drain(); glMap1d(0x1234, 0, 0, 0, 0, (const GLdouble *)scratch); check("glMap1d", 1, "0x1234");
-    drain(); glMap1f(0x1234, 0, 0, 0, 0, (const GLfloat *)scratch); check("glMap1f", 1, "0x1234");
-    drain(); glMap2d(0x1234, 0, 0, 0, 0, 0, 0, 0, 0, (const GLdouble *)scratch); check("glMap2d", 1, "0x1234");
-    drain(); glMap2f(0x1234, 0, 0, 0, 0, 0, 0, 0, 0, (const GLfloat *)scratch); check("glMap2f", 1, "0x1234");
+    drain(); glMap1d(GL_MAP1_VERTEX_3, 0, 1, 3, 2, (const GLdouble *)scratch); check_valid("glMap1d");
+    drain(); glMap1d(0x1234, 0, 1, 3, 2, (const GLdouble *)scratch); check("glMap1d", 1, "0x1234");
+    drain(); glMap1f(GL_MAP1_VERTEX_3, 0, 1, 3, 2, (const GLfloat *)scratch); check_valid("glMap1f");
+    drain(); glMap1f(0x1234, 0, 1, 3, 2, (const GLfloat *)scratch); check("glMap1f", 1, "0x1234");
+    drain(); glMap2d(GL_MAP2_VERTEX_3, 0, 1, 3, 2, 0, 1, 6, 2, (const GLdouble *)scratch); check_valid("glMap2d");
+    drain(); glMap2d(0x1234, 0, 1, 3, 2, 0, 1, 6, 2, (const GLdouble *)scratch); check("glMap2d", 1, "0x1234");
+    drain(); glMap2f(GL_MAP2_VERTEX_3, 0, 1, 3, 2, 0, 1, 6, 2, (const GLfloat *)scratch); check_valid("glMap2f");
+    drain(); glMap2f(0x1234, 0, 1, 3, 2, 0, 1, 6, 2, (const GLfloat *)scratch); check("glMap2f", 1, "0x1234");
     drain(); glMaterialf(0x1234, 0, 0); check("glMaterialf", 1, "0x1234");
     drain(); glMaterialf(0, 0x1234, 0); check("glMaterialf", 2, "0x1234");
     drain(); glMaterialfv(0x1234, 0, (const GLfloat *)scratch); check("glMaterialfv", 1, "0x1234");
@@ -147,12 +235,15 @@ static void arg_tests(void)
     drain(); glMaterialiv(0x1234, 0, (const GLint *)scratch); check("glMaterialiv", 1, "0x1234");
     drain(); glMaterialiv(0, 0x1234, (const GLint *)scratch); check("glMaterialiv", 2, "0x1234");
     drain(); glMatrixMode(0x1234); check("glMatrixMode", 1, "0x1234");
-    drain(); glPixelMapfv(0x1234, 0, (const GLfloat *)scratch); check("glPixelMapfv", 1, "0x1234");
-    drain(); glPixelMapfv(0, -1, (const GLfloat *)scratch); check("glPixelMapfv", 2, "-1");
-    drain(); glPixelMapuiv(0x1234, 0, (const GLuint *)scratch); check("glPixelMapuiv", 1, "0x1234");
-    drain(); glPixelMapuiv(0, -1, (const GLuint *)scratch); check("glPixelMapuiv", 2, "-1");
-    drain(); glPixelMapusv(0x1234, 0, (const GLushort *)scratch); check("glPixelMapusv", 1, "0x1234");
-    drain(); glPixelMapusv(0, -1, (const GLushort *)scratch); check("glPixelMapusv", 2, "-1");
+    drain(); glPixelMapfv(GL_PIXEL_MAP_I_TO_R, 1, (const GLfloat *)scratch); check_valid("glPixelMapfv");
+    drain(); glPixelMapfv(0x1234, 1, (const GLfloat *)scratch); check("glPixelMapfv", 1, "0x1234");
+    drain(); glPixelMapfv(GL_PIXEL_MAP_I_TO_R, -1, (const GLfloat *)scratch); check("glPixelMapfv", 2, "-1");
+    drain(); glPixelMapuiv(GL_PIXEL_MAP_I_TO_R, 1, (const GLuint *)scratch); check_valid("glPixelMapuiv");
+    drain(); glPixelMapuiv(0x1234, 1, (const GLuint *)scratch); check("glPixelMapuiv", 1, "0x1234");
+    drain(); glPixelMapuiv(GL_PIXEL_MAP_I_TO_R, -1, (const GLuint *)scratch); check("glPixelMapuiv", 2, "-1");
+    drain(); glPixelMapusv(GL_PIXEL_MAP_I_TO_R, 1, (const GLushort *)scratch); check_valid("glPixelMapusv");
+    drain(); glPixelMapusv(0x1234, 1, (const GLushort *)scratch); check("glPixelMapusv", 1, "0x1234");
+    drain(); glPixelMapusv(GL_PIXEL_MAP_I_TO_R, -1, (const GLushort *)scratch); check("glPixelMapusv", 2, "-1");
     drain(); glPixelStoref(0x1234, 0); check("glPixelStoref", 1, "0x1234");
     drain(); glPixelStorei(0x1234, 0); check("glPixelStorei", 1, "0x1234");
     drain(); glPixelTransferf(0x1234, 0); check("glPixelTransferf", 1, "0x1234");
@@ -191,15 +282,17 @@ static void arg_tests(void)
     drain(); glTexGeni(0, 0x1234, 0); check("glTexGeni", 2, "0x1234");
     drain(); glTexGeniv(0x1234, 0, (const GLint *)scratch); check("glTexGeniv", 1, "0x1234");
     drain(); glTexGeniv(0, 0x1234, (const GLint *)scratch); check("glTexGeniv", 2, "0x1234");
-    drain(); glTexImage1D(0x1234, 0, 0, 0, 0, 0, 0, (const GLvoid *)scratch); check("glTexImage1D", 1, "0x1234");
-    drain(); glTexImage1D(0, 0, 0, 0, 0, 0x1234, 0, (const GLvoid *)scratch); check("glTexImage1D", 6, "0x1234");
-    drain(); glTexImage1D(0, 0, 0, 0, 0, 0, 0x1234, (const GLvoid *)scratch); check("glTexImage1D", 7, "0x1234");
-    drain(); glTexImage1D(0, 0, 0, -1, 0, 0, 0, (const GLvoid *)scratch); check("glTexImage1D", 4, "-1");
-    drain(); glTexImage2D(0x1234, 0, 0, 0, 0, 0, 0, 0, (const GLvoid *)scratch); check("glTexImage2D", 1, "0x1234");
-    drain(); glTexImage2D(0, 0, 0, 0, 0, 0, 0x1234, 0, (const GLvoid *)scratch); check("glTexImage2D", 7, "0x1234");
-    drain(); glTexImage2D(0, 0, 0, 0, 0, 0, 0, 0x1234, (const GLvoid *)scratch); check("glTexImage2D", 8, "0x1234");
-    drain(); glTexImage2D(0, 0, 0, -1, 0, 0, 0, 0, (const GLvoid *)scratch); check("glTexImage2D", 4, "-1");
-    drain(); glTexImage2D(0, 0, 0, 0, -1, 0, 0, 0, (const GLvoid *)scratch); check("glTexImage2D", 5, "-1");
+    drain(); glTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, (const GLvoid *)scratch); check_valid("glTexImage1D");
+    drain(); glTexImage1D(0x1234, 0, GL_RGBA, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, (const GLvoid *)scratch); check("glTexImage1D", 1, "0x1234");
+    drain(); glTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA, 4, 0, 0x1234, GL_UNSIGNED_BYTE, (const GLvoid *)scratch); check("glTexImage1D", 6, "0x1234");
+    drain(); glTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA, 4, 0, GL_RGBA, 0x1234, (const GLvoid *)scratch); check("glTexImage1D", 7, "0x1234");
+    drain(); glTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA, -1, 0, GL_RGBA, GL_UNSIGNED_BYTE, (const GLvoid *)scratch); check("glTexImage1D", 4, "-1");
+    drain(); glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, (const GLvoid *)scratch); check_valid("glTexImage2D");
+    drain(); glTexImage2D(0x1234, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, (const GLvoid *)scratch); check("glTexImage2D", 1, "0x1234");
+    drain(); glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, 0x1234, GL_UNSIGNED_BYTE, (const GLvoid *)scratch); check("glTexImage2D", 7, "0x1234");
+    drain(); glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, 0x1234, (const GLvoid *)scratch); check("glTexImage2D", 8, "0x1234");
+    drain(); glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, -1, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, (const GLvoid *)scratch); check("glTexImage2D", 4, "-1");
+    drain(); glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, -1, 0, GL_RGBA, GL_UNSIGNED_BYTE, (const GLvoid *)scratch); check("glTexImage2D", 5, "-1");
     drain(); glTexParameterf(0x1234, 0, 0); check("glTexParameterf", 1, "0x1234");
     drain(); glTexParameterf(0, 0x1234, 0); check("glTexParameterf", 2, "0x1234");
     drain(); glTexParameterfv(0x1234, 0, (const GLfloat *)scratch); check("glTexParameterfv", 1, "0x1234");
@@ -214,18 +307,22 @@ static void arg_tests(void)
     drain(); glBindTexture(0x1234, 0); check("glBindTexture", 1, "0x1234");
     drain(); glColorPointer(0, 0x1234, 0, (const GLvoid *)scratch); check("glColorPointer", 2, "0x1234");
     drain(); glColorPointer(0, 0, -1, (const GLvoid *)scratch); check("glColorPointer", 3, "-1");
-    drain(); glCopyTexImage1D(0x1234, 0, 0, 0, 0, 0, 0); check("glCopyTexImage1D", 1, "0x1234");
-    drain(); glCopyTexImage1D(0, 0, 0x1234, 0, 0, 0, 0); check("glCopyTexImage1D", 3, "0x1234");
-    drain(); glCopyTexImage1D(0, 0, 0, 0, 0, -1, 0); check("glCopyTexImage1D", 6, "-1");
-    drain(); glCopyTexImage2D(0x1234, 0, 0, 0, 0, 0, 0, 0); check("glCopyTexImage2D", 1, "0x1234");
-    drain(); glCopyTexImage2D(0, 0, 0x1234, 0, 0, 0, 0, 0); check("glCopyTexImage2D", 3, "0x1234");
-    drain(); glCopyTexImage2D(0, 0, 0, 0, 0, -1, 0, 0); check("glCopyTexImage2D", 6, "-1");
-    drain(); glCopyTexImage2D(0, 0, 0, 0, 0, 0, -1, 0); check("glCopyTexImage2D", 7, "-1");
-    drain(); glCopyTexSubImage1D(0x1234, 0, 0, 0, 0, 0); check("glCopyTexSubImage1D", 1, "0x1234");
-    drain(); glCopyTexSubImage1D(0, 0, 0, 0, 0, -1); check("glCopyTexSubImage1D", 6, "-1");
-    drain(); glCopyTexSubImage2D(0x1234, 0, 0, 0, 0, 0, 0, 0); check("glCopyTexSubImage2D", 1, "0x1234");
-    drain(); glCopyTexSubImage2D(0, 0, 0, 0, 0, 0, -1, 0); check("glCopyTexSubImage2D", 7, "-1");
-    drain(); glCopyTexSubImage2D(0, 0, 0, 0, 0, 0, 0, -1); check("glCopyTexSubImage2D", 8, "-1");
+    drain(); glCopyTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA, 0, 0, 4, 0); check_valid("glCopyTexImage1D");
+    drain(); glCopyTexImage1D(0x1234, 0, GL_RGBA, 0, 0, 4, 0); check("glCopyTexImage1D", 1, "0x1234");
+    drain(); glCopyTexImage1D(GL_TEXTURE_1D, 0, 0x1234, 0, 0, 4, 0); check("glCopyTexImage1D", 3, "0x1234");
+    drain(); glCopyTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA, 0, 0, -1, 0); check("glCopyTexImage1D", 6, "-1");
+    drain(); glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 0, 0, 4, 4, 0); check_valid("glCopyTexImage2D");
+    drain(); glCopyTexImage2D(0x1234, 0, GL_RGBA, 0, 0, 4, 4, 0); check("glCopyTexImage2D", 1, "0x1234");
+    drain(); glCopyTexImage2D(GL_TEXTURE_2D, 0, 0x1234, 0, 0, 4, 4, 0); check("glCopyTexImage2D", 3, "0x1234");
+    drain(); glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 0, 0, -1, 4, 0); check("glCopyTexImage2D", 6, "-1");
+    drain(); glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 0, 0, 4, -1, 0); check("glCopyTexImage2D", 7, "-1");
+    drain(); glCopyTexSubImage1D(GL_TEXTURE_1D, 0, 0, 0, 0, 4); check_valid("glCopyTexSubImage1D");
+    drain(); glCopyTexSubImage1D(0x1234, 0, 0, 0, 0, 4); check("glCopyTexSubImage1D", 1, "0x1234");
+    drain(); glCopyTexSubImage1D(GL_TEXTURE_1D, 0, 0, 0, 0, -1); check("glCopyTexSubImage1D", 6, "-1");
+    drain(); glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 0, 0, 4, 4); check_valid("glCopyTexSubImage2D");
+    drain(); glCopyTexSubImage2D(0x1234, 0, 0, 0, 0, 0, 4, 4); check("glCopyTexSubImage2D", 1, "0x1234");
+    drain(); glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 0, 0, -1, 4); check("glCopyTexSubImage2D", 7, "-1");
+    drain(); glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 0, 0, 4, -1); check("glCopyTexSubImage2D", 8, "-1");
     drain(); glDeleteTextures(-1, (const GLuint *)scratch); check("glDeleteTextures", 1, "-1");
     drain(); glDisableClientState(0x1234); check("glDisableClientState", 1, "0x1234");
     drain(); glDrawArrays(0x1234, 0, 0); check("glDrawArrays", 1, "0x1234");
@@ -233,7 +330,7 @@ static void arg_tests(void)
     drain(); glDrawElements(0x1234, 0, 0, (const GLvoid *)scratch); check("glDrawElements", 1, "0x1234");
     drain(); glDrawElements(0, 0, 0x1234, (const GLvoid *)scratch); check("glDrawElements", 3, "0x1234");
     drain(); glDrawElements(0, -1, 0, (const GLvoid *)scratch); check("glDrawElements", 2, "-1");
-    drain(); glEdgeFlagPointer(-1, (const GLvoid *)scratch); check("glEdgeFlagPointer", 1, "-1");
+    drain(); glEdgeFlagPointer(-1, (const GLvoid *)scratch); check_no_state("glEdgeFlagPointer", 1, "-1");
     drain(); glEnableClientState(0x1234); check("glEnableClientState", 1, "0x1234");
     drain(); glGenTextures(-1, (GLuint *)scratch); check("glGenTextures", 1, "-1");
     drain(); glGetPointerv(0x1234, (GLvoid **)scratch); check("glGetPointerv", 1, "0x1234");
@@ -246,68 +343,79 @@ static void arg_tests(void)
     drain(); glPrioritizeTextures(-1, (const GLuint *)scratch, (const GLclampf *)scratch); check("glPrioritizeTextures", 1, "-1");
     drain(); glTexCoordPointer(0, 0x1234, 0, (const GLvoid *)scratch); check("glTexCoordPointer", 2, "0x1234");
     drain(); glTexCoordPointer(0, 0, -1, (const GLvoid *)scratch); check("glTexCoordPointer", 3, "-1");
-    drain(); glTexSubImage1D(0x1234, 0, 0, 0, 0, 0, (const GLvoid *)scratch); check("glTexSubImage1D", 1, "0x1234");
-    drain(); glTexSubImage1D(0, 0, 0, 0, 0x1234, 0, (const GLvoid *)scratch); check("glTexSubImage1D", 5, "0x1234");
-    drain(); glTexSubImage1D(0, 0, 0, 0, 0, 0x1234, (const GLvoid *)scratch); check("glTexSubImage1D", 6, "0x1234");
-    drain(); glTexSubImage1D(0, 0, 0, -1, 0, 0, (const GLvoid *)scratch); check("glTexSubImage1D", 4, "-1");
-    drain(); glTexSubImage2D(0x1234, 0, 0, 0, 0, 0, 0, 0, (const GLvoid *)scratch); check("glTexSubImage2D", 1, "0x1234");
-    drain(); glTexSubImage2D(0, 0, 0, 0, 0, 0, 0x1234, 0, (const GLvoid *)scratch); check("glTexSubImage2D", 7, "0x1234");
-    drain(); glTexSubImage2D(0, 0, 0, 0, 0, 0, 0, 0x1234, (const GLvoid *)scratch); check("glTexSubImage2D", 8, "0x1234");
-    drain(); glTexSubImage2D(0, 0, 0, 0, -1, 0, 0, 0, (const GLvoid *)scratch); check("glTexSubImage2D", 5, "-1");
-    drain(); glTexSubImage2D(0, 0, 0, 0, 0, -1, 0, 0, (const GLvoid *)scratch); check("glTexSubImage2D", 6, "-1");
+    drain(); glTexSubImage1D(GL_TEXTURE_1D, 0, 0, 4, GL_RGBA, GL_UNSIGNED_BYTE, (const GLvoid *)scratch); check_valid("glTexSubImage1D");
+    drain(); glTexSubImage1D(0x1234, 0, 0, 4, GL_RGBA, GL_UNSIGNED_BYTE, (const GLvoid *)scratch); check("glTexSubImage1D", 1, "0x1234");
+    drain(); glTexSubImage1D(GL_TEXTURE_1D, 0, 0, 4, 0x1234, GL_UNSIGNED_BYTE, (const GLvoid *)scratch); check("glTexSubImage1D", 5, "0x1234");
+    drain(); glTexSubImage1D(GL_TEXTURE_1D, 0, 0, 4, GL_RGBA, 0x1234, (const GLvoid *)scratch); check("glTexSubImage1D", 6, "0x1234");
+    drain(); glTexSubImage1D(GL_TEXTURE_1D, 0, 0, -1, GL_RGBA, GL_UNSIGNED_BYTE, (const GLvoid *)scratch); check("glTexSubImage1D", 4, "-1");
+    drain(); glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE, (const GLvoid *)scratch); check_valid("glTexSubImage2D");
+    drain(); glTexSubImage2D(0x1234, 0, 0, 0, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE, (const GLvoid *)scratch); check("glTexSubImage2D", 1, "0x1234");
+    drain(); glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 4, 4, 0x1234, GL_UNSIGNED_BYTE, (const GLvoid *)scratch); check("glTexSubImage2D", 7, "0x1234");
+    drain(); glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 4, 4, GL_RGBA, 0x1234, (const GLvoid *)scratch); check("glTexSubImage2D", 8, "0x1234");
+    drain(); glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, -1, 4, GL_RGBA, GL_UNSIGNED_BYTE, (const GLvoid *)scratch); check("glTexSubImage2D", 5, "-1");
+    drain(); glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 4, -1, GL_RGBA, GL_UNSIGNED_BYTE, (const GLvoid *)scratch); check("glTexSubImage2D", 6, "-1");
     drain(); glVertexPointer(0, 0x1234, 0, (const GLvoid *)scratch); check("glVertexPointer", 2, "0x1234");
     drain(); glVertexPointer(0, 0, -1, (const GLvoid *)scratch); check("glVertexPointer", 3, "-1");
-    drain(); glCopyTexSubImage3D(0x1234, 0, 0, 0, 0, 0, 0, 0, 0); check("glCopyTexSubImage3D", 1, "0x1234");
-    drain(); glCopyTexSubImage3D(0, 0, 0, 0, 0, 0, 0, -1, 0); check("glCopyTexSubImage3D", 8, "-1");
-    drain(); glCopyTexSubImage3D(0, 0, 0, 0, 0, 0, 0, 0, -1); check("glCopyTexSubImage3D", 9, "-1");
+    drain(); glCopyTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, 0, 0, 4, 4); check_valid("glCopyTexSubImage3D");
+    drain(); glCopyTexSubImage3D(0x1234, 0, 0, 0, 0, 0, 0, 4, 4); check("glCopyTexSubImage3D", 1, "0x1234");
+    drain(); glCopyTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, 0, 0, -1, 4); check("glCopyTexSubImage3D", 8, "-1");
+    drain(); glCopyTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, 0, 0, 4, -1); check("glCopyTexSubImage3D", 9, "-1");
     drain(); glDrawRangeElements(0x1234, 0, 0, 0, 0, (const GLvoid *)scratch); check("glDrawRangeElements", 1, "0x1234");
     drain(); glDrawRangeElements(0, 0, 0, 0, 0x1234, (const GLvoid *)scratch); check("glDrawRangeElements", 5, "0x1234");
     drain(); glDrawRangeElements(0, 0, 0, -1, 0, (const GLvoid *)scratch); check("glDrawRangeElements", 4, "-1");
-    drain(); glTexImage3D(0x1234, 0, 0, 0, 0, 0, 0, 0, 0, (const GLvoid *)scratch); check("glTexImage3D", 1, "0x1234");
-    drain(); glTexImage3D(0, 0, 0, 0, 0, 0, 0, 0x1234, 0, (const GLvoid *)scratch); check("glTexImage3D", 8, "0x1234");
-    drain(); glTexImage3D(0, 0, 0, 0, 0, 0, 0, 0, 0x1234, (const GLvoid *)scratch); check("glTexImage3D", 9, "0x1234");
-    drain(); glTexImage3D(0, 0, 0, -1, 0, 0, 0, 0, 0, (const GLvoid *)scratch); check("glTexImage3D", 4, "-1");
-    drain(); glTexImage3D(0, 0, 0, 0, -1, 0, 0, 0, 0, (const GLvoid *)scratch); check("glTexImage3D", 5, "-1");
-    drain(); glTexImage3D(0, 0, 0, 0, 0, -1, 0, 0, 0, (const GLvoid *)scratch); check("glTexImage3D", 6, "-1");
-    drain(); glTexSubImage3D(0x1234, 0, 0, 0, 0, 0, 0, 0, 0, 0, (const GLvoid *)scratch); check("glTexSubImage3D", 1, "0x1234");
-    drain(); glTexSubImage3D(0, 0, 0, 0, 0, 0, 0, 0, 0x1234, 0, (const GLvoid *)scratch); check("glTexSubImage3D", 9, "0x1234");
-    drain(); glTexSubImage3D(0, 0, 0, 0, 0, 0, 0, 0, 0, 0x1234, (const GLvoid *)scratch); check("glTexSubImage3D", 10, "0x1234");
-    drain(); glTexSubImage3D(0, 0, 0, 0, 0, -1, 0, 0, 0, 0, (const GLvoid *)scratch); check("glTexSubImage3D", 6, "-1");
-    drain(); glTexSubImage3D(0, 0, 0, 0, 0, 0, -1, 0, 0, 0, (const GLvoid *)scratch); check("glTexSubImage3D", 7, "-1");
-    drain(); glTexSubImage3D(0, 0, 0, 0, 0, 0, 0, -1, 0, 0, (const GLvoid *)scratch); check("glTexSubImage3D", 8, "-1");
+    drain(); glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA, 4, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, (const GLvoid *)scratch); check_valid("glTexImage3D");
+    drain(); glTexImage3D(0x1234, 0, GL_RGBA, 4, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, (const GLvoid *)scratch); check("glTexImage3D", 1, "0x1234");
+    drain(); glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA, 4, 4, 4, 0, 0x1234, GL_UNSIGNED_BYTE, (const GLvoid *)scratch); check("glTexImage3D", 8, "0x1234");
+    drain(); glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA, 4, 4, 4, 0, GL_RGBA, 0x1234, (const GLvoid *)scratch); check("glTexImage3D", 9, "0x1234");
+    drain(); glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA, -1, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, (const GLvoid *)scratch); check("glTexImage3D", 4, "-1");
+    drain(); glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA, 4, -1, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, (const GLvoid *)scratch); check("glTexImage3D", 5, "-1");
+    drain(); glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA, 4, 4, -1, 0, GL_RGBA, GL_UNSIGNED_BYTE, (const GLvoid *)scratch); check("glTexImage3D", 6, "-1");
+    drain(); glTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, 4, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE, (const GLvoid *)scratch); check_valid("glTexSubImage3D");
+    drain(); glTexSubImage3D(0x1234, 0, 0, 0, 0, 4, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE, (const GLvoid *)scratch); check("glTexSubImage3D", 1, "0x1234");
+    drain(); glTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, 4, 4, 4, 0x1234, GL_UNSIGNED_BYTE, (const GLvoid *)scratch); check("glTexSubImage3D", 9, "0x1234");
+    drain(); glTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, 4, 4, 4, GL_RGBA, 0x1234, (const GLvoid *)scratch); check("glTexSubImage3D", 10, "0x1234");
+    drain(); glTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, -1, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE, (const GLvoid *)scratch); check("glTexSubImage3D", 6, "-1");
+    drain(); glTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, 4, -1, 4, GL_RGBA, GL_UNSIGNED_BYTE, (const GLvoid *)scratch); check("glTexSubImage3D", 7, "-1");
+    drain(); glTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, 4, 4, -1, GL_RGBA, GL_UNSIGNED_BYTE, (const GLvoid *)scratch); check("glTexSubImage3D", 8, "-1");
     drain(); glBlendEquation(0x1234); check("glBlendEquation", 1, "0x1234");
     drain(); glActiveTexture(0x1234); check("glActiveTexture", 1, "0x1234");
     drain(); glClientActiveTexture(0x1234); check("glClientActiveTexture", 1, "0x1234");
-    drain(); glCompressedTexImage1D(0x1234, 0, 0, 0, 0, 0, (const GLvoid *)scratch); check("glCompressedTexImage1D", 1, "0x1234");
-    drain(); glCompressedTexImage1D(0, 0, 0x1234, 0, 0, 0, (const GLvoid *)scratch); check("glCompressedTexImage1D", 3, "0x1234");
-    drain(); glCompressedTexImage1D(0, 0, 0, -1, 0, 0, (const GLvoid *)scratch); check("glCompressedTexImage1D", 4, "-1");
-    drain(); glCompressedTexImage1D(0, 0, 0, 0, 0, -1, (const GLvoid *)scratch); check("glCompressedTexImage1D", 6, "-1");
-    drain(); glCompressedTexImage2D(0x1234, 0, 0, 0, 0, 0, 0, (const GLvoid *)scratch); check("glCompressedTexImage2D", 1, "0x1234");
-    drain(); glCompressedTexImage2D(0, 0, 0x1234, 0, 0, 0, 0, (const GLvoid *)scratch); check("glCompressedTexImage2D", 3, "0x1234");
-    drain(); glCompressedTexImage2D(0, 0, 0, -1, 0, 0, 0, (const GLvoid *)scratch); check("glCompressedTexImage2D", 4, "-1");
-    drain(); glCompressedTexImage2D(0, 0, 0, 0, -1, 0, 0, (const GLvoid *)scratch); check("glCompressedTexImage2D", 5, "-1");
-    drain(); glCompressedTexImage2D(0, 0, 0, 0, 0, 0, -1, (const GLvoid *)scratch); check("glCompressedTexImage2D", 7, "-1");
-    drain(); glCompressedTexImage3D(0x1234, 0, 0, 0, 0, 0, 0, 0, (const GLvoid *)scratch); check("glCompressedTexImage3D", 1, "0x1234");
-    drain(); glCompressedTexImage3D(0, 0, 0x1234, 0, 0, 0, 0, 0, (const GLvoid *)scratch); check("glCompressedTexImage3D", 3, "0x1234");
-    drain(); glCompressedTexImage3D(0, 0, 0, -1, 0, 0, 0, 0, (const GLvoid *)scratch); check("glCompressedTexImage3D", 4, "-1");
-    drain(); glCompressedTexImage3D(0, 0, 0, 0, -1, 0, 0, 0, (const GLvoid *)scratch); check("glCompressedTexImage3D", 5, "-1");
-    drain(); glCompressedTexImage3D(0, 0, 0, 0, 0, -1, 0, 0, (const GLvoid *)scratch); check("glCompressedTexImage3D", 6, "-1");
-    drain(); glCompressedTexImage3D(0, 0, 0, 0, 0, 0, 0, -1, (const GLvoid *)scratch); check("glCompressedTexImage3D", 8, "-1");
-    drain(); glCompressedTexSubImage1D(0x1234, 0, 0, 0, 0, 0, (const GLvoid *)scratch); check("glCompressedTexSubImage1D", 1, "0x1234");
-    drain(); glCompressedTexSubImage1D(0, 0, 0, 0, 0x1234, 0, (const GLvoid *)scratch); check("glCompressedTexSubImage1D", 5, "0x1234");
-    drain(); glCompressedTexSubImage1D(0, 0, 0, -1, 0, 0, (const GLvoid *)scratch); check("glCompressedTexSubImage1D", 4, "-1");
-    drain(); glCompressedTexSubImage1D(0, 0, 0, 0, 0, -1, (const GLvoid *)scratch); check("glCompressedTexSubImage1D", 6, "-1");
-    drain(); glCompressedTexSubImage2D(0x1234, 0, 0, 0, 0, 0, 0, 0, (const GLvoid *)scratch); check("glCompressedTexSubImage2D", 1, "0x1234");
-    drain(); glCompressedTexSubImage2D(0, 0, 0, 0, 0, 0, 0x1234, 0, (const GLvoid *)scratch); check("glCompressedTexSubImage2D", 7, "0x1234");
-    drain(); glCompressedTexSubImage2D(0, 0, 0, 0, -1, 0, 0, 0, (const GLvoid *)scratch); check("glCompressedTexSubImage2D", 5, "-1");
-    drain(); glCompressedTexSubImage2D(0, 0, 0, 0, 0, -1, 0, 0, (const GLvoid *)scratch); check("glCompressedTexSubImage2D", 6, "-1");
-    drain(); glCompressedTexSubImage2D(0, 0, 0, 0, 0, 0, 0, -1, (const GLvoid *)scratch); check("glCompressedTexSubImage2D", 8, "-1");
-    drain(); glCompressedTexSubImage3D(0x1234, 0, 0, 0, 0, 0, 0, 0, 0, 0, (const GLvoid *)scratch); check("glCompressedTexSubImage3D", 1, "0x1234");
-    drain(); glCompressedTexSubImage3D(0, 0, 0, 0, 0, 0, 0, 0, 0x1234, 0, (const GLvoid *)scratch); check("glCompressedTexSubImage3D", 9, "0x1234");
-    drain(); glCompressedTexSubImage3D(0, 0, 0, 0, 0, -1, 0, 0, 0, 0, (const GLvoid *)scratch); check("glCompressedTexSubImage3D", 6, "-1");
-    drain(); glCompressedTexSubImage3D(0, 0, 0, 0, 0, 0, -1, 0, 0, 0, (const GLvoid *)scratch); check("glCompressedTexSubImage3D", 7, "-1");
-    drain(); glCompressedTexSubImage3D(0, 0, 0, 0, 0, 0, 0, -1, 0, 0, (const GLvoid *)scratch); check("glCompressedTexSubImage3D", 8, "-1");
-    drain(); glCompressedTexSubImage3D(0, 0, 0, 0, 0, 0, 0, 0, 0, -1, (const GLvoid *)scratch); check("glCompressedTexSubImage3D", 10, "-1");
+    drain(); glCompressedTexImage1D(GL_TEXTURE_1D, 0, GL_COMPRESSED_RGBA, 4, 0, 16, (const GLvoid *)scratch); check_valid("glCompressedTexImage1D");
+    drain(); glCompressedTexImage1D(0x1234, 0, GL_COMPRESSED_RGBA, 4, 0, 16, (const GLvoid *)scratch); check("glCompressedTexImage1D", 1, "0x1234");
+    drain(); glCompressedTexImage1D(GL_TEXTURE_1D, 0, 0x1234, 4, 0, 16, (const GLvoid *)scratch); check("glCompressedTexImage1D", 3, "0x1234");
+    drain(); glCompressedTexImage1D(GL_TEXTURE_1D, 0, GL_COMPRESSED_RGBA, -1, 0, 16, (const GLvoid *)scratch); check("glCompressedTexImage1D", 4, "-1");
+    drain(); glCompressedTexImage1D(GL_TEXTURE_1D, 0, GL_COMPRESSED_RGBA, 4, 0, -1, (const GLvoid *)scratch); check("glCompressedTexImage1D", 6, "-1");
+    drain(); glCompressedTexImage2D(GL_TEXTURE_2D, 0, GL_COMPRESSED_RGBA, 4, 4, 0, 16, (const GLvoid *)scratch); check_valid("glCompressedTexImage2D");
+    drain(); glCompressedTexImage2D(0x1234, 0, GL_COMPRESSED_RGBA, 4, 4, 0, 16, (const GLvoid *)scratch); check("glCompressedTexImage2D", 1, "0x1234");
+    drain(); glCompressedTexImage2D(GL_TEXTURE_2D, 0, 0x1234, 4, 4, 0, 16, (const GLvoid *)scratch); check("glCompressedTexImage2D", 3, "0x1234");
+    drain(); glCompressedTexImage2D(GL_TEXTURE_2D, 0, GL_COMPRESSED_RGBA, -1, 4, 0, 16, (const GLvoid *)scratch); check("glCompressedTexImage2D", 4, "-1");
+    drain(); glCompressedTexImage2D(GL_TEXTURE_2D, 0, GL_COMPRESSED_RGBA, 4, -1, 0, 16, (const GLvoid *)scratch); check("glCompressedTexImage2D", 5, "-1");
+    drain(); glCompressedTexImage2D(GL_TEXTURE_2D, 0, GL_COMPRESSED_RGBA, 4, 4, 0, -1, (const GLvoid *)scratch); check("glCompressedTexImage2D", 7, "-1");
+    drain(); glCompressedTexImage3D(GL_TEXTURE_3D, 0, GL_COMPRESSED_RGBA, 4, 4, 4, 0, 16, (const GLvoid *)scratch); check_valid("glCompressedTexImage3D");
+    drain(); glCompressedTexImage3D(0x1234, 0, GL_COMPRESSED_RGBA, 4, 4, 4, 0, 16, (const GLvoid *)scratch); check("glCompressedTexImage3D", 1, "0x1234");
+    drain(); glCompressedTexImage3D(GL_TEXTURE_3D, 0, 0x1234, 4, 4, 4, 0, 16, (const GLvoid *)scratch); check("glCompressedTexImage3D", 3, "0x1234");
+    drain(); glCompressedTexImage3D(GL_TEXTURE_3D, 0, GL_COMPRESSED_RGBA, -1, 4, 4, 0, 16, (const GLvoid *)scratch); check("glCompressedTexImage3D", 4, "-1");
+    drain(); glCompressedTexImage3D(GL_TEXTURE_3D, 0, GL_COMPRESSED_RGBA, 4, -1, 4, 0, 16, (const GLvoid *)scratch); check("glCompressedTexImage3D", 5, "-1");
+    drain(); glCompressedTexImage3D(GL_TEXTURE_3D, 0, GL_COMPRESSED_RGBA, 4, 4, -1, 0, 16, (const GLvoid *)scratch); check("glCompressedTexImage3D", 6, "-1");
+    drain(); glCompressedTexImage3D(GL_TEXTURE_3D, 0, GL_COMPRESSED_RGBA, 4, 4, 4, 0, -1, (const GLvoid *)scratch); check("glCompressedTexImage3D", 8, "-1");
+    drain(); glCompressedTexSubImage1D(GL_TEXTURE_1D, 0, 0, 4, GL_COMPRESSED_RGBA, 16, (const GLvoid *)scratch); check_valid("glCompressedTexSubImage1D");
+    drain(); glCompressedTexSubImage1D(0x1234, 0, 0, 4, GL_COMPRESSED_RGBA, 16, (const GLvoid *)scratch); check("glCompressedTexSubImage1D", 1, "0x1234");
+    drain(); glCompressedTexSubImage1D(GL_TEXTURE_1D, 0, 0, 4, 0x1234, 16, (const GLvoid *)scratch); check("glCompressedTexSubImage1D", 5, "0x1234");
+    drain(); glCompressedTexSubImage1D(GL_TEXTURE_1D, 0, 0, -1, GL_COMPRESSED_RGBA, 16, (const GLvoid *)scratch); check("glCompressedTexSubImage1D", 4, "-1");
+    drain(); glCompressedTexSubImage1D(GL_TEXTURE_1D, 0, 0, 4, GL_COMPRESSED_RGBA, -1, (const GLvoid *)scratch); check("glCompressedTexSubImage1D", 6, "-1");
+    drain(); glCompressedTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 4, 4, GL_COMPRESSED_RGBA, 16, (const GLvoid *)scratch); check_valid("glCompressedTexSubImage2D");
+    drain(); glCompressedTexSubImage2D(0x1234, 0, 0, 0, 4, 4, GL_COMPRESSED_RGBA, 16, (const GLvoid *)scratch); check("glCompressedTexSubImage2D", 1, "0x1234");
+    drain(); glCompressedTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 4, 4, 0x1234, 16, (const GLvoid *)scratch); check("glCompressedTexSubImage2D", 7, "0x1234");
+    drain(); glCompressedTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, -1, 4, GL_COMPRESSED_RGBA, 16, (const GLvoid *)scratch); check("glCompressedTexSubImage2D", 5, "-1");
+    drain(); glCompressedTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 4, -1, GL_COMPRESSED_RGBA, 16, (const GLvoid *)scratch); check("glCompressedTexSubImage2D", 6, "-1");
+    drain(); glCompressedTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 4, 4, GL_COMPRESSED_RGBA, -1, (const GLvoid *)scratch); check("glCompressedTexSubImage2D", 8, "-1");
+    drain(); glCompressedTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, 4, 4, 4, GL_COMPRESSED_RGBA, 16, (const GLvoid *)scratch); check_valid("glCompressedTexSubImage3D");
+    drain(); glCompressedTexSubImage3D(0x1234, 0, 0, 0, 0, 4, 4, 4, GL_COMPRESSED_RGBA, 16, (const GLvoid *)scratch); check("glCompressedTexSubImage3D", 1, "0x1234");
+    drain(); glCompressedTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, 4, 4, 4, 0x1234, 16, (const GLvoid *)scratch); check("glCompressedTexSubImage3D", 9, "0x1234");
+    drain(); glCompressedTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, -1, 4, 4, GL_COMPRESSED_RGBA, 16, (const GLvoid *)scratch); check("glCompressedTexSubImage3D", 6, "-1");
+    drain(); glCompressedTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, 4, -1, 4, GL_COMPRESSED_RGBA, 16, (const GLvoid *)scratch); check("glCompressedTexSubImage3D", 7, "-1");
+    drain(); glCompressedTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, 4, 4, -1, GL_COMPRESSED_RGBA, 16, (const GLvoid *)scratch); check("glCompressedTexSubImage3D", 8, "-1");
+    drain(); glCompressedTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, 4, 4, 4, GL_COMPRESSED_RGBA, -1, (const GLvoid *)scratch); check("glCompressedTexSubImage3D", 10, "-1");
     drain(); glGetCompressedTexImage(0x1234, 0, (GLvoid *)scratch); check("glGetCompressedTexImage", 1, "0x1234");
     /* glMultiTexCoord1d, bad enum: left out, Mesa does not check the unit */
     /* glMultiTexCoord1dv, bad enum: left out, Mesa does not check the unit */
@@ -425,6 +533,13 @@ static void arg_tests(void)
 int main(int argc, char **argv)
 {
     test_init(argc, argv, 16, 16);
+    /* Images for the sub-image and copy calls to refer to (the calls come
+     * in the order of tools/gl-entry-points.txt). */
+    glTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, scratch);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, scratch);
+    glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA, 4, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, scratch);
+    log_error("setup");
+    snapshot(snaps[0]);
     arg_tests();
     return test_finish();
 }

@@ -1,5 +1,5 @@
 /* Pixel transfer (§3.6.3 of the 1.5 spec), glReadPixels transfer (§4.3.2),
- * glCopyPixels (§4.3.3) and glDrawBuffer / glReadBuffer, in a 32x32 window
+ * glCopyPixels (§4.3.3), in a 32x32 window
  * with depth 24 and stencil 8 (log, plus the final frame):
  *   - initial state: the eight colour scales / biases, DEPTH_SCALE / BIAS,
  *     INDEX_SHIFT / OFFSET, MAP_COLOR / MAP_STENCIL, the ten
@@ -34,16 +34,9 @@
  *   - glPixelTransferi vs f, errors (inside glBegin/glEnd, bad pname,
  *     glPixelMap sizes 0, -1, MAX + 1, 3 on index maps, bad map names),
  *     glPush/PopAttrib(GL_PIXEL_MODE_BIT) (scales, MAP_COLOR and READ_BUFFER
- *     restored; the map tables are not part of any attribute group);
- *   - GL_DOUBLEBUFFER, GL_AUX_BUFFERS, initial GL_DRAW_BUFFER /
- *     GL_READ_BUFFER, and glDrawBuffer / glReadBuffer with FRONT, FRONT_LEFT,
- *     LEFT, FRONT_AND_BACK, NONE (a draw then changes nothing), BACK,
- *     BACK_LEFT, RIGHT, AUX0 and a bad enum: the error and the state after
- *     each (the OSMesa context is single-buffered, mono, no aux buffers;
- *     Mesa accepts BACK / BACK_LEFT and draws into the front buffer, and
- *     accepts FRONT_AND_BACK and NONE for glReadBuffer; glReadPixels with
- *     READ_BUFFER NONE fails). The final frame: the image with and without
- *     scale / bias, and zoomed 4x with scale / bias. */
+ *     restored; the map tables are not part of any attribute group).
+ * The final frame: the image with and without scale / bias, and zoomed 4x
+ * with scale / bias. (glDrawBuffer / glReadBuffer: draw_read_buffer.c.) */
 #include "common.h"
 
 #define W 32
@@ -797,72 +790,6 @@ static void section_api(void)
     log_error("api section error");
 }
 
-static void quad_color(float r, float g, float b)
-{
-    glColor3f(r, g, b);
-    quad2(10, 10, 14, 14);
-}
-
-static void section_buffers(void)
-{
-    static const GLenum dbufs[10] = { GL_FRONT, GL_FRONT_LEFT, GL_LEFT, GL_FRONT_AND_BACK, GL_NONE,
-                                      GL_BACK, GL_BACK_LEFT, GL_RIGHT, GL_AUX0, 0x1234 };
-    static const char *dnames[10] = { "GL_FRONT", "GL_FRONT_LEFT", "GL_LEFT", "GL_FRONT_AND_BACK",
-                                      "GL_NONE", "GL_BACK", "GL_BACK_LEFT", "GL_RIGHT", "GL_AUX0",
-                                      "0x1234" };
-    char label[128];
-    GLint v;
-    int k;
-    reset_transfer();
-    clear_all();
-    log_bv("GL_DOUBLEBUFFER", GL_DOUBLEBUFFER);
-    log_iv("GL_AUX_BUFFERS", GL_AUX_BUFFERS);
-    log_bv("GL_STEREO", GL_STEREO);
-    glGetIntegerv(GL_DRAW_BUFFER, &v);
-    log_printf("initial GL_DRAW_BUFFER: %s\n", buf_name(v));
-    glGetIntegerv(GL_READ_BUFFER, &v);
-    log_printf("initial GL_READ_BUFFER: %s\n", buf_name(v));
-    for (k = 0; k < 10; k++) {
-        glDrawBuffer(GL_FRONT);
-        glGetError();
-        glDrawBuffer(dbufs[k]);
-        snprintf(label, sizeof label, "glDrawBuffer(%s)", dnames[k]);
-        log_error(label);
-        glGetIntegerv(GL_DRAW_BUFFER, &v);
-        log_printf("  GL_DRAW_BUFFER: %s\n", buf_name(v));
-        if (dbufs[k] == GL_NONE) {
-            quad_color(1, 0, 0);
-            glFinish();
-            glDrawBuffer(GL_FRONT);
-            log_ub("  quad drawn with GL_NONE, read back", 11, 11, 1);
-        } else if (dbufs[k] == GL_FRONT_AND_BACK || dbufs[k] == GL_LEFT || dbufs[k] == GL_BACK) {
-            quad_color(k == 2 ? 0.0f : 1.0f, 1, k == 5 ? 1.0f : 0.0f);
-            glFinish();
-            log_ub("  quad drawn, read back", 11, 11, 1);
-        }
-    }
-    glDrawBuffer(GL_FRONT);
-    glGetError();
-    for (k = 0; k < 10; k++) {
-        glReadBuffer(GL_FRONT);
-        glGetError();
-        glReadBuffer(dbufs[k]);
-        snprintf(label, sizeof label, "glReadBuffer(%s)", dnames[k]);
-        log_error(label);
-        glGetIntegerv(GL_READ_BUFFER, &v);
-        log_printf("  GL_READ_BUFFER: %s\n", buf_name(v));
-        if (dbufs[k] == GL_NONE) {
-            GLubyte px[4];
-            glReadPixels(11, 11, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
-            log_error("  glReadPixels with GL_READ_BUFFER GL_NONE");
-        }
-    }
-    glReadBuffer(GL_FRONT);
-    log_error("glReadBuffer(GL_FRONT) at the end");
-    glGetIntegerv(GL_READ_BUFFER, &v);
-    log_printf("final GL_READ_BUFFER: %s\n", buf_name(v));
-}
-
 int main(int argc, char **argv)
 {
     test_init(argc, argv, W, H);
@@ -877,7 +804,6 @@ int main(int argc, char **argv)
     section_depth();
     section_stencil();
     section_api();
-    section_buffers();
     /* Final frame: a summary image of a few of the results above. */
     clear_all();
     reset_transfer();

@@ -268,6 +268,52 @@ ARGS_SKIP = {
 # the spec there (swgl keeps the spec): Mesa does not check glMultiTexCoord's
 # texture unit (GL_NO_ERROR for 0x1234; §2.5 makes it GL_INVALID_ENUM).
 ARGS_SPEC_DIFFERS = re.compile(r"^glMultiTexCoord")
+# Functions after whose failing calls the state is not compared, because
+# Mesa changes it (swgl keeps the spec, GL 1.5 section 2.5): Mesa 22 stores
+# glEdgeFlagPointer's stride before it rejects a negative one.
+ARGS_STATE_DIFFERS = {"glEdgeFlagPointer"}
+
+
+# Valid arguments for functions whose generic arguments (zeros) raise an
+# error before the one a line tests (a target of 0 is GL_INVALID_ENUM before
+# a negative width is looked at): each is first called once with these
+# ("F valid: <error>", normally GL_NO_ERROR; it defines the image or map the
+# later calls refer to), then each enum and size in turn is made bad in it.
+S = "(const GLvoid *)scratch"
+RGBA_UB = ["GL_RGBA", "GL_UNSIGNED_BYTE", S]
+BASE_ARGS = {
+    "glTexImage1D": ["GL_TEXTURE_1D", "0", "GL_RGBA", "4", "0"] + RGBA_UB,
+    "glTexImage2D": ["GL_TEXTURE_2D", "0", "GL_RGBA", "4", "4", "0"] + RGBA_UB,
+    "glTexImage3D": ["GL_TEXTURE_3D", "0", "GL_RGBA", "4", "4", "4", "0"] + RGBA_UB,
+    "glTexSubImage1D": ["GL_TEXTURE_1D", "0", "0", "4"] + RGBA_UB,
+    "glTexSubImage2D": ["GL_TEXTURE_2D", "0", "0", "0", "4", "4"] + RGBA_UB,
+    "glTexSubImage3D": ["GL_TEXTURE_3D", "0", "0", "0", "0", "4", "4", "4"] + RGBA_UB,
+    "glCopyTexImage1D": ["GL_TEXTURE_1D", "0", "GL_RGBA", "0", "0", "4", "0"],
+    "glCopyTexImage2D": ["GL_TEXTURE_2D", "0", "GL_RGBA", "0", "0", "4", "4", "0"],
+    "glCopyTexSubImage1D": ["GL_TEXTURE_1D", "0", "0", "0", "0", "4"],
+    "glCopyTexSubImage2D": ["GL_TEXTURE_2D", "0", "0", "0", "0", "0", "4", "4"],
+    "glCopyTexSubImage3D": ["GL_TEXTURE_3D", "0", "0", "0", "0", "0", "0", "4", "4"],
+    # No compressed format is offered (GL_NUM_COMPRESSED_TEXTURE_FORMATS 0):
+    # these stay errors whatever the arguments; the targets are valid.
+    "glCompressedTexImage1D": ["GL_TEXTURE_1D", "0", "GL_COMPRESSED_RGBA", "4", "0", "16", S],
+    "glCompressedTexImage2D": ["GL_TEXTURE_2D", "0", "GL_COMPRESSED_RGBA", "4", "4", "0", "16", S],
+    "glCompressedTexImage3D": ["GL_TEXTURE_3D", "0", "GL_COMPRESSED_RGBA", "4", "4", "4", "0",
+                               "16", S],
+    "glCompressedTexSubImage1D": ["GL_TEXTURE_1D", "0", "0", "4", "GL_COMPRESSED_RGBA", "16", S],
+    "glCompressedTexSubImage2D": ["GL_TEXTURE_2D", "0", "0", "0", "4", "4", "GL_COMPRESSED_RGBA",
+                                  "16", S],
+    "glCompressedTexSubImage3D": ["GL_TEXTURE_3D", "0", "0", "0", "0", "4", "4", "4",
+                                  "GL_COMPRESSED_RGBA", "16", S],
+    "glMap1d": ["GL_MAP1_VERTEX_3", "0", "1", "3", "2", "(const GLdouble *)scratch"],
+    "glMap1f": ["GL_MAP1_VERTEX_3", "0", "1", "3", "2", "(const GLfloat *)scratch"],
+    "glMap2d": ["GL_MAP2_VERTEX_3", "0", "1", "3", "2", "0", "1", "6", "2",
+                "(const GLdouble *)scratch"],
+    "glMap2f": ["GL_MAP2_VERTEX_3", "0", "1", "3", "2", "0", "1", "6", "2",
+                "(const GLfloat *)scratch"],
+    "glPixelMapfv": ["GL_PIXEL_MAP_I_TO_R", "1", "(const GLfloat *)scratch"],
+    "glPixelMapuiv": ["GL_PIXEL_MAP_I_TO_R", "1", "(const GLuint *)scratch"],
+    "glPixelMapusv": ["GL_PIXEL_MAP_I_TO_R", "1", "(const GLushort *)scratch"],
+}
 
 
 def param_type(param):
@@ -289,7 +335,13 @@ ARGS_HEADER = """\
  * The other arguments are as in entry_points.c: every pointer points to a
  * static zeroed buffer, every other parameter is 0 (often an invalid enum
  * or value itself: then two errors are possible and Mesa's choice is the
- * reference). Pending errors are drained before each call; N counts from 1.
+ * reference), except for the texture image, evaluator map and pixel map
+ * commands: they are first called with valid arguments ("F valid: <error>")
+ * and the lines vary those. Pending errors are drained before each call; N
+ * counts from 1. After a call that raises an error, a snapshot of the state
+ * (the tables of state_vars.h) is compared with the one before it: a
+ * command that raises an error has no other effect (GL 1.5 section 2.5),
+ * and a change is logged as "  state changed by the failing call: NAME".
  *
  * Not called:
  *  the GL 1.2 imaging subset (GL_ARB_imaging, not offered by Mesa's OSMesa);
@@ -301,8 +353,7 @@ ARGS_HEADER = """\
  * do not edit. Regenerate with `python3 tools/gen_entry_points_test.py`, then
  * the reference with `capi-tests/gen-refs.sh entry_points_args`. */
 #define GL_GLEXT_PROTOTYPES
-#include "common.h"
-#include <GL/glext.h>
+#include "state_vars.h"
 
 static double scratch[4096];
 
@@ -314,10 +365,89 @@ static void drain(void)
         ;
 }
 
-/* Log the first error after one call. */
+/* A snapshot of the state: every variable of these tables of state_vars.h
+ * (for the active texture unit and the 2D texture bound to it) and the
+ * polygon stipple, as floats. */
+static const struct {
+    const struct var *v;
+    int n;
+} snap_tables[] = {
+#define T(a) {a, COUNT(a)}
+    T(v_enables), T(v_client_enables), T(v_current), T(v_current_unit), T(v_arrays),
+    T(v_arrays_unit), T(v_transform), T(v_transform_unit), T(v_viewport), T(v_fog),
+    T(v_lighting), T(v_point), T(v_line), T(v_polygon), T(v_multisample), T(v_texture_unit),
+    T(v_texlevel_empty), T(v_active_texture), T(v_scissor), T(v_color_buffer), T(v_depth),
+    T(v_stencil), T(v_accum), T(v_pixel_store), T(v_pixel_mode), T(v_pixel_map_sizes),
+    T(v_pixel_maps), T(v_maps_initial), T(v_eval), T(v_hints), T(v_lists), T(v_misc),
+#undef T
+};
+
+#define SNAP_MAX 8192
+static GLfloat snaps[2][SNAP_MAX];
+static const char *snap_names[SNAP_MAX];
+static int snap_len, snap_cur;
+
+static void snapshot(GLfloat *out)
+{
+    GLfloat tmp[VAR_FLOATS_MAX];
+    GLubyte stipple[128];
+    unsigned t;
+    int i, k, n = 0;
+    for (t = 0; t < sizeof snap_tables / sizeof snap_tables[0]; t++)
+        for (i = 0; i < snap_tables[t].n; i++) {
+            const struct var *v = &snap_tables[t].v[i];
+            int m = var_floats(v, tmp);
+            for (k = 0; k < m && n < SNAP_MAX; k++) {
+                snap_names[n] = v->name;
+                out[n++] = tmp[k];
+            }
+        }
+    memset(stipple, 0, sizeof stipple);
+    glGetPolygonStipple(stipple);
+    for (k = 0; k < 128 && n < SNAP_MAX; k++) {
+        snap_names[n] = "polygon stipple";
+        out[n++] = stipple[k];
+    }
+    snap_len = n;
+    drain();
+}
+
+/* Log the first error after one call; after an error, also the first state
+ * variable whose value differs from the snapshot before the call (a command
+ * that raises an error has no other effect, GL 1.5 section 2.5). */
 static void check(const char *name, int arg, const char *value)
 {
+    GLenum e = glGetError();
+    const GLfloat *before = snaps[snap_cur];
+    GLfloat *after = snaps[snap_cur ^ 1];
+    int i;
+    log_printf("%%s arg %%d = %%s: %%s\\n", name, arg, value, gl_error_name(e));
+    drain();
+    snapshot(after);
+    if (e != GL_NO_ERROR)
+        for (i = 0; i < snap_len; i++)
+            if (before[i] != after[i]) {
+                log_printf("  state changed by the failing call: %%s\\n", snap_names[i]);
+                break;
+            }
+    snap_cur ^= 1;
+}
+
+/* The same without the state comparison (where Mesa departs from the spec). */
+static void check_no_state(const char *name, int arg, const char *value)
+{
     log_printf("%%s arg %%d = %%s: %%s\\n", name, arg, value, gl_error_name(glGetError()));
+    drain();
+    snapshot(snaps[snap_cur]);
+}
+
+/* After the call with valid arguments that the lines after it vary. */
+static void check_valid(const char *name)
+{
+    GLenum e = glGetError();
+    log_printf("%%s valid: %%s\\n", name, gl_error_name(e));
+    drain();
+    snapshot(snaps[snap_cur]);
 }
 """
 
@@ -338,6 +468,14 @@ def main_args(funcs):
             continue
         types = [param_type(p) for p in params]
         lines = []
+        base = BASE_ARGS.get(name)
+        if base is not None:
+            assert len(base) == len(params), name
+            call = "%s(%s)" % (name, ", ".join(base))
+            if ret != "void":
+                call = "(void)" + call
+            lines.append('    drain(); %s; check_valid("%s");\n' % (call, name))
+            nlines += 1
         for cls, ctype, value in (("bad enum", "GLenum", BAD_ENUM),
                                   ("negative size", "GLsizei", NEG_SIZE)):
             idx = [i for i, t in enumerate(types) if t == ctype]
@@ -350,13 +488,14 @@ def main_args(funcs):
                 lines.append("    /* %s, %s: skipped, %s */\n" % (name, cls, ARGS_SKIP[(name, cls)]))
                 continue
             for i in idx:
-                args = [arg_for(p) for p in params]
+                args = list(base) if base is not None else [arg_for(p) for p in params]
                 args[i] = value
                 call = "%s(%s)" % (name, ", ".join(args))
                 if ret != "void":
                     call = "(void)" + call
-                lines.append('    drain(); %s; check("%s", %d, "%s");\n'
-                             % (call, name, i + 1, value))
+                fn = "check_no_state" if name in ARGS_STATE_DIFFERS else "check"
+                lines.append('    drain(); %s; %s("%s", %d, "%s");\n'
+                             % (call, fn, name, i + 1, value))
                 nlines += 1
         if lines:
             nfuncs += 1
@@ -366,6 +505,13 @@ def main_args(funcs):
 int main(int argc, char **argv)
 {
     test_init(argc, argv, 16, 16);
+    /* Images for the sub-image and copy calls to refer to (the calls come
+     * in the order of tools/gl-entry-points.txt). */
+    glTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, scratch);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, scratch);
+    glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA, 4, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, scratch);
+    log_error("setup");
+    snapshot(snaps[0]);
     arg_tests();
     return test_finish();
 }

@@ -355,6 +355,27 @@ fn no_compressed(name: &str) {
     let why = format!("{name}: no compressed texture format is supported (GL_NUM_COMPRESSED_TEXTURE_FORMATS is 0)");
     gl(|c| if c.outside() { c.gl_error(GlError::InvalidEnum, &why) });
 }
+
+/// glCompressedTexSubImage{2,3}D of a valid target: every image is
+/// uncompressed, so `format` cannot match it (GL_INVALID_OPERATION, GL 1.5
+/// section 3.8.3), except that a generic compressed format is
+/// GL_INVALID_ENUM for 2D as for glCompressedTexImage. Mesa's order: a 3D
+/// target is GL_INVALID_OPERATION whatever the format.
+fn no_compressed_sub(name: &str, dims: usize, target: GLenum, format: GLenum) {
+    let target_ok = match dims {
+        2 => target == GL_TEXTURE_2D || (GL_TEXTURE_CUBE_MAP_POSITIVE_X..=GL_TEXTURE_CUBE_MAP_NEGATIVE_Z).contains(&target),
+        _ => target == GL_TEXTURE_3D,
+    };
+    let generic = (GL_COMPRESSED_ALPHA..=GL_COMPRESSED_RGBA).contains(&format);
+    let (e, why) = if !target_ok {
+        (GlError::InvalidEnum, format!("{name}: 0x{target:04x} is not a {dims}D texture target"))
+    } else if generic && dims == 2 {
+        (GlError::InvalidEnum, format!("{name}: 0x{format:04x} is a generic compressed format"))
+    } else {
+        (GlError::InvalidOperation, format!("{name}: format 0x{format:04x} does not match the (uncompressed) texture image"))
+    };
+    gl(|c| if c.outside() { c.gl_error(e, &why) });
+}
 /// glCompressedTexImage1D: GL_INVALID_ENUM (no compressed format).
 #[no_mangle]
 pub extern "C" fn glCompressedTexImage1D(_t: GLenum, _l: GLint, _f: GLenum, _w: GLsizei, _b: GLint, _n: GLsizei, _d: *const c_void) {
@@ -375,15 +396,15 @@ pub extern "C" fn glCompressedTexImage3D(_t: GLenum, _l: GLint, _f: GLenum, _w: 
 pub extern "C" fn glCompressedTexSubImage1D(_t: GLenum, _l: GLint, _x: GLint, _w: GLsizei, _f: GLenum, _n: GLsizei, _d: *const c_void) {
     no_compressed("glCompressedTexSubImage1D");
 }
-/// glCompressedTexSubImage2D: GL_INVALID_ENUM (no compressed format).
+/// glCompressedTexSubImage2D: no image is compressed (see [`no_compressed_sub`]).
 #[no_mangle]
-pub extern "C" fn glCompressedTexSubImage2D(_t: GLenum, _l: GLint, _x: GLint, _y: GLint, _w: GLsizei, _h: GLsizei, _f: GLenum, _n: GLsizei, _d: *const c_void) {
-    no_compressed("glCompressedTexSubImage2D");
+pub extern "C" fn glCompressedTexSubImage2D(t: GLenum, _l: GLint, _x: GLint, _y: GLint, _w: GLsizei, _h: GLsizei, f: GLenum, _n: GLsizei, _d: *const c_void) {
+    no_compressed_sub("glCompressedTexSubImage2D", 2, t, f);
 }
-/// glCompressedTexSubImage3D: GL_INVALID_ENUM (no compressed format).
+/// glCompressedTexSubImage3D: no image is compressed (see [`no_compressed_sub`]).
 #[no_mangle]
-pub extern "C" fn glCompressedTexSubImage3D(_t: GLenum, _l: GLint, _x: GLint, _y: GLint, _z: GLint, _w: GLsizei, _h: GLsizei, _dd: GLsizei, _f: GLenum, _n: GLsizei, _d: *const c_void) {
-    no_compressed("glCompressedTexSubImage3D");
+pub extern "C" fn glCompressedTexSubImage3D(t: GLenum, _l: GLint, _x: GLint, _y: GLint, _z: GLint, _w: GLsizei, _h: GLsizei, _dd: GLsizei, f: GLenum, _n: GLsizei, _d: *const c_void) {
+    no_compressed_sub("glCompressedTexSubImage3D", 3, t, f);
 }
 /// glGetCompressedTexImage: GL_INVALID_OPERATION (no image is compressed).
 #[no_mangle]

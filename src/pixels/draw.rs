@@ -16,7 +16,7 @@ use crate::dlist::Cmd;
 use crate::enums::*;
 use crate::error::GlError;
 use crate::raster::fragment::Fast;
-use crate::raster::rect::{RectCmd, RectData};
+use crate::raster::rect::{axis, RectCmd, RectData};
 use crate::raster::{FragmentState, Vary, MAX_VARYINGS};
 use std::sync::Arc;
 
@@ -211,8 +211,7 @@ impl Context {
             return false;
         }
         let r = self.st.current.raster.pos;
-        let probe = RectCmd { origin: [r[0], r[1]], zoom: [1.0, 1.0], size: [img.width, img.height], data: RectData::Bits(Arc::from([])), z: 0.0, color: [0.0; 4], var: 0 };
-        let ((x0, x1), (y0, y1)) = (probe.columns(), probe.rows());
+        let ((x0, x1), (y0, y1)) = (axis(r[0], 1.0, img.width), axis(r[1], 1.0, img.height));
         let b = ops.bounds;
         let fb = self.fb_sync();
         let (xa, xb) = (x0.max(b[0].max(0) as i64), x1.min(b[2].min(fb.width) as i64));

@@ -225,8 +225,11 @@ impl Context {
     /// The checks shared by glTexImage and glCopyTexImage: target, level,
     /// internal format, sizes and border. Returns the target, base format
     /// and bits, or records the error; `Ok(None)` for a proxy that fails.
-    #[allow(clippy::type_complexity)]
-    fn check_image(&mut self, dims: usize, target: u32, level: i32, internal: i32, size: [i32; 3], border: i32, name: &str) -> Result<(ImageTarget, BaseFormat, [u8; 7], bool), ()> {
+    /// For glCopyTexImage (`copy`) the legacy component counts 1-4 are not
+    /// internal formats (GL 1.5 section 3.8.2) and, as in Mesa, a bad one is
+    /// GL_INVALID_ENUM, checked after the border.
+    #[allow(clippy::type_complexity, clippy::too_many_arguments)]
+    fn check_image(&mut self, dims: usize, target: u32, level: i32, internal: i32, size: [i32; 3], border: i32, name: &str, copy: bool) -> Result<(ImageTarget, BaseFormat, [u8; 7], bool), ()> {
         let Some(it) = image_target(target, dims, true) else {
             self.record_error_why(GlError::InvalidEnum, || format!("{name}: 0x{target:04x} is not a {dims}D texture target"));
             return Err(());
@@ -236,8 +239,14 @@ impl Context {
             self.record_error_why(GlError::InvalidValue, || format!("{name}: level {level}"));
             return Err(());
         }
-        let Some((base, bits)) = internal_format(internal) else {
-            self.record_error_why(GlError::InvalidValue, || format!("{name}: 0x{internal:04x} is not an internal format"));
+        if copy && !(0..=1).contains(&border) {
+            self.record_error_why(GlError::InvalidValue, || format!("{name}: border {border}"));
+            return Err(());
+        }
+        let format = if copy && (1..=4).contains(&internal) { None } else { internal_format(internal) };
+        let Some((base, bits)) = format else {
+            let e = if copy { GlError::InvalidEnum } else { GlError::InvalidValue };
+            self.record_error_why(e, || format!("{name}: 0x{internal:04x} is not an internal format"));
             return Err(());
         };
         if base == BaseFormat::Depth && matches!(it.target, TexTarget::D3) {
@@ -297,7 +306,7 @@ impl Context {
             return;
         }
         let name = ["glTexImage1D", "glTexImage2D", "glTexImage3D"][dims - 1];
-        let Ok((it, base, bits, fits)) = self.check_image(dims, target, level, internal, size, border, name) else { return };
+        let Ok((it, base, bits, fits)) = self.check_image(dims, target, level, internal, size, border, name, false) else { return };
         let target = if base == BaseFormat::Depth { Target::Depth } else { Target::Color };
         let img = match cv::describe(target, &self.unpack_modes(dims), format, ty, size[0] as usize, size[1] as usize, size[2] as usize) {
             Ok(i) => i,
@@ -500,7 +509,7 @@ impl Context {
             self.record_error(GlError::InvalidEnum);
             return;
         }
-        let Ok((it, base, bits, _)) = self.check_image(dims, target, level, internal, [w, h, 1], border, name) else { return };
+        let Ok((it, base, bits, _)) = self.check_image(dims, target, level, internal, [w, h, 1], border, name, true) else { return };
         if base == BaseFormat::Depth && !self.fb.has_depth() {
             self.record_error_why(GlError::InvalidOperation, || format!("{name}: no depth buffer"));
             return;
