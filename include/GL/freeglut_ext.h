@@ -1,0 +1,2 @@
+/* swgl: freeglut_ext.h is <GL/freeglut.h>. */
+#include <GL/freeglut.h>

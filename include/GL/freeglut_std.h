@@ -1,0 +1,2 @@
+/* swgl: freeglut_std.h is <GL/glut.h>. */
+#include <GL/glut.h>
