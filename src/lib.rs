@@ -163,6 +163,7 @@ pub mod error;
 pub mod framebuffer;
 pub mod get;
 pub mod glu;
+pub mod glut;
 pub mod lighting;
 #[doc(hidden)]
 #[allow(missing_docs)]

@@ -20,6 +20,7 @@ pub mod gl_eval;
 pub mod gl_select;
 pub mod gl_tex;
 pub mod glu;
+pub mod glut;
 pub mod osmesa;
 pub mod pending;
 mod stub;
