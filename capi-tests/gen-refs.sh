@@ -7,7 +7,9 @@
 # Each test is compiled against the system Mesa headers and libraries
 # (-lOSMesa before -lGLU, so GLU's gl* calls bind to OSMesa's GL), run with
 # GALLIUM_DRIVER=softpipe, and its output is stored as capi-tests/ref/NAME.png
-# (if it wrote an image) and capi-tests/ref/NAME.txt (its log).
+# (if it wrote an image) and capi-tests/ref/NAME.txt (its log). GLUT tests
+# (marker "capi-test: glut" in their first lines) are linked with freeglut
+# (-lglut -lGLU -lGL) and run under xvfb-run with Mesa's software renderer.
 # DRIVER=llvmpipe capi-tests/gen-refs.sh ... uses another Gallium driver
 # (for experiments only: the committed references are softpipe's).
 set -eu
@@ -32,12 +34,21 @@ for arg in "$@"; do
     fi
     out="$tmp/$name.out"
     mkdir -p "$out"
-    if ! cc -O1 -Wall -Wno-unused-function -o "$tmp/$name" "$src" -lOSMesa -lGLU -lm; then
+    # A test whose first lines say "capi-test: glut" uses GLUT: its reference
+    # comes from freeglut + Mesa (GLX, software) under xvfb-run.
+    if head -n 3 "$src" | grep -q 'capi-test: glut'; then
+        libs="-lglut -lGLU -lGL -lm"
+        run="xvfb-run -a -s '-screen 0 1280x1024x24' env LIBGL_ALWAYS_SOFTWARE=1"
+    else
+        libs="-lOSMesa -lGLU -lm"
+        run=""
+    fi
+    if ! cc -O1 -Wall -Wno-unused-function -o "$tmp/$name" "$src" $libs; then
         echo "$name: compile failed" >&2
         status=1
         continue
     fi
-    if ! GALLIUM_DRIVER=$driver LP_NUM_THREADS=1 timeout 60 "$tmp/$name" "$out"; then
+    if ! eval GALLIUM_DRIVER=$driver LP_NUM_THREADS=1 timeout 60 $run '"$tmp/$name"' '"$out"'; then
         echo "$name: run failed" >&2
         status=1
         continue

@@ -378,6 +378,12 @@ fn run_with_timeout(mut cmd: Command, limit: Duration) -> Result<String, String>
     }
 }
 
+/// A GLUT test (marker "capi-test: glut" in its first lines): on swgl it links
+/// libswgl alone (GLUT is part of it, headless); on Mesa, freeglut under Xvfb.
+fn uses_glut(src: &Path) -> bool {
+    std::fs::read_to_string(src).is_ok_and(|t| t.lines().take(3).any(|l| l.contains("capi-test: glut")))
+}
+
 fn verbose() -> bool {
     std::env::var("SWGL_CAPI_VERBOSE").is_ok_and(|v| !v.is_empty() && v != "0")
 }
@@ -418,10 +424,12 @@ fn run_one_inner(
                 .arg("-lm");
         }
         Against::Mesa { .. } => {
-            cc.arg(&src)
-                .arg("-o")
-                .arg(&exe)
-                .args(["-lOSMesa", "-lGLU", "-lm"]);
+            cc.arg(&src).arg("-o").arg(&exe);
+            if uses_glut(&src) {
+                cc.args(["-lglut", "-lGLU", "-lGL", "-lm"]);
+            } else {
+                cc.args(["-lOSMesa", "-lGLU", "-lm"]);
+            }
         }
     }
     if let Err(e) = run_with_timeout(cc, RUN_TIMEOUT) {
@@ -431,7 +439,15 @@ fn run_one_inner(
     if let Err(e) = std::fs::create_dir_all(&out) {
         return vec![format!("cannot create {}: {e}", out.display())];
     }
-    let mut run = Command::new(&exe);
+    let glut_on_mesa = matches!(against, Against::Mesa { .. }) && uses_glut(&src);
+    let mut run = if glut_on_mesa {
+        // freeglut needs an X server: Xvfb, with Mesa's software renderer.
+        let mut c = Command::new("xvfb-run");
+        c.args(["-a", "-s", "-screen 0 1280x1024x24"]).arg(&exe).env("LIBGL_ALWAYS_SOFTWARE", "1");
+        c
+    } else {
+        Command::new(&exe)
+    };
     run.arg(&out).current_dir(&work);
     match against {
         Against::Mesa { driver } => {
