@@ -38,7 +38,9 @@ for arg in "$@"; do
     # comes from freeglut + Mesa (GLX, software) under xvfb-run.
     if head -n 3 "$src" | grep -q 'capi-test: glut'; then
         libs="-lglut -lGLU -lGL -lm"
-        run="xvfb-run -a -s '-screen 0 1280x1024x24' env LIBGL_ALWAYS_SOFTWARE=1"
+        # DRAW_USE_LLVM=0: Mesa 22.3's LLVM vertex path crashes (inside
+        # LLVM) in feedback mode under GLX (glut_shapes_feedback).
+        run="xvfb-run -a -s '-screen 0 1280x1024x24' env LIBGL_ALWAYS_SOFTWARE=1 DRAW_USE_LLVM=0"
     else
         libs="-lOSMesa -lGLU -lm"
         run=""

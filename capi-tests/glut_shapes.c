@@ -1,8 +1,9 @@
 /* capi-test: glut
  * glut_shapes: every GLUT solid shape but the teapot (cube, sphere, cone,
  * torus, cylinder, the five polyhedra of freeglut), lit, in a 5 x 2 grid.
- * The wire shapes are in tests/glut/shapes_wire.c: they do not match Mesa
- * yet (see README.md, "GLUT (headless)"). */
+ * The wire shapes' geometry is compared in glut_shapes_feedback.c (their
+ * image, tests/glut/shapes_wire.c, is at line ties: Mesa's two drivers
+ * differ on ~100 pixels). */
 #include "glut_common.h"
 
 #define W 160

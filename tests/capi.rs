@@ -443,7 +443,9 @@ fn run_one_inner(
     let mut run = if glut_on_mesa {
         // freeglut needs an X server: Xvfb, with Mesa's software renderer.
         let mut c = Command::new("xvfb-run");
-        c.args(["-a", "-s", "-screen 0 1280x1024x24"]).arg(&exe).env("LIBGL_ALWAYS_SOFTWARE", "1");
+        // DRAW_USE_LLVM=0 as in gen-refs.sh (Mesa 22.3's LLVM vertex path
+        // crashes in feedback mode under GLX).
+        c.args(["-a", "-s", "-screen 0 1280x1024x24"]).arg(&exe).env("LIBGL_ALWAYS_SOFTWARE", "1").env("DRAW_USE_LLVM", "0");
         c
     } else {
         Command::new(&exe)

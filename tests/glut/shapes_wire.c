@@ -1,4 +1,6 @@
-/* Not a capi test yet (run by hand; see README.md, "GLUT (headless)").
+/* Not a capi test (run by hand; see README.md, "GLUT (headless)"): thin
+ * crossing lines are at ties, Mesa's softpipe and llvmpipe differ on ~105
+ * pixels; glut_shapes_feedback.c compares the geometry instead.
  * glut_shapes: every GLUT solid and wire shape (but the teapot), lit, in a
  * 5 x 4 grid: solids in rows 1 and 3, the same shapes as wire frames below
  * them (drawn without the depth test). */
