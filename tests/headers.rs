@@ -534,8 +534,14 @@ fn headers_compile_after_another_loaders_gl_h() {
     let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("headers-after-loader");
     std::fs::create_dir_all(&dir).expect("create temp dir");
     std::fs::write(dir.join("glad_like.h"), GLAD_LIKE).expect("write loader header");
-    let body = "int main(void) { GLUquadric *q = gluNewQuadric(); OSMesaContext c = OSMesaGetCurrentContext(); (void)c; gluDeleteQuadric(q); return GLU_TRUE + OSMESA_RGBA; }\n";
+    // GLUT too: freeglut.h (with glut.h) after the loader's gl.h.
+    let body = "#include <GL/freeglut.h>\n\
+                int main(void) { GLUquadric *q = gluNewQuadric(); OSMesaContext c = OSMesaGetCurrentContext(); void (*init)(int *, char **) = glutInit; void *font = GLUT_BITMAP_8_BY_13; (void)c; (void)init; (void)font; gluDeleteQuadric(q); return GLU_TRUE + OSMESA_RGBA + GLUT_RGBA + GLUT_ACTION_CONTINUE_EXECUTION; }\n";
     let mut cases = vec![("glad", format!("#include \"glad_like.h\"\n#include <GL/glu.h>\n#include <GL/osmesa.h>\n{body}"))];
+    // Each GLUT header alone (it brings gl.h and glu.h itself).
+    for h in ["glut.h", "freeglut.h", "freeglut_std.h", "freeglut_ext.h"] {
+        cases.push(("alone", format!("#include <GL/{h}>\nint main(void) {{ glutInitDisplayMode(GLUT_RGB | GLUT_DEPTH); glClear(GL_COLOR_BUFFER_BIT); gluOrtho2D(0, 1, 0, 1); return 0; }}\n")));
+    }
     if Path::new("/usr/include/GL/gl.h").is_file() {
         cases.push((
             "mesa",
@@ -555,7 +561,8 @@ fn headers_compile_after_another_loaders_gl_h() {
         eprintln!("note: no GLEW header (libglew-dev); headers not compiled after it");
     }
     let mut failures = Vec::new();
-    for (name, src_text) in cases {
+    for (k, (name, src_text)) in cases.into_iter().enumerate() {
+        let name = format!("{name}{k}");
         let src = dir.join(format!("{name}.c"));
         std::fs::write(&src, src_text).expect("write C source");
         let out = Command::new("cc")
