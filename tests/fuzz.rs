@@ -35,6 +35,9 @@ fn env_u64(name: &str) -> Option<u64> {
 fn run_one(mut f: Fuzz, calls: u64) -> (Vec<String>, u64) {
     let _ = take_panics();
     f.run(calls);
+    if std::env::var("SWGL_FUZZ_STATS").is_ok() {
+        eprintln!("fuzz: {} calls, {} without error, {} steps with no current context", f.calls, f.ok_calls, f.no_ctx_calls);
+    }
     let mut found = take_panics();
     found.extend(f.findings.drain(..));
     (found, f.calls)
@@ -121,5 +124,34 @@ fn write_corpus() {
         let mut f = Fuzz::from_seed(seed + 5000);
         let bytes: Vec<u8> = (0..n).map(|_| f.byte()).collect();
         std::fs::write(std::path::Path::new(&dir).join(format!("seed-{:03}.bin", seed)), bytes).unwrap();
+    }
+}
+
+// ----- regressions found by the fuzzer ---------------------------------------
+
+/// Found by seed 8: glTexSubImage1D with width 2^31-1 while a list was
+/// compiled copied the client's "image" (32 GiB) into the list with an
+/// infallible allocation, and the process aborted ("memory allocation of
+/// 34359738368 bytes failed"). Now GL_OUT_OF_MEMORY. (The sizes here make the
+/// allocation impossible on any machine, so nothing reads the small buffer's
+/// surroundings.)
+#[test]
+fn regression_huge_image_compiled_into_a_list() {
+    use swgl::capi::{gl, gl_arrays, gl_tex, osmesa};
+    let _g = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
+    let ctx = osmesa::OSMesaCreateContextExt(osmesa::OSMESA_RGBA, 24, 8, 0, std::ptr::null_mut());
+    let mut buf = vec![0u8; 8 * 8 * 4];
+    // SAFETY: a live context and a buffer of 8x8 RGBA pixels that outlives the binding.
+    assert_eq!(unsafe { osmesa::OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), 0x1401, 8, 8) }, 1);
+    gl_arrays::glNewList(1, 0x1300);
+    let px = [0u8; 64];
+    // SAFETY: the call fails before it reads the image (see above).
+    unsafe { gl_tex::glTexSubImage2D(0x0DE1, 0, 0, 0, i32::MAX, 1 << 24, 0x1908, 0x1406, px.as_ptr().cast()) };
+    assert_eq!(gl::glGetError(), 0x505);
+    gl_arrays::glEndList();
+    // SAFETY: release, then destroy the handle created above.
+    unsafe {
+        osmesa::OSMesaMakeCurrent(std::ptr::null_mut(), std::ptr::null_mut(), 0, 0, 0);
+        osmesa::OSMesaDestroyContext(ctx);
     }
 }

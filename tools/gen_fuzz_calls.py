@@ -48,6 +48,10 @@ CUSTOM = {
     "OSMesaColorClamp", "OSMesaPostprocess",
 }
 
+# Called after these: `f.sanitize_arrays()` (an array whose buffer object was
+# deleted keeps its offset as a client pointer: point it back into scratch memory).
+POST_SANITIZE = {"glDeleteBuffers", "glDeleteBuffersARB", "glPopClientAttrib"}
+
 # Pointer parameters where the API allows NULL (or the library checks for it):
 # sometimes NULL there.
 NULL_OK = {
@@ -157,6 +161,84 @@ def read_enums():
     return sorted(vals)
 
 
+def rng(a, b):
+    return list(range(a, b + 1))
+
+
+CAPS = ([0x0B50, 0x0B71, 0x0BE2, 0x0DE1, 0x0DE0, 0x806F, 0x8513, 0x0B44, 0x0B60, 0x0BC0, 0x0B90, 0x0C11,
+         0x0B57, 0x0BA1, 0x803A, 0x0B10, 0x0B20, 0x0B41, 0x0B24, 0x0B42, 0x0BF2, 0x0BD0, 0x8037, 0x2A02,
+         0x2A01, 0x0DD0, 0x809D, 0x8458, 0x8861, 0x0C60, 0x0C61, 0x0C62, 0x0C63]
+        + rng(0x4000, 0x4007) + rng(0x3000, 0x3005) + rng(0x0D90, 0x0D98) + rng(0x0DB0, 0x0DB8))
+ARRAYS = rng(0x8074, 0x8079) + [0x8457, 0x845E]
+TEX_TARGETS = [0x0DE1, 0x0DE0, 0x806F, 0x8513, 0x8063, 0x8064, 0x8070, 0x851B] + rng(0x8515, 0x851A)
+TYPES_ = rng(0x1400, 0x140A) + [0x1A00] + rng(0x8032, 0x8036) + rng(0x8362, 0x8368)
+FORMATS = rng(0x1900, 0x190A) + [0x80E0, 0x80E1]
+IFORMATS = rng(0x1906, 0x190A) + rng(0x803F, 0x805B) + rng(0x83F0, 0x83F3) + rng(0x81A5, 0x81A7) + [1, 2, 3, 4]
+VALUES = ([0x2600, 0x2601, 0x2900, 0x2901, 0x812F, 0x812D, 0x8370, 0x2100, 0x2101, 0x0BE2, 0x1E01, 0x0104,
+           0x8570, 0x2400, 0x2401, 0x2402, 0x8511, 0x8512, 0x0800, 0x0801, 0x81F9, 0x81FA, 0x0, 0x1]
+          + rng(0x2700, 0x2703))
+# Enum values a parameter starts its learned list with (by function pattern and
+# parameter name); the rest is learned from calls that raised no error.
+HINTS = [
+    (r"^glEnableClientState|^glDisableClientState", "cap", ARRAYS),
+    (r"^gl(Enable|Disable|IsEnabled)", "cap", CAPS),
+    (r"^gl(Bind|Get|Is)?Buffer|^glMapBuffer|^glUnmapBuffer", "target", [0x8892, 0x8893]),
+    (r"^gl(Begin|End|Get)Query", "target", [0x8914]),
+    (r"^gl(Get)?TexEnv", "target", [0x2300, 0x8500, 0x8861]),
+    (r"^gl(Get)?TexEnv", "pname", [0x2200, 0x2201, 0x8501, 0x8862] + rng(0x8570, 0x8573) + rng(0x8580, 0x8592)),
+    (r"^gl(Get)?TexGen", "coord", [0x2000, 0x2001, 0x2002, 0x2003]),
+    (r"^gl(Get)?TexGen", "pname", [0x2500, 0x2501, 0x2502]),
+    (r"^gl(Get)?(Map|EvalMesh|Eval)", "target", rng(0x0D90, 0x0D98) + rng(0x0DB0, 0x0DB8)),
+    (r"^glHint", "target", [0x0C50, 0x0C51, 0x0C52, 0x0C53, 0x0C54, 0x8192, 0x84EF]),
+    (r"^glHint", "mode", [0x1100, 0x1101, 0x1102]),
+    (r"", "target", TEX_TARGETS),
+    (r"^gl(Get)?TexParameter|^gl(Get)?TexLevelParameter", "pname",
+     rng(0x2800, 0x2803) + [0x8072, 0x1004, 0x8066, 0x8191, 0x884A, 0x884B, 0x884C, 0x8501, 0x1000, 0x1001, 0x1003]
+     + rng(0x813A, 0x813D) + rng(0x805C, 0x8061)),
+    (r"^gl(Get)?Light[fi]", "pname", rng(0x1200, 0x1209)),
+    (r"^glLightModel", "pname", [0x0B51, 0x0B52, 0x0B53, 0x81F8]),
+    (r"^gl(Get)?Material", "pname", rng(0x1200, 0x1203) + [0x1600, 0x1601, 0x1602, 0x1603]),
+    (r"^glFog", "pname", rng(0x0B61, 0x0B66) + [0x8450]),
+    (r"^gl(Get)?Material|^glColorMaterial|^glPolygonMode|^glCullFace", "face", [0x0404, 0x0405, 0x0408]),
+    (r"^glColorMaterial", "mode", [0x1200, 0x1201, 0x1202, 0x1600, 0x1602]),
+    (r"^glPolygonMode", "mode", [0x1B00, 0x1B01, 0x1B02]),
+    (r"", "light", rng(0x4000, 0x4007)),
+    (r"", "plane", rng(0x3000, 0x3005)),
+    (r"", "type", TYPES_),
+    (r"", "format", FORMATS),
+    (r"", "internalformat", IFORMATS),
+    (r"", "internalFormat", IFORMATS),
+    (r"^glBlendFunc", "", [0, 1] + rng(0x0300, 0x0308) + rng(0x8001, 0x8004)),
+    (r"^glBlendEquation", "mode", [0x8006, 0x8007, 0x8008, 0x800A, 0x800B]),
+    (r"^gl(Depth|Alpha|Stencil)Func", "func", rng(0x0200, 0x0207)),
+    (r"^glStencilOp", "", [0, 0x1E00, 0x1E01, 0x1E02, 0x1E03, 0x150A, 0x8507, 0x8508]),
+    (r"^glLogicOp", "opcode", rng(0x1500, 0x150F)),
+    (r"^glMatrixMode", "mode", [0x1700, 0x1701, 0x1702]),
+    (r"^glShadeModel", "mode", [0x1D00, 0x1D01]),
+    (r"^glFrontFace", "mode", [0x0900, 0x0901]),
+    (r"^glRenderMode", "mode", [0x1C00, 0x1C01, 0x1C02]),
+    (r"^gl(Draw|Read)Buffer", "mode", [0x0404, 0x0405, 0x0408, 0x0400, 0x0401, 0]),
+    (r"^glAccum", "op", rng(0x0100, 0x0104)),
+    (r"^gl(Get)?PixelMap", "map", rng(0x0C70, 0x0C79)),
+    (r"^glPixelTransfer", "pname", rng(0x0D10, 0x0D1F) + rng(0x0D10, 0x0D1F)),
+    (r"^glCopyPixels", "type", [0x1800, 0x1801, 0x1802]),
+    (r"^gl(Active|ClientActive|MultiTexCoord)Texture|^glMultiTexCoord", "target", rng(0x84C0, 0x84C3)),
+    (r"^glActiveTexture|^glClientActiveTexture", "texture", rng(0x84C0, 0x84C3)),
+    (r"^glGet(Integer|Float|Double|Boolean)v", "pname",
+     [0x0BA2, 0x0BA6, 0x0BA7, 0x0BA8, 0x0D3A, 0x0D33, 0x0B21, 0x0B11, 0x0C10, 0x0B00, 0x8894, 0x8895,
+      0x0BB0, 0x0BB1, 0x0D32, 0x0B31, 0x0B32, 0x0B70, 0x0B73, 0x0C22, 0x0B02, 0x0D50, 0x84E2, 0x0B30]),
+    (r"^glTexImage|^glTexSubImage|^glCopyTex|^glGetTexImage", "target", [0x0DE1, 0x0DE0, 0x806F, 0x8515]),
+    (r"", "param", VALUES),
+]
+
+
+def hints(fname, pname):
+    for pat, name, vals in HINTS:
+        if re.search(pat, fname) and (name == "" or name == pname):
+            return vals
+    return []
+
+
 def decoder(fname, p, slot):
     """Rust expression decoding parameter `p` of `fname`, and whether it is a learned enum."""
     n, t = p["name"], p["type"]
@@ -210,7 +292,7 @@ def decoder(fname, p, slot):
         return "f.count()", False
     if ln == "border":
         return "f.border()", False
-    if ln == "internalformat" and t == "GLint":
+    if (ln == "internalformat" or ln == "param") and t == "GLint":
         return f"f.internal_format({slot})", True
     if ln == "list":
         return "f.list_name()", False
@@ -249,6 +331,7 @@ def main():
     w("")
     arms = []
     slot = 0
+    slot_hints = []
     for i, n in enumerate(names):
         mod, nparams = exports[n]
         _, ret, params = protos[n]
@@ -268,6 +351,7 @@ def main():
         for k, p in enumerate(params):
             expr, is_enum = decoder(n, p, slot)
             if is_enum:
+                slot_hints.append(hints(n, p["name"]))
                 learned.append((slot, f"a{k}"))
                 slot += 1
             lines.append(f"            let a{k} = {expr};")
@@ -289,8 +373,16 @@ def main():
             lines.append(f"            if f.after({i}) {{ " + " ".join(f"f.learn({s}, {a} as u32);" for s, a in learned) + " }")
         else:
             lines.append(f"            f.after({i});")
+        if n in POST_SANITIZE:
+            lines.append("            f.sanitize_arrays();")
         lines.append("        }")
         arms.extend(lines)
+    w("/// The enum values each learned slot starts with.")
+    w("pub const HINTS: &[&[u32]] = &[")
+    for h in slot_hints:
+        w("    &[" + ", ".join(f"0x{v:X}" for v in h) + "],")
+    w("];")
+    w("")
     w(f"/// Number of learned enum parameters (`Fuzz::enum_` slots).")
     w(f"pub const ENUM_SLOTS: usize = {slot};")
     w("")

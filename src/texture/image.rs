@@ -205,6 +205,14 @@ impl Context {
             return false;
         }
         let modes = self.pixel_store.unpack;
+        // The client's image is copied into the list: an allocation that fails
+        // (a size no texture can have, say) is GL_OUT_OF_MEMORY, not an abort.
+        if let Some(d) = data {
+            if Vec::<u8>::new().try_reserve_exact(d.len()).is_err() {
+                self.gl_error(GlError::OutOfMemory, &format!("glNewList: no memory for a {} byte image", d.len()));
+                return true;
+            }
+        }
         let data = data.map(Arc::from);
         self.save(|| crate::dlist::Cmd::TexImage(Box::new(ImageCmd { op, dims, target, level, size, format, ty, data, modes })))
     }

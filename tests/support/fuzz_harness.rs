@@ -16,7 +16,7 @@
 //! - one colour buffer of 64 x 64 RGBA8 per context slot.
 #![allow(non_snake_case, clippy::missing_safety_doc, dead_code)]
 
-use crate::fuzz_calls::{self, ENUM_SLOTS, GL_ENUMS, NAMES};
+use crate::fuzz_calls::{self, GL_ENUMS, NAMES};
 use std::ffi::c_void;
 use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering};
 use std::sync::{Mutex, Once};
@@ -169,6 +169,9 @@ pub struct Fuzz {
     in_begin: bool,
     /// Calls made in this input.
     pub calls: u64,
+    /// Calls that raised no error, and steps with no current context.
+    pub ok_calls: u64,
+    pub no_ctx_calls: u64,
     /// Findings other than panics (bad glGetError values).
     pub findings: Vec<String>,
     vertex_ids: Vec<usize>,
@@ -205,7 +208,7 @@ impl Fuzz {
             src,
             exhausted: false,
             trace: std::env::var("SWGL_FUZZ_TRACE").map(|v| v == "1").unwrap_or(false),
-            learned: vec![Vec::new(); ENUM_SLOTS],
+            learned: fuzz_calls::HINTS.iter().map(|h| h.to_vec()).collect(),
             s: m.scratch,
             idx: m.indices,
             ctx: [std::ptr::null_mut(); SLOTS],
@@ -215,6 +218,8 @@ impl Fuzz {
             nested: 0,
             in_begin: false,
             calls: 0,
+            ok_calls: 0,
+            no_ctx_calls: 0,
             findings: Vec::new(),
             vertex_ids,
         }
@@ -293,7 +298,7 @@ impl Fuzz {
     }
     pub fn learn(&mut self, slot: usize, v: u32) {
         let l = &mut self.learned[slot];
-        if l.len() < 48 && !l.contains(&v) {
+        if l.len() < 96 && !l.contains(&v) {
             l.push(v);
         }
     }
@@ -339,7 +344,9 @@ impl Fuzz {
     }
     /// A texture image dimension: small, or above every limit (must be refused).
     pub fn tex_dim(&mut self) -> i32 {
-        if self.byte() < 16 {
+        // (Not while compiling a list: the GL copies the client's image then,
+        // before it checks the size against the limits.)
+        if self.byte() < 16 && self.compiling.is_none() {
             self.pick(&[i32::MAX, 1 << 20, 1 << 16])
         } else {
             self.dim()
@@ -490,6 +497,9 @@ impl Fuzz {
         if self.compiling.is_some() && self.compile_calls >= LIST_CALLS {
             self.end_list();
         }
+        if e == GL_NO_ERROR {
+            self.ok_calls += 1;
+        }
         e == GL_NO_ERROR && !self.in_begin && self.compiling.is_none()
     }
 
@@ -576,6 +586,7 @@ macro_rules! call {
 
 impl Fuzz {
     pub fn custom_glBegin(&mut self, id: usize) {
+        self.dump_arrays();
         let m = self.mode();
         let in_list = self.compiling.is_some();
         let was = self.in_begin;
@@ -591,6 +602,7 @@ impl Fuzz {
         let _ = was;
     }
     pub fn custom_glDrawArrays(&mut self, id: usize) {
+        self.dump_arrays();
         let m = self.mode();
         let first = self.pick(&[0, 0, 0, 1, 2, 3, 7, 16, 100, 4000, -1, i32::MIN]);
         let mut count = self.draw_count();
@@ -600,6 +612,7 @@ impl Fuzz {
         call!(self, id, gl_arrays::glDrawArrays(m, first, count), "{:#x}, {}, {}", m, first, count);
     }
     pub fn custom_glDrawElements(&mut self, id: usize) {
+        self.dump_arrays();
         let m = self.mode();
         let count = self.draw_count();
         let ty = self.ty_index();
@@ -607,6 +620,7 @@ impl Fuzz {
         call!(self, id, gl_arrays::glDrawElements(m, count, ty, p as _), "{:#x}, {}, {:#x}, {}", m, count, ty, self.pn(p));
     }
     pub fn custom_glDrawRangeElements(&mut self, id: usize) {
+        self.dump_arrays();
         let m = self.mode();
         let start = self.pick(&[0u32, 0, 1, 3, 16, 4095, u32::MAX, 2000]);
         let end = self.pick(&[0u32, 4095, 4095, 3, 16, 100, u32::MAX, 2000]);
@@ -615,7 +629,96 @@ impl Fuzz {
         let p = self.index_ptr();
         call!(self, id, gl_arrays::glDrawRangeElements(m, start, end, count, ty, p as _), "{:#x}, {}, {}, {}, {:#x}, {}", m, start, end, count, ty, self.pn(p));
     }
+    /// Logs the enabled arrays (trace mode, before a draw).
+    fn dump_arrays(&mut self) {
+        if !self.trace || self.in_begin {
+            return;
+        }
+        // (enable, pointer, size, type, stride, buffer binding)
+        let arrays = [
+            ("vertex", 0x8074, 0x808E, 0x807A, 0x807B, 0x807C, 0x8896),
+            ("normal", 0x8075, 0x808F, 0, 0x807E, 0x807F, 0x8897),
+            ("color", 0x8076, 0x8090, 0x8081, 0x8082, 0x8083, 0x8898),
+            ("index", 0x8077, 0x8091, 0, 0x8085, 0x8086, 0x8899),
+            ("texcoord", 0x8078, 0x8092, 0x8088, 0x8089, 0x808A, 0x889A),
+            ("edge", 0x8079, 0x8093, 0, 0, 0x808C, 0x889B),
+            ("fog", 0x8457, 0x8456, 0, 0x8454, 0x8455, 0x889D),
+            ("secondary", 0x845E, 0x845D, 0x845A, 0x845B, 0x845C, 0x889C),
+        ];
+        for (name, en, ptr, size, ty, stride, buf) in arrays {
+            if gl::glIsEnabled(en) == 0 {
+                continue;
+            }
+            let mut p: *mut c_void = std::ptr::null_mut();
+            unsafe { gl_arrays::glGetPointerv(ptr, &mut p) };
+            let g = |s: &mut Self, q: u32| if q == 0 { -1 } else { s.get_int(q) };
+            let (sz, t, st, b) = (g(self, size), g(self, ty), g(self, stride), g(self, buf));
+            self.log(format!("  array {name}: {} size {sz} type {t:#x} stride {st} buffer {b}", self.pn(p as *const u8)));
+        }
+        gl::glGetError();
+    }
+
+    /// After glDeleteBuffers or glPopClientAttrib: an array whose buffer was
+    /// deleted keeps its pointer, now a client address (any GL would read
+    /// there); point such arrays back into the scratch memory.
+    pub fn sanitize_arrays(&mut self) {
+        if self.in_begin {
+            return;
+        }
+        let s0 = self.s as usize;
+        let outside = |p: *mut c_void| !(p as usize >= s0 && (p as usize) < s0 + SCRATCH);
+        let base = unsafe { self.s.add(F32_AT) } as *const c_void;
+        let mut units = 0;
+        let active = self.get_int(0x84E1);
+        unsafe { gl::glGetIntegerv(0x84E2, &mut units) };
+        for unit in 0..units.clamp(1, 8) as u32 {
+            unsafe { swgl::capi::gl_tex::glClientActiveTexture(0x84C0 + unit) };
+            let mut p: *mut c_void = std::ptr::null_mut();
+            unsafe { gl_arrays::glGetPointerv(0x8092, &mut p) };
+            if self.get_int(0x889A) == 0 && outside(p) {
+                let (sz, t, st) = (self.get_int(0x8088), self.get_int(0x8089) as u32, self.get_int(0x808A));
+                unsafe { gl_arrays::glTexCoordPointer(sz, t, st, base) };
+            }
+        }
+        unsafe { swgl::capi::gl_tex::glClientActiveTexture(active as u32) };
+        // (pointer, size, type, stride, binding) of the other arrays.
+        let arrays = [
+            (0x808E, 0x807A, 0x807B, 0x807C, 0x8896),
+            (0x808F, 0, 0x807E, 0x807F, 0x8897),
+            (0x8090, 0x8081, 0x8082, 0x8083, 0x8898),
+            (0x8091, 0, 0x8085, 0x8086, 0x8899),
+            (0x8093, 0, 0, 0x808C, 0x889B),
+            (0x8456, 0, 0x8454, 0x8455, 0x889D),
+            (0x845D, 0x845A, 0x845B, 0x845C, 0x889C),
+        ];
+        for (k, (ptr, size, ty, stride, buf)) in arrays.into_iter().enumerate() {
+            let mut p: *mut c_void = std::ptr::null_mut();
+            unsafe { gl_arrays::glGetPointerv(ptr, &mut p) };
+            if self.get_int(buf) != 0 || !outside(p) {
+                continue;
+            }
+            let g = |s: &mut Self, q: u32| if q == 0 { 0 } else { s.get_int(q) };
+            let (sz, t, st) = (g(self, size), g(self, ty) as u32, g(self, stride));
+            unsafe {
+                match k {
+                    0 => gl_arrays::glVertexPointer(sz, t, st, base),
+                    1 => gl_arrays::glNormalPointer(t, st, base),
+                    2 => gl_arrays::glColorPointer(sz, t, st, base),
+                    3 => gl_arrays::glIndexPointer(t, st, base),
+                    4 => gl_arrays::glEdgeFlagPointer(st, base),
+                    5 => gl_arrays::glFogCoordPointer(t, st, base),
+                    _ => gl_arrays::glSecondaryColorPointer(sz, t, st, base),
+                }
+            }
+        }
+        gl::glGetError();
+        if self.trace {
+            self.log("(sanitized array pointers)".into());
+        }
+    }
+
     pub fn custom_glArrayElement(&mut self, id: usize) {
+        self.dump_arrays();
         let i = if self.byte() < 200 { self.below(64) as i32 } else { self.pick(&[-1, -4, 4095, 1000]) };
         call!(self, id, gl_arrays::glArrayElement(i), "{}", i);
     }
@@ -946,7 +1049,7 @@ impl Fuzz {
         call!(self, id, osm::OSMesaDestroyContext(c), "slot {}", i);
     }
     pub fn custom_OSMesaMakeCurrent(&mut self, id: usize) {
-        let i = self.byte() as usize % (SLOTS + 1);
+        let i = if self.byte() < 16 { SLOTS } else { self.byte() as usize % SLOTS };
         let (c, buf) = if i == SLOTS { (std::ptr::null_mut(), std::ptr::null_mut()) } else { (self.ctx[i], mem().slots[i]) };
         let buf = if self.byte() < 8 { if buf.is_null() { mem().slots[0] } else { std::ptr::null_mut() } } else { buf };
         let ty = self.pick(&[0x1401u32, 0x1401, 0x1401, 0x8363, 0x1406, 0x1403, 0]);
@@ -1009,6 +1112,12 @@ impl Fuzz {
 
     /// One step: a random entry point, or a short scenario.
     pub fn step(&mut self) {
+        if osm::OSMesaGetCurrentContext().is_null() {
+            self.no_ctx_calls += 1;
+            if self.byte() < 48 {
+                return self.recover_context();
+            }
+        }
         let r = self.byte();
         match r {
             0..=219 => {
@@ -1086,6 +1195,26 @@ impl Fuzz {
                 fuzz_calls::call(self, id);
             }
         }
+    }
+
+    /// No context is current: make one current (creating it if none is left).
+    fn recover_context(&mut self) {
+        let i = self.byte() as usize % SLOTS;
+        if self.ctx[i].is_null() {
+            self.ctx[i] = osm::OSMesaCreateContextExt(self.format(), 24, 8, 0, std::ptr::null_mut());
+        }
+        let w = 1 + self.below(64) as i32;
+        let h = 1 + self.below(64) as i32;
+        for ty in [0x1401u32, 0x8363] {
+            if self.trace {
+                self.log(format!("(recover) OSMesaMakeCurrent(slot {i}, buf, {ty:#x}, {w}, {h})"));
+            }
+            if unsafe { osm::OSMesaMakeCurrent(self.ctx[i], mem().slots[i] as _, ty, w, h) } != 0 {
+                break;
+            }
+        }
+        self.in_begin = false;
+        self.compiling = None;
     }
 
     /// Starts an input: one ordinary context, current.
