@@ -1055,6 +1055,11 @@ impl Fuzz {
         let ty = self.pick(&[0x1401u32, 0x1401, 0x1401, 0x8363, 0x1406, 0x1403, 0]);
         let mut dim = || if self.byte() < 240 { 1 + self.below(64) as i32 } else { self.pick(&[0, -1, 16385, i32::MAX, i32::MIN]) };
         let (w, h) = (dim(), dim());
+        // The harness models one list compilation: end it before switching
+        // (a context left compiling would take any glCallList, cycles included).
+        if self.compiling.is_some() {
+            self.end_list();
+        }
         let (ok, _) = call!(self, id, osm::OSMesaMakeCurrent(c, buf as _, ty, w, h), "slot {}, buf, {:#x}, {}, {}", i, ty, w, h);
         if ok != 0 {
             self.in_begin = false;
