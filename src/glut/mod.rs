@@ -341,10 +341,16 @@ mod tests {
             _ => None,
         });
         assert_eq!((h.frames, h.frame_ms, h.output), (5, 40, None));
+        // Each key and each click is a press and a release; within a frame
+        // mouse events come before keys.
         let frames: Vec<u64> = h.script.iter().map(|s| s.frame).collect();
-        assert_eq!(frames, vec![0, 2, 2, 2, 2]);
-        assert!(matches!(h.script[1].event, script::Event::Mouse { .. }));
-        assert!(matches!(h.script[3].event, script::Event::Key { .. }));
+        assert_eq!(frames, vec![0, 0, 2, 2, 2, 2]);
+        assert!(matches!(h.script[0].event, script::Event::Key { down: true, .. }));
+        assert!(matches!(h.script[1].event, script::Event::Key { down: false, .. }));
+        assert!(matches!(h.script[2].event, script::Event::Mouse { .. }));
+        assert!(matches!(h.script[3].event, script::Event::Mouse { .. }));
+        assert!(matches!(h.script[4].event, script::Event::Key { down: true, .. }));
+        assert!(matches!(h.script[5].event, script::Event::Key { down: false, .. }));
     }
 
     #[test]
