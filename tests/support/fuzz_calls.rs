@@ -1208,9 +1208,6 @@ pub const HINTS: &[&[u32]] = &[
     &[],
 ];
 
-/// Number of learned enum parameters (`Fuzz::enum_` slots).
-pub const ENUM_SLOTS: usize = 423;
-
 /// Decodes the arguments of entry point `id` from the stream and calls it.
 pub fn call(f: &mut Fuzz, id: usize) {
     match id {

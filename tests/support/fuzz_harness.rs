@@ -672,15 +672,15 @@ impl Fuzz {
         let active = self.get_int(0x84E1);
         unsafe { gl::glGetIntegerv(0x84E2, &mut units) };
         for unit in 0..units.clamp(1, 8) as u32 {
-            unsafe { swgl::capi::gl_tex::glClientActiveTexture(0x84C0 + unit) };
+            swgl::capi::gl_tex::glClientActiveTexture(0x84C0 + unit);
             let mut p: *mut c_void = std::ptr::null_mut();
             unsafe { gl_arrays::glGetPointerv(0x8092, &mut p) };
             if self.get_int(0x889A) == 0 && outside(p) {
                 let (sz, t, st) = (self.get_int(0x8088), self.get_int(0x8089) as u32, self.get_int(0x808A));
-                unsafe { gl_arrays::glTexCoordPointer(sz, t, st, base) };
+                gl_arrays::glTexCoordPointer(sz, t, st, base);
             }
         }
-        unsafe { swgl::capi::gl_tex::glClientActiveTexture(active as u32) };
+        swgl::capi::gl_tex::glClientActiveTexture(active as u32);
         // (pointer, size, type, stride, binding) of the other arrays.
         let arrays = [
             (0x808E, 0x807A, 0x807B, 0x807C, 0x8896),
@@ -699,16 +699,14 @@ impl Fuzz {
             }
             let g = |s: &mut Self, q: u32| if q == 0 { 0 } else { s.get_int(q) };
             let (sz, t, st) = (g(self, size), g(self, ty) as u32, g(self, stride));
-            unsafe {
-                match k {
-                    0 => gl_arrays::glVertexPointer(sz, t, st, base),
-                    1 => gl_arrays::glNormalPointer(t, st, base),
-                    2 => gl_arrays::glColorPointer(sz, t, st, base),
-                    3 => gl_arrays::glIndexPointer(t, st, base),
-                    4 => gl_arrays::glEdgeFlagPointer(st, base),
-                    5 => gl_arrays::glFogCoordPointer(t, st, base),
-                    _ => gl_arrays::glSecondaryColorPointer(sz, t, st, base),
-                }
+            match k {
+                0 => gl_arrays::glVertexPointer(sz, t, st, base),
+                1 => gl_arrays::glNormalPointer(t, st, base),
+                2 => gl_arrays::glColorPointer(sz, t, st, base),
+                3 => gl_arrays::glIndexPointer(t, st, base),
+                4 => gl_arrays::glEdgeFlagPointer(st, base),
+                5 => gl_arrays::glFogCoordPointer(t, st, base),
+                _ => gl_arrays::glSecondaryColorPointer(sz, t, st, base),
             }
         }
         gl::glGetError();
