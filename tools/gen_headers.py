@@ -97,6 +97,8 @@ GLU_EXPORTED = [
     "gluPerspective", "gluProject", "gluQuadricCallback", "gluQuadricDrawStyle",
     "gluQuadricNormals", "gluQuadricOrientation", "gluQuadricTexture", "gluSphere",
     "gluUnProject", "gluUnProject4", "gluPickMatrix",
+    "gluScaleImage", "gluBuild1DMipmaps", "gluBuild2DMipmaps", "gluBuild3DMipmaps",
+    "gluBuild1DMipmapLevels", "gluBuild2DMipmapLevels", "gluBuild3DMipmapLevels",
 ]
 
 
@@ -557,8 +559,7 @@ def gen_glu_h(facts):
     L += [proto_line(by_name[n]) for n in sorted(GLU_EXPORTED)]
     L += ["",
           banner("Not yet implemented"),
-          "/* Mipmap building (gluBuild*Mipmaps, gluBuild*MipmapLevels, gluScaleImage),",
-          " * gluPickMatrix, gluUnProject4, the tessellator (gluNewTess ... gluTessVertex,",
+          "/* The tessellator (gluNewTess ... gluTessVertex,",
           " * gluBeginPolygon/gluNextContour/gluEndPolygon) and NURBS (gluNewNurbsRenderer ...",
           " * gluPwlCurve) are declared here, sorted into the list above, as libswgl gains them.",
           " * tools/gen_headers.py: add the name to GLU_EXPORTED and re-run. */",

@@ -11,7 +11,7 @@ use super::{read_array, with_current};
 use crate::glu::{self, GlSink, Quadric};
 use crate::Context;
 use std::cell::RefCell;
-use std::ffi::{c_double, c_int, c_uchar, c_uint, CStr};
+use std::ffi::{c_double, c_int, c_uchar, c_uint, c_void, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::rc::Rc;
 
@@ -411,4 +411,99 @@ pub unsafe extern "C" fn gluCheckExtension(name: *const c_uchar, list: *const c_
     // SAFETY: both are non-null and, per the C API, NUL-terminated strings.
     let (name, list) = unsafe { (CStr::from_ptr(name.cast()), CStr::from_ptr(list.cast())) };
     guarded(0, || c_uchar::from(glu::check_extension(name.to_bytes(), list.to_bytes())))
+}
+
+// ----- mipmaps -------------------------------------------------------------
+
+/// The client image of a mipmap call as a slice (empty for NULL or an image
+/// the format and type cannot describe: the GLU checks report those).
+///
+/// # Safety
+/// A non-null `data` points to the whole image the unpack modes describe.
+unsafe fn client_image<'a>(c: &Context, dims: usize, format: c_uint, ty: c_uint, size: [c_int; 3], data: *const c_void) -> &'a [u8] {
+    let len = c.client_image_size(dims, format, ty, size[0], size[1], size[2]);
+    match len {
+        Some(n) if !data.is_null() => {
+            // SAFETY: the caller's contract: the image's `n` bytes are readable.
+            unsafe { std::slice::from_raw_parts(data as *const u8, n) }
+        }
+        _ => &[],
+    }
+}
+
+/// Runs a mipmap call on the current context; without one (or after a
+/// caught panic) returns GLU_INVALID_OPERATION.
+///
+/// # Safety
+/// As for [`client_image`].
+#[allow(clippy::too_many_arguments)]
+unsafe fn mipmaps(dims: usize, target: c_uint, internal: c_int, size: [c_int; 3], format: c_uint, ty: c_uint, levels: Option<[c_int; 3]>, data: *const c_void) -> c_int {
+    with_current(|c| {
+        // SAFETY: forwarded contract.
+        let img = unsafe { client_image(c, dims, format, ty, size, data) };
+        match levels {
+            None => glu::mipmap::build_mipmaps(c, dims, target, internal, size, format, ty, img),
+            Some([level, base, max]) => glu::mipmap::build_mipmap_levels(c, dims, target, internal, size, format, ty, level, base, max, img),
+        }
+    })
+    .unwrap_or(glu::mipmap::GLU_INVALID_OPERATION)
+}
+
+/// gluBuild1DMipmaps.
+#[no_mangle]
+pub unsafe extern "C" fn gluBuild1DMipmaps(target: c_uint, internal: c_int, width: c_int, format: c_uint, ty: c_uint, data: *const c_void) -> c_int {
+    // SAFETY: the caller's contract for `data`.
+    unsafe { mipmaps(1, target, internal, [width, 1, 1], format, ty, None, data) }
+}
+
+/// gluBuild2DMipmaps.
+#[no_mangle]
+pub unsafe extern "C" fn gluBuild2DMipmaps(target: c_uint, internal: c_int, width: c_int, height: c_int, format: c_uint, ty: c_uint, data: *const c_void) -> c_int {
+    // SAFETY: the caller's contract for `data`.
+    unsafe { mipmaps(2, target, internal, [width, height, 1], format, ty, None, data) }
+}
+
+/// gluBuild3DMipmaps.
+#[no_mangle]
+pub unsafe extern "C" fn gluBuild3DMipmaps(target: c_uint, internal: c_int, width: c_int, height: c_int, depth: c_int, format: c_uint, ty: c_uint, data: *const c_void) -> c_int {
+    // SAFETY: the caller's contract for `data`.
+    unsafe { mipmaps(3, target, internal, [width, height, depth], format, ty, None, data) }
+}
+
+/// gluBuild1DMipmapLevels.
+#[no_mangle]
+pub unsafe extern "C" fn gluBuild1DMipmapLevels(target: c_uint, internal: c_int, width: c_int, format: c_uint, ty: c_uint, level: c_int, base: c_int, max: c_int, data: *const c_void) -> c_int {
+    // SAFETY: the caller's contract for `data`.
+    unsafe { mipmaps(1, target, internal, [width, 1, 1], format, ty, Some([level, base, max]), data) }
+}
+
+/// gluBuild2DMipmapLevels.
+#[no_mangle]
+pub unsafe extern "C" fn gluBuild2DMipmapLevels(target: c_uint, internal: c_int, width: c_int, height: c_int, format: c_uint, ty: c_uint, level: c_int, base: c_int, max: c_int, data: *const c_void) -> c_int {
+    // SAFETY: the caller's contract for `data`.
+    unsafe { mipmaps(2, target, internal, [width, height, 1], format, ty, Some([level, base, max]), data) }
+}
+
+/// gluBuild3DMipmapLevels.
+#[no_mangle]
+pub unsafe extern "C" fn gluBuild3DMipmapLevels(target: c_uint, internal: c_int, width: c_int, height: c_int, depth: c_int, format: c_uint, ty: c_uint, level: c_int, base: c_int, max: c_int, data: *const c_void) -> c_int {
+    // SAFETY: the caller's contract for `data`.
+    unsafe { mipmaps(3, target, internal, [width, height, depth], format, ty, Some([level, base, max]), data) }
+}
+
+/// gluScaleImage: reads `data_in` with the unpack modes, writes `data_out`
+/// with the pack modes.
+#[no_mangle]
+pub unsafe extern "C" fn gluScaleImage(format: c_uint, w_in: c_int, h_in: c_int, ty_in: c_uint, data_in: *const c_void, w_out: c_int, h_out: c_int, ty_out: c_uint, data_out: *mut c_void) -> c_int {
+    with_current(|c| {
+        // SAFETY: the caller's contract for `data_in`.
+        let input = unsafe { client_image(c, 2, format, ty_in, [w_in, h_in, 1], data_in) };
+        let output: &mut [u8] = match glu::mipmap::pack_size(c, format, ty_out, w_out, h_out) {
+            // SAFETY: the caller's contract: `data_out` holds the whole output image.
+            Some(n) if !data_out.is_null() => unsafe { std::slice::from_raw_parts_mut(data_out as *mut u8, n) },
+            _ => &mut [],
+        };
+        glu::mipmap::scale_image(c, format, w_in, h_in, ty_in, input, w_out, h_out, ty_out, output)
+    })
+    .unwrap_or(glu::mipmap::GLU_INVALID_OPERATION)
 }

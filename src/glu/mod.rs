@@ -12,6 +12,7 @@
 //! `tests/glu_trace.rs`.
 
 pub mod matrix;
+pub mod mipmap;
 pub mod quadric;
 mod cylinder;
 mod disk;
