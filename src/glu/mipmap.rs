@@ -10,9 +10,21 @@
 //!   dimension above 1 is halved;
 //! - the client image is read with the unpack modes; the levels are uploaded
 //!   tightly packed (alignment 1), and the unpack modes are restored;
-//! - levels are box-filtered halvings, computed in the client type (integer
-//!   types round `(sum + n / 2) / n`, floats average exactly, packed types
+//! - levels are box-filtered halvings, computed in the client type (8- and
+//!   16-bit integers: four texels round `(sum + 2) / 4`, a pair along a
+//!   dimension of 1 truncates `sum / 2`; floats average exactly; packed types
 //!   average their fields as fractions); a dimension of 1 stays 1;
+//! - the 2D rescale is an area-weighted box filter that truncates; the 1D
+//!   rescale and gluScaleImage work on 16-bit fractions (`v * 257` in,
+//!   `u >> 8` out for bytes), a box as wide as the scale factor when
+//!   shrinking, one texel wide (a linear interpolation) when growing;
+//!
+//! Not matched (see capi-tests/glu_mipmaps.c): Mesa's 3D filters, its
+//! handling of SWAP_BYTES and ROW_LENGTH past level 0, the rounding of
+//! packed types' halved levels and of 32-bit integer pairs, and the 1D
+//! rescale's and halving's rounding (one level in places; 1D levels are
+//! halved here on 16-bit fractions). Mesa bugs not reproduced: a
+//! rescale that keeps the height leaves the last row unwritten.
 //! - the `*MipmapLevels` calls do not rescale: a dimension that is not a
 //!   power of two halves by `floor(n / 2)`, averaging the last pixel pairs
 //!   that exist.
@@ -402,6 +414,8 @@ fn upload_chain(ctx: &mut Context, dims: usize, target: u32, internal: i32, form
     let elem = Elem::of(ty).expect("checked type");
     let saved = ctx.pixel_store.unpack;
     ctx.pixel_store.unpack = StoreModes { alignment: 1, ..StoreModes::default() };
+    // 1D chains are halved on 16-bit fractions, each level converted back.
+    let mut unit = (dims == 1).then(|| to_unit(&img, elem));
     loop {
         if level > max {
             break;
@@ -413,7 +427,13 @@ fn upload_chain(ctx: &mut Context, dims: usize, target: u32, internal: i32, form
         if img.w == 1 && img.h == 1 && img.d == 1 {
             break;
         }
-        img = if dims == 1 { scale_1d(&img, elem, (img.w / 2).max(1)) } else { halve(&img, elem) };
+        match unit.as_mut() {
+            Some(u) => {
+                *u = scale_linear(u, (u.w / 2).max(1), 1);
+                img = from_unit(u, elem);
+            }
+            None => img = halve(&img, elem),
+        }
         level += 1;
     }
     ctx.pixel_store.unpack = saved;
@@ -522,8 +542,8 @@ pub fn scale_image(ctx: &mut Context, format: u32, w_in: i32, h_in: i32, ty_in: 
     0
 }
 
-/// A 1D image rescaled (or halved) the way Mesa's GLU does it for the 1D
-/// calls: through gluScaleImage's filter.
+/// A non-power-of-two 1D image rescaled for the 1D calls: through
+/// gluScaleImage's filter (Mesa's results differ by one level in places).
 fn scale_1d(img: &Image, elem: Elem, nw: usize) -> Image {
     from_unit(&scale_linear(&to_unit(img, elem), nw, 1), elem)
 }
