@@ -368,6 +368,7 @@ def main():
         fa = "".join(", " + a for a in fargs)
         lines.append(f'            if f.trace {{ f.log(format!("{n}({", ".join(fmt)})"{fa})); }}')
         lines.append(f"            f.enter({i});")
+        lines.append("            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.")
         lines.append(f"            let _r = unsafe {{ swgl::capi::{mod}::{n}({args}) }};")
         if learned:
             lines.append(f"            if f.after({i}) {{ " + " ".join(f"f.learn({s}, {a} as u32);" for s, a in learned) + " }")

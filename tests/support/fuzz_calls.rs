@@ -665,6 +665,12 @@ pub const NAMES: &[&str] = &[
     "glWindowPos4ivMESA",
     "glWindowPos4sMESA",
     "glWindowPos4svMESA",
+    "gluBuild1DMipmapLevels",
+    "gluBuild1DMipmaps",
+    "gluBuild2DMipmapLevels",
+    "gluBuild2DMipmaps",
+    "gluBuild3DMipmapLevels",
+    "gluBuild3DMipmaps",
     "gluCheckExtension",
     "gluCylinder",
     "gluDeleteQuadric",
@@ -683,6 +689,7 @@ pub const NAMES: &[&str] = &[
     "gluQuadricNormals",
     "gluQuadricOrientation",
     "gluQuadricTexture",
+    "gluScaleImage",
     "gluSphere",
     "gluUnProject",
     "gluUnProject4",
@@ -1201,9 +1208,36 @@ pub const HINTS: &[&[u32]] = &[
     &[0x1400, 0x1401, 0x1402, 0x1403, 0x1404, 0x1405, 0x1406, 0x1407, 0x1408, 0x1409, 0x140A, 0x1A00, 0x8032, 0x8033, 0x8034, 0x8035, 0x8036, 0x8362, 0x8363, 0x8364, 0x8365, 0x8366, 0x8367, 0x8368],
     &[0x8892, 0x8893],
     &[0x8892, 0x8893],
+    &[0xDE1, 0xDE0, 0x806F, 0x8513, 0x8063, 0x8064, 0x8070, 0x851B, 0x8515, 0x8516, 0x8517, 0x8518, 0x8519, 0x851A],
+    &[0x1906, 0x1907, 0x1908, 0x1909, 0x190A, 0x803F, 0x8040, 0x8041, 0x8042, 0x8043, 0x8044, 0x8045, 0x8046, 0x8047, 0x8048, 0x8049, 0x804A, 0x804B, 0x804C, 0x804D, 0x804E, 0x804F, 0x8050, 0x8051, 0x8052, 0x8053, 0x8054, 0x8055, 0x8056, 0x8057, 0x8058, 0x8059, 0x805A, 0x805B, 0x83F0, 0x83F1, 0x83F2, 0x83F3, 0x81A5, 0x81A6, 0x81A7, 0x1, 0x2, 0x3, 0x4],
+    &[0x1900, 0x1901, 0x1902, 0x1903, 0x1904, 0x1905, 0x1906, 0x1907, 0x1908, 0x1909, 0x190A, 0x80E0, 0x80E1],
+    &[0x1400, 0x1401, 0x1402, 0x1403, 0x1404, 0x1405, 0x1406, 0x1407, 0x1408, 0x1409, 0x140A, 0x1A00, 0x8032, 0x8033, 0x8034, 0x8035, 0x8036, 0x8362, 0x8363, 0x8364, 0x8365, 0x8366, 0x8367, 0x8368],
+    &[0xDE1, 0xDE0, 0x806F, 0x8513, 0x8063, 0x8064, 0x8070, 0x851B, 0x8515, 0x8516, 0x8517, 0x8518, 0x8519, 0x851A],
+    &[0x1906, 0x1907, 0x1908, 0x1909, 0x190A, 0x803F, 0x8040, 0x8041, 0x8042, 0x8043, 0x8044, 0x8045, 0x8046, 0x8047, 0x8048, 0x8049, 0x804A, 0x804B, 0x804C, 0x804D, 0x804E, 0x804F, 0x8050, 0x8051, 0x8052, 0x8053, 0x8054, 0x8055, 0x8056, 0x8057, 0x8058, 0x8059, 0x805A, 0x805B, 0x83F0, 0x83F1, 0x83F2, 0x83F3, 0x81A5, 0x81A6, 0x81A7, 0x1, 0x2, 0x3, 0x4],
+    &[0x1900, 0x1901, 0x1902, 0x1903, 0x1904, 0x1905, 0x1906, 0x1907, 0x1908, 0x1909, 0x190A, 0x80E0, 0x80E1],
+    &[0x1400, 0x1401, 0x1402, 0x1403, 0x1404, 0x1405, 0x1406, 0x1407, 0x1408, 0x1409, 0x140A, 0x1A00, 0x8032, 0x8033, 0x8034, 0x8035, 0x8036, 0x8362, 0x8363, 0x8364, 0x8365, 0x8366, 0x8367, 0x8368],
+    &[0xDE1, 0xDE0, 0x806F, 0x8513, 0x8063, 0x8064, 0x8070, 0x851B, 0x8515, 0x8516, 0x8517, 0x8518, 0x8519, 0x851A],
+    &[0x1906, 0x1907, 0x1908, 0x1909, 0x190A, 0x803F, 0x8040, 0x8041, 0x8042, 0x8043, 0x8044, 0x8045, 0x8046, 0x8047, 0x8048, 0x8049, 0x804A, 0x804B, 0x804C, 0x804D, 0x804E, 0x804F, 0x8050, 0x8051, 0x8052, 0x8053, 0x8054, 0x8055, 0x8056, 0x8057, 0x8058, 0x8059, 0x805A, 0x805B, 0x83F0, 0x83F1, 0x83F2, 0x83F3, 0x81A5, 0x81A6, 0x81A7, 0x1, 0x2, 0x3, 0x4],
+    &[0x1900, 0x1901, 0x1902, 0x1903, 0x1904, 0x1905, 0x1906, 0x1907, 0x1908, 0x1909, 0x190A, 0x80E0, 0x80E1],
+    &[0x1400, 0x1401, 0x1402, 0x1403, 0x1404, 0x1405, 0x1406, 0x1407, 0x1408, 0x1409, 0x140A, 0x1A00, 0x8032, 0x8033, 0x8034, 0x8035, 0x8036, 0x8362, 0x8363, 0x8364, 0x8365, 0x8366, 0x8367, 0x8368],
+    &[0xDE1, 0xDE0, 0x806F, 0x8513, 0x8063, 0x8064, 0x8070, 0x851B, 0x8515, 0x8516, 0x8517, 0x8518, 0x8519, 0x851A],
+    &[0x1906, 0x1907, 0x1908, 0x1909, 0x190A, 0x803F, 0x8040, 0x8041, 0x8042, 0x8043, 0x8044, 0x8045, 0x8046, 0x8047, 0x8048, 0x8049, 0x804A, 0x804B, 0x804C, 0x804D, 0x804E, 0x804F, 0x8050, 0x8051, 0x8052, 0x8053, 0x8054, 0x8055, 0x8056, 0x8057, 0x8058, 0x8059, 0x805A, 0x805B, 0x83F0, 0x83F1, 0x83F2, 0x83F3, 0x81A5, 0x81A6, 0x81A7, 0x1, 0x2, 0x3, 0x4],
+    &[0x1900, 0x1901, 0x1902, 0x1903, 0x1904, 0x1905, 0x1906, 0x1907, 0x1908, 0x1909, 0x190A, 0x80E0, 0x80E1],
+    &[0x1400, 0x1401, 0x1402, 0x1403, 0x1404, 0x1405, 0x1406, 0x1407, 0x1408, 0x1409, 0x140A, 0x1A00, 0x8032, 0x8033, 0x8034, 0x8035, 0x8036, 0x8362, 0x8363, 0x8364, 0x8365, 0x8366, 0x8367, 0x8368],
+    &[0xDE1, 0xDE0, 0x806F, 0x8513, 0x8063, 0x8064, 0x8070, 0x851B, 0x8515, 0x8516, 0x8517, 0x8518, 0x8519, 0x851A],
+    &[0x1906, 0x1907, 0x1908, 0x1909, 0x190A, 0x803F, 0x8040, 0x8041, 0x8042, 0x8043, 0x8044, 0x8045, 0x8046, 0x8047, 0x8048, 0x8049, 0x804A, 0x804B, 0x804C, 0x804D, 0x804E, 0x804F, 0x8050, 0x8051, 0x8052, 0x8053, 0x8054, 0x8055, 0x8056, 0x8057, 0x8058, 0x8059, 0x805A, 0x805B, 0x83F0, 0x83F1, 0x83F2, 0x83F3, 0x81A5, 0x81A6, 0x81A7, 0x1, 0x2, 0x3, 0x4],
+    &[0x1900, 0x1901, 0x1902, 0x1903, 0x1904, 0x1905, 0x1906, 0x1907, 0x1908, 0x1909, 0x190A, 0x80E0, 0x80E1],
+    &[0x1400, 0x1401, 0x1402, 0x1403, 0x1404, 0x1405, 0x1406, 0x1407, 0x1408, 0x1409, 0x140A, 0x1A00, 0x8032, 0x8033, 0x8034, 0x8035, 0x8036, 0x8362, 0x8363, 0x8364, 0x8365, 0x8366, 0x8367, 0x8368],
+    &[0xDE1, 0xDE0, 0x806F, 0x8513, 0x8063, 0x8064, 0x8070, 0x851B, 0x8515, 0x8516, 0x8517, 0x8518, 0x8519, 0x851A],
+    &[0x1906, 0x1907, 0x1908, 0x1909, 0x190A, 0x803F, 0x8040, 0x8041, 0x8042, 0x8043, 0x8044, 0x8045, 0x8046, 0x8047, 0x8048, 0x8049, 0x804A, 0x804B, 0x804C, 0x804D, 0x804E, 0x804F, 0x8050, 0x8051, 0x8052, 0x8053, 0x8054, 0x8055, 0x8056, 0x8057, 0x8058, 0x8059, 0x805A, 0x805B, 0x83F0, 0x83F1, 0x83F2, 0x83F3, 0x81A5, 0x81A6, 0x81A7, 0x1, 0x2, 0x3, 0x4],
+    &[0x1900, 0x1901, 0x1902, 0x1903, 0x1904, 0x1905, 0x1906, 0x1907, 0x1908, 0x1909, 0x190A, 0x80E0, 0x80E1],
+    &[0x1400, 0x1401, 0x1402, 0x1403, 0x1404, 0x1405, 0x1406, 0x1407, 0x1408, 0x1409, 0x140A, 0x1A00, 0x8032, 0x8033, 0x8034, 0x8035, 0x8036, 0x8362, 0x8363, 0x8364, 0x8365, 0x8366, 0x8367, 0x8368],
     &[],
     &[],
     &[],
+    &[],
+    &[],
+    &[0x1900, 0x1901, 0x1902, 0x1903, 0x1904, 0x1905, 0x1906, 0x1907, 0x1908, 0x1909, 0x190A, 0x80E0, 0x80E1],
     &[],
     &[],
 ];
@@ -1229,6 +1263,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.float();
             if f.trace { f.log(format!("glAccum({:#x}, {:?})", a0, a1)); }
             f.enter(13);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glAccum(a0 as _, a1 as _) };
             if f.after(13) { f.learn(0, a0 as u32); }
         }
@@ -1236,6 +1271,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.enum_(1);
             if f.trace { f.log(format!("glActiveStencilFaceEXT({:#x})", a0)); }
             f.enter(14);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_ops::glActiveStencilFaceEXT(a0 as _) };
             if f.after(14) { f.learn(1, a0 as u32); }
         }
@@ -1243,6 +1279,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.enum_(2);
             if f.trace { f.log(format!("glActiveTexture({:#x})", a0)); }
             f.enter(15);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glActiveTexture(a0 as _) };
             if f.after(15) { f.learn(2, a0 as u32); }
         }
@@ -1250,6 +1287,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.enum_(3);
             if f.trace { f.log(format!("glActiveTextureARB({:#x})", a0)); }
             f.enter(16);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glActiveTextureARB(a0 as _) };
             if f.after(16) { f.learn(3, a0 as u32); }
         }
@@ -1258,6 +1296,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.float();
             if f.trace { f.log(format!("glAlphaFunc({:#x}, {:?})", a0, a1)); }
             f.enter(17);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glAlphaFunc(a0 as _, a1 as _) };
             if f.after(17) { f.learn(4, a0 as u32); }
         }
@@ -1267,6 +1306,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_out();
             if f.trace { f.log(format!("glAreTexturesResident({:?}, {}, {})", a0, f.pn(a1 as *const u8), f.pn(a2 as *const u8))); }
             f.enter(18);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glAreTexturesResident(a0 as _, a1 as _, a2 as _) };
             f.after(18);
         }
@@ -1276,6 +1316,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_out();
             if f.trace { f.log(format!("glAreTexturesResidentEXT({:?}, {}, {})", a0, f.pn(a1 as *const u8), f.pn(a2 as *const u8))); }
             f.enter(19);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glAreTexturesResidentEXT(a0 as _, a1 as _, a2 as _) };
             f.after(19);
         }
@@ -1287,6 +1328,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.name_u();
             if f.trace { f.log(format!("glBeginQuery({:#x}, {:?})", a0, a1)); }
             f.enter(23);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_query::glBeginQuery(a0 as _, a1 as _) };
             if f.after(23) { f.learn(5, a0 as u32); }
         }
@@ -1295,6 +1337,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.name_u();
             if f.trace { f.log(format!("glBeginQueryARB({:#x}, {:?})", a0, a1)); }
             f.enter(24);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_query::glBeginQueryARB(a0 as _, a1 as _) };
             if f.after(24) { f.learn(6, a0 as u32); }
         }
@@ -1303,6 +1346,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.name_u();
             if f.trace { f.log(format!("glBindBuffer({:#x}, {:?})", a0, a1)); }
             f.enter(25);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_buffer::glBindBuffer(a0 as _, a1 as _) };
             if f.after(25) { f.learn(7, a0 as u32); }
         }
@@ -1311,6 +1355,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.name_u();
             if f.trace { f.log(format!("glBindBufferARB({:#x}, {:?})", a0, a1)); }
             f.enter(26);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_buffer::glBindBufferARB(a0 as _, a1 as _) };
             if f.after(26) { f.learn(8, a0 as u32); }
         }
@@ -1319,6 +1364,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.name_u();
             if f.trace { f.log(format!("glBindTexture({:#x}, {:?})", a0, a1)); }
             f.enter(27);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glBindTexture(a0 as _, a1 as _) };
             if f.after(27) { f.learn(9, a0 as u32); }
         }
@@ -1327,6 +1373,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.name_u();
             if f.trace { f.log(format!("glBindTextureEXT({:#x}, {:?})", a0, a1)); }
             f.enter(28);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glBindTextureEXT(a0 as _, a1 as _) };
             if f.after(28) { f.learn(10, a0 as u32); }
         }
@@ -1340,6 +1387,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a6 = f.ptr_in(0);
             if f.trace { f.log(format!("glBitmap({:?}, {:?}, {:?}, {:?}, {:?}, {:?}, {})", a0, a1, a2, a3, a4, a5, f.pn(a6 as *const u8))); }
             f.enter(29);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glBitmap(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _, a6 as _) };
             f.after(29);
         }
@@ -1350,6 +1398,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.float();
             if f.trace { f.log(format!("glBlendColor({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(30);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_ops::glBlendColor(a0 as _, a1 as _, a2 as _, a3 as _) };
             f.after(30);
         }
@@ -1360,6 +1409,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.float();
             if f.trace { f.log(format!("glBlendColorEXT({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(31);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_ops::glBlendColorEXT(a0 as _, a1 as _, a2 as _, a3 as _) };
             f.after(31);
         }
@@ -1367,6 +1417,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.enum_(11);
             if f.trace { f.log(format!("glBlendEquation({:#x})", a0)); }
             f.enter(32);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_ops::glBlendEquation(a0 as _) };
             if f.after(32) { f.learn(11, a0 as u32); }
         }
@@ -1374,6 +1425,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.enum_(12);
             if f.trace { f.log(format!("glBlendEquationEXT({:#x})", a0)); }
             f.enter(33);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_ops::glBlendEquationEXT(a0 as _) };
             if f.after(33) { f.learn(12, a0 as u32); }
         }
@@ -1382,6 +1434,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.enum_(14);
             if f.trace { f.log(format!("glBlendEquationSeparate({:#x}, {:#x})", a0, a1)); }
             f.enter(34);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_ops::glBlendEquationSeparate(a0 as _, a1 as _) };
             if f.after(34) { f.learn(13, a0 as u32); f.learn(14, a1 as u32); }
         }
@@ -1390,6 +1443,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.enum_(16);
             if f.trace { f.log(format!("glBlendEquationSeparateEXT({:#x}, {:#x})", a0, a1)); }
             f.enter(35);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_ops::glBlendEquationSeparateEXT(a0 as _, a1 as _) };
             if f.after(35) { f.learn(15, a0 as u32); f.learn(16, a1 as u32); }
         }
@@ -1398,6 +1452,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.enum_(18);
             if f.trace { f.log(format!("glBlendFunc({:#x}, {:#x})", a0, a1)); }
             f.enter(36);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_ops::glBlendFunc(a0 as _, a1 as _) };
             if f.after(36) { f.learn(17, a0 as u32); f.learn(18, a1 as u32); }
         }
@@ -1408,6 +1463,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.enum_(22);
             if f.trace { f.log(format!("glBlendFuncSeparate({:#x}, {:#x}, {:#x}, {:#x})", a0, a1, a2, a3)); }
             f.enter(37);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_ops::glBlendFuncSeparate(a0 as _, a1 as _, a2 as _, a3 as _) };
             if f.after(37) { f.learn(19, a0 as u32); f.learn(20, a1 as u32); f.learn(21, a2 as u32); f.learn(22, a3 as u32); }
         }
@@ -1418,6 +1474,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.enum_(26);
             if f.trace { f.log(format!("glBlendFuncSeparateEXT({:#x}, {:#x}, {:#x}, {:#x})", a0, a1, a2, a3)); }
             f.enter(38);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_ops::glBlendFuncSeparateEXT(a0 as _, a1 as _, a2 as _, a3 as _) };
             if f.after(38) { f.learn(23, a0 as u32); f.learn(24, a1 as u32); f.learn(25, a2 as u32); f.learn(26, a3 as u32); }
         }
@@ -1431,6 +1488,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.bitfield();
             if f.trace { f.log(format!("glClear({:#x})", a0)); }
             f.enter(45);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glClear(a0 as _) };
             f.after(45);
         }
@@ -1441,6 +1499,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.float();
             if f.trace { f.log(format!("glClearAccum({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(46);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glClearAccum(a0 as _, a1 as _, a2 as _, a3 as _) };
             f.after(46);
         }
@@ -1451,6 +1510,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.float();
             if f.trace { f.log(format!("glClearColor({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(47);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glClearColor(a0 as _, a1 as _, a2 as _, a3 as _) };
             f.after(47);
         }
@@ -1458,6 +1518,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.double();
             if f.trace { f.log(format!("glClearDepth({:?})", a0)); }
             f.enter(48);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glClearDepth(a0 as _) };
             f.after(48);
         }
@@ -1465,6 +1526,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.float();
             if f.trace { f.log(format!("glClearIndex({:?})", a0)); }
             f.enter(49);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glClearIndex(a0 as _) };
             f.after(49);
         }
@@ -1472,6 +1534,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.int_full();
             if f.trace { f.log(format!("glClearStencil({:?})", a0)); }
             f.enter(50);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glClearStencil(a0 as _) };
             f.after(50);
         }
@@ -1479,6 +1542,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.enum_(27);
             if f.trace { f.log(format!("glClientActiveTexture({:#x})", a0)); }
             f.enter(51);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glClientActiveTexture(a0 as _) };
             if f.after(51) { f.learn(27, a0 as u32); }
         }
@@ -1486,6 +1550,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.enum_(28);
             if f.trace { f.log(format!("glClientActiveTextureARB({:#x})", a0)); }
             f.enter(52);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glClientActiveTextureARB(a0 as _) };
             if f.after(52) { f.learn(28, a0 as u32); }
         }
@@ -1494,6 +1559,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(2);
             if f.trace { f.log(format!("glClipPlane({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(53);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glClipPlane(a0 as _, a1 as _) };
             if f.after(53) { f.learn(29, a0 as u32); }
         }
@@ -1503,6 +1569,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.byte_();
             if f.trace { f.log(format!("glColor3b({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(54);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glColor3b(a0 as _, a1 as _, a2 as _) };
             f.after(54);
         }
@@ -1510,6 +1577,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glColor3bv({})", f.pn(a0 as *const u8))); }
             f.enter(55);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glColor3bv(a0 as _) };
             f.after(55);
         }
@@ -1519,6 +1587,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.double();
             if f.trace { f.log(format!("glColor3d({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(56);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glColor3d(a0 as _, a1 as _, a2 as _) };
             f.after(56);
         }
@@ -1526,6 +1595,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(2);
             if f.trace { f.log(format!("glColor3dv({})", f.pn(a0 as *const u8))); }
             f.enter(57);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glColor3dv(a0 as _) };
             f.after(57);
         }
@@ -1535,6 +1605,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.float();
             if f.trace { f.log(format!("glColor3f({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(58);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glColor3f(a0 as _, a1 as _, a2 as _) };
             f.after(58);
         }
@@ -1542,6 +1613,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(1);
             if f.trace { f.log(format!("glColor3fv({})", f.pn(a0 as *const u8))); }
             f.enter(59);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glColor3fv(a0 as _) };
             f.after(59);
         }
@@ -1551,6 +1623,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.int_full();
             if f.trace { f.log(format!("glColor3i({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(60);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glColor3i(a0 as _, a1 as _, a2 as _) };
             f.after(60);
         }
@@ -1558,6 +1631,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glColor3iv({})", f.pn(a0 as *const u8))); }
             f.enter(61);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glColor3iv(a0 as _) };
             f.after(61);
         }
@@ -1567,6 +1641,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.short();
             if f.trace { f.log(format!("glColor3s({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(62);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glColor3s(a0 as _, a1 as _, a2 as _) };
             f.after(62);
         }
@@ -1574,6 +1649,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glColor3sv({})", f.pn(a0 as *const u8))); }
             f.enter(63);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glColor3sv(a0 as _) };
             f.after(63);
         }
@@ -1583,6 +1659,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ubyte();
             if f.trace { f.log(format!("glColor3ub({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(64);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glColor3ub(a0 as _, a1 as _, a2 as _) };
             f.after(64);
         }
@@ -1590,6 +1667,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glColor3ubv({})", f.pn(a0 as *const u8))); }
             f.enter(65);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glColor3ubv(a0 as _) };
             f.after(65);
         }
@@ -1599,6 +1677,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.name_u();
             if f.trace { f.log(format!("glColor3ui({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(66);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glColor3ui(a0 as _, a1 as _, a2 as _) };
             f.after(66);
         }
@@ -1606,6 +1685,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glColor3uiv({})", f.pn(a0 as *const u8))); }
             f.enter(67);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glColor3uiv(a0 as _) };
             f.after(67);
         }
@@ -1615,6 +1695,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ushort();
             if f.trace { f.log(format!("glColor3us({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(68);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glColor3us(a0 as _, a1 as _, a2 as _) };
             f.after(68);
         }
@@ -1622,6 +1703,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glColor3usv({})", f.pn(a0 as *const u8))); }
             f.enter(69);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glColor3usv(a0 as _) };
             f.after(69);
         }
@@ -1632,6 +1714,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.byte_();
             if f.trace { f.log(format!("glColor4b({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(70);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glColor4b(a0 as _, a1 as _, a2 as _, a3 as _) };
             f.after(70);
         }
@@ -1639,6 +1722,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glColor4bv({})", f.pn(a0 as *const u8))); }
             f.enter(71);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glColor4bv(a0 as _) };
             f.after(71);
         }
@@ -1649,6 +1733,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.double();
             if f.trace { f.log(format!("glColor4d({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(72);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glColor4d(a0 as _, a1 as _, a2 as _, a3 as _) };
             f.after(72);
         }
@@ -1656,6 +1741,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(2);
             if f.trace { f.log(format!("glColor4dv({})", f.pn(a0 as *const u8))); }
             f.enter(73);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glColor4dv(a0 as _) };
             f.after(73);
         }
@@ -1666,6 +1752,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.float();
             if f.trace { f.log(format!("glColor4f({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(74);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glColor4f(a0 as _, a1 as _, a2 as _, a3 as _) };
             f.after(74);
         }
@@ -1673,6 +1760,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(1);
             if f.trace { f.log(format!("glColor4fv({})", f.pn(a0 as *const u8))); }
             f.enter(75);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glColor4fv(a0 as _) };
             f.after(75);
         }
@@ -1683,6 +1771,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.int_full();
             if f.trace { f.log(format!("glColor4i({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(76);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glColor4i(a0 as _, a1 as _, a2 as _, a3 as _) };
             f.after(76);
         }
@@ -1690,6 +1779,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glColor4iv({})", f.pn(a0 as *const u8))); }
             f.enter(77);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glColor4iv(a0 as _) };
             f.after(77);
         }
@@ -1700,6 +1790,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.short();
             if f.trace { f.log(format!("glColor4s({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(78);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glColor4s(a0 as _, a1 as _, a2 as _, a3 as _) };
             f.after(78);
         }
@@ -1707,6 +1798,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glColor4sv({})", f.pn(a0 as *const u8))); }
             f.enter(79);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glColor4sv(a0 as _) };
             f.after(79);
         }
@@ -1717,6 +1809,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.ubyte();
             if f.trace { f.log(format!("glColor4ub({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(80);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glColor4ub(a0 as _, a1 as _, a2 as _, a3 as _) };
             f.after(80);
         }
@@ -1724,6 +1817,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glColor4ubv({})", f.pn(a0 as *const u8))); }
             f.enter(81);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glColor4ubv(a0 as _) };
             f.after(81);
         }
@@ -1734,6 +1828,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.name_u();
             if f.trace { f.log(format!("glColor4ui({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(82);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glColor4ui(a0 as _, a1 as _, a2 as _, a3 as _) };
             f.after(82);
         }
@@ -1741,6 +1836,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glColor4uiv({})", f.pn(a0 as *const u8))); }
             f.enter(83);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glColor4uiv(a0 as _) };
             f.after(83);
         }
@@ -1751,6 +1847,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.ushort();
             if f.trace { f.log(format!("glColor4us({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(84);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glColor4us(a0 as _, a1 as _, a2 as _, a3 as _) };
             f.after(84);
         }
@@ -1758,6 +1855,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glColor4usv({})", f.pn(a0 as *const u8))); }
             f.enter(85);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glColor4usv(a0 as _) };
             f.after(85);
         }
@@ -1768,6 +1866,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.boolean();
             if f.trace { f.log(format!("glColorMask({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(86);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glColorMask(a0 as _, a1 as _, a2 as _, a3 as _) };
             f.after(86);
         }
@@ -1776,6 +1875,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.enum_(31);
             if f.trace { f.log(format!("glColorMaterial({:#x}, {:#x})", a0, a1)); }
             f.enter(87);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_light::glColorMaterial(a0 as _, a1 as _) };
             if f.after(87) { f.learn(30, a0 as u32); f.learn(31, a1 as u32); }
         }
@@ -1790,6 +1890,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a5 = f.ptr_in(0);
             if f.trace { f.log(format!("glColorSubTable({:#x}, {:?}, {:?}, {:#x}, {:#x}, {})", a0, a1, a2, a3, a4, f.pn(a5 as *const u8))); }
             f.enter(90);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::pending::glColorSubTable(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _) };
             if f.after(90) { f.learn(32, a0 as u32); f.learn(33, a3 as u32); f.learn(34, a4 as u32); }
         }
@@ -1802,6 +1903,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a5 = f.ptr_in(0);
             if f.trace { f.log(format!("glColorTable({:#x}, {:#x}, {:?}, {:#x}, {:#x}, {})", a0, a1, a2, a3, a4, f.pn(a5 as *const u8))); }
             f.enter(91);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::pending::glColorTable(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _) };
             if f.after(91) { f.learn(35, a0 as u32); f.learn(36, a1 as u32); f.learn(37, a3 as u32); f.learn(38, a4 as u32); }
         }
@@ -1811,6 +1913,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_in(1);
             if f.trace { f.log(format!("glColorTableParameterfv({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(92);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::pending::glColorTableParameterfv(a0 as _, a1 as _, a2 as _) };
             if f.after(92) { f.learn(39, a0 as u32); f.learn(40, a1 as u32); }
         }
@@ -1820,6 +1923,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_in(0);
             if f.trace { f.log(format!("glColorTableParameteriv({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(93);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::pending::glColorTableParameteriv(a0 as _, a1 as _, a2 as _) };
             if f.after(93) { f.learn(41, a0 as u32); f.learn(42, a1 as u32); }
         }
@@ -1833,6 +1937,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a6 = f.ptr_in(0);
             if f.trace { f.log(format!("glCompressedTexImage1D({:#x}, {:?}, {:#x}, {:?}, {:?}, {:?}, {})", a0, a1, a2, a3, a4, a5, f.pn(a6 as *const u8))); }
             f.enter(94);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glCompressedTexImage1D(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _, a6 as _) };
             if f.after(94) { f.learn(43, a0 as u32); f.learn(44, a2 as u32); }
         }
@@ -1847,6 +1952,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a7 = f.ptr_in(0);
             if f.trace { f.log(format!("glCompressedTexImage2D({:#x}, {:?}, {:#x}, {:?}, {:?}, {:?}, {:?}, {})", a0, a1, a2, a3, a4, a5, a6, f.pn(a7 as *const u8))); }
             f.enter(95);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glCompressedTexImage2D(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _, a6 as _, a7 as _) };
             if f.after(95) { f.learn(45, a0 as u32); f.learn(46, a2 as u32); }
         }
@@ -1862,6 +1968,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a8 = f.ptr_in(0);
             if f.trace { f.log(format!("glCompressedTexImage3D({:#x}, {:?}, {:#x}, {:?}, {:?}, {:?}, {:?}, {:?}, {})", a0, a1, a2, a3, a4, a5, a6, a7, f.pn(a8 as *const u8))); }
             f.enter(96);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glCompressedTexImage3D(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _, a6 as _, a7 as _, a8 as _) };
             if f.after(96) { f.learn(47, a0 as u32); f.learn(48, a2 as u32); }
         }
@@ -1875,6 +1982,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a6 = f.ptr_in(0);
             if f.trace { f.log(format!("glCompressedTexSubImage1D({:#x}, {:?}, {:?}, {:?}, {:#x}, {:?}, {})", a0, a1, a2, a3, a4, a5, f.pn(a6 as *const u8))); }
             f.enter(97);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glCompressedTexSubImage1D(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _, a6 as _) };
             if f.after(97) { f.learn(49, a0 as u32); f.learn(50, a4 as u32); }
         }
@@ -1890,6 +1998,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a8 = f.ptr_in(0);
             if f.trace { f.log(format!("glCompressedTexSubImage2D({:#x}, {:?}, {:?}, {:?}, {:?}, {:?}, {:#x}, {:?}, {})", a0, a1, a2, a3, a4, a5, a6, a7, f.pn(a8 as *const u8))); }
             f.enter(98);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glCompressedTexSubImage2D(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _, a6 as _, a7 as _, a8 as _) };
             if f.after(98) { f.learn(51, a0 as u32); f.learn(52, a6 as u32); }
         }
@@ -1907,6 +2016,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a10 = f.ptr_in(0);
             if f.trace { f.log(format!("glCompressedTexSubImage3D({:#x}, {:?}, {:?}, {:?}, {:?}, {:?}, {:?}, {:?}, {:#x}, {:?}, {})", a0, a1, a2, a3, a4, a5, a6, a7, a8, a9, f.pn(a10 as *const u8))); }
             f.enter(99);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glCompressedTexSubImage3D(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _, a6 as _, a7 as _, a8 as _, a9 as _, a10 as _) };
             if f.after(99) { f.learn(53, a0 as u32); f.learn(54, a8 as u32); }
         }
@@ -1919,6 +2029,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a5 = f.ptr_in(0);
             if f.trace { f.log(format!("glConvolutionFilter1D({:#x}, {:#x}, {:?}, {:#x}, {:#x}, {})", a0, a1, a2, a3, a4, f.pn(a5 as *const u8))); }
             f.enter(100);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::pending::glConvolutionFilter1D(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _) };
             if f.after(100) { f.learn(55, a0 as u32); f.learn(56, a1 as u32); f.learn(57, a3 as u32); f.learn(58, a4 as u32); }
         }
@@ -1932,6 +2043,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a6 = f.ptr_in(0);
             if f.trace { f.log(format!("glConvolutionFilter2D({:#x}, {:#x}, {:?}, {:?}, {:#x}, {:#x}, {})", a0, a1, a2, a3, a4, a5, f.pn(a6 as *const u8))); }
             f.enter(101);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::pending::glConvolutionFilter2D(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _, a6 as _) };
             if f.after(101) { f.learn(59, a0 as u32); f.learn(60, a1 as u32); f.learn(61, a4 as u32); f.learn(62, a5 as u32); }
         }
@@ -1941,6 +2053,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.float();
             if f.trace { f.log(format!("glConvolutionParameterf({:#x}, {:#x}, {:?})", a0, a1, a2)); }
             f.enter(102);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::pending::glConvolutionParameterf(a0 as _, a1 as _, a2 as _) };
             if f.after(102) { f.learn(63, a0 as u32); f.learn(64, a1 as u32); }
         }
@@ -1950,6 +2063,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_in(1);
             if f.trace { f.log(format!("glConvolutionParameterfv({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(103);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::pending::glConvolutionParameterfv(a0 as _, a1 as _, a2 as _) };
             if f.after(103) { f.learn(65, a0 as u32); f.learn(66, a1 as u32); }
         }
@@ -1959,6 +2073,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.int_full();
             if f.trace { f.log(format!("glConvolutionParameteri({:#x}, {:#x}, {:?})", a0, a1, a2)); }
             f.enter(104);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::pending::glConvolutionParameteri(a0 as _, a1 as _, a2 as _) };
             if f.after(104) { f.learn(67, a0 as u32); f.learn(68, a1 as u32); }
         }
@@ -1968,6 +2083,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_in(0);
             if f.trace { f.log(format!("glConvolutionParameteriv({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(105);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::pending::glConvolutionParameteriv(a0 as _, a1 as _, a2 as _) };
             if f.after(105) { f.learn(69, a0 as u32); f.learn(70, a1 as u32); }
         }
@@ -1979,6 +2095,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a4 = f.dim();
             if f.trace { f.log(format!("glCopyColorSubTable({:#x}, {:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3, a4)); }
             f.enter(106);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::pending::glCopyColorSubTable(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _) };
             if f.after(106) { f.learn(71, a0 as u32); }
         }
@@ -1990,6 +2107,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a4 = f.dim();
             if f.trace { f.log(format!("glCopyColorTable({:#x}, {:#x}, {:?}, {:?}, {:?})", a0, a1, a2, a3, a4)); }
             f.enter(107);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::pending::glCopyColorTable(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _) };
             if f.after(107) { f.learn(72, a0 as u32); f.learn(73, a1 as u32); }
         }
@@ -2001,6 +2119,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a4 = f.dim();
             if f.trace { f.log(format!("glCopyConvolutionFilter1D({:#x}, {:#x}, {:?}, {:?}, {:?})", a0, a1, a2, a3, a4)); }
             f.enter(108);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::pending::glCopyConvolutionFilter1D(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _) };
             if f.after(108) { f.learn(74, a0 as u32); f.learn(75, a1 as u32); }
         }
@@ -2013,6 +2132,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a5 = f.dim();
             if f.trace { f.log(format!("glCopyConvolutionFilter2D({:#x}, {:#x}, {:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3, a4, a5)); }
             f.enter(109);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::pending::glCopyConvolutionFilter2D(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _) };
             if f.after(109) { f.learn(76, a0 as u32); f.learn(77, a1 as u32); }
         }
@@ -2024,6 +2144,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a4 = f.enum_(78);
             if f.trace { f.log(format!("glCopyPixels({:?}, {:?}, {:?}, {:?}, {:#x})", a0, a1, a2, a3, a4)); }
             f.enter(110);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glCopyPixels(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _) };
             if f.after(110) { f.learn(78, a4 as u32); }
         }
@@ -2037,6 +2158,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a6 = f.border();
             if f.trace { f.log(format!("glCopyTexImage1D({:#x}, {:?}, {:#x}, {:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3, a4, a5, a6)); }
             f.enter(111);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glCopyTexImage1D(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _, a6 as _) };
             if f.after(111) { f.learn(79, a0 as u32); f.learn(80, a2 as u32); }
         }
@@ -2050,6 +2172,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a6 = f.border();
             if f.trace { f.log(format!("glCopyTexImage1DEXT({:#x}, {:?}, {:#x}, {:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3, a4, a5, a6)); }
             f.enter(112);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glCopyTexImage1DEXT(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _, a6 as _) };
             if f.after(112) { f.learn(81, a0 as u32); f.learn(82, a2 as u32); }
         }
@@ -2064,6 +2187,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a7 = f.border();
             if f.trace { f.log(format!("glCopyTexImage2D({:#x}, {:?}, {:#x}, {:?}, {:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3, a4, a5, a6, a7)); }
             f.enter(113);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glCopyTexImage2D(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _, a6 as _, a7 as _) };
             if f.after(113) { f.learn(83, a0 as u32); f.learn(84, a2 as u32); }
         }
@@ -2078,6 +2202,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a7 = f.border();
             if f.trace { f.log(format!("glCopyTexImage2DEXT({:#x}, {:?}, {:#x}, {:?}, {:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3, a4, a5, a6, a7)); }
             f.enter(114);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glCopyTexImage2DEXT(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _, a6 as _, a7 as _) };
             if f.after(114) { f.learn(85, a0 as u32); f.learn(86, a2 as u32); }
         }
@@ -2090,6 +2215,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a5 = f.tex_dim();
             if f.trace { f.log(format!("glCopyTexSubImage1D({:#x}, {:?}, {:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3, a4, a5)); }
             f.enter(115);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glCopyTexSubImage1D(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _) };
             if f.after(115) { f.learn(87, a0 as u32); }
         }
@@ -2102,6 +2228,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a5 = f.tex_dim();
             if f.trace { f.log(format!("glCopyTexSubImage1DEXT({:#x}, {:?}, {:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3, a4, a5)); }
             f.enter(116);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glCopyTexSubImage1DEXT(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _) };
             if f.after(116) { f.learn(88, a0 as u32); }
         }
@@ -2116,6 +2243,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a7 = f.tex_dim();
             if f.trace { f.log(format!("glCopyTexSubImage2D({:#x}, {:?}, {:?}, {:?}, {:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3, a4, a5, a6, a7)); }
             f.enter(117);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glCopyTexSubImage2D(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _, a6 as _, a7 as _) };
             if f.after(117) { f.learn(89, a0 as u32); }
         }
@@ -2130,6 +2258,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a7 = f.tex_dim();
             if f.trace { f.log(format!("glCopyTexSubImage2DEXT({:#x}, {:?}, {:?}, {:?}, {:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3, a4, a5, a6, a7)); }
             f.enter(118);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glCopyTexSubImage2DEXT(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _, a6 as _, a7 as _) };
             if f.after(118) { f.learn(90, a0 as u32); }
         }
@@ -2145,6 +2274,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a8 = f.tex_dim();
             if f.trace { f.log(format!("glCopyTexSubImage3D({:#x}, {:?}, {:?}, {:?}, {:?}, {:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3, a4, a5, a6, a7, a8)); }
             f.enter(119);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glCopyTexSubImage3D(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _, a6 as _, a7 as _, a8 as _) };
             if f.after(119) { f.learn(91, a0 as u32); }
         }
@@ -2160,6 +2290,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a8 = f.tex_dim();
             if f.trace { f.log(format!("glCopyTexSubImage3DEXT({:#x}, {:?}, {:?}, {:?}, {:?}, {:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3, a4, a5, a6, a7, a8)); }
             f.enter(120);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glCopyTexSubImage3DEXT(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _, a6 as _, a7 as _, a8 as _) };
             if f.after(120) { f.learn(92, a0 as u32); }
         }
@@ -2167,6 +2298,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.enum_(93);
             if f.trace { f.log(format!("glCullFace({:#x})", a0)); }
             f.enter(121);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glCullFace(a0 as _) };
             if f.after(121) { f.learn(93, a0 as u32); }
         }
@@ -2175,6 +2307,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(0);
             if f.trace { f.log(format!("glDeleteBuffers({:?}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(122);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_buffer::glDeleteBuffers(a0 as _, a1 as _) };
             f.after(122);
             f.sanitize_arrays();
@@ -2184,6 +2317,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(0);
             if f.trace { f.log(format!("glDeleteBuffersARB({:?}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(123);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_buffer::glDeleteBuffersARB(a0 as _, a1 as _) };
             f.after(123);
             f.sanitize_arrays();
@@ -2193,6 +2327,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.count();
             if f.trace { f.log(format!("glDeleteLists({:?}, {:?})", a0, a1)); }
             f.enter(124);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_arrays::glDeleteLists(a0 as _, a1 as _) };
             f.after(124);
         }
@@ -2201,6 +2336,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(0);
             if f.trace { f.log(format!("glDeleteQueries({:?}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(125);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_query::glDeleteQueries(a0 as _, a1 as _) };
             f.after(125);
         }
@@ -2209,6 +2345,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(0);
             if f.trace { f.log(format!("glDeleteQueriesARB({:?}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(126);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_query::glDeleteQueriesARB(a0 as _, a1 as _) };
             f.after(126);
         }
@@ -2217,6 +2354,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(0);
             if f.trace { f.log(format!("glDeleteTextures({:?}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(127);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glDeleteTextures(a0 as _, a1 as _) };
             f.after(127);
         }
@@ -2225,6 +2363,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(0);
             if f.trace { f.log(format!("glDeleteTexturesEXT({:?}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(128);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glDeleteTexturesEXT(a0 as _, a1 as _) };
             f.after(128);
         }
@@ -2232,6 +2371,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.enum_(94);
             if f.trace { f.log(format!("glDepthFunc({:#x})", a0)); }
             f.enter(129);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glDepthFunc(a0 as _) };
             if f.after(129) { f.learn(94, a0 as u32); }
         }
@@ -2239,6 +2379,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.boolean();
             if f.trace { f.log(format!("glDepthMask({:?})", a0)); }
             f.enter(130);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glDepthMask(a0 as _) };
             f.after(130);
         }
@@ -2247,6 +2388,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.double();
             if f.trace { f.log(format!("glDepthRange({:?}, {:?})", a0, a1)); }
             f.enter(131);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glDepthRange(a0 as _, a1 as _) };
             f.after(131);
         }
@@ -2254,6 +2396,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.enum_(95);
             if f.trace { f.log(format!("glDisable({:#x})", a0)); }
             f.enter(132);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glDisable(a0 as _) };
             if f.after(132) { f.learn(95, a0 as u32); }
         }
@@ -2261,6 +2404,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.enum_(96);
             if f.trace { f.log(format!("glDisableClientState({:#x})", a0)); }
             f.enter(133);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_arrays::glDisableClientState(a0 as _) };
             if f.after(133) { f.learn(96, a0 as u32); }
         }
@@ -2270,6 +2414,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.enum_(97);
             if f.trace { f.log(format!("glDrawBuffer({:#x})", a0)); }
             f.enter(136);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glDrawBuffer(a0 as _) };
             if f.after(136) { f.learn(97, a0 as u32); }
         }
@@ -2282,6 +2427,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a4 = f.ptr_in(0);
             if f.trace { f.log(format!("glDrawPixels({:?}, {:?}, {:#x}, {:#x}, {})", a0, a1, a2, a3, f.pn(a4 as *const u8))); }
             f.enter(138);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glDrawPixels(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _) };
             if f.after(138) { f.learn(98, a2 as u32); f.learn(99, a3 as u32); }
         }
@@ -2291,6 +2437,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.boolean();
             if f.trace { f.log(format!("glEdgeFlag({:?})", a0)); }
             f.enter(141);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glEdgeFlag(a0 as _) };
             f.after(141);
         }
@@ -2300,6 +2447,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glEdgeFlagv({})", f.pn(a0 as *const u8))); }
             f.enter(144);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glEdgeFlagv(a0 as _) };
             f.after(144);
         }
@@ -2307,6 +2455,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.enum_(100);
             if f.trace { f.log(format!("glEnable({:#x})", a0)); }
             f.enter(145);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glEnable(a0 as _) };
             if f.after(145) { f.learn(100, a0 as u32); }
         }
@@ -2314,6 +2463,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.enum_(101);
             if f.trace { f.log(format!("glEnableClientState({:#x})", a0)); }
             f.enter(146);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_arrays::glEnableClientState(a0 as _) };
             if f.after(146) { f.learn(101, a0 as u32); }
         }
@@ -2323,6 +2473,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.enum_(102);
             if f.trace { f.log(format!("glEndQuery({:#x})", a0)); }
             f.enter(149);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_query::glEndQuery(a0 as _) };
             if f.after(149) { f.learn(102, a0 as u32); }
         }
@@ -2330,6 +2481,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.enum_(103);
             if f.trace { f.log(format!("glEndQueryARB({:#x})", a0)); }
             f.enter(150);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_query::glEndQueryARB(a0 as _) };
             if f.after(150) { f.learn(103, a0 as u32); }
         }
@@ -2337,6 +2489,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.double();
             if f.trace { f.log(format!("glEvalCoord1d({:?})", a0)); }
             f.enter(151);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_eval::glEvalCoord1d(a0 as _) };
             f.after(151);
         }
@@ -2344,6 +2497,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(2);
             if f.trace { f.log(format!("glEvalCoord1dv({})", f.pn(a0 as *const u8))); }
             f.enter(152);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_eval::glEvalCoord1dv(a0 as _) };
             f.after(152);
         }
@@ -2351,6 +2505,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.float();
             if f.trace { f.log(format!("glEvalCoord1f({:?})", a0)); }
             f.enter(153);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_eval::glEvalCoord1f(a0 as _) };
             f.after(153);
         }
@@ -2358,6 +2513,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(1);
             if f.trace { f.log(format!("glEvalCoord1fv({})", f.pn(a0 as *const u8))); }
             f.enter(154);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_eval::glEvalCoord1fv(a0 as _) };
             f.after(154);
         }
@@ -2366,6 +2522,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.double();
             if f.trace { f.log(format!("glEvalCoord2d({:?}, {:?})", a0, a1)); }
             f.enter(155);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_eval::glEvalCoord2d(a0 as _, a1 as _) };
             f.after(155);
         }
@@ -2373,6 +2530,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(2);
             if f.trace { f.log(format!("glEvalCoord2dv({})", f.pn(a0 as *const u8))); }
             f.enter(156);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_eval::glEvalCoord2dv(a0 as _) };
             f.after(156);
         }
@@ -2381,6 +2539,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.float();
             if f.trace { f.log(format!("glEvalCoord2f({:?}, {:?})", a0, a1)); }
             f.enter(157);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_eval::glEvalCoord2f(a0 as _, a1 as _) };
             f.after(157);
         }
@@ -2388,6 +2547,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(1);
             if f.trace { f.log(format!("glEvalCoord2fv({})", f.pn(a0 as *const u8))); }
             f.enter(158);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_eval::glEvalCoord2fv(a0 as _) };
             f.after(158);
         }
@@ -2397,6 +2557,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.mesh_i();
             if f.trace { f.log(format!("glEvalMesh1({:#x}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(159);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_eval::glEvalMesh1(a0 as _, a1 as _, a2 as _) };
             if f.after(159) { f.learn(104, a0 as u32); }
         }
@@ -2408,6 +2569,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a4 = f.mesh_i();
             if f.trace { f.log(format!("glEvalMesh2({:#x}, {:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3, a4)); }
             f.enter(160);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_eval::glEvalMesh2(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _) };
             if f.after(160) { f.learn(105, a0 as u32); }
         }
@@ -2415,6 +2577,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.int_full();
             if f.trace { f.log(format!("glEvalPoint1({:?})", a0)); }
             f.enter(161);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_eval::glEvalPoint1(a0 as _) };
             f.after(161);
         }
@@ -2423,6 +2586,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.int_full();
             if f.trace { f.log(format!("glEvalPoint2({:?}, {:?})", a0, a1)); }
             f.enter(162);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_eval::glEvalPoint2(a0 as _, a1 as _) };
             f.after(162);
         }
@@ -2430,12 +2594,14 @@ pub fn call(f: &mut Fuzz, id: usize) {
         164 => { // glFinish
             if f.trace { f.log(format!("glFinish()")); }
             f.enter(164);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glFinish() };
             f.after(164);
         }
         165 => { // glFlush
             if f.trace { f.log(format!("glFlush()")); }
             f.enter(165);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glFlush() };
             f.after(165);
         }
@@ -2445,6 +2611,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.double();
             if f.trace { f.log(format!("glFogCoordd({:?})", a0)); }
             f.enter(168);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glFogCoordd(a0 as _) };
             f.after(168);
         }
@@ -2452,6 +2619,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.double();
             if f.trace { f.log(format!("glFogCoorddEXT({:?})", a0)); }
             f.enter(169);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glFogCoorddEXT(a0 as _) };
             f.after(169);
         }
@@ -2459,6 +2627,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(2);
             if f.trace { f.log(format!("glFogCoorddv({})", f.pn(a0 as *const u8))); }
             f.enter(170);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glFogCoorddv(a0 as _) };
             f.after(170);
         }
@@ -2466,6 +2635,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(2);
             if f.trace { f.log(format!("glFogCoorddvEXT({})", f.pn(a0 as *const u8))); }
             f.enter(171);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glFogCoorddvEXT(a0 as _) };
             f.after(171);
         }
@@ -2473,6 +2643,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.float();
             if f.trace { f.log(format!("glFogCoordf({:?})", a0)); }
             f.enter(172);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glFogCoordf(a0 as _) };
             f.after(172);
         }
@@ -2480,6 +2651,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.float();
             if f.trace { f.log(format!("glFogCoordfEXT({:?})", a0)); }
             f.enter(173);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glFogCoordfEXT(a0 as _) };
             f.after(173);
         }
@@ -2487,6 +2659,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(1);
             if f.trace { f.log(format!("glFogCoordfv({})", f.pn(a0 as *const u8))); }
             f.enter(174);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glFogCoordfv(a0 as _) };
             f.after(174);
         }
@@ -2494,6 +2667,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(1);
             if f.trace { f.log(format!("glFogCoordfvEXT({})", f.pn(a0 as *const u8))); }
             f.enter(175);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glFogCoordfvEXT(a0 as _) };
             f.after(175);
         }
@@ -2502,6 +2676,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.float();
             if f.trace { f.log(format!("glFogf({:#x}, {:?})", a0, a1)); }
             f.enter(176);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_light::glFogf(a0 as _, a1 as _) };
             if f.after(176) { f.learn(106, a0 as u32); }
         }
@@ -2510,6 +2685,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(1);
             if f.trace { f.log(format!("glFogfv({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(177);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_light::glFogfv(a0 as _, a1 as _) };
             if f.after(177) { f.learn(107, a0 as u32); }
         }
@@ -2518,6 +2694,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.internal_format(109);
             if f.trace { f.log(format!("glFogi({:#x}, {:?})", a0, a1)); }
             f.enter(178);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_light::glFogi(a0 as _, a1 as _) };
             if f.after(178) { f.learn(108, a0 as u32); f.learn(109, a1 as u32); }
         }
@@ -2526,6 +2703,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(0);
             if f.trace { f.log(format!("glFogiv({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(179);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_light::glFogiv(a0 as _, a1 as _) };
             if f.after(179) { f.learn(110, a0 as u32); }
         }
@@ -2533,6 +2711,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.enum_(111);
             if f.trace { f.log(format!("glFrontFace({:#x})", a0)); }
             f.enter(180);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glFrontFace(a0 as _) };
             if f.after(180) { f.learn(111, a0 as u32); }
         }
@@ -2545,6 +2724,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a5 = f.double();
             if f.trace { f.log(format!("glFrustum({:?}, {:?}, {:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3, a4, a5)); }
             f.enter(181);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glFrustum(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _) };
             f.after(181);
         }
@@ -2553,6 +2733,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_out();
             if f.trace { f.log(format!("glGenBuffers({:?}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(182);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_buffer::glGenBuffers(a0 as _, a1 as _) };
             f.after(182);
         }
@@ -2561,6 +2742,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_out();
             if f.trace { f.log(format!("glGenBuffersARB({:?}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(183);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_buffer::glGenBuffersARB(a0 as _, a1 as _) };
             f.after(183);
         }
@@ -2568,6 +2750,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.count();
             if f.trace { f.log(format!("glGenLists({:?})", a0)); }
             f.enter(184);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_arrays::glGenLists(a0 as _) };
             f.after(184);
         }
@@ -2576,6 +2759,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_out();
             if f.trace { f.log(format!("glGenQueries({:?}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(185);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_query::glGenQueries(a0 as _, a1 as _) };
             f.after(185);
         }
@@ -2584,6 +2768,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_out();
             if f.trace { f.log(format!("glGenQueriesARB({:?}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(186);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_query::glGenQueriesARB(a0 as _, a1 as _) };
             f.after(186);
         }
@@ -2592,6 +2777,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_out();
             if f.trace { f.log(format!("glGenTextures({:?}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(187);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glGenTextures(a0 as _, a1 as _) };
             f.after(187);
         }
@@ -2600,6 +2786,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_out();
             if f.trace { f.log(format!("glGenTexturesEXT({:?}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(188);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glGenTexturesEXT(a0 as _, a1 as _) };
             f.after(188);
         }
@@ -2608,6 +2795,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_out();
             if f.trace { f.log(format!("glGetBooleanv({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(189);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glGetBooleanv(a0 as _, a1 as _) };
             if f.after(189) { f.learn(112, a0 as u32); }
         }
@@ -2617,6 +2805,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_out();
             if f.trace { f.log(format!("glGetBufferParameteriv({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(190);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_buffer::glGetBufferParameteriv(a0 as _, a1 as _, a2 as _) };
             if f.after(190) { f.learn(113, a0 as u32); f.learn(114, a1 as u32); }
         }
@@ -2626,6 +2815,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_out();
             if f.trace { f.log(format!("glGetBufferParameterivARB({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(191);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_buffer::glGetBufferParameterivARB(a0 as _, a1 as _, a2 as _) };
             if f.after(191) { f.learn(115, a0 as u32); f.learn(116, a1 as u32); }
         }
@@ -2635,6 +2825,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_out();
             if f.trace { f.log(format!("glGetBufferPointerv({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(192);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_buffer::glGetBufferPointerv(a0 as _, a1 as _, a2 as _) };
             if f.after(192) { f.learn(117, a0 as u32); f.learn(118, a1 as u32); }
         }
@@ -2644,6 +2835,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_out();
             if f.trace { f.log(format!("glGetBufferPointervARB({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(193);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_buffer::glGetBufferPointervARB(a0 as _, a1 as _, a2 as _) };
             if f.after(193) { f.learn(119, a0 as u32); f.learn(120, a1 as u32); }
         }
@@ -2654,6 +2846,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.ptr_out();
             if f.trace { f.log(format!("glGetBufferSubData({:#x}, {:?}, {:?}, {})", a0, a1, a2, f.pn(a3 as *const u8))); }
             f.enter(194);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_buffer::glGetBufferSubData(a0 as _, a1 as _, a2 as _, a3 as _) };
             if f.after(194) { f.learn(121, a0 as u32); }
         }
@@ -2664,6 +2857,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.ptr_out();
             if f.trace { f.log(format!("glGetBufferSubDataARB({:#x}, {:?}, {:?}, {})", a0, a1, a2, f.pn(a3 as *const u8))); }
             f.enter(195);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_buffer::glGetBufferSubDataARB(a0 as _, a1 as _, a2 as _, a3 as _) };
             if f.after(195) { f.learn(122, a0 as u32); }
         }
@@ -2672,6 +2866,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_out();
             if f.trace { f.log(format!("glGetClipPlane({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(196);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glGetClipPlane(a0 as _, a1 as _) };
             if f.after(196) { f.learn(123, a0 as u32); }
         }
@@ -2682,6 +2877,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.ptr_out();
             if f.trace { f.log(format!("glGetColorTable({:#x}, {:#x}, {:#x}, {})", a0, a1, a2, f.pn(a3 as *const u8))); }
             f.enter(197);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::pending::glGetColorTable(a0 as _, a1 as _, a2 as _, a3 as _) };
             if f.after(197) { f.learn(124, a0 as u32); f.learn(125, a1 as u32); f.learn(126, a2 as u32); }
         }
@@ -2691,6 +2887,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_out();
             if f.trace { f.log(format!("glGetColorTableParameterfv({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(198);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::pending::glGetColorTableParameterfv(a0 as _, a1 as _, a2 as _) };
             if f.after(198) { f.learn(127, a0 as u32); f.learn(128, a1 as u32); }
         }
@@ -2700,6 +2897,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_out();
             if f.trace { f.log(format!("glGetColorTableParameteriv({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(199);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::pending::glGetColorTableParameteriv(a0 as _, a1 as _, a2 as _) };
             if f.after(199) { f.learn(129, a0 as u32); f.learn(130, a1 as u32); }
         }
@@ -2709,6 +2907,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_out();
             if f.trace { f.log(format!("glGetCompressedTexImage({:#x}, {:?}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(200);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glGetCompressedTexImage(a0 as _, a1 as _, a2 as _) };
             if f.after(200) { f.learn(131, a0 as u32); }
         }
@@ -2719,6 +2918,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.ptr_out();
             if f.trace { f.log(format!("glGetConvolutionFilter({:#x}, {:#x}, {:#x}, {})", a0, a1, a2, f.pn(a3 as *const u8))); }
             f.enter(201);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::pending::glGetConvolutionFilter(a0 as _, a1 as _, a2 as _, a3 as _) };
             if f.after(201) { f.learn(132, a0 as u32); f.learn(133, a1 as u32); f.learn(134, a2 as u32); }
         }
@@ -2728,6 +2928,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_out();
             if f.trace { f.log(format!("glGetConvolutionParameterfv({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(202);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::pending::glGetConvolutionParameterfv(a0 as _, a1 as _, a2 as _) };
             if f.after(202) { f.learn(135, a0 as u32); f.learn(136, a1 as u32); }
         }
@@ -2737,6 +2938,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_out();
             if f.trace { f.log(format!("glGetConvolutionParameteriv({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(203);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::pending::glGetConvolutionParameteriv(a0 as _, a1 as _, a2 as _) };
             if f.after(203) { f.learn(137, a0 as u32); f.learn(138, a1 as u32); }
         }
@@ -2745,12 +2947,14 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_out();
             if f.trace { f.log(format!("glGetDoublev({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(204);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glGetDoublev(a0 as _, a1 as _) };
             if f.after(204) { f.learn(139, a0 as u32); }
         }
         205 => { // glGetError
             if f.trace { f.log(format!("glGetError()")); }
             f.enter(205);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glGetError() };
             f.after(205);
         }
@@ -2759,6 +2963,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_out();
             if f.trace { f.log(format!("glGetFloatv({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(206);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glGetFloatv(a0 as _, a1 as _) };
             if f.after(206) { f.learn(140, a0 as u32); }
         }
@@ -2770,6 +2975,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a4 = f.ptr_out();
             if f.trace { f.log(format!("glGetHistogram({:#x}, {:?}, {:#x}, {:#x}, {})", a0, a1, a2, a3, f.pn(a4 as *const u8))); }
             f.enter(207);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::pending::glGetHistogram(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _) };
             if f.after(207) { f.learn(141, a0 as u32); f.learn(142, a2 as u32); f.learn(143, a3 as u32); }
         }
@@ -2779,6 +2985,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_out();
             if f.trace { f.log(format!("glGetHistogramParameterfv({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(208);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::pending::glGetHistogramParameterfv(a0 as _, a1 as _, a2 as _) };
             if f.after(208) { f.learn(144, a0 as u32); f.learn(145, a1 as u32); }
         }
@@ -2788,6 +2995,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_out();
             if f.trace { f.log(format!("glGetHistogramParameteriv({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(209);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::pending::glGetHistogramParameteriv(a0 as _, a1 as _, a2 as _) };
             if f.after(209) { f.learn(146, a0 as u32); f.learn(147, a1 as u32); }
         }
@@ -2796,6 +3004,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_out();
             if f.trace { f.log(format!("glGetIntegerv({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(210);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glGetIntegerv(a0 as _, a1 as _) };
             if f.after(210) { f.learn(148, a0 as u32); }
         }
@@ -2805,6 +3014,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_out();
             if f.trace { f.log(format!("glGetLightfv({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(211);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_light::glGetLightfv(a0 as _, a1 as _, a2 as _) };
             if f.after(211) { f.learn(149, a0 as u32); f.learn(150, a1 as u32); }
         }
@@ -2814,6 +3024,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_out();
             if f.trace { f.log(format!("glGetLightiv({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(212);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_light::glGetLightiv(a0 as _, a1 as _, a2 as _) };
             if f.after(212) { f.learn(151, a0 as u32); f.learn(152, a1 as u32); }
         }
@@ -2823,6 +3034,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_out();
             if f.trace { f.log(format!("glGetMapdv({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(213);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_eval::glGetMapdv(a0 as _, a1 as _, a2 as _) };
             if f.after(213) { f.learn(153, a0 as u32); f.learn(154, a1 as u32); }
         }
@@ -2832,6 +3044,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_out();
             if f.trace { f.log(format!("glGetMapfv({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(214);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_eval::glGetMapfv(a0 as _, a1 as _, a2 as _) };
             if f.after(214) { f.learn(155, a0 as u32); f.learn(156, a1 as u32); }
         }
@@ -2841,6 +3054,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_out();
             if f.trace { f.log(format!("glGetMapiv({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(215);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_eval::glGetMapiv(a0 as _, a1 as _, a2 as _) };
             if f.after(215) { f.learn(157, a0 as u32); f.learn(158, a1 as u32); }
         }
@@ -2850,6 +3064,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_out();
             if f.trace { f.log(format!("glGetMaterialfv({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(216);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_light::glGetMaterialfv(a0 as _, a1 as _, a2 as _) };
             if f.after(216) { f.learn(159, a0 as u32); f.learn(160, a1 as u32); }
         }
@@ -2859,6 +3074,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_out();
             if f.trace { f.log(format!("glGetMaterialiv({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(217);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_light::glGetMaterialiv(a0 as _, a1 as _, a2 as _) };
             if f.after(217) { f.learn(161, a0 as u32); f.learn(162, a1 as u32); }
         }
@@ -2870,6 +3086,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a4 = f.ptr_out();
             if f.trace { f.log(format!("glGetMinmax({:#x}, {:?}, {:#x}, {:#x}, {})", a0, a1, a2, a3, f.pn(a4 as *const u8))); }
             f.enter(218);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::pending::glGetMinmax(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _) };
             if f.after(218) { f.learn(163, a0 as u32); f.learn(164, a2 as u32); f.learn(165, a3 as u32); }
         }
@@ -2879,6 +3096,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_out();
             if f.trace { f.log(format!("glGetMinmaxParameterfv({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(219);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::pending::glGetMinmaxParameterfv(a0 as _, a1 as _, a2 as _) };
             if f.after(219) { f.learn(166, a0 as u32); f.learn(167, a1 as u32); }
         }
@@ -2888,6 +3106,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_out();
             if f.trace { f.log(format!("glGetMinmaxParameteriv({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(220);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::pending::glGetMinmaxParameteriv(a0 as _, a1 as _, a2 as _) };
             if f.after(220) { f.learn(168, a0 as u32); f.learn(169, a1 as u32); }
         }
@@ -2896,6 +3115,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_out();
             if f.trace { f.log(format!("glGetPixelMapfv({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(221);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glGetPixelMapfv(a0 as _, a1 as _) };
             if f.after(221) { f.learn(170, a0 as u32); }
         }
@@ -2904,6 +3124,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_out();
             if f.trace { f.log(format!("glGetPixelMapuiv({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(222);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glGetPixelMapuiv(a0 as _, a1 as _) };
             if f.after(222) { f.learn(171, a0 as u32); }
         }
@@ -2912,6 +3133,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_out();
             if f.trace { f.log(format!("glGetPixelMapusv({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(223);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glGetPixelMapusv(a0 as _, a1 as _) };
             if f.after(223) { f.learn(172, a0 as u32); }
         }
@@ -2920,6 +3142,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_or_null(0);
             if f.trace { f.log(format!("glGetPointerv({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(224);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_arrays::glGetPointerv(a0 as _, a1 as _) };
             if f.after(224) { f.learn(173, a0 as u32); }
         }
@@ -2928,6 +3151,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_or_null(0);
             if f.trace { f.log(format!("glGetPointervEXT({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(225);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_ext::glGetPointervEXT(a0 as _, a1 as _) };
             if f.after(225) { f.learn(174, a0 as u32); }
         }
@@ -2935,6 +3159,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_out();
             if f.trace { f.log(format!("glGetPolygonStipple({})", f.pn(a0 as *const u8))); }
             f.enter(226);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_raster::glGetPolygonStipple(a0 as _) };
             f.after(226);
         }
@@ -2944,6 +3169,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_out();
             if f.trace { f.log(format!("glGetQueryObjectiv({:?}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(227);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_query::glGetQueryObjectiv(a0 as _, a1 as _, a2 as _) };
             if f.after(227) { f.learn(175, a1 as u32); }
         }
@@ -2953,6 +3179,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_out();
             if f.trace { f.log(format!("glGetQueryObjectivARB({:?}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(228);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_query::glGetQueryObjectivARB(a0 as _, a1 as _, a2 as _) };
             if f.after(228) { f.learn(176, a1 as u32); }
         }
@@ -2962,6 +3189,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_out();
             if f.trace { f.log(format!("glGetQueryObjectuiv({:?}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(229);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_query::glGetQueryObjectuiv(a0 as _, a1 as _, a2 as _) };
             if f.after(229) { f.learn(177, a1 as u32); }
         }
@@ -2971,6 +3199,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_out();
             if f.trace { f.log(format!("glGetQueryObjectuivARB({:?}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(230);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_query::glGetQueryObjectuivARB(a0 as _, a1 as _, a2 as _) };
             if f.after(230) { f.learn(178, a1 as u32); }
         }
@@ -2980,6 +3209,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_out();
             if f.trace { f.log(format!("glGetQueryiv({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(231);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_query::glGetQueryiv(a0 as _, a1 as _, a2 as _) };
             if f.after(231) { f.learn(179, a0 as u32); f.learn(180, a1 as u32); }
         }
@@ -2989,6 +3219,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_out();
             if f.trace { f.log(format!("glGetQueryivARB({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(232);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_query::glGetQueryivARB(a0 as _, a1 as _, a2 as _) };
             if f.after(232) { f.learn(181, a0 as u32); f.learn(182, a1 as u32); }
         }
@@ -3001,6 +3232,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a5 = f.ptr_out();
             if f.trace { f.log(format!("glGetSeparableFilter({:#x}, {:#x}, {:#x}, {}, {}, {})", a0, a1, a2, f.pn(a3 as *const u8), f.pn(a4 as *const u8), f.pn(a5 as *const u8))); }
             f.enter(233);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::pending::glGetSeparableFilter(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _) };
             if f.after(233) { f.learn(183, a0 as u32); f.learn(184, a1 as u32); f.learn(185, a2 as u32); }
         }
@@ -3008,6 +3240,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.enum_(186);
             if f.trace { f.log(format!("glGetString({:#x})", a0)); }
             f.enter(234);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glGetString(a0 as _) };
             if f.after(234) { f.learn(186, a0 as u32); }
         }
@@ -3017,6 +3250,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_out();
             if f.trace { f.log(format!("glGetTexEnvfv({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(235);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glGetTexEnvfv(a0 as _, a1 as _, a2 as _) };
             if f.after(235) { f.learn(187, a0 as u32); f.learn(188, a1 as u32); }
         }
@@ -3026,6 +3260,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_out();
             if f.trace { f.log(format!("glGetTexEnviv({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(236);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glGetTexEnviv(a0 as _, a1 as _, a2 as _) };
             if f.after(236) { f.learn(189, a0 as u32); f.learn(190, a1 as u32); }
         }
@@ -3035,6 +3270,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_out();
             if f.trace { f.log(format!("glGetTexGendv({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(237);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glGetTexGendv(a0 as _, a1 as _, a2 as _) };
             if f.after(237) { f.learn(191, a0 as u32); f.learn(192, a1 as u32); }
         }
@@ -3044,6 +3280,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_out();
             if f.trace { f.log(format!("glGetTexGenfv({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(238);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glGetTexGenfv(a0 as _, a1 as _, a2 as _) };
             if f.after(238) { f.learn(193, a0 as u32); f.learn(194, a1 as u32); }
         }
@@ -3053,6 +3290,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_out();
             if f.trace { f.log(format!("glGetTexGeniv({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(239);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glGetTexGeniv(a0 as _, a1 as _, a2 as _) };
             if f.after(239) { f.learn(195, a0 as u32); f.learn(196, a1 as u32); }
         }
@@ -3064,6 +3302,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a4 = f.ptr_out();
             if f.trace { f.log(format!("glGetTexImage({:#x}, {:?}, {:#x}, {:#x}, {})", a0, a1, a2, a3, f.pn(a4 as *const u8))); }
             f.enter(240);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glGetTexImage(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _) };
             if f.after(240) { f.learn(197, a0 as u32); f.learn(198, a2 as u32); f.learn(199, a3 as u32); }
         }
@@ -3074,6 +3313,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.ptr_out();
             if f.trace { f.log(format!("glGetTexLevelParameterfv({:#x}, {:?}, {:#x}, {})", a0, a1, a2, f.pn(a3 as *const u8))); }
             f.enter(241);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glGetTexLevelParameterfv(a0 as _, a1 as _, a2 as _, a3 as _) };
             if f.after(241) { f.learn(200, a0 as u32); f.learn(201, a2 as u32); }
         }
@@ -3084,6 +3324,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.ptr_out();
             if f.trace { f.log(format!("glGetTexLevelParameteriv({:#x}, {:?}, {:#x}, {})", a0, a1, a2, f.pn(a3 as *const u8))); }
             f.enter(242);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glGetTexLevelParameteriv(a0 as _, a1 as _, a2 as _, a3 as _) };
             if f.after(242) { f.learn(202, a0 as u32); f.learn(203, a2 as u32); }
         }
@@ -3093,6 +3334,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_out();
             if f.trace { f.log(format!("glGetTexParameterfv({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(243);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glGetTexParameterfv(a0 as _, a1 as _, a2 as _) };
             if f.after(243) { f.learn(204, a0 as u32); f.learn(205, a1 as u32); }
         }
@@ -3102,6 +3344,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_out();
             if f.trace { f.log(format!("glGetTexParameteriv({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(244);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glGetTexParameteriv(a0 as _, a1 as _, a2 as _) };
             if f.after(244) { f.learn(206, a0 as u32); f.learn(207, a1 as u32); }
         }
@@ -3110,6 +3353,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.enum_(209);
             if f.trace { f.log(format!("glHint({:#x}, {:#x})", a0, a1)); }
             f.enter(245);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glHint(a0 as _, a1 as _) };
             if f.after(245) { f.learn(208, a0 as u32); f.learn(209, a1 as u32); }
         }
@@ -3120,6 +3364,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.boolean();
             if f.trace { f.log(format!("glHistogram({:#x}, {:?}, {:#x}, {:?})", a0, a1, a2, a3)); }
             f.enter(246);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::pending::glHistogram(a0 as _, a1 as _, a2 as _, a3 as _) };
             if f.after(246) { f.learn(210, a0 as u32); f.learn(211, a2 as u32); }
         }
@@ -3127,6 +3372,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.name_u();
             if f.trace { f.log(format!("glIndexMask({:?})", a0)); }
             f.enter(247);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glIndexMask(a0 as _) };
             f.after(247);
         }
@@ -3136,6 +3382,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.double();
             if f.trace { f.log(format!("glIndexd({:?})", a0)); }
             f.enter(250);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glIndexd(a0 as _) };
             f.after(250);
         }
@@ -3143,6 +3390,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(2);
             if f.trace { f.log(format!("glIndexdv({})", f.pn(a0 as *const u8))); }
             f.enter(251);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glIndexdv(a0 as _) };
             f.after(251);
         }
@@ -3150,6 +3398,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.float();
             if f.trace { f.log(format!("glIndexf({:?})", a0)); }
             f.enter(252);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glIndexf(a0 as _) };
             f.after(252);
         }
@@ -3157,6 +3406,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(1);
             if f.trace { f.log(format!("glIndexfv({})", f.pn(a0 as *const u8))); }
             f.enter(253);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glIndexfv(a0 as _) };
             f.after(253);
         }
@@ -3164,6 +3414,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.int_full();
             if f.trace { f.log(format!("glIndexi({:?})", a0)); }
             f.enter(254);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glIndexi(a0 as _) };
             f.after(254);
         }
@@ -3171,6 +3422,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glIndexiv({})", f.pn(a0 as *const u8))); }
             f.enter(255);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glIndexiv(a0 as _) };
             f.after(255);
         }
@@ -3178,6 +3430,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.short();
             if f.trace { f.log(format!("glIndexs({:?})", a0)); }
             f.enter(256);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glIndexs(a0 as _) };
             f.after(256);
         }
@@ -3185,6 +3438,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glIndexsv({})", f.pn(a0 as *const u8))); }
             f.enter(257);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glIndexsv(a0 as _) };
             f.after(257);
         }
@@ -3192,6 +3446,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ubyte();
             if f.trace { f.log(format!("glIndexub({:?})", a0)); }
             f.enter(258);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glIndexub(a0 as _) };
             f.after(258);
         }
@@ -3199,12 +3454,14 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glIndexubv({})", f.pn(a0 as *const u8))); }
             f.enter(259);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glIndexubv(a0 as _) };
             f.after(259);
         }
         260 => { // glInitNames
             if f.trace { f.log(format!("glInitNames()")); }
             f.enter(260);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_select::glInitNames() };
             f.after(260);
         }
@@ -3213,6 +3470,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.name_u();
             if f.trace { f.log(format!("glIsBuffer({:?})", a0)); }
             f.enter(262);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_buffer::glIsBuffer(a0 as _) };
             f.after(262);
         }
@@ -3220,6 +3478,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.name_u();
             if f.trace { f.log(format!("glIsBufferARB({:?})", a0)); }
             f.enter(263);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_buffer::glIsBufferARB(a0 as _) };
             f.after(263);
         }
@@ -3227,6 +3486,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.enum_(212);
             if f.trace { f.log(format!("glIsEnabled({:#x})", a0)); }
             f.enter(264);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glIsEnabled(a0 as _) };
             if f.after(264) { f.learn(212, a0 as u32); }
         }
@@ -3234,6 +3494,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.list_name();
             if f.trace { f.log(format!("glIsList({:?})", a0)); }
             f.enter(265);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_arrays::glIsList(a0 as _) };
             f.after(265);
         }
@@ -3241,6 +3502,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.name_u();
             if f.trace { f.log(format!("glIsQuery({:?})", a0)); }
             f.enter(266);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_query::glIsQuery(a0 as _) };
             f.after(266);
         }
@@ -3248,6 +3510,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.name_u();
             if f.trace { f.log(format!("glIsQueryARB({:?})", a0)); }
             f.enter(267);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_query::glIsQueryARB(a0 as _) };
             f.after(267);
         }
@@ -3255,6 +3518,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.name_u();
             if f.trace { f.log(format!("glIsTexture({:?})", a0)); }
             f.enter(268);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glIsTexture(a0 as _) };
             f.after(268);
         }
@@ -3262,6 +3526,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.name_u();
             if f.trace { f.log(format!("glIsTextureEXT({:?})", a0)); }
             f.enter(269);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glIsTextureEXT(a0 as _) };
             f.after(269);
         }
@@ -3270,6 +3535,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.float();
             if f.trace { f.log(format!("glLightModelf({:#x}, {:?})", a0, a1)); }
             f.enter(270);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_light::glLightModelf(a0 as _, a1 as _) };
             if f.after(270) { f.learn(213, a0 as u32); }
         }
@@ -3278,6 +3544,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(1);
             if f.trace { f.log(format!("glLightModelfv({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(271);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_light::glLightModelfv(a0 as _, a1 as _) };
             if f.after(271) { f.learn(214, a0 as u32); }
         }
@@ -3286,6 +3553,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.internal_format(216);
             if f.trace { f.log(format!("glLightModeli({:#x}, {:?})", a0, a1)); }
             f.enter(272);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_light::glLightModeli(a0 as _, a1 as _) };
             if f.after(272) { f.learn(215, a0 as u32); f.learn(216, a1 as u32); }
         }
@@ -3294,6 +3562,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(0);
             if f.trace { f.log(format!("glLightModeliv({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(273);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_light::glLightModeliv(a0 as _, a1 as _) };
             if f.after(273) { f.learn(217, a0 as u32); }
         }
@@ -3303,6 +3572,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.float();
             if f.trace { f.log(format!("glLightf({:#x}, {:#x}, {:?})", a0, a1, a2)); }
             f.enter(274);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_light::glLightf(a0 as _, a1 as _, a2 as _) };
             if f.after(274) { f.learn(218, a0 as u32); f.learn(219, a1 as u32); }
         }
@@ -3312,6 +3582,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_in(1);
             if f.trace { f.log(format!("glLightfv({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(275);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_light::glLightfv(a0 as _, a1 as _, a2 as _) };
             if f.after(275) { f.learn(220, a0 as u32); f.learn(221, a1 as u32); }
         }
@@ -3321,6 +3592,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.internal_format(224);
             if f.trace { f.log(format!("glLighti({:#x}, {:#x}, {:?})", a0, a1, a2)); }
             f.enter(276);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_light::glLighti(a0 as _, a1 as _, a2 as _) };
             if f.after(276) { f.learn(222, a0 as u32); f.learn(223, a1 as u32); f.learn(224, a2 as u32); }
         }
@@ -3330,6 +3602,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_in(0);
             if f.trace { f.log(format!("glLightiv({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(277);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_light::glLightiv(a0 as _, a1 as _, a2 as _) };
             if f.after(277) { f.learn(225, a0 as u32); f.learn(226, a1 as u32); }
         }
@@ -3338,6 +3611,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ushort();
             if f.trace { f.log(format!("glLineStipple({:?}, {:?})", a0, a1)); }
             f.enter(278);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_raster::glLineStipple(a0 as _, a1 as _) };
             f.after(278);
         }
@@ -3345,6 +3619,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.float();
             if f.trace { f.log(format!("glLineWidth({:?})", a0)); }
             f.enter(279);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glLineWidth(a0 as _) };
             f.after(279);
         }
@@ -3352,12 +3627,14 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.name_u();
             if f.trace { f.log(format!("glListBase({:?})", a0)); }
             f.enter(280);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_arrays::glListBase(a0 as _) };
             f.after(280);
         }
         281 => { // glLoadIdentity
             if f.trace { f.log(format!("glLoadIdentity()")); }
             f.enter(281);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glLoadIdentity() };
             f.after(281);
         }
@@ -3365,6 +3642,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(2);
             if f.trace { f.log(format!("glLoadMatrixd({})", f.pn(a0 as *const u8))); }
             f.enter(282);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glLoadMatrixd(a0 as _) };
             f.after(282);
         }
@@ -3372,6 +3650,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(1);
             if f.trace { f.log(format!("glLoadMatrixf({})", f.pn(a0 as *const u8))); }
             f.enter(283);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glLoadMatrixf(a0 as _) };
             f.after(283);
         }
@@ -3379,6 +3658,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.name_u();
             if f.trace { f.log(format!("glLoadName({:?})", a0)); }
             f.enter(284);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_select::glLoadName(a0 as _) };
             f.after(284);
         }
@@ -3386,6 +3666,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(2);
             if f.trace { f.log(format!("glLoadTransposeMatrixd({})", f.pn(a0 as *const u8))); }
             f.enter(285);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glLoadTransposeMatrixd(a0 as _) };
             f.after(285);
         }
@@ -3393,6 +3674,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(2);
             if f.trace { f.log(format!("glLoadTransposeMatrixdARB({})", f.pn(a0 as *const u8))); }
             f.enter(286);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_ext::glLoadTransposeMatrixdARB(a0 as _) };
             f.after(286);
         }
@@ -3400,6 +3682,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(1);
             if f.trace { f.log(format!("glLoadTransposeMatrixf({})", f.pn(a0 as *const u8))); }
             f.enter(287);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glLoadTransposeMatrixf(a0 as _) };
             f.after(287);
         }
@@ -3407,6 +3690,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(1);
             if f.trace { f.log(format!("glLoadTransposeMatrixfARB({})", f.pn(a0 as *const u8))); }
             f.enter(288);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_ext::glLoadTransposeMatrixfARB(a0 as _) };
             f.after(288);
         }
@@ -3415,6 +3699,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.count();
             if f.trace { f.log(format!("glLockArraysEXT({:?}, {:?})", a0, a1)); }
             f.enter(289);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_ext::glLockArraysEXT(a0 as _, a1 as _) };
             f.after(289);
         }
@@ -3422,6 +3707,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.enum_(227);
             if f.trace { f.log(format!("glLogicOp({:#x})", a0)); }
             f.enter(290);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_ops::glLogicOp(a0 as _) };
             if f.after(290) { f.learn(227, a0 as u32); }
         }
@@ -3434,6 +3720,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a5 = f.ptr_in(2);
             if f.trace { f.log(format!("glMap1d({:#x}, {:?}, {:?}, {:?}, {:?}, {})", a0, a1, a2, a3, a4, f.pn(a5 as *const u8))); }
             f.enter(291);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_eval::glMap1d(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _) };
             if f.after(291) { f.learn(228, a0 as u32); }
         }
@@ -3446,6 +3733,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a5 = f.ptr_in(1);
             if f.trace { f.log(format!("glMap1f({:#x}, {:?}, {:?}, {:?}, {:?}, {})", a0, a1, a2, a3, a4, f.pn(a5 as *const u8))); }
             f.enter(292);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_eval::glMap1f(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _) };
             if f.after(292) { f.learn(229, a0 as u32); }
         }
@@ -3462,6 +3750,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a9 = f.ptr_in(2);
             if f.trace { f.log(format!("glMap2d({:#x}, {:?}, {:?}, {:?}, {:?}, {:?}, {:?}, {:?}, {:?}, {})", a0, a1, a2, a3, a4, a5, a6, a7, a8, f.pn(a9 as *const u8))); }
             f.enter(293);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_eval::glMap2d(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _, a6 as _, a7 as _, a8 as _, a9 as _) };
             if f.after(293) { f.learn(230, a0 as u32); }
         }
@@ -3478,6 +3767,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a9 = f.ptr_in(1);
             if f.trace { f.log(format!("glMap2f({:#x}, {:?}, {:?}, {:?}, {:?}, {:?}, {:?}, {:?}, {:?}, {})", a0, a1, a2, a3, a4, a5, a6, a7, a8, f.pn(a9 as *const u8))); }
             f.enter(294);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_eval::glMap2f(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _, a6 as _, a7 as _, a8 as _, a9 as _) };
             if f.after(294) { f.learn(231, a0 as u32); }
         }
@@ -3486,6 +3776,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.enum_(233);
             if f.trace { f.log(format!("glMapBuffer({:#x}, {:#x})", a0, a1)); }
             f.enter(295);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_buffer::glMapBuffer(a0 as _, a1 as _) };
             if f.after(295) { f.learn(232, a0 as u32); f.learn(233, a1 as u32); }
         }
@@ -3494,6 +3785,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.enum_(235);
             if f.trace { f.log(format!("glMapBufferARB({:#x}, {:#x})", a0, a1)); }
             f.enter(296);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_buffer::glMapBufferARB(a0 as _, a1 as _) };
             if f.after(296) { f.learn(234, a0 as u32); f.learn(235, a1 as u32); }
         }
@@ -3503,6 +3795,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.double();
             if f.trace { f.log(format!("glMapGrid1d({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(297);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_eval::glMapGrid1d(a0 as _, a1 as _, a2 as _) };
             f.after(297);
         }
@@ -3512,6 +3805,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.float();
             if f.trace { f.log(format!("glMapGrid1f({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(298);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_eval::glMapGrid1f(a0 as _, a1 as _, a2 as _) };
             f.after(298);
         }
@@ -3524,6 +3818,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a5 = f.double();
             if f.trace { f.log(format!("glMapGrid2d({:?}, {:?}, {:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3, a4, a5)); }
             f.enter(299);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_eval::glMapGrid2d(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _) };
             f.after(299);
         }
@@ -3536,6 +3831,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a5 = f.float();
             if f.trace { f.log(format!("glMapGrid2f({:?}, {:?}, {:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3, a4, a5)); }
             f.enter(300);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_eval::glMapGrid2f(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _) };
             f.after(300);
         }
@@ -3545,6 +3841,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.float();
             if f.trace { f.log(format!("glMaterialf({:#x}, {:#x}, {:?})", a0, a1, a2)); }
             f.enter(301);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_light::glMaterialf(a0 as _, a1 as _, a2 as _) };
             if f.after(301) { f.learn(236, a0 as u32); f.learn(237, a1 as u32); }
         }
@@ -3554,6 +3851,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_in(1);
             if f.trace { f.log(format!("glMaterialfv({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(302);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_light::glMaterialfv(a0 as _, a1 as _, a2 as _) };
             if f.after(302) { f.learn(238, a0 as u32); f.learn(239, a1 as u32); }
         }
@@ -3563,6 +3861,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.internal_format(242);
             if f.trace { f.log(format!("glMateriali({:#x}, {:#x}, {:?})", a0, a1, a2)); }
             f.enter(303);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_light::glMateriali(a0 as _, a1 as _, a2 as _) };
             if f.after(303) { f.learn(240, a0 as u32); f.learn(241, a1 as u32); f.learn(242, a2 as u32); }
         }
@@ -3572,6 +3871,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_in(0);
             if f.trace { f.log(format!("glMaterialiv({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(304);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_light::glMaterialiv(a0 as _, a1 as _, a2 as _) };
             if f.after(304) { f.learn(243, a0 as u32); f.learn(244, a1 as u32); }
         }
@@ -3579,6 +3879,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.enum_(245);
             if f.trace { f.log(format!("glMatrixMode({:#x})", a0)); }
             f.enter(305);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glMatrixMode(a0 as _) };
             if f.after(305) { f.learn(245, a0 as u32); }
         }
@@ -3588,6 +3889,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.boolean();
             if f.trace { f.log(format!("glMinmax({:#x}, {:#x}, {:?})", a0, a1, a2)); }
             f.enter(306);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::pending::glMinmax(a0 as _, a1 as _, a2 as _) };
             if f.after(306) { f.learn(246, a0 as u32); f.learn(247, a1 as u32); }
         }
@@ -3595,6 +3897,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(2);
             if f.trace { f.log(format!("glMultMatrixd({})", f.pn(a0 as *const u8))); }
             f.enter(307);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glMultMatrixd(a0 as _) };
             f.after(307);
         }
@@ -3602,6 +3905,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(1);
             if f.trace { f.log(format!("glMultMatrixf({})", f.pn(a0 as *const u8))); }
             f.enter(308);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glMultMatrixf(a0 as _) };
             f.after(308);
         }
@@ -3609,6 +3913,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(2);
             if f.trace { f.log(format!("glMultTransposeMatrixd({})", f.pn(a0 as *const u8))); }
             f.enter(309);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glMultTransposeMatrixd(a0 as _) };
             f.after(309);
         }
@@ -3616,6 +3921,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(2);
             if f.trace { f.log(format!("glMultTransposeMatrixdARB({})", f.pn(a0 as *const u8))); }
             f.enter(310);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_ext::glMultTransposeMatrixdARB(a0 as _) };
             f.after(310);
         }
@@ -3623,6 +3929,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(1);
             if f.trace { f.log(format!("glMultTransposeMatrixf({})", f.pn(a0 as *const u8))); }
             f.enter(311);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glMultTransposeMatrixf(a0 as _) };
             f.after(311);
         }
@@ -3630,6 +3937,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(1);
             if f.trace { f.log(format!("glMultTransposeMatrixfARB({})", f.pn(a0 as *const u8))); }
             f.enter(312);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_ext::glMultTransposeMatrixfARB(a0 as _) };
             f.after(312);
         }
@@ -3642,6 +3950,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.double();
             if f.trace { f.log(format!("glMultiTexCoord1d({:#x}, {:?})", a0, a1)); }
             f.enter(317);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord1d(a0 as _, a1 as _) };
             if f.after(317) { f.learn(248, a0 as u32); }
         }
@@ -3650,6 +3959,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.double();
             if f.trace { f.log(format!("glMultiTexCoord1dARB({:#x}, {:?})", a0, a1)); }
             f.enter(318);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord1dARB(a0 as _, a1 as _) };
             if f.after(318) { f.learn(249, a0 as u32); }
         }
@@ -3658,6 +3968,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(2);
             if f.trace { f.log(format!("glMultiTexCoord1dv({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(319);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord1dv(a0 as _, a1 as _) };
             if f.after(319) { f.learn(250, a0 as u32); }
         }
@@ -3666,6 +3977,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(2);
             if f.trace { f.log(format!("glMultiTexCoord1dvARB({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(320);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord1dvARB(a0 as _, a1 as _) };
             if f.after(320) { f.learn(251, a0 as u32); }
         }
@@ -3674,6 +3986,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.float();
             if f.trace { f.log(format!("glMultiTexCoord1f({:#x}, {:?})", a0, a1)); }
             f.enter(321);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord1f(a0 as _, a1 as _) };
             if f.after(321) { f.learn(252, a0 as u32); }
         }
@@ -3682,6 +3995,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.float();
             if f.trace { f.log(format!("glMultiTexCoord1fARB({:#x}, {:?})", a0, a1)); }
             f.enter(322);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord1fARB(a0 as _, a1 as _) };
             if f.after(322) { f.learn(253, a0 as u32); }
         }
@@ -3690,6 +4004,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(1);
             if f.trace { f.log(format!("glMultiTexCoord1fv({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(323);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord1fv(a0 as _, a1 as _) };
             if f.after(323) { f.learn(254, a0 as u32); }
         }
@@ -3698,6 +4013,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(1);
             if f.trace { f.log(format!("glMultiTexCoord1fvARB({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(324);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord1fvARB(a0 as _, a1 as _) };
             if f.after(324) { f.learn(255, a0 as u32); }
         }
@@ -3706,6 +4022,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.int_full();
             if f.trace { f.log(format!("glMultiTexCoord1i({:#x}, {:?})", a0, a1)); }
             f.enter(325);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord1i(a0 as _, a1 as _) };
             if f.after(325) { f.learn(256, a0 as u32); }
         }
@@ -3714,6 +4031,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.int_full();
             if f.trace { f.log(format!("glMultiTexCoord1iARB({:#x}, {:?})", a0, a1)); }
             f.enter(326);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord1iARB(a0 as _, a1 as _) };
             if f.after(326) { f.learn(257, a0 as u32); }
         }
@@ -3722,6 +4040,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(0);
             if f.trace { f.log(format!("glMultiTexCoord1iv({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(327);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord1iv(a0 as _, a1 as _) };
             if f.after(327) { f.learn(258, a0 as u32); }
         }
@@ -3730,6 +4049,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(0);
             if f.trace { f.log(format!("glMultiTexCoord1ivARB({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(328);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord1ivARB(a0 as _, a1 as _) };
             if f.after(328) { f.learn(259, a0 as u32); }
         }
@@ -3738,6 +4058,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.short();
             if f.trace { f.log(format!("glMultiTexCoord1s({:#x}, {:?})", a0, a1)); }
             f.enter(329);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord1s(a0 as _, a1 as _) };
             if f.after(329) { f.learn(260, a0 as u32); }
         }
@@ -3746,6 +4067,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.short();
             if f.trace { f.log(format!("glMultiTexCoord1sARB({:#x}, {:?})", a0, a1)); }
             f.enter(330);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord1sARB(a0 as _, a1 as _) };
             if f.after(330) { f.learn(261, a0 as u32); }
         }
@@ -3754,6 +4076,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(0);
             if f.trace { f.log(format!("glMultiTexCoord1sv({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(331);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord1sv(a0 as _, a1 as _) };
             if f.after(331) { f.learn(262, a0 as u32); }
         }
@@ -3762,6 +4085,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(0);
             if f.trace { f.log(format!("glMultiTexCoord1svARB({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(332);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord1svARB(a0 as _, a1 as _) };
             if f.after(332) { f.learn(263, a0 as u32); }
         }
@@ -3771,6 +4095,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.double();
             if f.trace { f.log(format!("glMultiTexCoord2d({:#x}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(333);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord2d(a0 as _, a1 as _, a2 as _) };
             if f.after(333) { f.learn(264, a0 as u32); }
         }
@@ -3780,6 +4105,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.double();
             if f.trace { f.log(format!("glMultiTexCoord2dARB({:#x}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(334);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord2dARB(a0 as _, a1 as _, a2 as _) };
             if f.after(334) { f.learn(265, a0 as u32); }
         }
@@ -3788,6 +4114,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(2);
             if f.trace { f.log(format!("glMultiTexCoord2dv({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(335);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord2dv(a0 as _, a1 as _) };
             if f.after(335) { f.learn(266, a0 as u32); }
         }
@@ -3796,6 +4123,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(2);
             if f.trace { f.log(format!("glMultiTexCoord2dvARB({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(336);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord2dvARB(a0 as _, a1 as _) };
             if f.after(336) { f.learn(267, a0 as u32); }
         }
@@ -3805,6 +4133,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.float();
             if f.trace { f.log(format!("glMultiTexCoord2f({:#x}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(337);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord2f(a0 as _, a1 as _, a2 as _) };
             if f.after(337) { f.learn(268, a0 as u32); }
         }
@@ -3814,6 +4143,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.float();
             if f.trace { f.log(format!("glMultiTexCoord2fARB({:#x}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(338);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord2fARB(a0 as _, a1 as _, a2 as _) };
             if f.after(338) { f.learn(269, a0 as u32); }
         }
@@ -3822,6 +4152,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(1);
             if f.trace { f.log(format!("glMultiTexCoord2fv({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(339);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord2fv(a0 as _, a1 as _) };
             if f.after(339) { f.learn(270, a0 as u32); }
         }
@@ -3830,6 +4161,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(1);
             if f.trace { f.log(format!("glMultiTexCoord2fvARB({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(340);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord2fvARB(a0 as _, a1 as _) };
             if f.after(340) { f.learn(271, a0 as u32); }
         }
@@ -3839,6 +4171,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.int_full();
             if f.trace { f.log(format!("glMultiTexCoord2i({:#x}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(341);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord2i(a0 as _, a1 as _, a2 as _) };
             if f.after(341) { f.learn(272, a0 as u32); }
         }
@@ -3848,6 +4181,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.int_full();
             if f.trace { f.log(format!("glMultiTexCoord2iARB({:#x}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(342);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord2iARB(a0 as _, a1 as _, a2 as _) };
             if f.after(342) { f.learn(273, a0 as u32); }
         }
@@ -3856,6 +4190,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(0);
             if f.trace { f.log(format!("glMultiTexCoord2iv({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(343);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord2iv(a0 as _, a1 as _) };
             if f.after(343) { f.learn(274, a0 as u32); }
         }
@@ -3864,6 +4199,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(0);
             if f.trace { f.log(format!("glMultiTexCoord2ivARB({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(344);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord2ivARB(a0 as _, a1 as _) };
             if f.after(344) { f.learn(275, a0 as u32); }
         }
@@ -3873,6 +4209,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.short();
             if f.trace { f.log(format!("glMultiTexCoord2s({:#x}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(345);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord2s(a0 as _, a1 as _, a2 as _) };
             if f.after(345) { f.learn(276, a0 as u32); }
         }
@@ -3882,6 +4219,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.short();
             if f.trace { f.log(format!("glMultiTexCoord2sARB({:#x}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(346);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord2sARB(a0 as _, a1 as _, a2 as _) };
             if f.after(346) { f.learn(277, a0 as u32); }
         }
@@ -3890,6 +4228,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(0);
             if f.trace { f.log(format!("glMultiTexCoord2sv({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(347);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord2sv(a0 as _, a1 as _) };
             if f.after(347) { f.learn(278, a0 as u32); }
         }
@@ -3898,6 +4237,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(0);
             if f.trace { f.log(format!("glMultiTexCoord2svARB({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(348);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord2svARB(a0 as _, a1 as _) };
             if f.after(348) { f.learn(279, a0 as u32); }
         }
@@ -3908,6 +4248,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.double();
             if f.trace { f.log(format!("glMultiTexCoord3d({:#x}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(349);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord3d(a0 as _, a1 as _, a2 as _, a3 as _) };
             if f.after(349) { f.learn(280, a0 as u32); }
         }
@@ -3918,6 +4259,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.double();
             if f.trace { f.log(format!("glMultiTexCoord3dARB({:#x}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(350);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord3dARB(a0 as _, a1 as _, a2 as _, a3 as _) };
             if f.after(350) { f.learn(281, a0 as u32); }
         }
@@ -3926,6 +4268,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(2);
             if f.trace { f.log(format!("glMultiTexCoord3dv({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(351);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord3dv(a0 as _, a1 as _) };
             if f.after(351) { f.learn(282, a0 as u32); }
         }
@@ -3934,6 +4277,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(2);
             if f.trace { f.log(format!("glMultiTexCoord3dvARB({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(352);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord3dvARB(a0 as _, a1 as _) };
             if f.after(352) { f.learn(283, a0 as u32); }
         }
@@ -3944,6 +4288,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.float();
             if f.trace { f.log(format!("glMultiTexCoord3f({:#x}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(353);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord3f(a0 as _, a1 as _, a2 as _, a3 as _) };
             if f.after(353) { f.learn(284, a0 as u32); }
         }
@@ -3954,6 +4299,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.float();
             if f.trace { f.log(format!("glMultiTexCoord3fARB({:#x}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(354);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord3fARB(a0 as _, a1 as _, a2 as _, a3 as _) };
             if f.after(354) { f.learn(285, a0 as u32); }
         }
@@ -3962,6 +4308,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(1);
             if f.trace { f.log(format!("glMultiTexCoord3fv({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(355);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord3fv(a0 as _, a1 as _) };
             if f.after(355) { f.learn(286, a0 as u32); }
         }
@@ -3970,6 +4317,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(1);
             if f.trace { f.log(format!("glMultiTexCoord3fvARB({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(356);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord3fvARB(a0 as _, a1 as _) };
             if f.after(356) { f.learn(287, a0 as u32); }
         }
@@ -3980,6 +4328,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.int_full();
             if f.trace { f.log(format!("glMultiTexCoord3i({:#x}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(357);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord3i(a0 as _, a1 as _, a2 as _, a3 as _) };
             if f.after(357) { f.learn(288, a0 as u32); }
         }
@@ -3990,6 +4339,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.int_full();
             if f.trace { f.log(format!("glMultiTexCoord3iARB({:#x}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(358);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord3iARB(a0 as _, a1 as _, a2 as _, a3 as _) };
             if f.after(358) { f.learn(289, a0 as u32); }
         }
@@ -3998,6 +4348,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(0);
             if f.trace { f.log(format!("glMultiTexCoord3iv({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(359);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord3iv(a0 as _, a1 as _) };
             if f.after(359) { f.learn(290, a0 as u32); }
         }
@@ -4006,6 +4357,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(0);
             if f.trace { f.log(format!("glMultiTexCoord3ivARB({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(360);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord3ivARB(a0 as _, a1 as _) };
             if f.after(360) { f.learn(291, a0 as u32); }
         }
@@ -4016,6 +4368,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.short();
             if f.trace { f.log(format!("glMultiTexCoord3s({:#x}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(361);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord3s(a0 as _, a1 as _, a2 as _, a3 as _) };
             if f.after(361) { f.learn(292, a0 as u32); }
         }
@@ -4026,6 +4379,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.short();
             if f.trace { f.log(format!("glMultiTexCoord3sARB({:#x}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(362);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord3sARB(a0 as _, a1 as _, a2 as _, a3 as _) };
             if f.after(362) { f.learn(293, a0 as u32); }
         }
@@ -4034,6 +4388,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(0);
             if f.trace { f.log(format!("glMultiTexCoord3sv({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(363);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord3sv(a0 as _, a1 as _) };
             if f.after(363) { f.learn(294, a0 as u32); }
         }
@@ -4042,6 +4397,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(0);
             if f.trace { f.log(format!("glMultiTexCoord3svARB({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(364);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord3svARB(a0 as _, a1 as _) };
             if f.after(364) { f.learn(295, a0 as u32); }
         }
@@ -4053,6 +4409,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a4 = f.double();
             if f.trace { f.log(format!("glMultiTexCoord4d({:#x}, {:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3, a4)); }
             f.enter(365);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord4d(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _) };
             if f.after(365) { f.learn(296, a0 as u32); }
         }
@@ -4064,6 +4421,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a4 = f.double();
             if f.trace { f.log(format!("glMultiTexCoord4dARB({:#x}, {:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3, a4)); }
             f.enter(366);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord4dARB(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _) };
             if f.after(366) { f.learn(297, a0 as u32); }
         }
@@ -4072,6 +4430,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(2);
             if f.trace { f.log(format!("glMultiTexCoord4dv({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(367);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord4dv(a0 as _, a1 as _) };
             if f.after(367) { f.learn(298, a0 as u32); }
         }
@@ -4080,6 +4439,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(2);
             if f.trace { f.log(format!("glMultiTexCoord4dvARB({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(368);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord4dvARB(a0 as _, a1 as _) };
             if f.after(368) { f.learn(299, a0 as u32); }
         }
@@ -4091,6 +4451,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a4 = f.float();
             if f.trace { f.log(format!("glMultiTexCoord4f({:#x}, {:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3, a4)); }
             f.enter(369);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord4f(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _) };
             if f.after(369) { f.learn(300, a0 as u32); }
         }
@@ -4102,6 +4463,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a4 = f.float();
             if f.trace { f.log(format!("glMultiTexCoord4fARB({:#x}, {:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3, a4)); }
             f.enter(370);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord4fARB(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _) };
             if f.after(370) { f.learn(301, a0 as u32); }
         }
@@ -4110,6 +4472,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(1);
             if f.trace { f.log(format!("glMultiTexCoord4fv({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(371);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord4fv(a0 as _, a1 as _) };
             if f.after(371) { f.learn(302, a0 as u32); }
         }
@@ -4118,6 +4481,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(1);
             if f.trace { f.log(format!("glMultiTexCoord4fvARB({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(372);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord4fvARB(a0 as _, a1 as _) };
             if f.after(372) { f.learn(303, a0 as u32); }
         }
@@ -4129,6 +4493,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a4 = f.int_full();
             if f.trace { f.log(format!("glMultiTexCoord4i({:#x}, {:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3, a4)); }
             f.enter(373);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord4i(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _) };
             if f.after(373) { f.learn(304, a0 as u32); }
         }
@@ -4140,6 +4505,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a4 = f.int_full();
             if f.trace { f.log(format!("glMultiTexCoord4iARB({:#x}, {:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3, a4)); }
             f.enter(374);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord4iARB(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _) };
             if f.after(374) { f.learn(305, a0 as u32); }
         }
@@ -4148,6 +4514,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(0);
             if f.trace { f.log(format!("glMultiTexCoord4iv({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(375);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord4iv(a0 as _, a1 as _) };
             if f.after(375) { f.learn(306, a0 as u32); }
         }
@@ -4156,6 +4523,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(0);
             if f.trace { f.log(format!("glMultiTexCoord4ivARB({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(376);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord4ivARB(a0 as _, a1 as _) };
             if f.after(376) { f.learn(307, a0 as u32); }
         }
@@ -4167,6 +4535,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a4 = f.short();
             if f.trace { f.log(format!("glMultiTexCoord4s({:#x}, {:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3, a4)); }
             f.enter(377);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord4s(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _) };
             if f.after(377) { f.learn(308, a0 as u32); }
         }
@@ -4178,6 +4547,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a4 = f.short();
             if f.trace { f.log(format!("glMultiTexCoord4sARB({:#x}, {:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3, a4)); }
             f.enter(378);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord4sARB(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _) };
             if f.after(378) { f.learn(309, a0 as u32); }
         }
@@ -4186,6 +4556,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(0);
             if f.trace { f.log(format!("glMultiTexCoord4sv({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(379);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord4sv(a0 as _, a1 as _) };
             if f.after(379) { f.learn(310, a0 as u32); }
         }
@@ -4194,6 +4565,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(0);
             if f.trace { f.log(format!("glMultiTexCoord4svARB({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(380);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glMultiTexCoord4svARB(a0 as _, a1 as _) };
             if f.after(380) { f.learn(311, a0 as u32); }
         }
@@ -4204,6 +4576,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.byte_();
             if f.trace { f.log(format!("glNormal3b({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(382);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glNormal3b(a0 as _, a1 as _, a2 as _) };
             f.after(382);
         }
@@ -4211,6 +4584,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glNormal3bv({})", f.pn(a0 as *const u8))); }
             f.enter(383);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glNormal3bv(a0 as _) };
             f.after(383);
         }
@@ -4220,6 +4594,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.double();
             if f.trace { f.log(format!("glNormal3d({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(384);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glNormal3d(a0 as _, a1 as _, a2 as _) };
             f.after(384);
         }
@@ -4227,6 +4602,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(2);
             if f.trace { f.log(format!("glNormal3dv({})", f.pn(a0 as *const u8))); }
             f.enter(385);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glNormal3dv(a0 as _) };
             f.after(385);
         }
@@ -4236,6 +4612,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.float();
             if f.trace { f.log(format!("glNormal3f({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(386);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glNormal3f(a0 as _, a1 as _, a2 as _) };
             f.after(386);
         }
@@ -4243,6 +4620,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(1);
             if f.trace { f.log(format!("glNormal3fv({})", f.pn(a0 as *const u8))); }
             f.enter(387);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glNormal3fv(a0 as _) };
             f.after(387);
         }
@@ -4252,6 +4630,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.int_full();
             if f.trace { f.log(format!("glNormal3i({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(388);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glNormal3i(a0 as _, a1 as _, a2 as _) };
             f.after(388);
         }
@@ -4259,6 +4638,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glNormal3iv({})", f.pn(a0 as *const u8))); }
             f.enter(389);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glNormal3iv(a0 as _) };
             f.after(389);
         }
@@ -4268,6 +4648,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.short();
             if f.trace { f.log(format!("glNormal3s({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(390);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glNormal3s(a0 as _, a1 as _, a2 as _) };
             f.after(390);
         }
@@ -4275,6 +4656,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glNormal3sv({})", f.pn(a0 as *const u8))); }
             f.enter(391);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glNormal3sv(a0 as _) };
             f.after(391);
         }
@@ -4289,6 +4671,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a5 = f.double();
             if f.trace { f.log(format!("glOrtho({:?}, {:?}, {:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3, a4, a5)); }
             f.enter(394);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glOrtho(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _) };
             f.after(394);
         }
@@ -4296,6 +4679,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.float();
             if f.trace { f.log(format!("glPassThrough({:?})", a0)); }
             f.enter(395);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_select::glPassThrough(a0 as _) };
             f.after(395);
         }
@@ -4305,6 +4689,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_in(1);
             if f.trace { f.log(format!("glPixelMapfv({:#x}, {:?}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(396);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glPixelMapfv(a0 as _, a1 as _, a2 as _) };
             if f.after(396) { f.learn(312, a0 as u32); }
         }
@@ -4314,6 +4699,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_in(0);
             if f.trace { f.log(format!("glPixelMapuiv({:#x}, {:?}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(397);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glPixelMapuiv(a0 as _, a1 as _, a2 as _) };
             if f.after(397) { f.learn(313, a0 as u32); }
         }
@@ -4323,6 +4709,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_in(0);
             if f.trace { f.log(format!("glPixelMapusv({:#x}, {:?}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(398);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glPixelMapusv(a0 as _, a1 as _, a2 as _) };
             if f.after(398) { f.learn(314, a0 as u32); }
         }
@@ -4333,6 +4720,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.float();
             if f.trace { f.log(format!("glPixelTransferf({:#x}, {:?})", a0, a1)); }
             f.enter(401);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glPixelTransferf(a0 as _, a1 as _) };
             if f.after(401) { f.learn(315, a0 as u32); }
         }
@@ -4341,6 +4729,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.internal_format(317);
             if f.trace { f.log(format!("glPixelTransferi({:#x}, {:?})", a0, a1)); }
             f.enter(402);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glPixelTransferi(a0 as _, a1 as _) };
             if f.after(402) { f.learn(316, a0 as u32); f.learn(317, a1 as u32); }
         }
@@ -4349,6 +4738,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.float();
             if f.trace { f.log(format!("glPixelZoom({:?}, {:?})", a0, a1)); }
             f.enter(403);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glPixelZoom(a0 as _, a1 as _) };
             f.after(403);
         }
@@ -4357,6 +4747,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.float();
             if f.trace { f.log(format!("glPointParameterf({:#x}, {:?})", a0, a1)); }
             f.enter(404);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_raster::glPointParameterf(a0 as _, a1 as _) };
             if f.after(404) { f.learn(318, a0 as u32); }
         }
@@ -4365,6 +4756,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.float();
             if f.trace { f.log(format!("glPointParameterfARB({:#x}, {:?})", a0, a1)); }
             f.enter(405);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_raster::glPointParameterfARB(a0 as _, a1 as _) };
             if f.after(405) { f.learn(319, a0 as u32); }
         }
@@ -4373,6 +4765,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.float();
             if f.trace { f.log(format!("glPointParameterfEXT({:#x}, {:?})", a0, a1)); }
             f.enter(406);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_raster::glPointParameterfEXT(a0 as _, a1 as _) };
             if f.after(406) { f.learn(320, a0 as u32); }
         }
@@ -4381,6 +4774,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(1);
             if f.trace { f.log(format!("glPointParameterfv({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(407);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_raster::glPointParameterfv(a0 as _, a1 as _) };
             if f.after(407) { f.learn(321, a0 as u32); }
         }
@@ -4389,6 +4783,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(1);
             if f.trace { f.log(format!("glPointParameterfvARB({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(408);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_raster::glPointParameterfvARB(a0 as _, a1 as _) };
             if f.after(408) { f.learn(322, a0 as u32); }
         }
@@ -4397,6 +4792,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(1);
             if f.trace { f.log(format!("glPointParameterfvEXT({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(409);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_raster::glPointParameterfvEXT(a0 as _, a1 as _) };
             if f.after(409) { f.learn(323, a0 as u32); }
         }
@@ -4405,6 +4801,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.internal_format(325);
             if f.trace { f.log(format!("glPointParameteri({:#x}, {:?})", a0, a1)); }
             f.enter(410);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_raster::glPointParameteri(a0 as _, a1 as _) };
             if f.after(410) { f.learn(324, a0 as u32); f.learn(325, a1 as u32); }
         }
@@ -4413,6 +4810,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(0);
             if f.trace { f.log(format!("glPointParameteriv({:#x}, {})", a0, f.pn(a1 as *const u8))); }
             f.enter(411);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_raster::glPointParameteriv(a0 as _, a1 as _) };
             if f.after(411) { f.learn(326, a0 as u32); }
         }
@@ -4420,6 +4818,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.float();
             if f.trace { f.log(format!("glPointSize({:?})", a0)); }
             f.enter(412);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glPointSize(a0 as _) };
             f.after(412);
         }
@@ -4428,6 +4827,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.enum_(328);
             if f.trace { f.log(format!("glPolygonMode({:#x}, {:#x})", a0, a1)); }
             f.enter(413);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glPolygonMode(a0 as _, a1 as _) };
             if f.after(413) { f.learn(327, a0 as u32); f.learn(328, a1 as u32); }
         }
@@ -4436,6 +4836,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.float();
             if f.trace { f.log(format!("glPolygonOffset({:?}, {:?})", a0, a1)); }
             f.enter(414);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glPolygonOffset(a0 as _, a1 as _) };
             f.after(414);
         }
@@ -4444,6 +4845,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.float();
             if f.trace { f.log(format!("glPolygonOffsetEXT({:?}, {:?})", a0, a1)); }
             f.enter(415);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_ext::glPolygonOffsetEXT(a0 as _, a1 as _) };
             f.after(415);
         }
@@ -4451,18 +4853,21 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glPolygonStipple({})", f.pn(a0 as *const u8))); }
             f.enter(416);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_raster::glPolygonStipple(a0 as _) };
             f.after(416);
         }
         417 => { // glPopAttrib
             if f.trace { f.log(format!("glPopAttrib()")); }
             f.enter(417);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_arrays::glPopAttrib() };
             f.after(417);
         }
         418 => { // glPopClientAttrib
             if f.trace { f.log(format!("glPopClientAttrib()")); }
             f.enter(418);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_arrays::glPopClientAttrib() };
             f.after(418);
             f.sanitize_arrays();
@@ -4470,12 +4875,14 @@ pub fn call(f: &mut Fuzz, id: usize) {
         419 => { // glPopMatrix
             if f.trace { f.log(format!("glPopMatrix()")); }
             f.enter(419);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glPopMatrix() };
             f.after(419);
         }
         420 => { // glPopName
             if f.trace { f.log(format!("glPopName()")); }
             f.enter(420);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_select::glPopName() };
             f.after(420);
         }
@@ -4485,6 +4892,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_in(1);
             if f.trace { f.log(format!("glPrioritizeTextures({:?}, {}, {})", a0, f.pn(a1 as *const u8), f.pn(a2 as *const u8))); }
             f.enter(421);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glPrioritizeTextures(a0 as _, a1 as _, a2 as _) };
             f.after(421);
         }
@@ -4494,6 +4902,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_in(1);
             if f.trace { f.log(format!("glPrioritizeTexturesEXT({:?}, {}, {})", a0, f.pn(a1 as *const u8), f.pn(a2 as *const u8))); }
             f.enter(422);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glPrioritizeTexturesEXT(a0 as _, a1 as _, a2 as _) };
             f.after(422);
         }
@@ -4501,6 +4910,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.bitfield();
             if f.trace { f.log(format!("glPushAttrib({:#x})", a0)); }
             f.enter(423);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_arrays::glPushAttrib(a0 as _) };
             f.after(423);
         }
@@ -4508,12 +4918,14 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.bitfield();
             if f.trace { f.log(format!("glPushClientAttrib({:#x})", a0)); }
             f.enter(424);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_arrays::glPushClientAttrib(a0 as _) };
             f.after(424);
         }
         425 => { // glPushMatrix
             if f.trace { f.log(format!("glPushMatrix()")); }
             f.enter(425);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glPushMatrix() };
             f.after(425);
         }
@@ -4521,6 +4933,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.name_u();
             if f.trace { f.log(format!("glPushName({:?})", a0)); }
             f.enter(426);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_select::glPushName(a0 as _) };
             f.after(426);
         }
@@ -4529,6 +4942,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.double();
             if f.trace { f.log(format!("glRasterPos2d({:?}, {:?})", a0, a1)); }
             f.enter(427);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glRasterPos2d(a0 as _, a1 as _) };
             f.after(427);
         }
@@ -4536,6 +4950,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(2);
             if f.trace { f.log(format!("glRasterPos2dv({})", f.pn(a0 as *const u8))); }
             f.enter(428);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glRasterPos2dv(a0 as _) };
             f.after(428);
         }
@@ -4544,6 +4959,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.float();
             if f.trace { f.log(format!("glRasterPos2f({:?}, {:?})", a0, a1)); }
             f.enter(429);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glRasterPos2f(a0 as _, a1 as _) };
             f.after(429);
         }
@@ -4551,6 +4967,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(1);
             if f.trace { f.log(format!("glRasterPos2fv({})", f.pn(a0 as *const u8))); }
             f.enter(430);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glRasterPos2fv(a0 as _) };
             f.after(430);
         }
@@ -4559,6 +4976,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.int_full();
             if f.trace { f.log(format!("glRasterPos2i({:?}, {:?})", a0, a1)); }
             f.enter(431);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glRasterPos2i(a0 as _, a1 as _) };
             f.after(431);
         }
@@ -4566,6 +4984,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glRasterPos2iv({})", f.pn(a0 as *const u8))); }
             f.enter(432);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glRasterPos2iv(a0 as _) };
             f.after(432);
         }
@@ -4574,6 +4993,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.short();
             if f.trace { f.log(format!("glRasterPos2s({:?}, {:?})", a0, a1)); }
             f.enter(433);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glRasterPos2s(a0 as _, a1 as _) };
             f.after(433);
         }
@@ -4581,6 +5001,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glRasterPos2sv({})", f.pn(a0 as *const u8))); }
             f.enter(434);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glRasterPos2sv(a0 as _) };
             f.after(434);
         }
@@ -4590,6 +5011,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.double();
             if f.trace { f.log(format!("glRasterPos3d({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(435);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glRasterPos3d(a0 as _, a1 as _, a2 as _) };
             f.after(435);
         }
@@ -4597,6 +5019,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(2);
             if f.trace { f.log(format!("glRasterPos3dv({})", f.pn(a0 as *const u8))); }
             f.enter(436);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glRasterPos3dv(a0 as _) };
             f.after(436);
         }
@@ -4606,6 +5029,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.float();
             if f.trace { f.log(format!("glRasterPos3f({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(437);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glRasterPos3f(a0 as _, a1 as _, a2 as _) };
             f.after(437);
         }
@@ -4613,6 +5037,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(1);
             if f.trace { f.log(format!("glRasterPos3fv({})", f.pn(a0 as *const u8))); }
             f.enter(438);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glRasterPos3fv(a0 as _) };
             f.after(438);
         }
@@ -4622,6 +5047,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.int_full();
             if f.trace { f.log(format!("glRasterPos3i({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(439);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glRasterPos3i(a0 as _, a1 as _, a2 as _) };
             f.after(439);
         }
@@ -4629,6 +5055,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glRasterPos3iv({})", f.pn(a0 as *const u8))); }
             f.enter(440);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glRasterPos3iv(a0 as _) };
             f.after(440);
         }
@@ -4638,6 +5065,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.short();
             if f.trace { f.log(format!("glRasterPos3s({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(441);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glRasterPos3s(a0 as _, a1 as _, a2 as _) };
             f.after(441);
         }
@@ -4645,6 +5073,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glRasterPos3sv({})", f.pn(a0 as *const u8))); }
             f.enter(442);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glRasterPos3sv(a0 as _) };
             f.after(442);
         }
@@ -4655,6 +5084,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.double();
             if f.trace { f.log(format!("glRasterPos4d({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(443);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glRasterPos4d(a0 as _, a1 as _, a2 as _, a3 as _) };
             f.after(443);
         }
@@ -4662,6 +5092,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(2);
             if f.trace { f.log(format!("glRasterPos4dv({})", f.pn(a0 as *const u8))); }
             f.enter(444);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glRasterPos4dv(a0 as _) };
             f.after(444);
         }
@@ -4672,6 +5103,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.float();
             if f.trace { f.log(format!("glRasterPos4f({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(445);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glRasterPos4f(a0 as _, a1 as _, a2 as _, a3 as _) };
             f.after(445);
         }
@@ -4679,6 +5111,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(1);
             if f.trace { f.log(format!("glRasterPos4fv({})", f.pn(a0 as *const u8))); }
             f.enter(446);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glRasterPos4fv(a0 as _) };
             f.after(446);
         }
@@ -4689,6 +5122,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.int_full();
             if f.trace { f.log(format!("glRasterPos4i({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(447);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glRasterPos4i(a0 as _, a1 as _, a2 as _, a3 as _) };
             f.after(447);
         }
@@ -4696,6 +5130,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glRasterPos4iv({})", f.pn(a0 as *const u8))); }
             f.enter(448);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glRasterPos4iv(a0 as _) };
             f.after(448);
         }
@@ -4706,6 +5141,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.short();
             if f.trace { f.log(format!("glRasterPos4s({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(449);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glRasterPos4s(a0 as _, a1 as _, a2 as _, a3 as _) };
             f.after(449);
         }
@@ -4713,6 +5149,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glRasterPos4sv({})", f.pn(a0 as *const u8))); }
             f.enter(450);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glRasterPos4sv(a0 as _) };
             f.after(450);
         }
@@ -4720,6 +5157,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.enum_(329);
             if f.trace { f.log(format!("glReadBuffer({:#x})", a0)); }
             f.enter(451);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glReadBuffer(a0 as _) };
             if f.after(451) { f.learn(329, a0 as u32); }
         }
@@ -4733,6 +5171,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a6 = f.ptr_out();
             if f.trace { f.log(format!("glReadPixels({:?}, {:?}, {:?}, {:?}, {:#x}, {:#x}, {})", a0, a1, a2, a3, a4, a5, f.pn(a6 as *const u8))); }
             f.enter(452);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glReadPixels(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _, a6 as _) };
             if f.after(452) { f.learn(330, a4 as u32); f.learn(331, a5 as u32); }
         }
@@ -4743,6 +5182,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.double();
             if f.trace { f.log(format!("glRectd({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(453);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glRectd(a0 as _, a1 as _, a2 as _, a3 as _) };
             f.after(453);
         }
@@ -4751,6 +5191,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(2);
             if f.trace { f.log(format!("glRectdv({}, {})", f.pn(a0 as *const u8), f.pn(a1 as *const u8))); }
             f.enter(454);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glRectdv(a0 as _, a1 as _) };
             f.after(454);
         }
@@ -4761,6 +5202,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.float();
             if f.trace { f.log(format!("glRectf({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(455);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glRectf(a0 as _, a1 as _, a2 as _, a3 as _) };
             f.after(455);
         }
@@ -4769,6 +5211,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(1);
             if f.trace { f.log(format!("glRectfv({}, {})", f.pn(a0 as *const u8), f.pn(a1 as *const u8))); }
             f.enter(456);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glRectfv(a0 as _, a1 as _) };
             f.after(456);
         }
@@ -4779,6 +5222,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.int_full();
             if f.trace { f.log(format!("glRecti({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(457);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glRecti(a0 as _, a1 as _, a2 as _, a3 as _) };
             f.after(457);
         }
@@ -4787,6 +5231,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(0);
             if f.trace { f.log(format!("glRectiv({}, {})", f.pn(a0 as *const u8), f.pn(a1 as *const u8))); }
             f.enter(458);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glRectiv(a0 as _, a1 as _) };
             f.after(458);
         }
@@ -4797,6 +5242,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.short();
             if f.trace { f.log(format!("glRects({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(459);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glRects(a0 as _, a1 as _, a2 as _, a3 as _) };
             f.after(459);
         }
@@ -4805,6 +5251,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.ptr_in(0);
             if f.trace { f.log(format!("glRectsv({}, {})", f.pn(a0 as *const u8), f.pn(a1 as *const u8))); }
             f.enter(460);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glRectsv(a0 as _, a1 as _) };
             f.after(460);
         }
@@ -4812,6 +5259,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.enum_(332);
             if f.trace { f.log(format!("glRenderMode({:#x})", a0)); }
             f.enter(461);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_select::glRenderMode(a0 as _) };
             if f.after(461) { f.learn(332, a0 as u32); }
         }
@@ -4819,6 +5267,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.enum_(333);
             if f.trace { f.log(format!("glResetHistogram({:#x})", a0)); }
             f.enter(462);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::pending::glResetHistogram(a0 as _) };
             if f.after(462) { f.learn(333, a0 as u32); }
         }
@@ -4826,6 +5275,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.enum_(334);
             if f.trace { f.log(format!("glResetMinmax({:#x})", a0)); }
             f.enter(463);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::pending::glResetMinmax(a0 as _) };
             if f.after(463) { f.learn(334, a0 as u32); }
         }
@@ -4836,6 +5286,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.double();
             if f.trace { f.log(format!("glRotated({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(464);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glRotated(a0 as _, a1 as _, a2 as _, a3 as _) };
             f.after(464);
         }
@@ -4846,6 +5297,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.float();
             if f.trace { f.log(format!("glRotatef({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(465);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glRotatef(a0 as _, a1 as _, a2 as _, a3 as _) };
             f.after(465);
         }
@@ -4854,6 +5306,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.boolean();
             if f.trace { f.log(format!("glSampleCoverage({:?}, {:?})", a0, a1)); }
             f.enter(466);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glSampleCoverage(a0 as _, a1 as _) };
             f.after(466);
         }
@@ -4862,6 +5315,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.boolean();
             if f.trace { f.log(format!("glSampleCoverageARB({:?}, {:?})", a0, a1)); }
             f.enter(467);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glSampleCoverageARB(a0 as _, a1 as _) };
             f.after(467);
         }
@@ -4871,6 +5325,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.double();
             if f.trace { f.log(format!("glScaled({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(468);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glScaled(a0 as _, a1 as _, a2 as _) };
             f.after(468);
         }
@@ -4880,6 +5335,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.float();
             if f.trace { f.log(format!("glScalef({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(469);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glScalef(a0 as _, a1 as _, a2 as _) };
             f.after(469);
         }
@@ -4890,6 +5346,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.huge_dim();
             if f.trace { f.log(format!("glScissor({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(470);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glScissor(a0 as _, a1 as _, a2 as _, a3 as _) };
             f.after(470);
         }
@@ -4899,6 +5356,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.byte_();
             if f.trace { f.log(format!("glSecondaryColor3b({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(471);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glSecondaryColor3b(a0 as _, a1 as _, a2 as _) };
             f.after(471);
         }
@@ -4908,6 +5366,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.byte_();
             if f.trace { f.log(format!("glSecondaryColor3bEXT({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(472);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glSecondaryColor3bEXT(a0 as _, a1 as _, a2 as _) };
             f.after(472);
         }
@@ -4915,6 +5374,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glSecondaryColor3bv({})", f.pn(a0 as *const u8))); }
             f.enter(473);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glSecondaryColor3bv(a0 as _) };
             f.after(473);
         }
@@ -4922,6 +5382,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glSecondaryColor3bvEXT({})", f.pn(a0 as *const u8))); }
             f.enter(474);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glSecondaryColor3bvEXT(a0 as _) };
             f.after(474);
         }
@@ -4931,6 +5392,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.double();
             if f.trace { f.log(format!("glSecondaryColor3d({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(475);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glSecondaryColor3d(a0 as _, a1 as _, a2 as _) };
             f.after(475);
         }
@@ -4940,6 +5402,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.double();
             if f.trace { f.log(format!("glSecondaryColor3dEXT({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(476);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glSecondaryColor3dEXT(a0 as _, a1 as _, a2 as _) };
             f.after(476);
         }
@@ -4947,6 +5410,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(2);
             if f.trace { f.log(format!("glSecondaryColor3dv({})", f.pn(a0 as *const u8))); }
             f.enter(477);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glSecondaryColor3dv(a0 as _) };
             f.after(477);
         }
@@ -4954,6 +5418,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(2);
             if f.trace { f.log(format!("glSecondaryColor3dvEXT({})", f.pn(a0 as *const u8))); }
             f.enter(478);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glSecondaryColor3dvEXT(a0 as _) };
             f.after(478);
         }
@@ -4963,6 +5428,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.float();
             if f.trace { f.log(format!("glSecondaryColor3f({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(479);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glSecondaryColor3f(a0 as _, a1 as _, a2 as _) };
             f.after(479);
         }
@@ -4972,6 +5438,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.float();
             if f.trace { f.log(format!("glSecondaryColor3fEXT({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(480);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glSecondaryColor3fEXT(a0 as _, a1 as _, a2 as _) };
             f.after(480);
         }
@@ -4979,6 +5446,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(1);
             if f.trace { f.log(format!("glSecondaryColor3fv({})", f.pn(a0 as *const u8))); }
             f.enter(481);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glSecondaryColor3fv(a0 as _) };
             f.after(481);
         }
@@ -4986,6 +5454,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(1);
             if f.trace { f.log(format!("glSecondaryColor3fvEXT({})", f.pn(a0 as *const u8))); }
             f.enter(482);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glSecondaryColor3fvEXT(a0 as _) };
             f.after(482);
         }
@@ -4995,6 +5464,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.int_full();
             if f.trace { f.log(format!("glSecondaryColor3i({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(483);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glSecondaryColor3i(a0 as _, a1 as _, a2 as _) };
             f.after(483);
         }
@@ -5004,6 +5474,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.int_full();
             if f.trace { f.log(format!("glSecondaryColor3iEXT({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(484);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glSecondaryColor3iEXT(a0 as _, a1 as _, a2 as _) };
             f.after(484);
         }
@@ -5011,6 +5482,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glSecondaryColor3iv({})", f.pn(a0 as *const u8))); }
             f.enter(485);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glSecondaryColor3iv(a0 as _) };
             f.after(485);
         }
@@ -5018,6 +5490,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glSecondaryColor3ivEXT({})", f.pn(a0 as *const u8))); }
             f.enter(486);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glSecondaryColor3ivEXT(a0 as _) };
             f.after(486);
         }
@@ -5027,6 +5500,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.short();
             if f.trace { f.log(format!("glSecondaryColor3s({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(487);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glSecondaryColor3s(a0 as _, a1 as _, a2 as _) };
             f.after(487);
         }
@@ -5036,6 +5510,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.short();
             if f.trace { f.log(format!("glSecondaryColor3sEXT({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(488);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glSecondaryColor3sEXT(a0 as _, a1 as _, a2 as _) };
             f.after(488);
         }
@@ -5043,6 +5518,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glSecondaryColor3sv({})", f.pn(a0 as *const u8))); }
             f.enter(489);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glSecondaryColor3sv(a0 as _) };
             f.after(489);
         }
@@ -5050,6 +5526,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glSecondaryColor3svEXT({})", f.pn(a0 as *const u8))); }
             f.enter(490);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glSecondaryColor3svEXT(a0 as _) };
             f.after(490);
         }
@@ -5059,6 +5536,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ubyte();
             if f.trace { f.log(format!("glSecondaryColor3ub({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(491);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glSecondaryColor3ub(a0 as _, a1 as _, a2 as _) };
             f.after(491);
         }
@@ -5068,6 +5546,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ubyte();
             if f.trace { f.log(format!("glSecondaryColor3ubEXT({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(492);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glSecondaryColor3ubEXT(a0 as _, a1 as _, a2 as _) };
             f.after(492);
         }
@@ -5075,6 +5554,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glSecondaryColor3ubv({})", f.pn(a0 as *const u8))); }
             f.enter(493);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glSecondaryColor3ubv(a0 as _) };
             f.after(493);
         }
@@ -5082,6 +5562,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glSecondaryColor3ubvEXT({})", f.pn(a0 as *const u8))); }
             f.enter(494);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glSecondaryColor3ubvEXT(a0 as _) };
             f.after(494);
         }
@@ -5091,6 +5572,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.name_u();
             if f.trace { f.log(format!("glSecondaryColor3ui({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(495);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glSecondaryColor3ui(a0 as _, a1 as _, a2 as _) };
             f.after(495);
         }
@@ -5100,6 +5582,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.name_u();
             if f.trace { f.log(format!("glSecondaryColor3uiEXT({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(496);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glSecondaryColor3uiEXT(a0 as _, a1 as _, a2 as _) };
             f.after(496);
         }
@@ -5107,6 +5590,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glSecondaryColor3uiv({})", f.pn(a0 as *const u8))); }
             f.enter(497);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glSecondaryColor3uiv(a0 as _) };
             f.after(497);
         }
@@ -5114,6 +5598,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glSecondaryColor3uivEXT({})", f.pn(a0 as *const u8))); }
             f.enter(498);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glSecondaryColor3uivEXT(a0 as _) };
             f.after(498);
         }
@@ -5123,6 +5608,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ushort();
             if f.trace { f.log(format!("glSecondaryColor3us({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(499);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glSecondaryColor3us(a0 as _, a1 as _, a2 as _) };
             f.after(499);
         }
@@ -5132,6 +5618,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ushort();
             if f.trace { f.log(format!("glSecondaryColor3usEXT({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(500);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glSecondaryColor3usEXT(a0 as _, a1 as _, a2 as _) };
             f.after(500);
         }
@@ -5139,6 +5626,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glSecondaryColor3usv({})", f.pn(a0 as *const u8))); }
             f.enter(501);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glSecondaryColor3usv(a0 as _) };
             f.after(501);
         }
@@ -5146,6 +5634,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glSecondaryColor3usvEXT({})", f.pn(a0 as *const u8))); }
             f.enter(502);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glSecondaryColor3usvEXT(a0 as _) };
             f.after(502);
         }
@@ -5163,6 +5652,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a7 = f.ptr_in(0);
             if f.trace { f.log(format!("glSeparableFilter2D({:#x}, {:#x}, {:?}, {:?}, {:#x}, {:#x}, {}, {})", a0, a1, a2, a3, a4, a5, f.pn(a6 as *const u8), f.pn(a7 as *const u8))); }
             f.enter(506);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::pending::glSeparableFilter2D(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _, a6 as _, a7 as _) };
             if f.after(506) { f.learn(335, a0 as u32); f.learn(336, a1 as u32); f.learn(337, a4 as u32); f.learn(338, a5 as u32); }
         }
@@ -5170,6 +5660,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.enum_(339);
             if f.trace { f.log(format!("glShadeModel({:#x})", a0)); }
             f.enter(507);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glShadeModel(a0 as _) };
             if f.after(507) { f.learn(339, a0 as u32); }
         }
@@ -5179,6 +5670,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.name_u();
             if f.trace { f.log(format!("glStencilFunc({:#x}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(508);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_ops::glStencilFunc(a0 as _, a1 as _, a2 as _) };
             if f.after(508) { f.learn(340, a0 as u32); }
         }
@@ -5189,6 +5681,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.name_u();
             if f.trace { f.log(format!("glStencilFuncSeparate({:#x}, {:#x}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(509);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_ops::glStencilFuncSeparate(a0 as _, a1 as _, a2 as _, a3 as _) };
             if f.after(509) { f.learn(341, a0 as u32); f.learn(342, a1 as u32); }
         }
@@ -5196,6 +5689,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.name_u();
             if f.trace { f.log(format!("glStencilMask({:?})", a0)); }
             f.enter(510);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_ops::glStencilMask(a0 as _) };
             f.after(510);
         }
@@ -5204,6 +5698,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.name_u();
             if f.trace { f.log(format!("glStencilMaskSeparate({:#x}, {:?})", a0, a1)); }
             f.enter(511);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_ops::glStencilMaskSeparate(a0 as _, a1 as _) };
             if f.after(511) { f.learn(343, a0 as u32); }
         }
@@ -5213,6 +5708,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.enum_(346);
             if f.trace { f.log(format!("glStencilOp({:#x}, {:#x}, {:#x})", a0, a1, a2)); }
             f.enter(512);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_ops::glStencilOp(a0 as _, a1 as _, a2 as _) };
             if f.after(512) { f.learn(344, a0 as u32); f.learn(345, a1 as u32); f.learn(346, a2 as u32); }
         }
@@ -5223,6 +5719,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.enum_(350);
             if f.trace { f.log(format!("glStencilOpSeparate({:#x}, {:#x}, {:#x}, {:#x})", a0, a1, a2, a3)); }
             f.enter(513);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_ops::glStencilOpSeparate(a0 as _, a1 as _, a2 as _, a3 as _) };
             if f.after(513) { f.learn(347, a0 as u32); f.learn(348, a1 as u32); f.learn(349, a2 as u32); f.learn(350, a3 as u32); }
         }
@@ -5230,6 +5727,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.double();
             if f.trace { f.log(format!("glTexCoord1d({:?})", a0)); }
             f.enter(514);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glTexCoord1d(a0 as _) };
             f.after(514);
         }
@@ -5237,6 +5735,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(2);
             if f.trace { f.log(format!("glTexCoord1dv({})", f.pn(a0 as *const u8))); }
             f.enter(515);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glTexCoord1dv(a0 as _) };
             f.after(515);
         }
@@ -5244,6 +5743,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.float();
             if f.trace { f.log(format!("glTexCoord1f({:?})", a0)); }
             f.enter(516);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glTexCoord1f(a0 as _) };
             f.after(516);
         }
@@ -5251,6 +5751,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(1);
             if f.trace { f.log(format!("glTexCoord1fv({})", f.pn(a0 as *const u8))); }
             f.enter(517);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glTexCoord1fv(a0 as _) };
             f.after(517);
         }
@@ -5258,6 +5759,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.int_full();
             if f.trace { f.log(format!("glTexCoord1i({:?})", a0)); }
             f.enter(518);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glTexCoord1i(a0 as _) };
             f.after(518);
         }
@@ -5265,6 +5767,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glTexCoord1iv({})", f.pn(a0 as *const u8))); }
             f.enter(519);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glTexCoord1iv(a0 as _) };
             f.after(519);
         }
@@ -5272,6 +5775,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.short();
             if f.trace { f.log(format!("glTexCoord1s({:?})", a0)); }
             f.enter(520);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glTexCoord1s(a0 as _) };
             f.after(520);
         }
@@ -5279,6 +5783,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glTexCoord1sv({})", f.pn(a0 as *const u8))); }
             f.enter(521);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glTexCoord1sv(a0 as _) };
             f.after(521);
         }
@@ -5287,6 +5792,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.double();
             if f.trace { f.log(format!("glTexCoord2d({:?}, {:?})", a0, a1)); }
             f.enter(522);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glTexCoord2d(a0 as _, a1 as _) };
             f.after(522);
         }
@@ -5294,6 +5800,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(2);
             if f.trace { f.log(format!("glTexCoord2dv({})", f.pn(a0 as *const u8))); }
             f.enter(523);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glTexCoord2dv(a0 as _) };
             f.after(523);
         }
@@ -5302,6 +5809,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.float();
             if f.trace { f.log(format!("glTexCoord2f({:?}, {:?})", a0, a1)); }
             f.enter(524);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glTexCoord2f(a0 as _, a1 as _) };
             f.after(524);
         }
@@ -5309,6 +5817,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(1);
             if f.trace { f.log(format!("glTexCoord2fv({})", f.pn(a0 as *const u8))); }
             f.enter(525);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glTexCoord2fv(a0 as _) };
             f.after(525);
         }
@@ -5317,6 +5826,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.int_full();
             if f.trace { f.log(format!("glTexCoord2i({:?}, {:?})", a0, a1)); }
             f.enter(526);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glTexCoord2i(a0 as _, a1 as _) };
             f.after(526);
         }
@@ -5324,6 +5834,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glTexCoord2iv({})", f.pn(a0 as *const u8))); }
             f.enter(527);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glTexCoord2iv(a0 as _) };
             f.after(527);
         }
@@ -5332,6 +5843,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.short();
             if f.trace { f.log(format!("glTexCoord2s({:?}, {:?})", a0, a1)); }
             f.enter(528);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glTexCoord2s(a0 as _, a1 as _) };
             f.after(528);
         }
@@ -5339,6 +5851,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glTexCoord2sv({})", f.pn(a0 as *const u8))); }
             f.enter(529);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glTexCoord2sv(a0 as _) };
             f.after(529);
         }
@@ -5348,6 +5861,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.double();
             if f.trace { f.log(format!("glTexCoord3d({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(530);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glTexCoord3d(a0 as _, a1 as _, a2 as _) };
             f.after(530);
         }
@@ -5355,6 +5869,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(2);
             if f.trace { f.log(format!("glTexCoord3dv({})", f.pn(a0 as *const u8))); }
             f.enter(531);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glTexCoord3dv(a0 as _) };
             f.after(531);
         }
@@ -5364,6 +5879,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.float();
             if f.trace { f.log(format!("glTexCoord3f({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(532);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glTexCoord3f(a0 as _, a1 as _, a2 as _) };
             f.after(532);
         }
@@ -5371,6 +5887,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(1);
             if f.trace { f.log(format!("glTexCoord3fv({})", f.pn(a0 as *const u8))); }
             f.enter(533);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glTexCoord3fv(a0 as _) };
             f.after(533);
         }
@@ -5380,6 +5897,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.int_full();
             if f.trace { f.log(format!("glTexCoord3i({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(534);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glTexCoord3i(a0 as _, a1 as _, a2 as _) };
             f.after(534);
         }
@@ -5387,6 +5905,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glTexCoord3iv({})", f.pn(a0 as *const u8))); }
             f.enter(535);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glTexCoord3iv(a0 as _) };
             f.after(535);
         }
@@ -5396,6 +5915,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.short();
             if f.trace { f.log(format!("glTexCoord3s({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(536);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glTexCoord3s(a0 as _, a1 as _, a2 as _) };
             f.after(536);
         }
@@ -5403,6 +5923,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glTexCoord3sv({})", f.pn(a0 as *const u8))); }
             f.enter(537);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glTexCoord3sv(a0 as _) };
             f.after(537);
         }
@@ -5413,6 +5934,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.double();
             if f.trace { f.log(format!("glTexCoord4d({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(538);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glTexCoord4d(a0 as _, a1 as _, a2 as _, a3 as _) };
             f.after(538);
         }
@@ -5420,6 +5942,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(2);
             if f.trace { f.log(format!("glTexCoord4dv({})", f.pn(a0 as *const u8))); }
             f.enter(539);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glTexCoord4dv(a0 as _) };
             f.after(539);
         }
@@ -5430,6 +5953,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.float();
             if f.trace { f.log(format!("glTexCoord4f({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(540);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glTexCoord4f(a0 as _, a1 as _, a2 as _, a3 as _) };
             f.after(540);
         }
@@ -5437,6 +5961,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(1);
             if f.trace { f.log(format!("glTexCoord4fv({})", f.pn(a0 as *const u8))); }
             f.enter(541);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glTexCoord4fv(a0 as _) };
             f.after(541);
         }
@@ -5447,6 +5972,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.int_full();
             if f.trace { f.log(format!("glTexCoord4i({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(542);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glTexCoord4i(a0 as _, a1 as _, a2 as _, a3 as _) };
             f.after(542);
         }
@@ -5454,6 +5980,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glTexCoord4iv({})", f.pn(a0 as *const u8))); }
             f.enter(543);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glTexCoord4iv(a0 as _) };
             f.after(543);
         }
@@ -5464,6 +5991,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.short();
             if f.trace { f.log(format!("glTexCoord4s({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(544);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glTexCoord4s(a0 as _, a1 as _, a2 as _, a3 as _) };
             f.after(544);
         }
@@ -5471,6 +5999,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glTexCoord4sv({})", f.pn(a0 as *const u8))); }
             f.enter(545);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glTexCoord4sv(a0 as _) };
             f.after(545);
         }
@@ -5482,6 +6011,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.float();
             if f.trace { f.log(format!("glTexEnvf({:#x}, {:#x}, {:?})", a0, a1, a2)); }
             f.enter(548);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glTexEnvf(a0 as _, a1 as _, a2 as _) };
             if f.after(548) { f.learn(351, a0 as u32); f.learn(352, a1 as u32); }
         }
@@ -5491,6 +6021,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_in(1);
             if f.trace { f.log(format!("glTexEnvfv({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(549);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glTexEnvfv(a0 as _, a1 as _, a2 as _) };
             if f.after(549) { f.learn(353, a0 as u32); f.learn(354, a1 as u32); }
         }
@@ -5500,6 +6031,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.internal_format(357);
             if f.trace { f.log(format!("glTexEnvi({:#x}, {:#x}, {:?})", a0, a1, a2)); }
             f.enter(550);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glTexEnvi(a0 as _, a1 as _, a2 as _) };
             if f.after(550) { f.learn(355, a0 as u32); f.learn(356, a1 as u32); f.learn(357, a2 as u32); }
         }
@@ -5509,6 +6041,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_in(0);
             if f.trace { f.log(format!("glTexEnviv({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(551);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glTexEnviv(a0 as _, a1 as _, a2 as _) };
             if f.after(551) { f.learn(358, a0 as u32); f.learn(359, a1 as u32); }
         }
@@ -5518,6 +6051,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.double();
             if f.trace { f.log(format!("glTexGend({:#x}, {:#x}, {:?})", a0, a1, a2)); }
             f.enter(552);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glTexGend(a0 as _, a1 as _, a2 as _) };
             if f.after(552) { f.learn(360, a0 as u32); f.learn(361, a1 as u32); }
         }
@@ -5527,6 +6061,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_in(2);
             if f.trace { f.log(format!("glTexGendv({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(553);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glTexGendv(a0 as _, a1 as _, a2 as _) };
             if f.after(553) { f.learn(362, a0 as u32); f.learn(363, a1 as u32); }
         }
@@ -5536,6 +6071,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.float();
             if f.trace { f.log(format!("glTexGenf({:#x}, {:#x}, {:?})", a0, a1, a2)); }
             f.enter(554);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glTexGenf(a0 as _, a1 as _, a2 as _) };
             if f.after(554) { f.learn(364, a0 as u32); f.learn(365, a1 as u32); }
         }
@@ -5545,6 +6081,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_in(1);
             if f.trace { f.log(format!("glTexGenfv({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(555);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glTexGenfv(a0 as _, a1 as _, a2 as _) };
             if f.after(555) { f.learn(366, a0 as u32); f.learn(367, a1 as u32); }
         }
@@ -5554,6 +6091,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.internal_format(370);
             if f.trace { f.log(format!("glTexGeni({:#x}, {:#x}, {:?})", a0, a1, a2)); }
             f.enter(556);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glTexGeni(a0 as _, a1 as _, a2 as _) };
             if f.after(556) { f.learn(368, a0 as u32); f.learn(369, a1 as u32); f.learn(370, a2 as u32); }
         }
@@ -5563,6 +6101,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_in(0);
             if f.trace { f.log(format!("glTexGeniv({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(557);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glTexGeniv(a0 as _, a1 as _, a2 as _) };
             if f.after(557) { f.learn(371, a0 as u32); f.learn(372, a1 as u32); }
         }
@@ -5577,6 +6116,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a7 = f.ptr_or_null(0);
             if f.trace { f.log(format!("glTexImage1D({:#x}, {:?}, {:#x}, {:?}, {:?}, {:#x}, {:#x}, {})", a0, a1, a2, a3, a4, a5, a6, f.pn(a7 as *const u8))); }
             f.enter(558);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glTexImage1D(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _, a6 as _, a7 as _) };
             if f.after(558) { f.learn(373, a0 as u32); f.learn(374, a2 as u32); f.learn(375, a5 as u32); f.learn(376, a6 as u32); }
         }
@@ -5592,6 +6132,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a8 = f.ptr_or_null(0);
             if f.trace { f.log(format!("glTexImage2D({:#x}, {:?}, {:#x}, {:?}, {:?}, {:?}, {:#x}, {:#x}, {})", a0, a1, a2, a3, a4, a5, a6, a7, f.pn(a8 as *const u8))); }
             f.enter(559);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glTexImage2D(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _, a6 as _, a7 as _, a8 as _) };
             if f.after(559) { f.learn(377, a0 as u32); f.learn(378, a2 as u32); f.learn(379, a6 as u32); f.learn(380, a7 as u32); }
         }
@@ -5608,6 +6149,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a9 = f.ptr_or_null(0);
             if f.trace { f.log(format!("glTexImage3D({:#x}, {:?}, {:#x}, {:?}, {:?}, {:?}, {:?}, {:#x}, {:#x}, {})", a0, a1, a2, a3, a4, a5, a6, a7, a8, f.pn(a9 as *const u8))); }
             f.enter(560);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glTexImage3D(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _, a6 as _, a7 as _, a8 as _, a9 as _) };
             if f.after(560) { f.learn(381, a0 as u32); f.learn(382, a2 as u32); f.learn(383, a7 as u32); f.learn(384, a8 as u32); }
         }
@@ -5624,6 +6166,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a9 = f.ptr_or_null(0);
             if f.trace { f.log(format!("glTexImage3DEXT({:#x}, {:?}, {:#x}, {:?}, {:?}, {:?}, {:?}, {:#x}, {:#x}, {})", a0, a1, a2, a3, a4, a5, a6, a7, a8, f.pn(a9 as *const u8))); }
             f.enter(561);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glTexImage3DEXT(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _, a6 as _, a7 as _, a8 as _, a9 as _) };
             if f.after(561) { f.learn(385, a0 as u32); f.learn(386, a2 as u32); f.learn(387, a7 as u32); f.learn(388, a8 as u32); }
         }
@@ -5633,6 +6176,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.float();
             if f.trace { f.log(format!("glTexParameterf({:#x}, {:#x}, {:?})", a0, a1, a2)); }
             f.enter(562);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glTexParameterf(a0 as _, a1 as _, a2 as _) };
             if f.after(562) { f.learn(389, a0 as u32); f.learn(390, a1 as u32); }
         }
@@ -5642,6 +6186,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_in(1);
             if f.trace { f.log(format!("glTexParameterfv({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(563);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glTexParameterfv(a0 as _, a1 as _, a2 as _) };
             if f.after(563) { f.learn(391, a0 as u32); f.learn(392, a1 as u32); }
         }
@@ -5651,6 +6196,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.internal_format(395);
             if f.trace { f.log(format!("glTexParameteri({:#x}, {:#x}, {:?})", a0, a1, a2)); }
             f.enter(564);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glTexParameteri(a0 as _, a1 as _, a2 as _) };
             if f.after(564) { f.learn(393, a0 as u32); f.learn(394, a1 as u32); f.learn(395, a2 as u32); }
         }
@@ -5660,6 +6206,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.ptr_in(0);
             if f.trace { f.log(format!("glTexParameteriv({:#x}, {:#x}, {})", a0, a1, f.pn(a2 as *const u8))); }
             f.enter(565);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glTexParameteriv(a0 as _, a1 as _, a2 as _) };
             if f.after(565) { f.learn(396, a0 as u32); f.learn(397, a1 as u32); }
         }
@@ -5673,6 +6220,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a6 = f.ptr_in(0);
             if f.trace { f.log(format!("glTexSubImage1D({:#x}, {:?}, {:?}, {:?}, {:#x}, {:#x}, {})", a0, a1, a2, a3, a4, a5, f.pn(a6 as *const u8))); }
             f.enter(566);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glTexSubImage1D(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _, a6 as _) };
             if f.after(566) { f.learn(398, a0 as u32); f.learn(399, a4 as u32); f.learn(400, a5 as u32); }
         }
@@ -5686,6 +6234,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a6 = f.ptr_in(0);
             if f.trace { f.log(format!("glTexSubImage1DEXT({:#x}, {:?}, {:?}, {:?}, {:#x}, {:#x}, {})", a0, a1, a2, a3, a4, a5, f.pn(a6 as *const u8))); }
             f.enter(567);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glTexSubImage1DEXT(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _, a6 as _) };
             if f.after(567) { f.learn(401, a0 as u32); f.learn(402, a4 as u32); f.learn(403, a5 as u32); }
         }
@@ -5701,6 +6250,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a8 = f.ptr_in(0);
             if f.trace { f.log(format!("glTexSubImage2D({:#x}, {:?}, {:?}, {:?}, {:?}, {:?}, {:#x}, {:#x}, {})", a0, a1, a2, a3, a4, a5, a6, a7, f.pn(a8 as *const u8))); }
             f.enter(568);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glTexSubImage2D(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _, a6 as _, a7 as _, a8 as _) };
             if f.after(568) { f.learn(404, a0 as u32); f.learn(405, a6 as u32); f.learn(406, a7 as u32); }
         }
@@ -5716,6 +6266,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a8 = f.ptr_in(0);
             if f.trace { f.log(format!("glTexSubImage2DEXT({:#x}, {:?}, {:?}, {:?}, {:?}, {:?}, {:#x}, {:#x}, {})", a0, a1, a2, a3, a4, a5, a6, a7, f.pn(a8 as *const u8))); }
             f.enter(569);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glTexSubImage2DEXT(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _, a6 as _, a7 as _, a8 as _) };
             if f.after(569) { f.learn(407, a0 as u32); f.learn(408, a6 as u32); f.learn(409, a7 as u32); }
         }
@@ -5733,6 +6284,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a10 = f.ptr_in(0);
             if f.trace { f.log(format!("glTexSubImage3D({:#x}, {:?}, {:?}, {:?}, {:?}, {:?}, {:?}, {:?}, {:#x}, {:#x}, {})", a0, a1, a2, a3, a4, a5, a6, a7, a8, a9, f.pn(a10 as *const u8))); }
             f.enter(570);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glTexSubImage3D(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _, a6 as _, a7 as _, a8 as _, a9 as _, a10 as _) };
             if f.after(570) { f.learn(410, a0 as u32); f.learn(411, a8 as u32); f.learn(412, a9 as u32); }
         }
@@ -5750,6 +6302,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a10 = f.ptr_in(0);
             if f.trace { f.log(format!("glTexSubImage3DEXT({:#x}, {:?}, {:?}, {:?}, {:?}, {:?}, {:?}, {:?}, {:#x}, {:#x}, {})", a0, a1, a2, a3, a4, a5, a6, a7, a8, a9, f.pn(a10 as *const u8))); }
             f.enter(571);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_tex::glTexSubImage3DEXT(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _, a6 as _, a7 as _, a8 as _, a9 as _, a10 as _) };
             if f.after(571) { f.learn(413, a0 as u32); f.learn(414, a8 as u32); f.learn(415, a9 as u32); }
         }
@@ -5759,6 +6312,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.double();
             if f.trace { f.log(format!("glTranslated({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(572);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glTranslated(a0 as _, a1 as _, a2 as _) };
             f.after(572);
         }
@@ -5768,12 +6322,14 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.float();
             if f.trace { f.log(format!("glTranslatef({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(573);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glTranslatef(a0 as _, a1 as _, a2 as _) };
             f.after(573);
         }
         574 => { // glUnlockArraysEXT
             if f.trace { f.log(format!("glUnlockArraysEXT()")); }
             f.enter(574);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_ext::glUnlockArraysEXT() };
             f.after(574);
         }
@@ -5781,6 +6337,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.enum_(416);
             if f.trace { f.log(format!("glUnmapBuffer({:#x})", a0)); }
             f.enter(575);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_buffer::glUnmapBuffer(a0 as _) };
             if f.after(575) { f.learn(416, a0 as u32); }
         }
@@ -5788,6 +6345,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.enum_(417);
             if f.trace { f.log(format!("glUnmapBufferARB({:#x})", a0)); }
             f.enter(576);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_buffer::glUnmapBufferARB(a0 as _) };
             if f.after(576) { f.learn(417, a0 as u32); }
         }
@@ -5796,6 +6354,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.double();
             if f.trace { f.log(format!("glVertex2d({:?}, {:?})", a0, a1)); }
             f.enter(577);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glVertex2d(a0 as _, a1 as _) };
             f.after(577);
         }
@@ -5803,6 +6362,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(2);
             if f.trace { f.log(format!("glVertex2dv({})", f.pn(a0 as *const u8))); }
             f.enter(578);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glVertex2dv(a0 as _) };
             f.after(578);
         }
@@ -5811,6 +6371,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.float();
             if f.trace { f.log(format!("glVertex2f({:?}, {:?})", a0, a1)); }
             f.enter(579);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glVertex2f(a0 as _, a1 as _) };
             f.after(579);
         }
@@ -5818,6 +6379,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(1);
             if f.trace { f.log(format!("glVertex2fv({})", f.pn(a0 as *const u8))); }
             f.enter(580);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glVertex2fv(a0 as _) };
             f.after(580);
         }
@@ -5826,6 +6388,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.int_full();
             if f.trace { f.log(format!("glVertex2i({:?}, {:?})", a0, a1)); }
             f.enter(581);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glVertex2i(a0 as _, a1 as _) };
             f.after(581);
         }
@@ -5833,6 +6396,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glVertex2iv({})", f.pn(a0 as *const u8))); }
             f.enter(582);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glVertex2iv(a0 as _) };
             f.after(582);
         }
@@ -5841,6 +6405,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.short();
             if f.trace { f.log(format!("glVertex2s({:?}, {:?})", a0, a1)); }
             f.enter(583);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glVertex2s(a0 as _, a1 as _) };
             f.after(583);
         }
@@ -5848,6 +6413,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glVertex2sv({})", f.pn(a0 as *const u8))); }
             f.enter(584);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glVertex2sv(a0 as _) };
             f.after(584);
         }
@@ -5857,6 +6423,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.double();
             if f.trace { f.log(format!("glVertex3d({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(585);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glVertex3d(a0 as _, a1 as _, a2 as _) };
             f.after(585);
         }
@@ -5864,6 +6431,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(2);
             if f.trace { f.log(format!("glVertex3dv({})", f.pn(a0 as *const u8))); }
             f.enter(586);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glVertex3dv(a0 as _) };
             f.after(586);
         }
@@ -5873,6 +6441,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.float();
             if f.trace { f.log(format!("glVertex3f({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(587);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glVertex3f(a0 as _, a1 as _, a2 as _) };
             f.after(587);
         }
@@ -5880,6 +6449,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(1);
             if f.trace { f.log(format!("glVertex3fv({})", f.pn(a0 as *const u8))); }
             f.enter(588);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glVertex3fv(a0 as _) };
             f.after(588);
         }
@@ -5889,6 +6459,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.int_full();
             if f.trace { f.log(format!("glVertex3i({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(589);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glVertex3i(a0 as _, a1 as _, a2 as _) };
             f.after(589);
         }
@@ -5896,6 +6467,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glVertex3iv({})", f.pn(a0 as *const u8))); }
             f.enter(590);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glVertex3iv(a0 as _) };
             f.after(590);
         }
@@ -5905,6 +6477,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.short();
             if f.trace { f.log(format!("glVertex3s({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(591);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glVertex3s(a0 as _, a1 as _, a2 as _) };
             f.after(591);
         }
@@ -5912,6 +6485,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glVertex3sv({})", f.pn(a0 as *const u8))); }
             f.enter(592);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glVertex3sv(a0 as _) };
             f.after(592);
         }
@@ -5922,6 +6496,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.double();
             if f.trace { f.log(format!("glVertex4d({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(593);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glVertex4d(a0 as _, a1 as _, a2 as _, a3 as _) };
             f.after(593);
         }
@@ -5929,6 +6504,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(2);
             if f.trace { f.log(format!("glVertex4dv({})", f.pn(a0 as *const u8))); }
             f.enter(594);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glVertex4dv(a0 as _) };
             f.after(594);
         }
@@ -5939,6 +6515,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.float();
             if f.trace { f.log(format!("glVertex4f({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(595);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glVertex4f(a0 as _, a1 as _, a2 as _, a3 as _) };
             f.after(595);
         }
@@ -5946,6 +6523,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(1);
             if f.trace { f.log(format!("glVertex4fv({})", f.pn(a0 as *const u8))); }
             f.enter(596);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glVertex4fv(a0 as _) };
             f.after(596);
         }
@@ -5956,6 +6534,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.int_full();
             if f.trace { f.log(format!("glVertex4i({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(597);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glVertex4i(a0 as _, a1 as _, a2 as _, a3 as _) };
             f.after(597);
         }
@@ -5963,6 +6542,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glVertex4iv({})", f.pn(a0 as *const u8))); }
             f.enter(598);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glVertex4iv(a0 as _) };
             f.after(598);
         }
@@ -5973,6 +6553,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.short();
             if f.trace { f.log(format!("glVertex4s({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(599);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glVertex4s(a0 as _, a1 as _, a2 as _, a3 as _) };
             f.after(599);
         }
@@ -5980,6 +6561,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glVertex4sv({})", f.pn(a0 as *const u8))); }
             f.enter(600);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glVertex4sv(a0 as _) };
             f.after(600);
         }
@@ -5992,6 +6574,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.huge_dim();
             if f.trace { f.log(format!("glViewport({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(603);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl::glViewport(a0 as _, a1 as _, a2 as _, a3 as _) };
             f.after(603);
         }
@@ -6000,6 +6583,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.double();
             if f.trace { f.log(format!("glWindowPos2d({:?}, {:?})", a0, a1)); }
             f.enter(604);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos2d(a0 as _, a1 as _) };
             f.after(604);
         }
@@ -6008,6 +6592,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.double();
             if f.trace { f.log(format!("glWindowPos2dARB({:?}, {:?})", a0, a1)); }
             f.enter(605);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos2dARB(a0 as _, a1 as _) };
             f.after(605);
         }
@@ -6016,6 +6601,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.double();
             if f.trace { f.log(format!("glWindowPos2dMESA({:?}, {:?})", a0, a1)); }
             f.enter(606);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos2dMESA(a0 as _, a1 as _) };
             f.after(606);
         }
@@ -6023,6 +6609,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(2);
             if f.trace { f.log(format!("glWindowPos2dv({})", f.pn(a0 as *const u8))); }
             f.enter(607);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos2dv(a0 as _) };
             f.after(607);
         }
@@ -6030,6 +6617,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(2);
             if f.trace { f.log(format!("glWindowPos2dvARB({})", f.pn(a0 as *const u8))); }
             f.enter(608);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos2dvARB(a0 as _) };
             f.after(608);
         }
@@ -6037,6 +6625,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(2);
             if f.trace { f.log(format!("glWindowPos2dvMESA({})", f.pn(a0 as *const u8))); }
             f.enter(609);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos2dvMESA(a0 as _) };
             f.after(609);
         }
@@ -6045,6 +6634,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.float();
             if f.trace { f.log(format!("glWindowPos2f({:?}, {:?})", a0, a1)); }
             f.enter(610);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos2f(a0 as _, a1 as _) };
             f.after(610);
         }
@@ -6053,6 +6643,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.float();
             if f.trace { f.log(format!("glWindowPos2fARB({:?}, {:?})", a0, a1)); }
             f.enter(611);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos2fARB(a0 as _, a1 as _) };
             f.after(611);
         }
@@ -6061,6 +6652,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.float();
             if f.trace { f.log(format!("glWindowPos2fMESA({:?}, {:?})", a0, a1)); }
             f.enter(612);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos2fMESA(a0 as _, a1 as _) };
             f.after(612);
         }
@@ -6068,6 +6660,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(1);
             if f.trace { f.log(format!("glWindowPos2fv({})", f.pn(a0 as *const u8))); }
             f.enter(613);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos2fv(a0 as _) };
             f.after(613);
         }
@@ -6075,6 +6668,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(1);
             if f.trace { f.log(format!("glWindowPos2fvARB({})", f.pn(a0 as *const u8))); }
             f.enter(614);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos2fvARB(a0 as _) };
             f.after(614);
         }
@@ -6082,6 +6676,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(1);
             if f.trace { f.log(format!("glWindowPos2fvMESA({})", f.pn(a0 as *const u8))); }
             f.enter(615);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos2fvMESA(a0 as _) };
             f.after(615);
         }
@@ -6090,6 +6685,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.int_full();
             if f.trace { f.log(format!("glWindowPos2i({:?}, {:?})", a0, a1)); }
             f.enter(616);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos2i(a0 as _, a1 as _) };
             f.after(616);
         }
@@ -6098,6 +6694,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.int_full();
             if f.trace { f.log(format!("glWindowPos2iARB({:?}, {:?})", a0, a1)); }
             f.enter(617);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos2iARB(a0 as _, a1 as _) };
             f.after(617);
         }
@@ -6106,6 +6703,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.int_full();
             if f.trace { f.log(format!("glWindowPos2iMESA({:?}, {:?})", a0, a1)); }
             f.enter(618);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos2iMESA(a0 as _, a1 as _) };
             f.after(618);
         }
@@ -6113,6 +6711,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glWindowPos2iv({})", f.pn(a0 as *const u8))); }
             f.enter(619);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos2iv(a0 as _) };
             f.after(619);
         }
@@ -6120,6 +6719,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glWindowPos2ivARB({})", f.pn(a0 as *const u8))); }
             f.enter(620);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos2ivARB(a0 as _) };
             f.after(620);
         }
@@ -6127,6 +6727,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glWindowPos2ivMESA({})", f.pn(a0 as *const u8))); }
             f.enter(621);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos2ivMESA(a0 as _) };
             f.after(621);
         }
@@ -6135,6 +6736,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.short();
             if f.trace { f.log(format!("glWindowPos2s({:?}, {:?})", a0, a1)); }
             f.enter(622);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos2s(a0 as _, a1 as _) };
             f.after(622);
         }
@@ -6143,6 +6745,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.short();
             if f.trace { f.log(format!("glWindowPos2sARB({:?}, {:?})", a0, a1)); }
             f.enter(623);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos2sARB(a0 as _, a1 as _) };
             f.after(623);
         }
@@ -6151,6 +6754,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a1 = f.short();
             if f.trace { f.log(format!("glWindowPos2sMESA({:?}, {:?})", a0, a1)); }
             f.enter(624);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos2sMESA(a0 as _, a1 as _) };
             f.after(624);
         }
@@ -6158,6 +6762,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glWindowPos2sv({})", f.pn(a0 as *const u8))); }
             f.enter(625);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos2sv(a0 as _) };
             f.after(625);
         }
@@ -6165,6 +6770,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glWindowPos2svARB({})", f.pn(a0 as *const u8))); }
             f.enter(626);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos2svARB(a0 as _) };
             f.after(626);
         }
@@ -6172,6 +6778,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glWindowPos2svMESA({})", f.pn(a0 as *const u8))); }
             f.enter(627);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos2svMESA(a0 as _) };
             f.after(627);
         }
@@ -6181,6 +6788,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.double();
             if f.trace { f.log(format!("glWindowPos3d({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(628);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos3d(a0 as _, a1 as _, a2 as _) };
             f.after(628);
         }
@@ -6190,6 +6798,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.double();
             if f.trace { f.log(format!("glWindowPos3dARB({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(629);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos3dARB(a0 as _, a1 as _, a2 as _) };
             f.after(629);
         }
@@ -6199,6 +6808,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.double();
             if f.trace { f.log(format!("glWindowPos3dMESA({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(630);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos3dMESA(a0 as _, a1 as _, a2 as _) };
             f.after(630);
         }
@@ -6206,6 +6816,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(2);
             if f.trace { f.log(format!("glWindowPos3dv({})", f.pn(a0 as *const u8))); }
             f.enter(631);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos3dv(a0 as _) };
             f.after(631);
         }
@@ -6213,6 +6824,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(2);
             if f.trace { f.log(format!("glWindowPos3dvARB({})", f.pn(a0 as *const u8))); }
             f.enter(632);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos3dvARB(a0 as _) };
             f.after(632);
         }
@@ -6220,6 +6832,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(2);
             if f.trace { f.log(format!("glWindowPos3dvMESA({})", f.pn(a0 as *const u8))); }
             f.enter(633);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos3dvMESA(a0 as _) };
             f.after(633);
         }
@@ -6229,6 +6842,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.float();
             if f.trace { f.log(format!("glWindowPos3f({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(634);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos3f(a0 as _, a1 as _, a2 as _) };
             f.after(634);
         }
@@ -6238,6 +6852,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.float();
             if f.trace { f.log(format!("glWindowPos3fARB({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(635);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos3fARB(a0 as _, a1 as _, a2 as _) };
             f.after(635);
         }
@@ -6247,6 +6862,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.float();
             if f.trace { f.log(format!("glWindowPos3fMESA({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(636);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos3fMESA(a0 as _, a1 as _, a2 as _) };
             f.after(636);
         }
@@ -6254,6 +6870,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(1);
             if f.trace { f.log(format!("glWindowPos3fv({})", f.pn(a0 as *const u8))); }
             f.enter(637);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos3fv(a0 as _) };
             f.after(637);
         }
@@ -6261,6 +6878,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(1);
             if f.trace { f.log(format!("glWindowPos3fvARB({})", f.pn(a0 as *const u8))); }
             f.enter(638);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos3fvARB(a0 as _) };
             f.after(638);
         }
@@ -6268,6 +6886,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(1);
             if f.trace { f.log(format!("glWindowPos3fvMESA({})", f.pn(a0 as *const u8))); }
             f.enter(639);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos3fvMESA(a0 as _) };
             f.after(639);
         }
@@ -6277,6 +6896,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.int_full();
             if f.trace { f.log(format!("glWindowPos3i({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(640);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos3i(a0 as _, a1 as _, a2 as _) };
             f.after(640);
         }
@@ -6286,6 +6906,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.int_full();
             if f.trace { f.log(format!("glWindowPos3iARB({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(641);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos3iARB(a0 as _, a1 as _, a2 as _) };
             f.after(641);
         }
@@ -6295,6 +6916,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.int_full();
             if f.trace { f.log(format!("glWindowPos3iMESA({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(642);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos3iMESA(a0 as _, a1 as _, a2 as _) };
             f.after(642);
         }
@@ -6302,6 +6924,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glWindowPos3iv({})", f.pn(a0 as *const u8))); }
             f.enter(643);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos3iv(a0 as _) };
             f.after(643);
         }
@@ -6309,6 +6932,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glWindowPos3ivARB({})", f.pn(a0 as *const u8))); }
             f.enter(644);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos3ivARB(a0 as _) };
             f.after(644);
         }
@@ -6316,6 +6940,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glWindowPos3ivMESA({})", f.pn(a0 as *const u8))); }
             f.enter(645);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos3ivMESA(a0 as _) };
             f.after(645);
         }
@@ -6325,6 +6950,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.short();
             if f.trace { f.log(format!("glWindowPos3s({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(646);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos3s(a0 as _, a1 as _, a2 as _) };
             f.after(646);
         }
@@ -6334,6 +6960,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.short();
             if f.trace { f.log(format!("glWindowPos3sARB({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(647);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos3sARB(a0 as _, a1 as _, a2 as _) };
             f.after(647);
         }
@@ -6343,6 +6970,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a2 = f.short();
             if f.trace { f.log(format!("glWindowPos3sMESA({:?}, {:?}, {:?})", a0, a1, a2)); }
             f.enter(648);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos3sMESA(a0 as _, a1 as _, a2 as _) };
             f.after(648);
         }
@@ -6350,6 +6978,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glWindowPos3sv({})", f.pn(a0 as *const u8))); }
             f.enter(649);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos3sv(a0 as _) };
             f.after(649);
         }
@@ -6357,6 +6986,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glWindowPos3svARB({})", f.pn(a0 as *const u8))); }
             f.enter(650);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos3svARB(a0 as _) };
             f.after(650);
         }
@@ -6364,6 +6994,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glWindowPos3svMESA({})", f.pn(a0 as *const u8))); }
             f.enter(651);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos3svMESA(a0 as _) };
             f.after(651);
         }
@@ -6374,6 +7005,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.double();
             if f.trace { f.log(format!("glWindowPos4dMESA({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(652);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos4dMESA(a0 as _, a1 as _, a2 as _, a3 as _) };
             f.after(652);
         }
@@ -6381,6 +7013,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(2);
             if f.trace { f.log(format!("glWindowPos4dvMESA({})", f.pn(a0 as *const u8))); }
             f.enter(653);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos4dvMESA(a0 as _) };
             f.after(653);
         }
@@ -6391,6 +7024,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.float();
             if f.trace { f.log(format!("glWindowPos4fMESA({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(654);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos4fMESA(a0 as _, a1 as _, a2 as _, a3 as _) };
             f.after(654);
         }
@@ -6398,6 +7032,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(1);
             if f.trace { f.log(format!("glWindowPos4fvMESA({})", f.pn(a0 as *const u8))); }
             f.enter(655);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos4fvMESA(a0 as _) };
             f.after(655);
         }
@@ -6408,6 +7043,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.int_full();
             if f.trace { f.log(format!("glWindowPos4iMESA({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(656);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos4iMESA(a0 as _, a1 as _, a2 as _, a3 as _) };
             f.after(656);
         }
@@ -6415,6 +7051,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glWindowPos4ivMESA({})", f.pn(a0 as *const u8))); }
             f.enter(657);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos4ivMESA(a0 as _) };
             f.after(657);
         }
@@ -6425,6 +7062,7 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a3 = f.short();
             if f.trace { f.log(format!("glWindowPos4sMESA({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
             f.enter(658);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos4sMESA(a0 as _, a1 as _, a2 as _, a3 as _) };
             f.after(658);
         }
@@ -6432,11 +7070,105 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a0 = f.ptr_in(0);
             if f.trace { f.log(format!("glWindowPos4svMESA({})", f.pn(a0 as *const u8))); }
             f.enter(659);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::gl_pixels::glWindowPos4svMESA(a0 as _) };
             f.after(659);
         }
-        660 => f.custom_gluCheckExtension(660),
-        661 => { // gluCylinder
+        660 => { // gluBuild1DMipmapLevels
+            let a0 = f.enum_(418);
+            let a1 = f.internal_format(419);
+            let a2 = f.dim();
+            let a3 = f.enum_(420);
+            let a4 = f.enum_(421);
+            let a5 = f.int_full();
+            let a6 = f.int_full();
+            let a7 = f.int_full();
+            let a8 = f.ptr_in(0);
+            if f.trace { f.log(format!("gluBuild1DMipmapLevels({:#x}, {:#x}, {:?}, {:#x}, {:#x}, {:?}, {:?}, {:?}, {})", a0, a1, a2, a3, a4, a5, a6, a7, f.pn(a8 as *const u8))); }
+            f.enter(660);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glu::gluBuild1DMipmapLevels(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _, a6 as _, a7 as _, a8 as _) };
+            if f.after(660) { f.learn(418, a0 as u32); f.learn(419, a1 as u32); f.learn(420, a3 as u32); f.learn(421, a4 as u32); }
+        }
+        661 => { // gluBuild1DMipmaps
+            let a0 = f.enum_(422);
+            let a1 = f.internal_format(423);
+            let a2 = f.dim();
+            let a3 = f.enum_(424);
+            let a4 = f.enum_(425);
+            let a5 = f.ptr_in(0);
+            if f.trace { f.log(format!("gluBuild1DMipmaps({:#x}, {:#x}, {:?}, {:#x}, {:#x}, {})", a0, a1, a2, a3, a4, f.pn(a5 as *const u8))); }
+            f.enter(661);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glu::gluBuild1DMipmaps(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _) };
+            if f.after(661) { f.learn(422, a0 as u32); f.learn(423, a1 as u32); f.learn(424, a3 as u32); f.learn(425, a4 as u32); }
+        }
+        662 => { // gluBuild2DMipmapLevels
+            let a0 = f.enum_(426);
+            let a1 = f.internal_format(427);
+            let a2 = f.dim();
+            let a3 = f.dim();
+            let a4 = f.enum_(428);
+            let a5 = f.enum_(429);
+            let a6 = f.int_full();
+            let a7 = f.int_full();
+            let a8 = f.int_full();
+            let a9 = f.ptr_in(0);
+            if f.trace { f.log(format!("gluBuild2DMipmapLevels({:#x}, {:#x}, {:?}, {:?}, {:#x}, {:#x}, {:?}, {:?}, {:?}, {})", a0, a1, a2, a3, a4, a5, a6, a7, a8, f.pn(a9 as *const u8))); }
+            f.enter(662);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glu::gluBuild2DMipmapLevels(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _, a6 as _, a7 as _, a8 as _, a9 as _) };
+            if f.after(662) { f.learn(426, a0 as u32); f.learn(427, a1 as u32); f.learn(428, a4 as u32); f.learn(429, a5 as u32); }
+        }
+        663 => { // gluBuild2DMipmaps
+            let a0 = f.enum_(430);
+            let a1 = f.internal_format(431);
+            let a2 = f.dim();
+            let a3 = f.dim();
+            let a4 = f.enum_(432);
+            let a5 = f.enum_(433);
+            let a6 = f.ptr_in(0);
+            if f.trace { f.log(format!("gluBuild2DMipmaps({:#x}, {:#x}, {:?}, {:?}, {:#x}, {:#x}, {})", a0, a1, a2, a3, a4, a5, f.pn(a6 as *const u8))); }
+            f.enter(663);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glu::gluBuild2DMipmaps(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _, a6 as _) };
+            if f.after(663) { f.learn(430, a0 as u32); f.learn(431, a1 as u32); f.learn(432, a4 as u32); f.learn(433, a5 as u32); }
+        }
+        664 => { // gluBuild3DMipmapLevels
+            let a0 = f.enum_(434);
+            let a1 = f.internal_format(435);
+            let a2 = f.dim();
+            let a3 = f.dim();
+            let a4 = f.dim();
+            let a5 = f.enum_(436);
+            let a6 = f.enum_(437);
+            let a7 = f.int_full();
+            let a8 = f.int_full();
+            let a9 = f.int_full();
+            let a10 = f.ptr_in(0);
+            if f.trace { f.log(format!("gluBuild3DMipmapLevels({:#x}, {:#x}, {:?}, {:?}, {:?}, {:#x}, {:#x}, {:?}, {:?}, {:?}, {})", a0, a1, a2, a3, a4, a5, a6, a7, a8, a9, f.pn(a10 as *const u8))); }
+            f.enter(664);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glu::gluBuild3DMipmapLevels(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _, a6 as _, a7 as _, a8 as _, a9 as _, a10 as _) };
+            if f.after(664) { f.learn(434, a0 as u32); f.learn(435, a1 as u32); f.learn(436, a5 as u32); f.learn(437, a6 as u32); }
+        }
+        665 => { // gluBuild3DMipmaps
+            let a0 = f.enum_(438);
+            let a1 = f.internal_format(439);
+            let a2 = f.dim();
+            let a3 = f.dim();
+            let a4 = f.dim();
+            let a5 = f.enum_(440);
+            let a6 = f.enum_(441);
+            let a7 = f.ptr_in(0);
+            if f.trace { f.log(format!("gluBuild3DMipmaps({:#x}, {:#x}, {:?}, {:?}, {:?}, {:#x}, {:#x}, {})", a0, a1, a2, a3, a4, a5, a6, f.pn(a7 as *const u8))); }
+            f.enter(665);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glu::gluBuild3DMipmaps(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _, a6 as _, a7 as _) };
+            if f.after(665) { f.learn(438, a0 as u32); f.learn(439, a1 as u32); f.learn(440, a5 as u32); f.learn(441, a6 as u32); }
+        }
+        666 => f.custom_gluCheckExtension(666),
+        667 => { // gluCylinder
             let a0 = f.quadric();
             let a1 = f.double();
             let a2 = f.double();
@@ -6444,37 +7176,41 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a4 = f.slices();
             let a5 = f.slices();
             if f.trace { f.log(format!("gluCylinder({}, {:?}, {:?}, {:?}, {:?}, {:?})", f.pn(a0 as *const u8), a1, a2, a3, a4, a5)); }
-            f.enter(661);
+            f.enter(667);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::glu::gluCylinder(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _) };
-            f.after(661);
+            f.after(667);
         }
-        662 => f.custom_gluDeleteQuadric(662),
-        663 => { // gluDisk
+        668 => f.custom_gluDeleteQuadric(668),
+        669 => { // gluDisk
             let a0 = f.quadric();
             let a1 = f.double();
             let a2 = f.double();
             let a3 = f.slices();
             let a4 = f.slices();
             if f.trace { f.log(format!("gluDisk({}, {:?}, {:?}, {:?}, {:?})", f.pn(a0 as *const u8), a1, a2, a3, a4)); }
-            f.enter(663);
+            f.enter(669);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::glu::gluDisk(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _) };
-            f.after(663);
+            f.after(669);
         }
-        664 => { // gluErrorString
-            let a0 = f.enum_(418);
+        670 => { // gluErrorString
+            let a0 = f.enum_(442);
             if f.trace { f.log(format!("gluErrorString({:#x})", a0)); }
-            f.enter(664);
+            f.enter(670);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::glu::gluErrorString(a0 as _) };
-            if f.after(664) { f.learn(418, a0 as u32); }
+            if f.after(670) { f.learn(442, a0 as u32); }
         }
-        665 => { // gluGetString
-            let a0 = f.enum_(419);
+        671 => { // gluGetString
+            let a0 = f.enum_(443);
             if f.trace { f.log(format!("gluGetString({:#x})", a0)); }
-            f.enter(665);
+            f.enter(671);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::glu::gluGetString(a0 as _) };
-            if f.after(665) { f.learn(419, a0 as u32); }
+            if f.after(671) { f.learn(443, a0 as u32); }
         }
-        666 => { // gluLookAt
+        672 => { // gluLookAt
             let a0 = f.double();
             let a1 = f.double();
             let a2 = f.double();
@@ -6485,22 +7221,24 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a7 = f.double();
             let a8 = f.double();
             if f.trace { f.log(format!("gluLookAt({:?}, {:?}, {:?}, {:?}, {:?}, {:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3, a4, a5, a6, a7, a8)); }
-            f.enter(666);
+            f.enter(672);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::glu::gluLookAt(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _, a6 as _, a7 as _, a8 as _) };
-            f.after(666);
+            f.after(672);
         }
-        667 => f.custom_gluNewQuadric(667),
-        668 => { // gluOrtho2D
+        673 => f.custom_gluNewQuadric(673),
+        674 => { // gluOrtho2D
             let a0 = f.double();
             let a1 = f.double();
             let a2 = f.double();
             let a3 = f.double();
             if f.trace { f.log(format!("gluOrtho2D({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
-            f.enter(668);
+            f.enter(674);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::glu::gluOrtho2D(a0 as _, a1 as _, a2 as _, a3 as _) };
-            f.after(668);
+            f.after(674);
         }
-        669 => { // gluPartialDisk
+        675 => { // gluPartialDisk
             let a0 = f.quadric();
             let a1 = f.double();
             let a2 = f.double();
@@ -6509,32 +7247,35 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a5 = f.double();
             let a6 = f.double();
             if f.trace { f.log(format!("gluPartialDisk({}, {:?}, {:?}, {:?}, {:?}, {:?}, {:?})", f.pn(a0 as *const u8), a1, a2, a3, a4, a5, a6)); }
-            f.enter(669);
+            f.enter(675);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::glu::gluPartialDisk(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _, a6 as _) };
-            f.after(669);
+            f.after(675);
         }
-        670 => { // gluPerspective
+        676 => { // gluPerspective
             let a0 = f.double();
             let a1 = f.double();
             let a2 = f.double();
             let a3 = f.double();
             if f.trace { f.log(format!("gluPerspective({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
-            f.enter(670);
+            f.enter(676);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::glu::gluPerspective(a0 as _, a1 as _, a2 as _, a3 as _) };
-            f.after(670);
+            f.after(676);
         }
-        671 => { // gluPickMatrix
+        677 => { // gluPickMatrix
             let a0 = f.double();
             let a1 = f.double();
             let a2 = f.double();
             let a3 = f.double();
             let a4 = f.ptr_out();
             if f.trace { f.log(format!("gluPickMatrix({:?}, {:?}, {:?}, {:?}, {})", a0, a1, a2, a3, f.pn(a4 as *const u8))); }
-            f.enter(671);
+            f.enter(677);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::glu::gluPickMatrix(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _) };
-            f.after(671);
+            f.after(677);
         }
-        672 => { // gluProject
+        678 => { // gluProject
             let a0 = f.double();
             let a1 = f.double();
             let a2 = f.double();
@@ -6545,54 +7286,76 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a7 = f.ptr_out();
             let a8 = f.ptr_out();
             if f.trace { f.log(format!("gluProject({:?}, {:?}, {:?}, {}, {}, {}, {}, {}, {})", a0, a1, a2, f.pn(a3 as *const u8), f.pn(a4 as *const u8), f.pn(a5 as *const u8), f.pn(a6 as *const u8), f.pn(a7 as *const u8), f.pn(a8 as *const u8))); }
-            f.enter(672);
+            f.enter(678);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::glu::gluProject(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _, a6 as _, a7 as _, a8 as _) };
-            f.after(672);
+            f.after(678);
         }
-        673 => f.custom_gluQuadricCallback(673),
-        674 => { // gluQuadricDrawStyle
+        679 => f.custom_gluQuadricCallback(679),
+        680 => { // gluQuadricDrawStyle
             let a0 = f.quadric();
-            let a1 = f.enum_(420);
+            let a1 = f.enum_(444);
             if f.trace { f.log(format!("gluQuadricDrawStyle({}, {:#x})", f.pn(a0 as *const u8), a1)); }
-            f.enter(674);
+            f.enter(680);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::glu::gluQuadricDrawStyle(a0 as _, a1 as _) };
-            if f.after(674) { f.learn(420, a1 as u32); }
+            if f.after(680) { f.learn(444, a1 as u32); }
         }
-        675 => { // gluQuadricNormals
+        681 => { // gluQuadricNormals
             let a0 = f.quadric();
-            let a1 = f.enum_(421);
+            let a1 = f.enum_(445);
             if f.trace { f.log(format!("gluQuadricNormals({}, {:#x})", f.pn(a0 as *const u8), a1)); }
-            f.enter(675);
+            f.enter(681);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::glu::gluQuadricNormals(a0 as _, a1 as _) };
-            if f.after(675) { f.learn(421, a1 as u32); }
+            if f.after(681) { f.learn(445, a1 as u32); }
         }
-        676 => { // gluQuadricOrientation
+        682 => { // gluQuadricOrientation
             let a0 = f.quadric();
-            let a1 = f.enum_(422);
+            let a1 = f.enum_(446);
             if f.trace { f.log(format!("gluQuadricOrientation({}, {:#x})", f.pn(a0 as *const u8), a1)); }
-            f.enter(676);
+            f.enter(682);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::glu::gluQuadricOrientation(a0 as _, a1 as _) };
-            if f.after(676) { f.learn(422, a1 as u32); }
+            if f.after(682) { f.learn(446, a1 as u32); }
         }
-        677 => { // gluQuadricTexture
+        683 => { // gluQuadricTexture
             let a0 = f.quadric();
             let a1 = f.boolean();
             if f.trace { f.log(format!("gluQuadricTexture({}, {:?})", f.pn(a0 as *const u8), a1)); }
-            f.enter(677);
+            f.enter(683);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::glu::gluQuadricTexture(a0 as _, a1 as _) };
-            f.after(677);
+            f.after(683);
         }
-        678 => { // gluSphere
+        684 => { // gluScaleImage
+            let a0 = f.enum_(447);
+            let a1 = f.count();
+            let a2 = f.count();
+            let a3 = f.enum_(448);
+            let a4 = f.ptr_in(0);
+            let a5 = f.count();
+            let a6 = f.count();
+            let a7 = f.enum_(449);
+            let a8 = f.ptr_out();
+            if f.trace { f.log(format!("gluScaleImage({:#x}, {:?}, {:?}, {:#x}, {}, {:?}, {:?}, {:#x}, {})", a0, a1, a2, a3, f.pn(a4 as *const u8), a5, a6, a7, f.pn(a8 as *const u8))); }
+            f.enter(684);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glu::gluScaleImage(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _, a6 as _, a7 as _, a8 as _) };
+            if f.after(684) { f.learn(447, a0 as u32); f.learn(448, a3 as u32); f.learn(449, a7 as u32); }
+        }
+        685 => { // gluSphere
             let a0 = f.quadric();
             let a1 = f.double();
             let a2 = f.slices();
             let a3 = f.slices();
             if f.trace { f.log(format!("gluSphere({}, {:?}, {:?}, {:?})", f.pn(a0 as *const u8), a1, a2, a3)); }
-            f.enter(678);
+            f.enter(685);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::glu::gluSphere(a0 as _, a1 as _, a2 as _, a3 as _) };
-            f.after(678);
+            f.after(685);
         }
-        679 => { // gluUnProject
+        686 => { // gluUnProject
             let a0 = f.double();
             let a1 = f.double();
             let a2 = f.double();
@@ -6603,11 +7366,12 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a7 = f.ptr_out();
             let a8 = f.ptr_out();
             if f.trace { f.log(format!("gluUnProject({:?}, {:?}, {:?}, {}, {}, {}, {}, {}, {})", a0, a1, a2, f.pn(a3 as *const u8), f.pn(a4 as *const u8), f.pn(a5 as *const u8), f.pn(a6 as *const u8), f.pn(a7 as *const u8), f.pn(a8 as *const u8))); }
-            f.enter(679);
+            f.enter(686);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::glu::gluUnProject(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _, a6 as _, a7 as _, a8 as _) };
-            f.after(679);
+            f.after(686);
         }
-        680 => { // gluUnProject4
+        687 => { // gluUnProject4
             let a0 = f.double();
             let a1 = f.double();
             let a2 = f.double();
@@ -6622,9 +7386,10 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let a11 = f.ptr_out();
             let a12 = f.ptr_out();
             if f.trace { f.log(format!("gluUnProject4({:?}, {:?}, {:?}, {:?}, {}, {}, {}, {:?}, {:?}, {}, {}, {}, {})", a0, a1, a2, a3, f.pn(a4 as *const u8), f.pn(a5 as *const u8), f.pn(a6 as *const u8), a7, a8, f.pn(a9 as *const u8), f.pn(a10 as *const u8), f.pn(a11 as *const u8), f.pn(a12 as *const u8))); }
-            f.enter(680);
+            f.enter(687);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::glu::gluUnProject4(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _, a6 as _, a7 as _, a8 as _, a9 as _, a10 as _, a11 as _, a12 as _) };
-            f.after(680);
+            f.after(687);
         }
         _ => {}
     }

@@ -107,6 +107,7 @@ struct Mem {
     slots: [*mut u8; SLOTS],
     names: Vec<Vec<u8>>,
 }
+// SAFETY: Mem's pointers are to leaked allocations that live for the process; the harness runs one input at a time.
 unsafe impl Send for Mem {}
 unsafe impl Sync for Mem {}
 
@@ -188,8 +189,10 @@ impl Fuzz {
         let m = mem();
         // SAFETY: scratch holds SCRATCH bytes; pristine is shorter.
         unsafe { std::ptr::copy_nonoverlapping(m.pristine.as_ptr(), m.scratch, m.pristine.len()) };
+        // SAFETY: [FB_AT, SCRATCH) lies inside the scratch allocation.
         unsafe { std::ptr::write_bytes(m.scratch.add(FB_AT), 0, SCRATCH - FB_AT) };
         for s in m.slots {
+            // SAFETY: each slot buffer was allocated with SLOT_BUF bytes.
             unsafe { std::ptr::write_bytes(s, 0, SLOT_BUF) };
         }
         *CUR_INPUT.lock().unwrap() = label;
@@ -436,11 +439,13 @@ impl Fuzz {
             _ => self.pick(&[0, F32_AT, F32_AT, F64_AT]),
         };
         let off = self.small_off();
+        // SAFETY: base + off stays below SCRATCH (the bases are region starts, off is small).
         unsafe { self.s.add(base + off) }
     }
     /// A pointer the GL writes (or reads).
     pub fn ptr_out(&mut self) -> *mut u8 {
         let off = self.small_off();
+        // SAFETY: small_off() is below OUT_END, inside scratch.
         unsafe { self.s.add(off) }
     }
     pub fn ptr_or_null(&mut self, kind: u8) -> *mut u8 {
@@ -477,6 +482,12 @@ impl Fuzz {
     // ----- around every call -------------------------------------------------
 
     pub fn enter(&mut self, id: usize) {
+        if self.trace && !self.in_begin && self.compiling.is_none() {
+            let gl_list = self.get_int(0x0B33) as u32;
+            if gl_list != 0 {
+                self.log(format!("  model differs: GL_LIST_INDEX {gl_list}, harness {:?}", self.compiling));
+            }
+        }
         CUR_FN.store(id, Ordering::Relaxed);
         PROGRESS.fetch_add(1, Ordering::Relaxed);
         if self.compiling.is_some() {
@@ -488,6 +499,11 @@ impl Fuzz {
     /// the call raised no error outside Begin/End and list compilation.
     pub fn after(&mut self, id: usize) -> bool {
         self.calls += 1;
+        // A GLU shape draws its own glBegin/glEnd pairs: inside an open
+        // primitive its glEnd ends that primitive.
+        if matches!(NAMES[id], "gluSphere" | "gluCylinder" | "gluDisk" | "gluPartialDisk") && self.compiling.is_none() {
+            self.in_begin = false;
+        }
         let e = gl::glGetError();
         if !GL_ERRORS.contains(&e) {
             let m = format!("glGetError returned {e:#x} after {}", NAMES[id]);
@@ -508,11 +524,33 @@ impl Fuzz {
             self.log("glEndList()".into());
         }
         gl_arrays::glEndList();
+        // Inside a glBegin that GL_COMPILE_AND_EXECUTE executed, glEndList is
+        // refused (GL_INVALID_OPERATION): end the primitive, then the list.
+        if self.list_open() {
+            if self.trace {
+                self.log("(refused: glEnd(), glEndList())".into());
+            }
+            gl::glEnd();
+            gl_arrays::glEndList();
+        }
+        gl::glGetError();
         self.compiling = None;
+        self.in_begin = false;
+    }
+
+    /// Whether the GL is still compiling a list: GL_LIST_INDEX is not 0, or
+    /// the query is refused because a primitive is open (glGetError cannot
+    /// tell: inside Begin/End it answers 0).
+    fn list_open(&mut self) -> bool {
+        let mut v = -1;
+        // SAFETY: GL_LIST_INDEX is one integer, written into v.
+        unsafe { gl::glGetIntegerv(0x0B33, &mut v) };
+        v != 0
     }
 
     fn get_int(&mut self, pname: u32) -> i32 {
         let mut v = 0;
+        // SAFETY: get_int is called only with single-valued pnames.
         unsafe { gl::glGetIntegerv(pname, &mut v) };
         v
     }
@@ -524,6 +562,7 @@ impl Fuzz {
         } else {
             let base = self.pick(&[1 << 20, F32_AT, F32_AT, F64_AT]);
             let off = 8 * self.below(64) as usize;
+            // SAFETY: base + off stays below SCRATCH (the bases are region starts, off is small).
             unsafe { self.s.add(base + off) }
         }
     }
@@ -531,6 +570,7 @@ impl Fuzz {
         if !self.in_begin && self.get_int(GL_ELEMENT_ARRAY_BUFFER_BINDING) != 0 {
             self.pick(&[0usize, 0, 4, 16, 1000, 1 << 20, 0x7FFF_FFFF]) as *mut u8
         } else {
+            // SAFETY: at most 1 KiB into the 1 MiB index memory.
             unsafe { (self.idx as *mut u8).add(4 * self.below(256) as usize) }
         }
     }
@@ -564,6 +604,7 @@ impl Fuzz {
         self.pick(&[0x1401, 0x1403, 0x1405, 0x1401, 0x1403, 0x1405, 0x1406, 0])
     }
     fn args_area(&mut self) -> *mut u8 {
+        // SAFETY: ARGS_AT < SCRATCH.
         unsafe { self.s.add(ARGS_AT) }
     }
 }
@@ -576,6 +617,7 @@ macro_rules! call {
         }
         $f.enter($id);
         #[allow(unused_unsafe)]
+        // SAFETY: the decoders keep every pointer argument inside the harness's static memory, sized for the call.
         let r = unsafe { $call };
         let ok = $f.after($id);
         (r, ok)
@@ -590,8 +632,10 @@ impl Fuzz {
         let m = self.mode();
         let in_list = self.compiling.is_some();
         let was = self.in_begin;
-        call!(self, id, gl::glBegin(m), "{:#x}", m);
-        if m <= 9 && !in_list && !was {
+        let (_, ok) = call!(self, id, gl::glBegin(m), "{:#x}", m);
+        // (A glBegin can be refused with a valid mode: GL_INVALID_OPERATION
+        // while a buffer object an enabled array reads is mapped.)
+        if ok && !in_list && !was {
             self.in_begin = true;
         }
     }
@@ -650,6 +694,7 @@ impl Fuzz {
                 continue;
             }
             let mut p: *mut c_void = std::ptr::null_mut();
+            // SAFETY: glGetPointerv writes one pointer into p.
             unsafe { gl_arrays::glGetPointerv(ptr, &mut p) };
             let g = |s: &mut Self, q: u32| if q == 0 { -1 } else { s.get_int(q) };
             let (sz, t, st, b) = (g(self, size), g(self, ty), g(self, stride), g(self, buf));
@@ -667,13 +712,16 @@ impl Fuzz {
         }
         let s0 = self.s as usize;
         let outside = |p: *mut c_void| !(p as usize >= s0 && (p as usize) < s0 + SCRATCH);
+        // SAFETY: F32_AT < SCRATCH.
         let base = unsafe { self.s.add(F32_AT) } as *const c_void;
         let mut units = 0;
         let active = self.get_int(0x84E1);
+        // SAFETY: GL_MAX_TEXTURE_UNITS is one integer.
         unsafe { gl::glGetIntegerv(0x84E2, &mut units) };
         for unit in 0..units.clamp(1, 8) as u32 {
             swgl::capi::gl_tex::glClientActiveTexture(0x84C0 + unit);
             let mut p: *mut c_void = std::ptr::null_mut();
+            // SAFETY: glGetPointerv writes one pointer into p.
             unsafe { gl_arrays::glGetPointerv(0x8092, &mut p) };
             if self.get_int(0x889A) == 0 && outside(p) {
                 let (sz, t, st) = (self.get_int(0x8088), self.get_int(0x8089) as u32, self.get_int(0x808A));
@@ -693,6 +741,7 @@ impl Fuzz {
         ];
         for (k, (ptr, size, ty, stride, buf)) in arrays.into_iter().enumerate() {
             let mut p: *mut c_void = std::ptr::null_mut();
+            // SAFETY: glGetPointerv writes one pointer into p.
             unsafe { gl_arrays::glGetPointerv(ptr, &mut p) };
             if self.get_int(buf) != 0 || !outside(p) {
                 continue;
@@ -728,11 +777,13 @@ impl Fuzz {
         for k in 0..8 {
             let first = self.pick(&[0, 1, 2, 100, 3000, -1]);
             let c = self.pick(&[0, 1, 2, 3, 4, 6, 16, 64, 256, -1]).min(max);
+            // SAFETY: k < 8: inside the args area (at most 64 + 8 pointers used).
             unsafe {
                 *a.add(k) = first;
                 *a.add(8 + k) = c;
             }
         }
+        // SAFETY: the args area holds far more than 8 + 8 i32 values.
         (m, a, unsafe { a.add(8) }, n)
     }
     pub fn custom_glMultiDrawArrays(&mut self, id: usize) {
@@ -748,11 +799,13 @@ impl Fuzz {
         let n = self.pick(&[0, 1, 2, 3, 8, -1, 1, 2]);
         let ty = self.ty_index();
         let counts = self.args_area() as *mut i32;
+        // SAFETY: 64 bytes into the 1 MiB args area.
         let ptrs = unsafe { self.args_area().add(64) } as *mut *const c_void;
         let max = self.draw_max().min(256);
         for k in 0..8 {
             let c = self.pick(&[0, 1, 2, 3, 4, 6, 16, 64, 256, -1]).min(max);
             let p = self.index_ptr();
+            // SAFETY: k < 8: inside the args area (at most 64 + 8 pointers used).
             unsafe {
                 *counts.add(k) = c;
                 *ptrs.add(k) = p as *const c_void;
@@ -860,8 +913,12 @@ impl Fuzz {
         }
     }
     pub fn custom_glEndList(&mut self, id: usize) {
-        self.compiling = None;
         call!(self, id, gl_arrays::glEndList(), "");
+        // Refused inside a glBegin that GL_COMPILE_AND_EXECUTE executed: the
+        // list stays open (and is ended after LIST_CALLS calls).
+        if self.compiling.is_some() && !self.list_open() {
+            self.compiling = None;
+        }
     }
     pub fn custom_glCallList(&mut self, id: usize) {
         let name = match self.compiling {
@@ -883,18 +940,22 @@ impl Fuzz {
         let p = self.args_area();
         for k in 0..32 {
             let b = self.below(20) as u8;
+            // SAFETY: k < 32, inside the args area.
             unsafe { *p.add(k) = if ty >= 0x1407 && k % 2 == 0 { 0 } else { b } };
         }
+        // SAFETY: the 32 name bytes just written in the args area.
         call!(self, id, gl_arrays::glCallLists(n, ty, p as _), "{}, {:#x}, [{:?}]", n, ty, unsafe { std::slice::from_raw_parts(p, 32) });
     }
     pub fn custom_glSelectBuffer(&mut self, id: usize) {
         let n = self.count();
+        // SAFETY: FB_AT < SCRATCH.
         let p = unsafe { self.s.add(FB_AT) };
         call!(self, id, gl_select::glSelectBuffer(n, p as _), "{}, {}", n, self.pn(p));
     }
     pub fn custom_glFeedbackBuffer(&mut self, id: usize) {
         let n = self.count();
         let ty = if self.byte() < 200 { 0x0600 + self.below(5) } else { self.enum_(9) };
+        // SAFETY: FB_AT + 1 MiB < SCRATCH.
         let p = unsafe { self.s.add(FB_AT + (1 << 20)) };
         call!(self, id, gl_select::glFeedbackBuffer(n, ty, p as _), "{}, {:#x}, {}", n, ty, self.pn(p));
     }
@@ -990,6 +1051,7 @@ impl Fuzz {
         }
         match self.free_slot() {
             Some(i) => self.ctx[i] = c,
+            // SAFETY: c was just created and is owned by no slot.
             None => unsafe { osm::OSMesaDestroyContext(c) },
         }
     }
@@ -1027,12 +1089,15 @@ impl Fuzz {
                 0x36 | 0x37 => self.pick(&[0, 1, 2, 3, 4, 5, -1]),
                 _ => self.pick(&[0, 1, 8, 16, 24, 32, -1, 1000]),
             };
+            // SAFETY: k < 32 attribute pairs: inside the args area.
             unsafe {
                 *p.add(2 * k) = key;
                 *p.add(2 * k + 1) = v;
             }
         }
+        // SAFETY: n <= 32 attribute pairs, inside the args area.
         unsafe { *p.add(2 * n) = 0 };
+        // SAFETY: the 2n + 1 values just written.
         let attribs: Vec<i32> = (0..2 * n + 1).map(|k| unsafe { *p.add(k) }).collect();
         let (c, _) = call!(self, id, osm::OSMesaCreateContextAttribs(p, std::ptr::null_mut()), "{:?}, NULL", attribs);
         self.store_ctx(c);
@@ -1040,11 +1105,12 @@ impl Fuzz {
     pub fn custom_OSMesaDestroyContext(&mut self, id: usize) {
         let i = self.byte() as usize % (SLOTS + 1);
         let c = if i == SLOTS { std::ptr::null_mut() } else { std::mem::replace(&mut self.ctx[i], std::ptr::null_mut()) };
-        if c == osm::OSMesaGetCurrentContext() {
+        let current = c == osm::OSMesaGetCurrentContext();
+        call!(self, id, osm::OSMesaDestroyContext(c), "slot {}", i);
+        if current {
             self.in_begin = false;
             self.compiling = None;
         }
-        call!(self, id, osm::OSMesaDestroyContext(c), "slot {}", i);
     }
     pub fn custom_OSMesaMakeCurrent(&mut self, id: usize) {
         let i = if self.byte() < 16 { SLOTS } else { self.byte() as usize % SLOTS };
@@ -1212,6 +1278,7 @@ impl Fuzz {
             if self.trace {
                 self.log(format!("(recover) OSMesaMakeCurrent(slot {i}, buf, {ty:#x}, {w}, {h})"));
             }
+            // SAFETY: the slot buffer holds 64 x 64 RGBA8 and w, h <= 64.
             if unsafe { osm::OSMesaMakeCurrent(self.ctx[i], mem().slots[i] as _, ty, w, h) } != 0 {
                 break;
             }
@@ -1229,6 +1296,7 @@ impl Fuzz {
         if self.trace {
             self.log(format!("OSMesaCreateContextExt(RGBA, 24, 8, 16) -> slot 0; OSMesaMakeCurrent(slot 0, buf, GL_UNSIGNED_BYTE, {w}, {h})"));
         }
+        // SAFETY: slot 0's buffer holds 64 x 64 RGBA8 and w, h <= 64.
         unsafe { osm::OSMesaMakeCurrent(c, mem().slots[0] as _, 0x1401, w, h) };
         ACTIVE.store(true, Ordering::Relaxed);
     }
@@ -1236,6 +1304,7 @@ impl Fuzz {
     /// Ends an input: releases and destroys every context and quadric.
     pub fn finish(&mut self) {
         ACTIVE.store(false, Ordering::Relaxed);
+        // SAFETY: the contexts and quadrics were made by this harness and are released once.
         unsafe {
             osm::OSMesaMakeCurrent(std::ptr::null_mut(), std::ptr::null_mut(), 0, 0, 0);
             for c in self.ctx.iter_mut() {
