@@ -395,6 +395,12 @@ pub struct Primitive<'a> {
 }
 
 impl Primitive<'_> {
+    /// Vertices of the primitive held so far (for tests of long primitives).
+    #[doc(hidden)]
+    pub fn pending_vertices(&self) -> usize {
+        self.ctx.pending_vertices()
+    }
+
     /// glVertex2f: a vertex at z = 0, w = 1.
     pub fn vertex2f(&mut self, x: f32, y: f32) -> &mut Self {
         self.ctx.vertex4f(x, y, 0.0, 1.0);

@@ -164,12 +164,28 @@ impl Context {
 
     /// Resizes the window (the OSMesa buffer); contents are lost.
     /// The first time a context is bound, viewport and scissor take the window size.
+    /// When the planes of the new size cannot be allocated, the error is
+    /// GL_OUT_OF_MEMORY and the window keeps its size (see [`Context::try_resize`]).
     pub fn resize(&mut self, width: i32, height: i32) {
-        if width != self.fb.width || height != self.fb.height {
-            self.queue.discard(&mut self.fb);
+        if !self.try_resize(width, height) {
+            self.gl_error(GlError::OutOfMemory, &format!("no memory for a {width}x{height} framebuffer"));
         }
-        self.fb.resize(width.max(0), height.max(0));
+    }
+
+    /// [`Context::resize`]; false, with nothing changed (not even the
+    /// rendering queued so far), when the new planes cannot be allocated.
+    pub fn try_resize(&mut self, width: i32, height: i32) -> bool {
+        let (w, h) = (width.max(0), height.max(0));
+        if w != self.fb.width || h != self.fb.height {
+            let Some(mut f) = Framebuffer::try_new(w, h, self.fb.depth_bits, self.fb.stencil_bits, self.fb.accum_bits) else {
+                return false;
+            };
+            self.queue.discard(&mut self.fb);
+            f.set_color_bits(self.fb.color_bits);
+            self.fb = f;
+        }
         self.mark(Dirty::FRAMEBUFFER);
+        true
     }
 
     /// Sets viewport and scissor to the whole window (what a first MakeCurrent does).

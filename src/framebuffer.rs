@@ -43,27 +43,37 @@ pub struct Framebuffer {
 }
 
 impl Framebuffer {
-    /// A framebuffer of `width` x `height` with the given depth and stencil bits.
+    /// A framebuffer of `width` x `height` with the given depth and stencil
+    /// bits. Aborts when the planes cannot be allocated: sizes a caller
+    /// controls go through [`Framebuffer::try_new`].
     pub fn new(width: i32, height: i32, depth_bits: u32, stencil_bits: u32, accum_bits: u32) -> Framebuffer {
-        let n = (width.max(0) as usize) * (height.max(0) as usize);
+        match Framebuffer::try_new(width, height, depth_bits, stencil_bits, accum_bits) {
+            Some(f) => f,
+            None => std::alloc::handle_alloc_error(std::alloc::Layout::new::<u32>()),
+        }
+    }
+
+    /// [`Framebuffer::new`], or `None` when the planes cannot be allocated.
+    pub fn try_new(width: i32, height: i32, depth_bits: u32, stencil_bits: u32, accum_bits: u32) -> Option<Framebuffer> {
+        let n = (width.max(0) as usize).checked_mul(height.max(0) as usize)?;
         let depth_max = match depth_bits {
             0 => 0,
             32 => u32::MAX,
             b => (1u32 << b) - 1,
         };
-        Framebuffer {
+        Some(Framebuffer {
             width,
             height,
-            color: vec![0; n],
-            depth: if depth_bits > 0 { vec![depth_max; n] } else { Vec::new() },
+            color: try_filled(0, n)?,
+            depth: if depth_bits > 0 { try_filled(depth_max, n)? } else { Vec::new() },
             depth_bits,
             depth_max,
-            stencil: if stencil_bits > 0 { vec![0; n] } else { Vec::new() },
+            stencil: if stencil_bits > 0 { try_filled(0, n)? } else { Vec::new() },
             stencil_bits,
             accum_bits,
-            accum: if accum_bits > 0 { vec![[0; 4]; n] } else { Vec::new() },
+            accum: if accum_bits > 0 { try_filled([0; 4], n)? } else { Vec::new() },
             color_bits: [8; 4],
-        }
+        })
     }
 
     /// Sets the bits of the window's colour format; a format without alpha
@@ -130,20 +140,19 @@ impl Framebuffer {
         self.stencil_bits > 0
     }
 
-    /// Resizes the planes, keeping nothing of the old contents.
-    pub fn resize(&mut self, width: i32, height: i32) {
-        if width != self.width || height != self.height {
-            let bits = self.color_bits;
-            *self = Framebuffer::new(width, height, self.depth_bits, self.stencil_bits, self.accum_bits);
-            self.set_color_bits(bits);
-        }
-    }
-
     /// Converts a window depth in [0, 1] to a depth-buffer value.
     #[inline(always)]
     pub fn depth_value(&self, z: f64) -> u32 {
         depth_value(z, self.depth_max)
     }
+}
+
+/// `n` copies of `v`, or `None` when the memory cannot be allocated.
+pub fn try_filled<T: Clone>(v: T, n: usize) -> Option<Vec<T>> {
+    let mut out = Vec::new();
+    out.try_reserve_exact(n).ok()?;
+    out.resize(n, v);
+    Some(out)
 }
 
 /// Converts a window depth in [0, 1] to a value of a depth buffer whose

@@ -62,6 +62,8 @@ struct Window {
     /// The OSMesa colour buffer (RGBA with GLUT_ALPHA, else RGB; bottom row
     /// first); never resized while bound.
     buf: Vec<u8>,
+    /// The size `buf` holds (the window's size once a reshape is delivered).
+    buf_size: (c_int, c_int),
     w: c_int,
     h: c_int,
     x: c_int,
@@ -204,7 +206,7 @@ impl Glut {
 /// Makes window `id` current (its OSMesa context and buffer); false if it does not exist.
 fn make_current(id: c_int) -> bool {
     let target = with(|g| {
-        g.win(id).map(|w| (w.os, w.buf.as_mut_ptr(), w.w, w.h))
+        g.win(id).map(|w| (w.os, w.buf.as_mut_ptr(), w.buf_size.0, w.buf_size.1))
     });
     let Some((os, buf, w, h)) = target else { return false };
     with(|g| g.current = id);
@@ -414,7 +416,11 @@ pub extern "C" fn glutCreateWindow(title: *const c_char) -> c_int {
             g.windows.push(Window {
                 id,
                 os,
-                buf: vec![0; w as usize * h as usize * b.bytes_per_pixel()],
+                buf: match crate::framebuffer::try_filled(0, w as usize * h as usize * b.bytes_per_pixel()) {
+                    Some(v) => v,
+                    None => fatal(&format!("no memory for a {w}x{h} window")),
+                },
+                buf_size: (w, h),
                 w,
                 h,
                 x: pos.0.max(0),
@@ -799,14 +805,25 @@ fn deliver_reshape(id: c_int) {
         w.needs_reshape = false;
         let first = !w.shown;
         w.shown = true;
-        let len = w.w as usize * w.h as usize * w.buffers.bytes_per_pixel();
-        if w.buf.len() != len {
-            // Unbound below by the MakeCurrent with the new buffer.
-            w.buf = vec![0; len];
+        if (w.w, w.h) != w.buf_size {
+            let len = w.w as usize * w.h as usize * w.buffers.bytes_per_pixel();
+            let Some(mut buf) = crate::framebuffer::try_filled(0, len) else {
+                warn(&format!("no memory for a {}x{} window: the window keeps its size", w.w, w.h));
+                (w.w, w.h) = w.buf_size;
+                return None;
+            };
             if osmesa::OSMesaGetCurrentContext() == w.os {
-                // SAFETY: `w.os` is live and the new buffer holds w x h RGBA pixels.
-                unsafe { osmesa::OSMesaMakeCurrent(w.os, w.buf.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, w.w, w.h) };
+                // SAFETY: `w.os` is live and `buf` holds w x h pixels of the window's format.
+                if unsafe { osmesa::OSMesaMakeCurrent(w.os, buf.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, w.w, w.h) } == 0 {
+                    // No memory for the context's planes: it stays bound to the old buffer.
+                    warn(&format!("no memory for a {}x{} window: the window keeps its size", w.w, w.h));
+                    (w.w, w.h) = w.buf_size;
+                    return None;
+                }
             }
+            // The old buffer is no longer bound (or never was).
+            w.buf = buf;
+            w.buf_size = (w.w, w.h);
         }
         Some((w.w, w.h, first, w.cb))
     });

@@ -41,7 +41,31 @@ pub(crate) fn current_ptr() -> *mut osmesa::OsContext {
 }
 
 pub(crate) fn set_current_ptr(p: *mut osmesa::OsContext) {
+    if !p.is_null() {
+        // Registers the release at this thread's end (once per thread).
+        RELEASE_AT_EXIT.with(|_| ());
+    }
     CURRENT.with(|c| c.set(p));
+}
+
+/// Releases the context still current on a thread when the thread ends, so
+/// that another thread can make it current (and OSMesaDestroyContext free it).
+struct ReleaseAtExit;
+
+impl Drop for ReleaseAtExit {
+    fn drop(&mut self) {
+        // CURRENT has no destructor, so it is still readable here.
+        let p = CURRENT.try_with(|c| c.get()).unwrap_or(std::ptr::null_mut());
+        if !p.is_null() {
+            // The rendering queued so far stays queued: it is drawn when the
+            // context is next used (its buffer may be gone by now).
+            osmesa::release(p);
+        }
+    }
+}
+
+thread_local! {
+    static RELEASE_AT_EXIT: ReleaseAtExit = const { ReleaseAtExit };
 }
 
 /// Runs `f` on the current context; `None` when there is none or `f` panicked.

@@ -8,7 +8,7 @@ use super::{current_ptr, set_current_ptr};
 use crate::enums::*;
 use crate::Context;
 use libc::{c_char, c_int, c_void};
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicU8, AtomicUsize, Ordering};
 
 /// OSMesa colour-buffer formats (values of osmesa.h).
 pub const OSMESA_RGBA: u32 = GL_RGBA;
@@ -38,6 +38,30 @@ const OSMESA_CORE_PROFILE: c_int = 0x34;
 const OSMESA_CONTEXT_MAJOR_VERSION: c_int = 0x36;
 const OSMESA_CONTEXT_MINOR_VERSION: c_int = 0x37;
 
+/// `OsContext::bound`: current on no thread.
+const UNBOUND: u8 = 0;
+/// `OsContext::bound`: current on one thread.
+const BOUND: u8 = 1;
+/// `OsContext::bound`: current on one thread and destroyed by another; the
+/// thread that releases it frees it.
+const DOOMED: u8 = 2;
+
+/// Contexts created and not yet freed (see [`live_contexts`]).
+static LIVE: AtomicUsize = AtomicUsize::new(0);
+
+/// How many OSMesa contexts exist (created and not yet freed): for tests
+/// that a destroyed context is freed, also when it was current elsewhere.
+#[doc(hidden)]
+pub fn live_contexts() -> usize {
+    LIVE.load(Ordering::Relaxed)
+}
+
+impl Drop for OsContext {
+    fn drop(&mut self) {
+        LIVE.fetch_sub(1, Ordering::Relaxed);
+    }
+}
+
 /// Largest buffer side OSMesaMakeCurrent accepts.
 pub const MAX_SIZE: i32 = 16384;
 
@@ -57,8 +81,9 @@ pub struct OsContext {
     stale: bool,
     /// What OSMesaGetDepthBuffer hands out: the depth buffer in Mesa's layout.
     depth_copy: Vec<u8>,
-    /// Set while the context is current on some thread.
-    bound: AtomicBool,
+    /// [`UNBOUND`], [`BOUND`] (current on some thread) or [`DOOMED`]
+    /// (current on a thread, and destroyed by another: freed when released).
+    bound: AtomicU8,
 }
 
 fn bytes_per_pixel(format: u32) -> usize {
@@ -142,7 +167,7 @@ pub(crate) fn flush_current() {
 /// Whether `c` is current on another thread (then this thread must not touch it).
 fn bound_elsewhere(c: *mut OsContext) -> bool {
     // SAFETY: c is a live handle; `bound` is atomic.
-    c != current_ptr() && unsafe { (*c).bound.load(Ordering::Acquire) }
+    c != current_ptr() && unsafe { (*c).bound.load(Ordering::Acquire) } != UNBOUND
 }
 
 fn create(format: u32, depth: i32, stencil: i32, accum: i32) -> *mut OsContext {
@@ -176,8 +201,9 @@ fn create(format: u32, depth: i32, stencil: i32, accum: i32) -> *mut OsContext {
         viewport_initialized: false,
         stale: true,
         depth_copy: Vec::new(),
-        bound: AtomicBool::new(false),
+        bound: AtomicU8::new(UNBOUND),
     };
+    LIVE.fetch_add(1, Ordering::Relaxed);
     Box::into_raw(Box::new(os))
 }
 
@@ -252,8 +278,10 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(attribs: *const c_int, _shar
 /// OSMesaDestroyContext. A context current on this thread is released first
 /// (its buffer is not written: like Mesa, the image reaches the buffer at
 /// glFlush/glFinish, and callers often free the buffer before destroying);
-/// one still current on another thread is left alive (destroying it there
-/// would free memory in use).
+/// one still current on another thread stays alive until that thread
+/// releases it (OSMesaMakeCurrent of another context or of NULL, or the
+/// thread's end), which then frees it: destroying it here would free memory
+/// in use there.
 #[no_mangle]
 pub unsafe extern "C" fn OSMesaDestroyContext(ctx: *mut OsContext) {
     guard((), || {
@@ -262,14 +290,19 @@ pub unsafe extern "C" fn OSMesaDestroyContext(ctx: *mut OsContext) {
         }
         if current_ptr() == ctx {
             // SAFETY: ctx is the live current context of this thread.
-            unsafe { (*ctx).bound.store(false, Ordering::Release) };
+            unsafe { (*ctx).bound.store(UNBOUND, Ordering::Release) };
             set_current_ptr(std::ptr::null_mut());
         }
         // SAFETY: ctx came from Box::into_raw in `create` and is not current here.
-        let bound = unsafe { (*ctx).bound.load(Ordering::Acquire) };
-        if !bound {
-            // SAFETY: not bound on any thread; the handle is dead after this call.
-            drop(unsafe { Box::from_raw(ctx) });
+        let state = unsafe { &(*ctx).bound };
+        match state.compare_exchange(BOUND, DOOMED, Ordering::AcqRel, Ordering::Acquire) {
+            // Current elsewhere: freed when released there.
+            Ok(_) => {}
+            // SAFETY: bound on no thread (and not destroyed before: a second
+            // destroy of a handle is the caller's error); dead after this call.
+            Err(UNBOUND) => drop(unsafe { Box::from_raw(ctx) }),
+            // Already doomed: destroyed twice.
+            Err(_) => {}
         }
     })
 }
@@ -298,11 +331,21 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(ctx: *mut OsContext, buffer: *mut c_v
         if !type_ok {
             return GL_FALSE as u8;
         }
-        if old != ctx {
-            if os.bound.swap(true, Ordering::AcqRel) {
-                // Current on another thread.
-                return GL_FALSE as u8;
+        let claimed = old != ctx;
+        if claimed && os.bound.compare_exchange(UNBOUND, BOUND, Ordering::AcqRel, Ordering::Acquire).is_err() {
+            // Current on another thread (or destroyed there).
+            return GL_FALSE as u8;
+        }
+        // The planes of the new size first: when they cannot be allocated,
+        // nothing changes (the context this thread had stays current).
+        if !os.ctx.try_resize(width, height) {
+            if claimed {
+                os.bound.store(UNBOUND, Ordering::Release);
             }
+            eprintln!("swgl: OSMesaMakeCurrent: no memory for a {width}x{height} framebuffer");
+            return GL_FALSE as u8;
+        }
+        if claimed {
             if !old.is_null() {
                 // Like Mesa: switching contexts flushes the previous one's
                 // rendering into its buffer (re-binding the same one does not).
@@ -318,7 +361,6 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(ctx: *mut OsContext, buffer: *mut c_v
         os.ty = ty;
         os.width = width;
         os.height = height;
-        os.ctx.resize(width, height);
         if !os.viewport_initialized {
             os.ctx.reset_viewport_to_window();
             os.viewport_initialized = true;
@@ -331,12 +373,17 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(ctx: *mut OsContext, buffer: *mut c_v
 
 /// Unbinds this thread's current context. Its buffer is not written: the
 /// caller may have freed it already (the image reached it at glFinish).
-fn release(old: *mut OsContext) {
+/// A context another thread destroyed while it was current here is freed.
+pub(crate) fn release(old: *mut OsContext) {
+    set_current_ptr(std::ptr::null_mut());
     if !old.is_null() {
         // SAFETY: `old` is this thread's live current context.
-        unsafe { (*old).bound.store(false, Ordering::Release) };
+        if unsafe { (*old).bound.swap(UNBOUND, Ordering::AcqRel) } == DOOMED {
+            // SAFETY: destroyed by its owner while current here; no thread
+            // has it bound any more and no call uses it after this one.
+            drop(unsafe { Box::from_raw(old) });
+        }
     }
-    set_current_ptr(std::ptr::null_mut());
 }
 
 /// OSMesaGetCurrentContext.
@@ -447,15 +494,20 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
         // Mesa's layouts: 16-bit values, or 24-bit depth with the stencil value
         // in the top byte. The copy stays valid until the next call.
         os.depth_copy.clear();
-        let bytes = if os.depth_bits == 16 {
+        let bytes = if os.depth_bits == 16 { 2 } else { 4 };
+        let need = fb.depth.len() * bytes;
+        if os.depth_copy.try_reserve_exact(need).is_err() {
+            eprintln!("swgl: OSMesaGetDepthBuffer: no memory for a {need} byte copy of the depth buffer");
+            out(0, 0, 0, std::ptr::null_mut());
+            return GL_FALSE as u8;
+        }
+        if bytes == 2 {
             os.depth_copy.extend(fb.depth.iter().flat_map(|&d| (d as u16).to_ne_bytes()));
-            2
         } else {
             let stencil = |i: usize| fb.stencil.get(i).copied().unwrap_or(0) as u32;
             os.depth_copy.extend(fb.depth.iter().enumerate().flat_map(|(i, &d)| (d | stencil(i) << 24).to_ne_bytes()));
-            4
-        };
-        out(fb.width, fb.height, bytes, os.depth_copy.as_mut_ptr() as *mut c_void);
+        }
+        out(fb.width, fb.height, bytes as c_int, os.depth_copy.as_mut_ptr() as *mut c_void);
         GL_TRUE as u8
     })
 }

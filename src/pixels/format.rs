@@ -253,24 +253,26 @@ impl Ty {
 /// GL_*_IMAGE_HEIGHT and GL_*_SKIP_IMAGES apply as given: the 1D and 2D
 /// commands, which ignore them, pass [`StoreModes::planar`].
 pub fn describe(target: Target, modes: &StoreModes, format: u32, ty: u32, w: usize, h: usize, d: usize) -> Result<ClientImage, (GlError, String)> {
-    let Some((slots, kind)) = format_info(format) else {
-        return Err((GlError::InvalidEnum, format!("0x{format:04x} is not a pixel format")));
-    };
+    // Mesa's order where the spec sets none: the type, then a packed type's
+    // formats (a format that is no format at all included), then the format.
     let Some(t) = type_info(ty) else {
         return Err((GlError::InvalidEnum, format!("0x{ty:04x} is not a pixel type")));
+    };
+    if let Ty::Packed { fields, .. } = t {
+        let fits = match fields.len() {
+            3 => format == GL_RGB,
+            _ => matches!(format, GL_RGBA | GL_BGRA),
+        };
+        if !fits {
+            return Err((GlError::InvalidOperation, format!("packed type 0x{ty:04x} does not fit format 0x{format:04x}")));
+        }
+    }
+    let Some((slots, kind)) = format_info(format) else {
+        return Err((GlError::InvalidEnum, format!("0x{format:04x} is not a pixel format")));
     };
     match t {
         Ty::Bitmap if !matches!(kind, Kind::Index | Kind::Stencil) => {
             return Err((GlError::InvalidEnum, format!("GL_BITMAP needs GL_COLOR_INDEX or GL_STENCIL_INDEX, not 0x{format:04x}")));
-        }
-        Ty::Packed { fields, .. } => {
-            let fits = match fields.len() {
-                3 => format == GL_RGB,
-                _ => matches!(format, GL_RGBA | GL_BGRA),
-            };
-            if !fits {
-                return Err((GlError::InvalidOperation, format!("packed type 0x{ty:04x} does not fit format 0x{format:04x}")));
-            }
         }
         _ => {}
     }

@@ -292,7 +292,11 @@ fn describe_errors_by_rule() {
     assert_eq!(err(Target::Any, GL_STENCIL_INDEX, GL_BITMAP), None);
     assert_eq!(err(Target::Color, GL_COLOR_INDEX, GL_BITMAP), None);
     assert_eq!(err(Target::Color, 0x1234, GL_UNSIGNED_BYTE), Some(GlError::InvalidEnum));
-    assert_eq!(err(Target::Color, 0x1234, GL_UNSIGNED_SHORT_5_6_5), Some(GlError::InvalidEnum));
+    // A packed type with a format that fits it not (an invalid one
+    // included) is GL_INVALID_OPERATION before the format is checked, as in
+    // Mesa (capi-tests/pixel_error_order.c).
+    assert_eq!(err(Target::Color, 0x1234, GL_UNSIGNED_SHORT_5_6_5), Some(GlError::InvalidOperation));
+    assert_eq!(err(Target::Color, 0x1234, 0x1234), Some(GlError::InvalidEnum));
     assert_eq!(err(Target::Color, GL_RGBA, 0x1234), Some(GlError::InvalidEnum));
     assert_eq!(err(Target::Color, GL_INTENSITY, GL_UNSIGNED_BYTE), Some(GlError::InvalidEnum));
     assert_eq!(err(Target::Color, GL_RGBA, GL_DOUBLE), Some(GlError::InvalidEnum));

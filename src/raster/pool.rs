@@ -21,11 +21,14 @@ struct Pool {
     tasks: Mutex<VecDeque<Task>>,
     ready: Condvar,
     workers: Mutex<usize>,
+    /// The process the pool was made in: the child of a fork() has the pool
+    /// but not its threads (nor, perhaps, unlocked mutexes).
+    pid: u32,
 }
 
 fn pool() -> &'static Pool {
     static POOL: OnceLock<Pool> = OnceLock::new();
-    POOL.get_or_init(|| Pool { tasks: Mutex::new(VecDeque::new()), ready: Condvar::new(), workers: Mutex::new(0) })
+    POOL.get_or_init(|| Pool { tasks: Mutex::new(VecDeque::new()), ready: Condvar::new(), workers: Mutex::new(0), pid: std::process::id() })
 }
 
 /// Locks `m`, ignoring poisoning (no lock is held while a job runs).
@@ -108,11 +111,12 @@ impl Drop for WaitAll<'_> {
 /// and returns when all have finished. A panic in a job is re-raised here
 /// after the others have finished.
 pub fn run_all<'a>(threads: usize, mut jobs: Vec<Box<dyn FnOnce() + Send + 'a>>) {
-    if threads <= 1 || jobs.len() <= 1 {
+    let p = pool();
+    // In a fork's child the pool's workers do not exist: run here.
+    if threads <= 1 || jobs.len() <= 1 || p.pid != std::process::id() {
         jobs.into_iter().for_each(|j| j());
         return;
     }
-    let p = pool();
     p.grow(threads - 1);
     let first = jobs.remove(0);
     let latch = Arc::new(Latch { left: Mutex::new(jobs.len()), done: Condvar::new(), panicked: AtomicBool::new(false) });

@@ -339,6 +339,16 @@ struct Job {
 struct Worker {
     jobs: std::sync::mpsc::Sender<Job>,
     done: std::sync::mpsc::Receiver<Job>,
+    /// The process that started the thread: after a fork(), the child has
+    /// the queue but not the thread.
+    pid: u32,
+}
+
+impl Worker {
+    /// Whether the thread exists in this process (not a fork's child).
+    fn alive_here(&self) -> bool {
+        self.pid == std::process::id()
+    }
 }
 
 impl std::fmt::Debug for Job {
@@ -363,7 +373,7 @@ impl Worker {
                 }
             })
             .ok()?;
-        Some(Worker { jobs, done })
+        Some(Worker { jobs, done, pid: std::process::id() })
     }
 }
 
@@ -584,6 +594,7 @@ impl Queue {
             return;
         }
         self.in_flight = false;
+        self.forget_forked_worker();
         // Whether the caller had to wait: then shading is the bottleneck.
         let ready = self.worker.as_ref().map(|w| w.done.try_recv());
         let got = match ready {
@@ -609,10 +620,22 @@ impl Queue {
         }
     }
 
+    /// In the child of a fork(), the raster thread of the parent does not
+    /// exist: the queue forgets it (without touching its channels, whose
+    /// locks the parent's thread may have held at the fork) and starts
+    /// another when it needs one. A batch in flight at the fork is lost
+    /// with the planes it held ([`Queue::wait`] gives fresh ones).
+    fn forget_forked_worker(&mut self) {
+        if self.worker.as_ref().is_some_and(|w| !w.alive_here()) {
+            std::mem::forget(self.worker.take());
+        }
+    }
+
     /// Hands the waiting commands to the raster thread and keeps recording;
     /// runs them here when there is no second thread.
     fn hand_off(&mut self, fb: &mut Framebuffer) {
         self.wait(fb);
+        self.forget_forked_worker();
         if self.threads < 2 {
             self.flush(fb);
             return;

@@ -580,7 +580,13 @@ impl Context {
             self.record_error(GlError::InvalidValue);
             return;
         }
-        let Some(lv) = self.level_of(it, level) else { return };
+        let Some(lv) = self.level_of(it, level) else {
+            // No image to return, but the format and type are checked all the same (as Mesa).
+            if let Err((e, why)) = cv::describe(Target::Any, &self.pixel_store.pack, format, ty, 0, 0, 0) {
+                self.record_error_why(e, || format!("glGetTexImage: {why}"));
+            }
+            return;
+        };
         let [w, h, d] = lv.stored();
         let target = if lv.base == BaseFormat::Depth { Target::Depth } else { Target::Color };
         let modes = if it.target == TexTarget::D3 { self.pixel_store.pack } else { self.pixel_store.pack.planar() };

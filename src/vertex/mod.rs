@@ -6,8 +6,8 @@
 //!
 //! Long primitives are processed in batches of about [`BATCH_VERTICES`]
 //! vertices; the vertices a primitive still needs (the last two of a strip,
-//! the first of a fan) are carried into the next batch. A GL_POLYGON stays
-//! in one batch.
+//! the first of a fan or polygon) are carried into the next batch, so a
+//! primitive of any length holds at most a batch of vertices at a time.
 
 pub mod arrays;
 mod assemble;
@@ -33,6 +33,9 @@ pub(crate) struct Carry {
     /// GL_LINE_LOOP: vertex 0 is the loop's first vertex, vertex 1 the end of
     /// the previous segment (no segment from 0 to 1).
     pub loop_cont: bool,
+    /// GL_POLYGON: vertex 0 is the polygon's first vertex, vertex 1 the last
+    /// of the previous batch (the fan's first triangle is already drawn).
+    pub poly_cont: bool,
 }
 
 /// The primitive being assembled between glBegin and glEnd.
@@ -55,9 +58,12 @@ fn carried(mode: PrimitiveMode, n: usize, carry: &mut Carry) -> Vec<usize> {
         PrimitiveMode::Triangles => (n - n % 3..n).collect(),
         PrimitiveMode::Quads => (n - n % 4..n).collect(),
         PrimitiveMode::LineStrip => (n.saturating_sub(1)..n).collect(),
-        PrimitiveMode::LineLoop | PrimitiveMode::TriangleFan => {
+        PrimitiveMode::LineLoop | PrimitiveMode::TriangleFan | PrimitiveMode::Polygon => {
             if mode == PrimitiveMode::LineLoop && n >= 2 {
                 carry.loop_cont = true;
+            }
+            if mode == PrimitiveMode::Polygon && n >= 3 {
+                carry.poly_cont = true;
             }
             if n >= 2 {
                 vec![0, n - 1]
@@ -75,7 +81,6 @@ fn carried(mode: PrimitiveMode, n: usize, carry: &mut Carry) -> Vec<usize> {
             let q = if n >= 4 { (n - 2) / 2 } else { 0 };
             (2 * q..n).collect()
         }
-        PrimitiveMode::Polygon => (0..n).collect(),
     }
 }
 
@@ -128,7 +133,7 @@ impl Context {
         let Some(imm) = self.imm.as_mut() else { return };
         imm.count += 1;
         self.batch.push([x, y, z, w]);
-        if self.batch.len() >= self.batch_limit && imm.mode != PrimitiveMode::Polygon {
+        if self.batch.len() >= self.batch_limit {
             self.continue_batch();
         }
     }
@@ -157,6 +162,13 @@ impl Context {
         let n = elts.map_or(self.batch.len(), |e| e.len());
         self.process_batch(mode, n, elts);
         self.assemble(mode, n, elts, carry, at_end, count);
+    }
+
+    /// Vertices of the open primitive held in the batch (at most about
+    /// the batch limit, however long the primitive; for tests).
+    #[doc(hidden)]
+    pub fn pending_vertices(&self) -> usize {
+        self.batch.len()
     }
 
     /// Sets the number of vertices processed together (at least 4; for tests
@@ -237,14 +249,14 @@ impl Context {
         self.imm = Some(Immediate { mode, count: 0, carry: Carry::default() });
         let mut k = 0;
         while k < count {
-            let room = if mode == PrimitiveMode::Polygon { count } else { self.batch_limit.saturating_sub(self.batch.len()).max(1) };
+            let room = self.batch_limit.saturating_sub(self.batch.len()).max(1);
             let end = (k + room).min(count);
             fetch(&mut self.batch, k..end);
             if let Some(imm) = self.imm.as_mut() {
                 imm.count += end - k;
             }
             k = end;
-            if self.batch.len() >= self.batch_limit && mode != PrimitiveMode::Polygon {
+            if self.batch.len() >= self.batch_limit {
                 self.continue_batch();
             }
         }
@@ -276,10 +288,11 @@ impl Context {
         let n = b.len();
         let mut k = 0;
         while k < n {
-            let Some(imm) = self.imm.as_ref() else { break };
-            let open_mode = imm.mode;
+            if self.imm.is_none() {
+                break;
+            }
             let m = self.batch.len();
-            let end = if open_mode == PrimitiveMode::Polygon { n } else { (k + self.batch_limit.saturating_sub(m).max(1)).min(n) };
+            let end = (k + self.batch_limit.saturating_sub(m).max(1)).min(n);
             let dst = &mut self.batch;
             dst.obj.extend_from_slice(&b.obj[k..end]);
             macro_rules! attr {
@@ -308,7 +321,7 @@ impl Context {
                 imm.count += end - k;
             }
             k = end;
-            if self.batch.len() >= self.batch_limit && open_mode != PrimitiveMode::Polygon {
+            if self.batch.len() >= self.batch_limit {
                 self.continue_batch();
             }
         }
@@ -384,7 +397,7 @@ impl Context {
         let (mut uniq, mut map): (Vec<u32>, Vec<u32>) = (Vec::new(), Vec::new());
         let mut pos = 0;
         // Batches of positions; each keeps the positions the next one needs.
-        let chunk = if mode == PrimitiveMode::Polygon { usize::MAX } else { self.batch_limit };
+        let chunk = self.batch_limit;
         while pos < indices.len() {
             let take = chunk.min(indices.len() - pos);
             elts.extend_from_slice(&indices[pos..pos + take]);
