@@ -1474,6 +1474,17 @@ polyhedra! {
     glutSolidRhombicDodecahedron glutWireRhombicDodecahedron => core::shapes::rhombic_dodecahedron;
 }
 
+/// glutSolidTeapot.
+#[no_mangle]
+pub extern "C" fn glutSolidTeapot(size: c_double) {
+    draw(|c| core::teapot::teapot(c, size, false))
+}
+/// glutWireTeapot.
+#[no_mangle]
+pub extern "C" fn glutWireTeapot(size: c_double) {
+    draw(|c| core::teapot::teapot(c, size, true))
+}
+
 // ------------------------------------------------------ not implemented
 
 macro_rules! missing {
@@ -1509,8 +1520,6 @@ missing! {
     glutStrokeLengthf(_font: *mut c_void, _s: *const c_uchar) -> c_float = 0.0;
     glutStrokeHeight(_font: *mut c_void) -> c_float = 0.0;
     glutStrokeString(_font: *mut c_void, _s: *const c_uchar);
-    glutSolidTeapot(_size: c_double);
-    glutWireTeapot(_size: c_double);
     glutSolidTeacup(_size: c_double);
     glutWireTeacup(_size: c_double);
     glutSolidTeaspoon(_size: c_double);

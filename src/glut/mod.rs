@@ -9,6 +9,7 @@
 
 pub mod script;
 pub mod shapes;
+pub mod teapot;
 
 /// `GLUT_RGB`/`GLUT_RGBA`/`GLUT_SINGLE` are 0; the other display-mode bits.
 pub mod mode {
