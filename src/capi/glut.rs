@@ -1485,6 +1485,205 @@ pub extern "C" fn glutWireTeapot(size: c_double) {
     draw(|c| core::teapot::teapot(c, size, true))
 }
 
+// ------------------------------------------------------------ font calls
+
+/// The freeglut font id of a font handle: the address of one of the
+/// `glutBitmap*`/`glutStroke*` symbols below (or, as freeglut on Windows
+/// spells them, the small id itself).
+fn font_id(font: *mut c_void) -> Option<u64> {
+    let addr = font as usize;
+    if addr <= 8 {
+        return Some(addr as u64);
+    }
+    let all: [&FontSymbol; 9] = [
+        &glutStrokeRoman,
+        &glutStrokeMonoRoman,
+        &glutBitmap9By15,
+        &glutBitmap8By13,
+        &glutBitmapTimesRoman10,
+        &glutBitmapTimesRoman24,
+        &glutBitmapHelvetica10,
+        &glutBitmapHelvetica12,
+        &glutBitmapHelvetica18,
+    ];
+    all.iter().find(|f| std::ptr::eq(**f as *const FontSymbol as *const c_void, font)).map(|f| f.0)
+}
+
+fn bitmap_font(font: *mut c_void) -> Option<&'static core::fonts::BitmapFont> {
+    font_id(font).and_then(core::fonts::bitmap_font)
+}
+
+fn stroke_font(font: *mut c_void) -> Option<&'static core::fonts::StrokeFont> {
+    font_id(font).and_then(core::fonts::stroke_font)
+}
+
+/// The bytes of a C string, without its NUL; empty for NULL.
+///
+/// # Safety
+/// A non-null `s` must point to a NUL-terminated string.
+unsafe fn c_bytes<'a>(s: *const c_uchar) -> &'a [u8] {
+    if s.is_null() {
+        return &[];
+    }
+    // SAFETY: the caller's contract: a NUL-terminated string.
+    unsafe { CStr::from_ptr(s.cast::<c_char>()) }.to_bytes()
+}
+
+const GL_CLIENT_PIXEL_STORE_BIT: u32 = 0x0000_0001;
+
+/// Runs `f` with the unpack state freeglut sets for its glyphs, inside
+/// glPushClientAttrib(GL_CLIENT_PIXEL_STORE_BIT) / glPopClientAttrib.
+fn with_glyph_unpack(c: &mut crate::Context, f: impl FnOnce(&mut crate::Context)) {
+    let _ = c.push_client_attrib_raw(GL_CLIENT_PIXEL_STORE_BIT);
+    // GL_UNPACK_SWAP_BYTES, LSB_FIRST, ROW_LENGTH, SKIP_ROWS, SKIP_PIXELS = 0,
+    // GL_UNPACK_ALIGNMENT = 1, in freeglut's order.
+    for pname in [0x0CF0, 0x0CF1, 0x0CF2, 0x0CF3, 0x0CF4] {
+        c.pixel_store(pname, 0);
+    }
+    c.pixel_store(0x0CF5, 1);
+    f(c);
+    let _ = c.pop_client_attrib();
+}
+
+fn draw_glyph(c: &mut crate::Context, g: &core::fonts::Glyph) {
+    c.bitmap(g.w, g.h, [0.0, g.yorig], [g.w as f32, 0.0], Some(g.bits));
+}
+
+/// glutBitmapCharacter: characters 1..255.
+#[no_mangle]
+pub extern "C" fn glutBitmapCharacter(font: *mut c_void, ch: c_int) {
+    let Some(f) = bitmap_font(font) else { return };
+    let Some(g) = f.glyph(ch) else { return };
+    draw(|c| with_glyph_unpack(c, |c| draw_glyph(c, &g)))
+}
+
+/// glutBitmapString: '\n' moves the raster position back to the line's
+/// start and down by the font's height.
+#[no_mangle]
+pub unsafe extern "C" fn glutBitmapString(font: *mut c_void, s: *const c_uchar) {
+    let Some(f) = bitmap_font(font) else { return };
+    // SAFETY: the caller's contract: NULL or a NUL-terminated string.
+    let s = unsafe { c_bytes(s) };
+    if s.is_empty() {
+        return;
+    }
+    draw(|c| {
+        with_glyph_unpack(c, |c| {
+            let mut x = 0i32;
+            for &b in s {
+                if b == b'\n' {
+                    c.bitmap(0, 0, [0.0, 0.0], [-(x as f32), -(f.height as f32)], None);
+                    x = 0;
+                } else if let Some(g) = f.glyph(i32::from(b)) {
+                    draw_glyph(c, &g);
+                    x += g.w;
+                }
+            }
+        })
+    })
+}
+
+/// glutBitmapWidth.
+#[no_mangle]
+pub extern "C" fn glutBitmapWidth(font: *mut c_void, ch: c_int) -> c_int {
+    bitmap_font(font).map_or(0, |f| f.width(ch))
+}
+
+/// glutBitmapLength: the widest line.
+#[no_mangle]
+pub unsafe extern "C" fn glutBitmapLength(font: *mut c_void, s: *const c_uchar) -> c_int {
+    let Some(f) = bitmap_font(font) else { return 0 };
+    // SAFETY: the caller's contract: NULL or a NUL-terminated string.
+    f.length(unsafe { c_bytes(s) })
+}
+
+/// glutBitmapHeight.
+#[no_mangle]
+pub extern "C" fn glutBitmapHeight(font: *mut c_void) -> c_int {
+    bitmap_font(font).map_or(0, |f| f.height)
+}
+
+/// Draws stroke character `ch` (GL_LINE_STRIPs) and moves past it; false
+/// (nothing drawn) outside 32..127.
+fn stroke_char(c: &mut crate::Context, f: &core::fonts::StrokeFont, ch: i32) -> bool {
+    use crate::glu::GlSink;
+    let Some(strips) = f.strips(ch) else { return false };
+    for strip in strips {
+        GlSink::begin(c, 0x0003);
+        for [x, y] in strip {
+            GlSink::vertex3f(c, x, y, 0.0);
+        }
+        GlSink::end(c);
+    }
+    c.translate(f64::from(f.width(ch)), 0.0, 0.0);
+    true
+}
+
+/// glutStrokeCharacter.
+#[no_mangle]
+pub extern "C" fn glutStrokeCharacter(font: *mut c_void, ch: c_int) {
+    let Some(f) = stroke_font(font) else { return };
+    draw(|c| {
+        stroke_char(c, f, ch);
+    })
+}
+
+/// glutStrokeString: '\n' translates back to the line's start and down by
+/// the font's height.
+#[no_mangle]
+pub unsafe extern "C" fn glutStrokeString(font: *mut c_void, s: *const c_uchar) {
+    let Some(f) = stroke_font(font) else { return };
+    // SAFETY: the caller's contract: NULL or a NUL-terminated string.
+    let s = unsafe { c_bytes(s) };
+    if s.is_empty() {
+        return;
+    }
+    draw(|c| {
+        let mut x = 0.0f32;
+        for &b in s {
+            if b == b'\n' {
+                c.translate(f64::from(-x), f64::from(-f.height), 0.0);
+                x = 0.0;
+            } else if stroke_char(c, f, i32::from(b)) {
+                x += f.width(i32::from(b));
+            }
+        }
+    })
+}
+
+/// glutStrokeWidth: glutStrokeWidthf rounded.
+#[no_mangle]
+pub extern "C" fn glutStrokeWidth(font: *mut c_void, ch: c_int) -> c_int {
+    stroke_font(font).map_or(0, |f| core::fonts::round_width(f.width(ch)))
+}
+
+/// glutStrokeWidthf.
+#[no_mangle]
+pub extern "C" fn glutStrokeWidthf(font: *mut c_void, ch: c_int) -> c_float {
+    stroke_font(font).map_or(0.0, |f| f.width(ch))
+}
+
+/// glutStrokeLength: glutStrokeLengthf rounded.
+#[no_mangle]
+pub unsafe extern "C" fn glutStrokeLength(font: *mut c_void, s: *const c_uchar) -> c_int {
+    // SAFETY: forwarded contract.
+    core::fonts::round_width(unsafe { glutStrokeLengthf(font, s) })
+}
+
+/// glutStrokeLengthf: the widest line.
+#[no_mangle]
+pub unsafe extern "C" fn glutStrokeLengthf(font: *mut c_void, s: *const c_uchar) -> c_float {
+    let Some(f) = stroke_font(font) else { return 0.0 };
+    // SAFETY: the caller's contract: NULL or a NUL-terminated string.
+    f.length(unsafe { c_bytes(s) })
+}
+
+/// glutStrokeHeight.
+#[no_mangle]
+pub extern "C" fn glutStrokeHeight(font: *mut c_void) -> c_float {
+    stroke_font(font).map_or(0.0, |f| f.height)
+}
+
 // ------------------------------------------------------ not implemented
 
 macro_rules! missing {
@@ -1508,18 +1707,6 @@ missing! {
     glutPostWindowOverlayRedisplay(_w: c_int);
     glutShowOverlay();
     glutHideOverlay();
-    glutBitmapCharacter(_font: *mut c_void, _c: c_int);
-    glutBitmapWidth(_font: *mut c_void, _c: c_int) -> c_int = 0;
-    glutBitmapLength(_font: *mut c_void, _s: *const c_uchar) -> c_int = 0;
-    glutBitmapHeight(_font: *mut c_void) -> c_int = 0;
-    glutBitmapString(_font: *mut c_void, _s: *const c_uchar);
-    glutStrokeCharacter(_font: *mut c_void, _c: c_int);
-    glutStrokeWidth(_font: *mut c_void, _c: c_int) -> c_int = 0;
-    glutStrokeWidthf(_font: *mut c_void, _c: c_int) -> c_float = 0.0;
-    glutStrokeLength(_font: *mut c_void, _s: *const c_uchar) -> c_int = 0;
-    glutStrokeLengthf(_font: *mut c_void, _s: *const c_uchar) -> c_float = 0.0;
-    glutStrokeHeight(_font: *mut c_void) -> c_float = 0.0;
-    glutStrokeString(_font: *mut c_void, _s: *const c_uchar);
     glutSolidTeacup(_size: c_double);
     glutWireTeacup(_size: c_double);
     glutSolidTeaspoon(_size: c_double);

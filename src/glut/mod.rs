@@ -10,6 +10,9 @@
 pub mod script;
 pub mod shapes;
 pub mod teapot;
+pub mod fonts;
+mod font_data;
+mod stroke_data;
 
 /// `GLUT_RGB`/`GLUT_RGBA`/`GLUT_SINGLE` are 0; the other display-mode bits.
 pub mod mode {
