@@ -22,7 +22,7 @@ static GLfloat fb[FB_SIZE];
 
 static int log_vertex(int k)
 {
-    log_printf(" (%.3f %.3f %.4f  %.3f %.3f %.3f %.3f)", fb[k], fb[k + 1], fb[k + 2], fb[k + 3], fb[k + 4],
+    log_printf(" ( %.3f %.3f %.4f  %.3f %.3f %.3f %.3f )", fb[k], fb[k + 1], fb[k + 2], fb[k + 3], fb[k + 4],
                fb[k + 5], fb[k + 6]);
     return k + 7;
 }
@@ -73,7 +73,7 @@ static void log_feedback(int n, int full)
         tok_i++;
         run_t++;
         if (run_t == RUN || k >= n) {
-            log_printf("  run %d: %d tokens %d vertices, sums %.3f %.3f %.3f  %.3f %.3f %.3f  weighted %.3f %.3f, first",
+            log_printf("  run %d: %d tokens %d vertices, sums %.3f %.3f %.3f  %.3f %.3f %.3f  weighted %.3f %.3f first",
                        run_no++, run_t, run_v, s[0], s[1], s[2], s[3], s[4], s[5], wx, wy);
             log_vertex(run_first);
             log_printf("\n");
