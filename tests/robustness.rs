@@ -19,6 +19,7 @@ mod osmesa_shim;
 use osmesa_shim::Current;
 use std::time::{Duration, Instant};
 use swgl::capi::gl::*;
+use swgl::capi::gl_arrays::*;
 use swgl::capi::gl_light::*;
 use swgl::capi::gl_ops::*;
 use swgl::capi::gl_pixels::*;
@@ -276,6 +277,61 @@ fn non_finite_and_huge_attributes_never_write_outside_the_viewport() {
         let (x, y) = (i as i32 % w, i as i32 / w);
         let inside = x >= vp[0] && x < vp[0] + vp[2] && y >= vp[1] && y < vp[1] + vp[3];
         assert_eq!(*p, if inside { [255; 4] } else { [0; 4] }, "pixel ({x}, {y}) after the non-finite draws");
+    }
+}
+
+#[test]
+fn non_finite_attributes_through_arrays_and_display_lists() {
+    let (w, h) = (48, 48);
+    let vp = [8, 10, 30, 28];
+    let _c = Current::new(w, h);
+    everything_on();
+    glViewport(vp[0], vp[1], vp[2], vp[3]);
+    let base_pos = [[-0.9f32, -0.8, 0.1, 1.0], [0.85, -0.9, -0.2, 1.0], [0.9, 0.8, 0.3, 1.0], [-0.8, 0.9, 0.0, 1.0]];
+    let indices: [u16; 6] = [0, 1, 2, 0, 2, 3];
+    let list = glGenLists(1);
+    assert_ne!(list, 0);
+    // Components: position 0..4, colour 4..8, normal 8..11, texture coordinate 11..15, fog 15.
+    for slot in 0..16 {
+        for &v in &SPECIAL {
+            let mut pos = base_pos;
+            let mut col = [[0.7f32, 0.5, 0.3, 1.0]; 4];
+            let mut nrm = [[0.0f32, 0.0, 1.0]; 4];
+            let mut tex = [[0.1f32, 0.9, 0.0, 1.0]; 4];
+            let mut fog = [0.5f32; 4];
+            match slot {
+                0..=3 => pos[1][slot] = v,
+                4..=7 => col[1][slot - 4] = v,
+                8..=10 => nrm[1][slot - 8] = v,
+                11..=14 => tex[1][slot - 11] = v,
+                _ => fog[1] = v,
+            }
+            glVertexPointer(4, GL_FLOAT, 0, pos.as_ptr().cast());
+            glColorPointer(4, GL_FLOAT, 0, col.as_ptr().cast());
+            glNormalPointer(GL_FLOAT, 0, nrm.as_ptr().cast());
+            glTexCoordPointer(4, GL_FLOAT, 0, tex.as_ptr().cast());
+            glFogCoordPointer(GL_FLOAT, 0, fog.as_ptr().cast());
+            for a in [GL_VERTEX_ARRAY, GL_COLOR_ARRAY, GL_NORMAL_ARRAY, GL_TEXTURE_COORD_ARRAY, GL_FOG_COORDINATE_ARRAY] {
+                glEnableClientState(a);
+            }
+            clear_all();
+            glDrawArrays(GL_TRIANGLE_FAN, 0, 4);
+            // SAFETY: 6 indices below the 4 vertices of the enabled arrays.
+            unsafe { glDrawElements(GL_TRIANGLES, 6, GL_UNSIGNED_SHORT, indices.as_ptr().cast()) };
+            glArrayElement(1);
+            glNewList(list, GL_COMPILE);
+            glDrawArrays(GL_QUADS, 0, 4);
+            glEndList();
+            glCallList(list);
+            glFinish();
+            let at = format!("arrays and lists, component {slot} of vertex 1 = {v:e}");
+            no_error(&at);
+            let out = written_outside(&read_rgba(w, h), w, vp, 0);
+            assert!(out.is_empty(), "{at}: {} pixels written outside the viewport, first {:?}", out.len(), out[0]);
+        }
+    }
+    for a in [GL_VERTEX_ARRAY, GL_COLOR_ARRAY, GL_NORMAL_ARRAY, GL_TEXTURE_COORD_ARRAY, GL_FOG_COORDINATE_ARRAY] {
+        glDisableClientState(a);
     }
 }
 
