@@ -400,6 +400,9 @@ fn non_finite_matrices_and_state_values() {
         glClearColor(v, v, v, v);
         glClearDepth(v as f64);
         glAlphaFunc(GL_GREATER, v);
+        let att = [v, v, v];
+        // SAFETY: the 3 coefficients of GL_POINT_DISTANCE_ATTENUATION.
+        unsafe { glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, att.as_ptr()) };
         glPointParameterf(GL_POINT_SIZE_MAX, v);
         glPointParameterf(GL_POINT_FADE_THRESHOLD_SIZE, v);
         glPointSize(v);
@@ -791,6 +794,15 @@ fn the_largest_points_and_lines() {
     for size in [max + 1.0, 1e30, f32::MAX, f32::INFINITY] {
         assert!(point(size, false) == want, "an aliased point of size {size:e} differs from one of size {max}");
     }
+    // Distance attenuation making the derived size 1e15: the largest point too.
+    let att = [1e-30f32, 0.0, 0.0];
+    // SAFETY: the 3 coefficients of GL_POINT_DISTANCE_ATTENUATION.
+    unsafe { glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, att.as_ptr()) };
+    glPointParameterf(GL_POINT_SIZE_MAX, 1e30);
+    assert!(point(1.0, false) == want, "an attenuated point of derived size 1e15 differs from one of size {max}");
+    let att = [1.0f32, 0.0, 0.0];
+    // SAFETY: as above.
+    unsafe { glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, att.as_ptr()) };
     let want = point(sp[1], true);
     for size in [sp[1] + 1.0, 1e30, f32::INFINITY] {
         assert!(point(size, true) == want, "a smooth point of size {size:e} differs from one of size {}", sp[1]);
