@@ -11,8 +11,9 @@
 //!   that created them;
 //! * one context and two threads: while one thread holds it,
 //!   OSMesaMakeCurrent on the other is refused (GL_FALSE) and leaves that
-//!   thread's own current context alone, OSMesaDestroyContext there leaves it
-//!   alive; after the release the other thread gets it, with its state; threads
+//!   thread's own current context alone, OSMesaGetColorBuffer and
+//!   OSMesaGetDepthBuffer there return GL_FALSE, OSMesaDestroyContext there
+//!   leaves it alive; after the release the other thread gets it, with its state; threads
 //!   racing for one context never hold it at the same time;
 //! * the rendering loop again in child processes with `SWGL_THREADS` = 1, 2 and
 //!   16 (swgl reads the variable when a context is created, and a test
@@ -489,6 +490,16 @@ fn a_context_held_by_one_thread_is_refused_to_another_until_released() {
             // Refused again with another buffer and size; and destroying it here leaves it alive.
             let mut other = vec![0u8; 4 * 4 * 4];
             assert_eq!(OSMesaMakeCurrent(c as *mut OsContext, other.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, 4, 4), FALSE);
+            // Its buffers are not handed out here either.
+            let (mut w, mut h, mut f) = (-1, -1, -1);
+            let mut p: *mut libc::c_void = null_mut();
+            // SAFETY: valid out-pointers; c is a live handle.
+            let got = unsafe { OSMesaGetColorBuffer(c as *mut OsContext, &mut w, &mut h, &mut f, &mut p) };
+            assert_eq!(got, FALSE, "OSMesaGetColorBuffer of a context current on A");
+            // SAFETY: as above.
+            let got = unsafe { OSMesaGetDepthBuffer(c as *mut OsContext, &mut w, &mut h, &mut f, &mut p) };
+            assert_eq!(got, FALSE, "OSMesaGetDepthBuffer of a context current on A");
+            assert!(p.is_null());
             OSMesaDestroyContext(c as *mut OsContext);
             assert_eq!(OSMesaGetCurrentContext(), own);
             step.wait(); // 2
