@@ -4,7 +4,7 @@
 #   1. AddressSanitizer over the Rust test crates, if a nightly toolchain is
 #      installed (-Zsanitizer is nightly-only; skipped otherwise):
 #        RUSTFLAGS=-Zsanitizer=address cargo +nightly test \
-#            --target x86_64-unknown-linux-gnu --tests
+#            --target x86_64-unknown-linux-gnu --lib --test NAME...
 #      in its own target directory (target/asan), without the test crates
 #      that cannot run under ASan (ASAN_EXCLUDE below, with the reason).
 #   2. valgrind memcheck over every C program of capi-tests/, built against
@@ -17,8 +17,9 @@
 # Usage: tools/sanitize.sh [asan|valgrind|all] [NAME...]
 #   NAME...  only these capi-tests programs (valgrind part).
 # Environment: SWGL_SANITIZE_OUT (default target/sanitize) for logs and
-# builds; SWGL_SANITIZE_GLUT=1 also runs the GLUT programs (marker
-# "capi-test: glut"); SWGL_SANITIZE_TIMEOUT seconds per program under
+# builds; SWGL_SANITIZE_GLUT=0 leaves out the GLUT programs (marker
+# "capi-test: glut"; headless GLUT in libswgl, run like the others);
+# SWGL_SANITIZE_TIMEOUT seconds per program under
 # valgrind (default 600).
 # Exit status: 0 when every part that ran is clean, 1 otherwise.
 set -uo pipefail
@@ -47,7 +48,7 @@ run_asan() {
         return 0
     fi
     local target=x86_64-unknown-linux-gnu
-    local tests=()
+    local tests=(--lib)
     for f in tests/*.rs; do
         local name
         name=$(basename "$f" .rs)
@@ -101,7 +102,7 @@ run_valgrind() {
     local clean=0 failed=() skipped=()
     for name in "${names[@]}"; do
         local src="$ROOT/capi-tests/$name.c"
-        if uses_glut "$src" && [ "${SWGL_SANITIZE_GLUT:-0}" != 1 ]; then
+        if uses_glut "$src" && [ "${SWGL_SANITIZE_GLUT:-1}" = 0 ]; then
             skipped+=("$name")
             continue
         fi
@@ -133,7 +134,7 @@ run_valgrind() {
             failed+=("$name")
         fi
     done
-    echo "valgrind: ${clean} clean, ${#failed[@]} failed${failed:+ (${failed[*]})}, ${#skipped[@]} GLUT programs skipped${skipped:+ (${skipped[*]}; SWGL_SANITIZE_GLUT=1 runs them)}; $((SECONDS - t0)) s"
+    echo "valgrind: ${clean} clean, ${#failed[@]} failed${failed:+ (${failed[*]})}, ${#skipped[@]} GLUT programs skipped${skipped:+ (${skipped[*]}; SWGL_SANITIZE_GLUT=0)}; $((SECONDS - t0)) s"
     [ ${#failed[@]} -eq 0 ] || status=1
 }
 
