@@ -36,8 +36,8 @@ status=0
 # Test crates left out of the ASan run, and why.
 #   capi:    compiles the C programs of capi-tests/ against the libswgl.so of
 #            the same build, which is ASan-instrumented; the C programs are
-#            not, so the ASan runtime is not first in their library list and
-#            they abort at start-up. The valgrind part covers them.
+#            not, and fail to link (undefined reference to `__asan_init' and
+#            the other ASan runtime symbols). The valgrind part covers them.
 #   abi:     reads the exported symbols of that libswgl.so with nm: works, but
 #            checks nothing about memory; kept (listed here for the record).
 ASAN_EXCLUDE=(capi)
