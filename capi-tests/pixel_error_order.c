@@ -22,6 +22,7 @@ int main(int argc, char **argv)
     int k, sz;
     GLuint tex[2];
     test_init(argc, argv, 16, 16);
+    glClear(GL_COLOR_BUFFER_BIT);
     glGenTextures(2, tex);
     for (sz = 1; sz >= -1; sz -= 2) {
         log_printf("size %d\n", sz);

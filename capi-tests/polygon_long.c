@@ -1,7 +1,7 @@
 /* GL_POLYGONs of thousands of vertices (longer than any internal vertex
  * batch, so a polygon is drawn while its vertices arrive): filled with
- * smooth colours, outlined in GL_LINE mode with the edge flags of a stretch
- * of its rim off, its vertices in GL_POINT mode, and flat shaded (the first
+ * smooth colours, its vertices in GL_POINT mode with the edge flags of a
+ * stretch of its rim off, and flat shaded (the first
  * vertex's colour); from glBegin/glEnd (bottom half) and from glDrawArrays
  * (top half, where the flat one reaches outside the window: clipped). */
 #include "common.h"
@@ -68,10 +68,11 @@ int main(int argc, char **argv)
         glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
         rim(16.37f, y + 16.29f, 13.1f, 11.3f);
         draw();
-        /* Outlined, edge flags off along a stretch. */
-        glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-        rim(48.41f, y + 16.33f, 13.2f, 11.1f);
-        draw();
+        /* (No GL_LINE outline: its edges are 0.03 pixels long, and where
+         * such segments light a pixel the two Mesa drivers and swgl each
+         * decide at ties. tests/defects.rs checks that an outline, with
+         * edge flags, is the same however the polygon's vertices are
+         * batched.) */
         /* Points (size 1: every rim pixel, edge flags off along a stretch). */
         glPolygonMode(GL_FRONT_AND_BACK, GL_POINT);
         rim(16.43f, y + 48.27f, 12.9f, 10.7f);

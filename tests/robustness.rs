@@ -941,7 +941,7 @@ fn covering_triangles_up_to_1e5_fill_exactly_the_viewport() {
 // (an ulp of the huge coordinates, 1 at 1e7) moves the clipped polygon inside.
 // The spec requires positions of magnitude 2^32 (4.3e9) to work.
 #[test]
-#[ignore = "swgl bug: a triangle covering the view volume with no vertex inside it loses part (1e6) or all (>= 1e7) of the viewport: src/clip.rs does not snap clipped vertices onto the plane"]
+#[ignore = "swgl bug: a triangle covering the view volume with no vertex inside it loses part (1e6) or all (>= 1e7) of the viewport: src/clip.rs does not snap clipped vertices onto the plane (snapping them fixed 1e6..1e30 but let a quad with w = -1e30 write outside the viewport; not yet landed)"]
 fn covering_triangles_of_1e6_and_beyond_fill_exactly_the_viewport() {
     covering_triangles_fill_the_viewport(&[1e6, 1e7, 4e9, 1e12, 1e30, 1e38]);
 }

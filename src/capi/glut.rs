@@ -1527,11 +1527,20 @@ fn font_id(font: *mut c_void) -> Option<u64> {
 }
 
 fn bitmap_font(font: *mut c_void) -> Option<&'static core::fonts::BitmapFont> {
-    font_id(font).and_then(core::fonts::bitmap_font)
+    let f = font_id(font).and_then(core::fonts::bitmap_font);
+    if f.is_none() {
+        // As freeglut: a warning, and the call does nothing.
+        warn(&format!("font {font:p} not found (not a GLUT bitmap font)"));
+    }
+    f
 }
 
 fn stroke_font(font: *mut c_void) -> Option<&'static core::fonts::StrokeFont> {
-    font_id(font).and_then(core::fonts::stroke_font)
+    let f = font_id(font).and_then(core::fonts::stroke_font);
+    if f.is_none() {
+        warn(&format!("font {font:p} not found (not a GLUT stroke font)"));
+    }
+    f
 }
 
 /// The bytes of a C string, without its NUL; empty for NULL.

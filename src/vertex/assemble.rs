@@ -111,14 +111,15 @@ impl Context {
                     // outline edges in order 0→1, 1→2, … in GL_LINE mode,
                     // its points 1, 0, 2, 3, … in GL_POINT mode. Drawn as the
                     // vertices arrive: a batch that is not the polygon's last
-                    // keeps vertex 0 and its last vertex (`carried`), and only
-                    // the whole polygon's first and last triangles have the
-                    // edges from and to vertex 0.
+                    // draws all but its last triangle and keeps vertex 0 and
+                    // its last two (`carried`); only the whole polygon's first
+                    // and last triangles have the edges from and to vertex 0.
                     let flat = self.flat_color(at(0));
                     if !carry.poly_cont {
                         self.outline_start = true;
                     }
-                    for i in 1..n - 1 {
+                    let last = if at_end { n - 1 } else { n - 2 };
+                    for i in 1..last {
                         let first = i == 1 && !carry.poly_cont;
                         self.tri(at(i), at(i + 1), at(0), [true, at_end && i + 1 == n - 1, first], flat);
                     }

@@ -58,12 +58,19 @@ fn carried(mode: PrimitiveMode, n: usize, carry: &mut Carry) -> Vec<usize> {
         PrimitiveMode::Triangles => (n - n % 3..n).collect(),
         PrimitiveMode::Quads => (n - n % 4..n).collect(),
         PrimitiveMode::LineStrip => (n.saturating_sub(1)..n).collect(),
-        PrimitiveMode::LineLoop | PrimitiveMode::TriangleFan | PrimitiveMode::Polygon => {
+        // A polygon's last triangle waits for the next batch (at the end it
+        // has the closing edge): vertex 0 and the last two are kept.
+        PrimitiveMode::Polygon => {
+            if n >= 4 {
+                carry.poly_cont = true;
+                vec![0, n - 2, n - 1]
+            } else {
+                (0..n).collect()
+            }
+        }
+        PrimitiveMode::LineLoop | PrimitiveMode::TriangleFan => {
             if mode == PrimitiveMode::LineLoop && n >= 2 {
                 carry.loop_cont = true;
-            }
-            if mode == PrimitiveMode::Polygon && n >= 3 {
-                carry.poly_cont = true;
             }
             if n >= 2 {
                 vec![0, n - 1]
