@@ -1,7 +1,6 @@
 /* GL_POLYGONs of thousands of vertices (longer than any internal vertex
  * batch, so a polygon is drawn while its vertices arrive): filled with
- * smooth colours, its vertices in GL_POINT mode with the edge flags of a
- * stretch of its rim off, and flat shaded (the first
+ * smooth colours, and flat shaded (the first
  * vertex's colour); from glBegin/glEnd (bottom half) and from glDrawArrays
  * (top half, where the flat one reaches outside the window: clipped). */
 #include "common.h"
@@ -73,10 +72,8 @@ int main(int argc, char **argv)
          * decide at ties. tests/defects.rs checks that an outline, with
          * edge flags, is the same however the polygon's vertices are
          * batched.) */
-        /* Points (size 1: every rim pixel, edge flags off along a stretch). */
-        glPolygonMode(GL_FRONT_AND_BACK, GL_POINT);
-        rim(16.43f, y + 48.27f, 12.9f, 10.7f);
-        draw();
+        /* (Nor GL_POINT: many of its 3001 points share a pixel or fall near
+         * pixel edges, where the drivers decide at ties too.) */
         /* Flat shaded; the second one clipped by the window's right edge. */
         glShadeModel(GL_FLAT);
         glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
