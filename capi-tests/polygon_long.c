@@ -1,6 +1,6 @@
 /* GL_POLYGONs of thousands of vertices (longer than any internal vertex
  * batch, so a polygon is drawn while its vertices arrive): filled with
- * smooth colours, and flat shaded (the first
+ * smooth colours (affine in position), and flat shaded (the first
  * vertex's colour); from glBegin/glEnd (bottom half) and from glDrawArrays
  * (top half, where the flat one reaches outside the window: clipped). */
 #include "common.h"
@@ -18,9 +18,12 @@ static void rim(float cx, float cy, float rx, float ry)
         float a = 6.2831853f * (float)i / (float)N + 0.0123f;
         v[i][0] = cx + rx * cosf(a);
         v[i][1] = cy + ry * sinf(a);
-        c[i][0] = 0.5f + 0.5f * cosf(3 * a);
-        c[i][1] = 0.5f + 0.5f * sinf(2 * a);
-        c[i][2] = (float)(i % 5) / 4.0f;
+        /* Colours affine in position: the same inside whatever the
+         * triangulation (Mesa splits long polygons where its vertex
+         * buffer fills, which depends on what was drawn before). */
+        c[i][0] = 0.5f + 0.5f * cosf(a);
+        c[i][1] = 0.5f + 0.5f * sinf(a);
+        c[i][2] = 0.25f + 0.25f * cosf(a) + 0.25f * sinf(a);
         ef[i] = (i < N / 3 || i > N / 2) ? GL_TRUE : GL_FALSE;
     }
 }
