@@ -72,5 +72,5 @@ int main(int argc, char **argv)
     glRectf(40.3f, 2.2f, 60.6f, 20.7f); /* outside the picked region */
     log_error("end");
     finish_frame();
-    return 0;
+    return test_finish();
 }

@@ -133,5 +133,5 @@ int main(int argc, char **argv)
         log_printf("cull face mode: 0x%x, culling %d\n", (unsigned)mode, (int)glIsEnabled(GL_CULL_FACE));
     }
     finish_frame();
-    return 0;
+    return test_finish();
 }

@@ -130,5 +130,5 @@ int main(int argc, char **argv)
     glDisableClientState(GL_VERTEX_ARRAY);
     log_error("end");
     finish_frame();
-    return 0;
+    return test_finish();
 }

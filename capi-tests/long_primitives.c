@@ -131,5 +131,5 @@ int main(int argc, char **argv)
     glDisableClientState(GL_COLOR_ARRAY);
     log_error("after draws");
     finish_frame();
-    return 0;
+    return test_finish();
 }
