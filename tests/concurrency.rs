@@ -456,8 +456,9 @@ fn clear_color() -> [f32; 4] {
 #[test]
 fn a_context_held_by_one_thread_is_refused_to_another_until_released() {
     // What swgl documents (src/capi/osmesa.rs): OSMesaMakeCurrent of a context
-    // current on another thread returns GL_FALSE; OSMesaDestroyContext of one
-    // current on another thread leaves it alive.
+    // current on another thread returns GL_FALSE and leaves this thread's
+    // current context current. (OSMesaDestroyContext of one current on another
+    // thread frees it at that thread's release: tests/defects.rs.)
     let c = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, null_mut()) as usize;
     assert_ne!(c, 0);
     let step = Barrier::new(2);
@@ -468,7 +469,7 @@ fn a_context_held_by_one_thread_is_refused_to_another_until_released() {
             assert_eq!(OSMesaMakeCurrent(c as *mut OsContext, buf.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, 16, 16), TRUE);
             draw_and_check(&buf, 16, [1.0, 0.0, 0.0, 1.0], [0, 255, 0, 255], "A before B tries");
             step.wait(); // 1: A holds it
-            step.wait(); // 2: B was refused, and destroyed it (a no-op)
+            step.wait(); // 2: B was refused, twice
             assert_eq!(OSMesaGetCurrentContext() as usize, c, "A lost its context");
             draw_and_check(&buf, 16, [0.0, 0.0, 1.0, 1.0], [255, 255, 0, 255], "A after B's attempts");
             assert_eq!(OSMesaMakeCurrent(null_mut(), null_mut(), 0, 0, 0), TRUE);
@@ -487,7 +488,7 @@ fn a_context_held_by_one_thread_is_refused_to_another_until_released() {
             );
             assert_eq!(OSMesaGetCurrentContext(), own, "the refused OSMesaMakeCurrent changed B's current context");
             draw_and_check(&own_buf, 8, [0.0, 1.0, 1.0, 1.0], [255, 0, 255, 255], "B's own context after the refusal");
-            // Refused again with another buffer and size; and destroying it here leaves it alive.
+            // Refused again with another buffer and size.
             let mut other = vec![0u8; 4 * 4 * 4];
             assert_eq!(OSMesaMakeCurrent(c as *mut OsContext, other.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, 4, 4), FALSE);
             // Its buffers are not handed out here either.
@@ -500,7 +501,6 @@ fn a_context_held_by_one_thread_is_refused_to_another_until_released() {
             let got = unsafe { OSMesaGetDepthBuffer(c as *mut OsContext, &mut w, &mut h, &mut f, &mut p) };
             assert_eq!(got, FALSE, "OSMesaGetDepthBuffer of a context current on A");
             assert!(p.is_null());
-            OSMesaDestroyContext(c as *mut OsContext);
             assert_eq!(OSMesaGetCurrentContext(), own);
             step.wait(); // 2
             step.wait(); // 3
