@@ -28,8 +28,16 @@ pub struct ClipVertex {
 impl ClipVertex {
     /// Linear interpolation `a + t (b - a)` of every attribute.
     pub fn lerp(&self, b: &ClipVertex, t: f32) -> ClipVertex {
+        let mut clip = self.clip + (b.clip - self.clip) * t;
+        if !clip.is_finite() && self.clip.is_finite() && b.clip.is_finite() {
+            // b − a overflowed (coordinates beyond 1.7e38): in double.
+            clip = Vec4::from_array(std::array::from_fn(|i| {
+                let (a, b) = (f64::from(self.clip[i]), f64::from(b.clip[i]));
+                (a + (b - a) * f64::from(t)) as f32
+            }));
+        }
         ClipVertex {
-            clip: self.clip + (b.clip - self.clip) * t,
+            clip,
             eye: self.eye + (b.eye - self.eye) * t,
             color: std::array::from_fn(|i| self.color[i] + (b.color[i] - self.color[i]) * t),
             back: std::array::from_fn(|i| self.back[i] + (b.back[i] - self.back[i]) * t),
@@ -83,6 +91,18 @@ pub fn view_outcode(c: Vec4) -> u32 {
 
 /// Number of view-volume planes.
 const VIEW_PLANES: usize = 6;
+
+/// Where the segment from distance `da` (inside) to `db` crosses the plane:
+/// `da / (da − db)`, in double when the difference overflows.
+#[inline(always)]
+fn crossing(da: f32, db: f32) -> f32 {
+    let d = da - db;
+    if d.is_finite() {
+        da / d
+    } else {
+        (f64::from(da) / (f64::from(da) - f64::from(db))) as f32
+    }
+}
 
 impl Planes {
     /// Signed distance of `v` to plane `i` (inside when >= 0).
@@ -145,15 +165,12 @@ impl Planes {
                 if cin != nin {
                     // Interpolate from the inside vertex towards the outside one, so
                     // that both sides of a shared edge compute the same point.
-                    let mut p = if cin {
-                        cur.lerp(next, dc / (dc - dn))
-                    } else {
-                        next.lerp(cur, dn / (dn - dc))
-                    };
+                    let mut p = if cin { cur.lerp(next, crossing(dc, dn)) } else { next.lerp(cur, crossing(dn, dc)) };
                     // Leaving: the edge that follows lies on the clip plane and is new;
                     // like Mesa, it is a boundary edge for user planes only.
                     // Entering: the rest of the original edge keeps its flag.
                     p.edge = if cin { plane >= VIEW_PLANES } else { cur.edge };
+                    self.snap(&mut p, plane);
                     tmp.push(p);
                 }
             }
@@ -162,6 +179,30 @@ impl Planes {
                 out.clear();
                 return;
             }
+        }
+    }
+
+    /// Puts a vertex made on view plane `plane` exactly onto it. Interpolated
+    /// from vertices far outside (1e7 and beyond), its coordinate carries an
+    /// error of an ulp of theirs, which can exceed the whole view volume and
+    /// move a polygon that covers the viewport off part of it. Only where
+    /// `w > 0`: a vertex with `w <= 0` on a side plane lies outside the view
+    /// volume anyway (a later plane removes it), and snapping it would move it
+    /// across the planes already clipped.
+    #[inline(always)]
+    fn snap(&self, p: &mut ClipVertex, plane: usize) {
+        let w = p.clip.w;
+        if !(w > 0.0 && w.is_finite()) {
+            return;
+        }
+        match plane {
+            0 => p.clip.x = -w,
+            1 => p.clip.x = w,
+            2 => p.clip.y = -w,
+            3 => p.clip.y = w,
+            4 if !self.depth_clamp => p.clip.z = -w,
+            5 if !self.depth_clamp => p.clip.z = w,
+            _ => {}
         }
     }
 
@@ -179,9 +220,9 @@ impl Planes {
                 return None;
             }
             if da < 0.0 {
-                t0 = t0.max(da / (da - db));
+                t0 = t0.max(crossing(da, db));
             } else if db < 0.0 {
-                t1 = t1.min(da / (da - db));
+                t1 = t1.min(crossing(da, db));
             }
             if !(t0 <= t1) {
                 return None;
@@ -226,6 +267,21 @@ mod tests {
             }
             // the new edge on the plane is not an original edge
             assert_eq!(out.iter().filter(|q| !q.edge).count(), 1);
+        }
+    }
+
+    #[test]
+    fn a_huge_covering_triangle_clips_to_the_exact_view_square() {
+        let planes = Planes::default();
+        for r in [1e6f32, 1e7, 4e9, 1e30, 1e38] {
+            let tri = [v(-r, -r, 0.0, 1.0), v(3.0 * r, -r, 0.0, 1.0), v(-r, 3.0 * r, 0.0, 1.0)];
+            let codes = tri.iter().fold(0, |c, x| c | planes.outcode(x));
+            let mut out = Vec::new();
+            planes.clip_polygon(&tri, codes, &mut out, &mut Vec::new());
+            let mut corners: Vec<(f32, f32)> = out.iter().map(|q| (q.clip.x, q.clip.y)).collect();
+            corners.sort_by(|a, b| a.partial_cmp(b).unwrap());
+            corners.dedup();
+            assert_eq!(corners, [(-1.0, -1.0), (-1.0, 1.0), (1.0, -1.0), (1.0, 1.0)], "r = {r:e}");
         }
     }
 

@@ -933,15 +933,12 @@ fn covering_triangles_up_to_1e5_fill_exactly_the_viewport() {
     covering_triangles_fill_the_viewport(&[3.0, 1e3, 1e5]);
 }
 
-// Minimal reproduction: glViewport(0, 0, 256, 256); one GL_TRIANGLES with
-// glVertex2f(-1e7, -1e7), (3e7, -1e7), (-1e7, 3e7) fills 16384 of the 65536
-// pixels (at 1e6 the 16 bottom rows are left out, from 1e12 nothing is drawn).
-// src/clip.rs interpolates the new vertex in f32 from a vertex that is itself
-// far outside the other planes, and does not put it onto the plane: the error
-// (an ulp of the huge coordinates, 1 at 1e7) moves the clipped polygon inside.
-// The spec requires positions of magnitude 2^32 (4.3e9) to work.
+// A triangle covering the view volume with no vertex inside it: the vertices
+// clipping makes are interpolated in f32 from ones far outside, with an error
+// of an ulp of those (1 at 1e7); src/clip.rs puts them onto their plane, or the
+// polygon would lose part (1e6) or all (>= 1e7) of the viewport. The spec
+// requires positions of magnitude 2^32 (4.3e9) to work.
 #[test]
-#[ignore = "swgl bug: a triangle covering the view volume with no vertex inside it loses part (1e6) or all (>= 1e7) of the viewport: src/clip.rs does not snap clipped vertices onto the plane (snapping them fixed 1e6..1e30 but let a quad with w = -1e30 write outside the viewport; not yet landed)"]
 fn covering_triangles_of_1e6_and_beyond_fill_exactly_the_viewport() {
     covering_triangles_fill_the_viewport(&[1e6, 1e7, 4e9, 1e12, 1e30, 1e38]);
 }
