@@ -1,6 +1,6 @@
 /* capi-test: glut
  * glut_shapes_feedback: the geometry of every GLUT shape but the teapot,
- * solid and wire, through feedback mode (GL_3D_COLOR, lit): each shape's
+ * solid and wire (the Sierpinski sponge at levels 0 and 2, offset and scaled), through feedback mode (GL_3D_COLOR, lit): each shape's
  * feedback tokens in order (points, lines with LINE_RESET at each new strip
  * or loop, polygons with their vertex counts), window coordinates and lit
  * colours logged with 2 decimals. Exact geometry without rasterisation: an
@@ -31,12 +31,20 @@ static void shape(int i, int wire)
     case 7: glScalef(0.55f, 0.55f, 0.55f); if (wire) glutWireDodecahedron(); else glutSolidDodecahedron(); break;
     case 8: if (wire) glutWireIcosahedron(); else glutSolidIcosahedron(); break;
     case 9: if (wire) glutWireRhombicDodecahedron(); else glutSolidRhombicDodecahedron(); break;
+    case 10:
+    case 11: {
+        double off[3] = {0.1, -0.2, 0.15};
+        int levels = i == 10 ? 0 : 2;
+        if (wire) glutWireSierpinskiSponge(levels, off, 0.9); else glutSolidSierpinskiSponge(levels, off, 0.9);
+        break;
+    }
     }
     glPopMatrix();
 }
 
-static const char *names[10] = {"cube", "sphere", "cone", "torus", "cylinder", "tetrahedron",
-                                "octahedron", "dodecahedron", "icosahedron", "rhombic dodecahedron"};
+static const char *names[12] = {"cube", "sphere", "cone", "torus", "cylinder", "tetrahedron",
+                                "octahedron", "dodecahedron", "icosahedron", "rhombic dodecahedron",
+                                "sponge 0", "sponge 2"};
 
 /* One GL_3D_COLOR vertex: x y z r g b a. */
 static int log_vertex(int k)
@@ -93,7 +101,7 @@ static void display(void)
     glViewport(0, 0, W, H);
     glFeedbackBuffer(FB_SIZE, GL_3D_COLOR, fb);
     for (wire = 0; wire < 2; wire++)
-        for (i = 0; i < 10; i++) {
+        for (i = 0; i < 12; i++) {
             glRenderMode(GL_FEEDBACK);
             shape(i, wire);
             n = glRenderMode(GL_RENDER);

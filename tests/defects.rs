@@ -135,6 +135,42 @@ fn child_oom() {
     // SAFETY: NULL data: no client memory is read.
     unsafe { glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA as i32, 16384, 16384, 0, GL_RGBA, GL_UNSIGNED_BYTE, std::ptr::null()) };
     assert_eq!(glGetError(), GL_OUT_OF_MEMORY);
+
+    // GLU's mipmap builder works on 8 bytes per component: for a 4096 x 4096
+    // RGBA image (64 MB) that is 512 MB, beyond the limit: GLU_OUT_OF_MEMORY.
+    drop(mid);
+    assert_eq!(OSMesaMakeCurrent(c, small.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, 16, 16), TRUE);
+    let n = 4096usize;
+    let image = vec![7u8; n * n * 4];
+    // SAFETY: n x n RGBA bytes (rows of 16384 bytes: alignment 4 holds).
+    let rc = unsafe { swgl::capi::glu::gluBuild2DMipmaps(GL_TEXTURE_2D, GL_RGBA as i32, n as i32, n as i32, GL_RGBA, GL_UNSIGNED_BYTE, image.as_ptr().cast()) };
+    assert_eq!(rc, 100902, "gluBuild2DMipmaps under the limit: GLU_OUT_OF_MEMORY");
+    // gluScaleImage into the same size, then a small one that fits: it works.
+    let mut out = vec![0u8; n * n * 4];
+    // SAFETY: both images n x n RGBA bytes.
+    let rc = unsafe { swgl::capi::glu::gluScaleImage(GL_RGBA, n as i32, n as i32, GL_UNSIGNED_BYTE, image.as_ptr().cast(), n as i32, n as i32, GL_UNSIGNED_BYTE, out.as_mut_ptr().cast()) };
+    assert_eq!(rc, 100902, "gluScaleImage under the limit: GLU_OUT_OF_MEMORY");
+    drop((image, out));
+    let image = vec![200u8; 64 * 64 * 4];
+    // SAFETY: 64 x 64 RGBA bytes.
+    let rc = unsafe { swgl::capi::glu::gluBuild2DMipmaps(GL_TEXTURE_2D, GL_RGBA as i32, 64, 64, GL_RGBA, GL_UNSIGNED_BYTE, image.as_ptr().cast()) };
+    assert_eq!(rc, 0, "a small gluBuild2DMipmaps after the failures");
+    assert_eq!(glGetError(), GL_NO_ERROR);
+
+    // GLUT's round shapes with absurd subdivisions draw nothing, and say so.
+    use swgl::capi::glut::{glutSolidCone, glutSolidCylinder, glutSolidSphere, glutSolidTorus, glutWireSphere, glutWireTorus};
+    for big in [i32::MAX, 1 << 16, 5000] {
+        glutSolidSphere(1.0, big, big);
+        glutWireSphere(1.0, big, 3);
+        glutSolidTorus(0.2, 1.0, big, big);
+        glutWireTorus(0.2, 1.0, 3, big);
+        glutSolidCone(1.0, 1.0, big, big);
+        glutSolidCylinder(1.0, 1.0, big, big);
+        assert_eq!(glGetError(), GL_NO_ERROR);
+    }
+    glutSolidSphere(1.0, 32, 16);
+    glFinish();
+    assert_eq!(glGetError(), GL_NO_ERROR);
     release();
     OSMesaDestroyContext(c);
 }

@@ -1417,55 +1417,103 @@ fn draw(f: impl FnOnce(&mut crate::Context)) {
     let _ = super::with_current(f);
 }
 
+/// Draws a shape: like freeglut, which draws them from vertex arrays, the
+/// current normal and texture coordinates are left as they were (the
+/// glNormal / glTexCoord calls here only feed the vertices; a display list
+/// being compiled records them all the same).
+fn shape(f: impl FnOnce(&mut crate::Context)) {
+    draw(|c| {
+        let (normal, tex) = (c.st.current.normal, c.st.current.tex_coord);
+        f(c);
+        if c.imm.is_none() {
+            c.st.current.normal = normal;
+            c.st.current.tex_coord = tex;
+        }
+    })
+}
+
 /// glutSolidCube.
 #[no_mangle]
 pub extern "C" fn glutSolidCube(size: c_double) {
-    draw(|c| core::shapes::cube(c, size, false))
+    shape(|c| core::shapes::cube(c, size, false))
 }
 /// glutWireCube.
 #[no_mangle]
 pub extern "C" fn glutWireCube(size: c_double) {
-    draw(|c| core::shapes::cube(c, size, true))
+    shape(|c| core::shapes::cube(c, size, true))
 }
 /// glutSolidSphere.
 #[no_mangle]
 pub extern "C" fn glutSolidSphere(radius: c_double, slices: c_int, stacks: c_int) {
-    draw(|c| core::shapes::sphere(c, radius, slices, stacks, false))
+    shape(|c| core::shapes::sphere(c, radius, slices, stacks, false))
 }
 /// glutWireSphere.
 #[no_mangle]
 pub extern "C" fn glutWireSphere(radius: c_double, slices: c_int, stacks: c_int) {
-    draw(|c| core::shapes::sphere(c, radius, slices, stacks, true))
+    shape(|c| core::shapes::sphere(c, radius, slices, stacks, true))
 }
 /// glutSolidCone.
 #[no_mangle]
 pub extern "C" fn glutSolidCone(base: c_double, height: c_double, slices: c_int, stacks: c_int) {
-    draw(|c| core::shapes::cone(c, base, height, slices, stacks, false))
+    shape(|c| core::shapes::cone(c, base, height, slices, stacks, false))
 }
 /// glutWireCone.
 #[no_mangle]
 pub extern "C" fn glutWireCone(base: c_double, height: c_double, slices: c_int, stacks: c_int) {
-    draw(|c| core::shapes::cone(c, base, height, slices, stacks, true))
+    shape(|c| core::shapes::cone(c, base, height, slices, stacks, true))
 }
 /// glutSolidCylinder.
 #[no_mangle]
 pub extern "C" fn glutSolidCylinder(radius: c_double, height: c_double, slices: c_int, stacks: c_int) {
-    draw(|c| core::shapes::cylinder(c, radius, height, slices, stacks, false))
+    shape(|c| core::shapes::cylinder(c, radius, height, slices, stacks, false))
 }
 /// glutWireCylinder.
 #[no_mangle]
 pub extern "C" fn glutWireCylinder(radius: c_double, height: c_double, slices: c_int, stacks: c_int) {
-    draw(|c| core::shapes::cylinder(c, radius, height, slices, stacks, true))
+    shape(|c| core::shapes::cylinder(c, radius, height, slices, stacks, true))
 }
 /// glutSolidTorus.
 #[no_mangle]
 pub extern "C" fn glutSolidTorus(inner: c_double, outer: c_double, sides: c_int, rings: c_int) {
-    draw(|c| core::shapes::torus(c, inner, outer, sides, rings, false))
+    shape(|c| core::shapes::torus(c, inner, outer, sides, rings, false))
 }
 /// glutWireTorus.
 #[no_mangle]
 pub extern "C" fn glutWireTorus(inner: c_double, outer: c_double, sides: c_int, rings: c_int) {
-    draw(|c| core::shapes::torus(c, inner, outer, sides, rings, true))
+    shape(|c| core::shapes::torus(c, inner, outer, sides, rings, true))
+}
+
+/// The offset of a Sierpinski sponge (`NULL`: the origin).
+///
+/// # Safety
+/// `offset` is NULL or points to 3 doubles.
+unsafe fn sponge_offset(offset: *const c_double) -> [f64; 3] {
+    if offset.is_null() {
+        return [0.0; 3];
+    }
+    // SAFETY: the caller passes 3 doubles (freeglut's `double offset[3]`).
+    unsafe { [*offset, *offset.add(1), *offset.add(2)] }
+}
+
+/// glutSolidSierpinskiSponge.
+///
+/// # Safety
+/// `offset` is NULL or points to 3 doubles.
+#[no_mangle]
+pub unsafe extern "C" fn glutSolidSierpinskiSponge(levels: c_int, offset: *mut c_double, scale: c_double) {
+    // SAFETY: as this function's contract.
+    let o = unsafe { sponge_offset(offset) };
+    shape(|c| core::shapes::sierpinski_sponge(c, levels, o, scale, false))
+}
+/// glutWireSierpinskiSponge.
+///
+/// # Safety
+/// `offset` is NULL or points to 3 doubles.
+#[no_mangle]
+pub unsafe extern "C" fn glutWireSierpinskiSponge(levels: c_int, offset: *mut c_double, scale: c_double) {
+    // SAFETY: as this function's contract.
+    let o = unsafe { sponge_offset(offset) };
+    shape(|c| core::shapes::sierpinski_sponge(c, levels, o, scale, true))
 }
 
 macro_rules! polyhedra {
@@ -1473,12 +1521,12 @@ macro_rules! polyhedra {
         /// A freeglut polyhedron, solid.
         #[no_mangle]
         pub extern "C" fn $solid() {
-            draw(|c| $f(c, false))
+            shape(|c| $f(c, false))
         }
         /// A freeglut polyhedron, wire.
         #[no_mangle]
         pub extern "C" fn $wire() {
-            draw(|c| $f(c, true))
+            shape(|c| $f(c, true))
         }
     )*};
 }
@@ -1494,12 +1542,12 @@ polyhedra! {
 /// glutSolidTeapot.
 #[no_mangle]
 pub extern "C" fn glutSolidTeapot(size: c_double) {
-    draw(|c| core::teapot::teapot(c, size, false))
+    shape(|c| core::teapot::teapot(c, size, false))
 }
 /// glutWireTeapot.
 #[no_mangle]
 pub extern "C" fn glutWireTeapot(size: c_double) {
-    draw(|c| core::teapot::teapot(c, size, true))
+    shape(|c| core::teapot::teapot(c, size, true))
 }
 
 // ------------------------------------------------------------ font calls
@@ -1737,8 +1785,6 @@ missing! {
     glutWireTeacup(_size: c_double);
     glutSolidTeaspoon(_size: c_double);
     glutWireTeaspoon(_size: c_double);
-    glutSolidSierpinskiSponge(_levels: c_int, _offset: *mut c_double, _scale: c_double);
-    glutWireSierpinskiSponge(_levels: c_int, _offset: *mut c_double, _scale: c_double);
     glutGameModeString(_s: *const c_char);
     glutEnterGameMode() -> c_int = 0;
     glutLeaveGameMode();

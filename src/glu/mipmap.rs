@@ -42,6 +42,21 @@ pub const GLU_INVALID_ENUM: i32 = 100900;
 pub const GLU_INVALID_VALUE: i32 = 100901;
 /// `GLU_INVALID_OPERATION`.
 pub const GLU_INVALID_OPERATION: i32 = 100904;
+/// `GLU_OUT_OF_MEMORY`.
+pub const GLU_OUT_OF_MEMORY: i32 = super::GLU_OUT_OF_MEMORY as i32;
+
+/// Room for `n` component values, or `GLU_OUT_OF_MEMORY` (the calls return
+/// it, as Mesa's GLU does when its malloc fails, instead of aborting).
+fn values(n: Option<usize>) -> Result<Vec<f64>, i32> {
+    let mut v = Vec::new();
+    n.and_then(|n| v.try_reserve_exact(n).ok()).ok_or(GLU_OUT_OF_MEMORY)?;
+    Ok(v)
+}
+
+/// Room for `n` components of `w` x `h` x `d` pixels.
+fn room(w: usize, h: usize, d: usize, n: usize) -> Option<usize> {
+    w.checked_mul(h)?.checked_mul(d)?.checked_mul(n)
+}
 
 /// How one component is stored in client memory.
 #[derive(Clone, Copy, PartialEq, Debug)]
@@ -164,15 +179,14 @@ fn read_uint(data: &[u8], p: usize, size: usize, swap: bool) -> u32 {
 
 /// Reads a client image of `format` / `ty` under `modes`.
 #[allow(clippy::too_many_arguments)]
-fn read_image(modes: &StoreModes, format: u32, ty: u32, w: usize, h: usize, d: usize, data: &[u8]) -> Option<Image> {
-    let elem = Elem::of(ty)?;
-    let n = components(format)?;
-    let layout = describe(Target::Any, modes, format, ty, w, h, d).ok()?;
+fn read_image(modes: &StoreModes, format: u32, ty: u32, w: usize, h: usize, d: usize, data: &[u8]) -> Result<Image, i32> {
+    let (Some(elem), Some(n)) = (Elem::of(ty), components(format)) else { return Err(GLU_INVALID_ENUM) };
+    let layout = describe(Target::Any, modes, format, ty, w, h, d).map_err(|_| GLU_INVALID_VALUE)?;
     if data.len() < layout.needed() {
-        return None;
+        return Err(GLU_INVALID_VALUE);
     }
     let swap = modes.swap_bytes;
-    let mut v = Vec::with_capacity(w * h * d * n);
+    let mut v = values(room(w, h, d, n))?;
     for z in 0..d {
         for y in 0..h {
             let row = layout.row_offset(y, z);
@@ -203,14 +217,15 @@ fn read_image(modes: &StoreModes, format: u32, ty: u32, w: usize, h: usize, d: u
             }
         }
     }
-    Some(Image { w, h, d, n, v })
+    Ok(Image { w, h, d, n, v })
 }
 
 /// Stores a component value back as an element (tightly packed, native
 /// byte order) or, for a packed type, a whole pixel.
-fn write_image(img: &Image, ty: u32) -> Vec<u8> {
+fn write_image(img: &Image, ty: u32) -> Result<Vec<u8>, i32> {
     let elem = Elem::of(ty).expect("checked type");
-    let mut out = Vec::with_capacity(img.v.len() * 4);
+    let mut out = Vec::new();
+    out.try_reserve_exact(img.v.len() * 4).map_err(|_| GLU_OUT_OF_MEMORY)?;
     match elem {
         Elem::Packed(size, fields) => {
             for px in img.v.chunks(img.n) {
@@ -237,7 +252,7 @@ fn write_image(img: &Image, ty: u32) -> Vec<u8> {
             }
         }
     }
-    out
+    Ok(out)
 }
 
 /// The average of `vals` as the client type stores it (as Mesa's GLU
@@ -273,14 +288,14 @@ fn average(elem: Elem, vals: &[f64]) -> f64 {
 
 /// The next level: every dimension above 1 halved (rounding down), each
 /// texel the average of the 2, 4 or 8 texels it covers.
-fn halve(img: &Image, elem: Elem) -> Image {
+fn halve(img: &Image, elem: Elem) -> Result<Image, i32> {
     let nw = (img.w / 2).max(1);
     let nh = (img.h / 2).max(1);
     let nd = (img.d / 2).max(1);
     let xs: &[usize] = if img.w > 1 { &[0, 1] } else { &[0] };
     let ys: &[usize] = if img.h > 1 { &[0, 1] } else { &[0] };
     let zs: &[usize] = if img.d > 1 { &[0, 1] } else { &[0] };
-    let mut v = Vec::with_capacity(nw * nh * nd * img.n);
+    let mut v = values(room(nw, nh, nd, img.n))?;
     let mut vals = Vec::with_capacity(8);
     for z in 0..nd {
         for y in 0..nh {
@@ -302,13 +317,13 @@ fn halve(img: &Image, elem: Elem) -> Image {
             }
         }
     }
-    Image { w: nw, h: nh, d: nd, n: img.n, v }
+    Ok(Image { w: nw, h: nh, d: nd, n: img.n, v })
 }
 
 /// The box filter that rescales a non-power-of-two image for the mipmap
 /// calls: each output texel averages the source area it covers
 /// (fractional coverage at the edges), in single precision.
-fn rescale_box(img: &Image, elem: Elem, nw: usize, nh: usize, nd: usize) -> Image {
+fn rescale_box(img: &Image, elem: Elem, nw: usize, nh: usize, nd: usize) -> Result<Image, i32> {
     if nw * 2 == img.w && nh * 2 == img.h && nd == img.d && nd == 1 {
         return halve(img, elem);
     }
@@ -338,7 +353,7 @@ fn rescale_box(img: &Image, elem: Elem, nw: usize, nh: usize, nd: usize) -> Imag
     let sy = spans(nh, cy, img.h);
     let sz = spans(nd, cz, img.d);
     let area = cx * cy * cz;
-    let mut v = Vec::with_capacity(nw * nh * nd * img.n);
+    let mut v = values(room(nw, nh, nd, img.n))?;
     for z in &sz {
         for y in &sy {
             for x in &sx {
@@ -360,7 +375,7 @@ fn rescale_box(img: &Image, elem: Elem, nw: usize, nh: usize, nd: usize) -> Imag
             }
         }
     }
-    Image { w: nw, h: nh, d: nd, n: img.n, v }
+    Ok(Image { w: nw, h: nh, d: nd, n: img.n, v })
 }
 
 /// The power of two nearest `n` (ties upwards).
@@ -410,18 +425,30 @@ fn closest_fit(ctx: &mut Context, dims: usize, target: u32, internal: i32, forma
 /// Uploads every level of `img` from `level` on (numbered from the client
 /// image's level `first`) within `base..=max`, halving until 1x1(x1).
 #[allow(clippy::too_many_arguments)]
-fn upload_chain(ctx: &mut Context, dims: usize, target: u32, internal: i32, format: u32, ty: u32, mut img: Image, mut level: i32, base: i32, max: i32) {
-    let elem = Elem::of(ty).expect("checked type");
+/// Returns 0, or `GLU_OUT_OF_MEMORY` when a level could not be computed
+/// (the levels before it are defined).
+fn upload_chain(ctx: &mut Context, dims: usize, target: u32, internal: i32, format: u32, ty: u32, img: Image, level: i32, base: i32, max: i32) -> i32 {
     let saved = ctx.pixel_store.unpack;
     ctx.pixel_store.unpack = StoreModes { alignment: 1, ..StoreModes::default() };
+    let rc = upload_levels(ctx, dims, target, internal, format, ty, img, level, base, max);
+    ctx.pixel_store.unpack = saved;
+    match rc {
+        Ok(()) => 0,
+        Err(e) => e,
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+fn upload_levels(ctx: &mut Context, dims: usize, target: u32, internal: i32, format: u32, ty: u32, mut img: Image, mut level: i32, base: i32, max: i32) -> Result<(), i32> {
+    let elem = Elem::of(ty).expect("checked type");
     // 1D chains are halved on 16-bit fractions, each level converted back.
-    let mut unit = (dims == 1).then(|| to_unit(&img, elem));
+    let mut unit = if dims == 1 { Some(to_unit(&img, elem)?) } else { None };
     loop {
         if level > max {
             break;
         }
         if level >= base {
-            let bytes = write_image(&img, ty);
+            let bytes = write_image(&img, ty)?;
             ctx.tex_image(dims, target, level, internal, img.w as i32, img.h as i32, img.d as i32, 0, format, ty, Some(&bytes));
         }
         if img.w == 1 && img.h == 1 && img.d == 1 {
@@ -429,14 +456,14 @@ fn upload_chain(ctx: &mut Context, dims: usize, target: u32, internal: i32, form
         }
         match unit.as_mut() {
             Some(u) => {
-                *u = scale_linear(u, (u.w / 2).max(1), 1);
-                img = from_unit(u, elem);
+                *u = scale_linear(u, (u.w / 2).max(1), 1)?;
+                img = from_unit(u, elem)?;
             }
-            None => img = halve(&img, elem),
+            None => img = halve(&img, elem)?,
         }
         level += 1;
     }
-    ctx.pixel_store.unpack = saved;
+    Ok(())
 }
 
 /// The unpack modes for an image of `dims` dimensions.
@@ -464,19 +491,25 @@ pub fn build_mipmaps(ctx: &mut Context, dims: usize, target: u32, internal: i32,
         return 0;
     }
     let size = size.map(|n| n as usize);
-    let Some(img) = read_image(&unpack_for(ctx, dims), format, ty, size[0], size[1], size[2], data) else { return GLU_INVALID_VALUE };
+    let img = match read_image(&unpack_for(ctx, dims), format, ty, size[0], size[1], size[2], data) {
+        Ok(img) => img,
+        Err(e) => return e,
+    };
     let fit = closest_fit(ctx, dims, target, internal, format, ty, size);
     let elem = Elem::of(ty).expect("checked type");
     let img = if fit == size {
-        img
+        Ok(img)
     } else if dims == 1 {
         scale_1d(&img, elem, fit[0])
     } else {
         rescale_box(&img, elem, fit[0], fit[1], fit[2])
     };
+    let img = match img {
+        Ok(img) => img,
+        Err(e) => return e,
+    };
     let top = log2(fit[0].max(fit[1]).max(fit[2]));
-    upload_chain(ctx, dims, target, internal, format, ty, img, 0, 0, top);
-    0
+    upload_chain(ctx, dims, target, internal, format, ty, img, 0, 0, top)
 }
 
 /// `gluBuild{1,2,3}DMipmapLevels`: the client image is level `level`;
@@ -499,9 +532,10 @@ pub fn build_mipmap_levels(ctx: &mut Context, dims: usize, target: u32, internal
         return 0;
     }
     let size = size.map(|n| n as usize);
-    let Some(img) = read_image(&unpack_for(ctx, dims), format, ty, size[0], size[1], size[2], data) else { return GLU_INVALID_VALUE };
-    upload_chain(ctx, dims, target, internal, format, ty, img, level, base, max);
-    0
+    match read_image(&unpack_for(ctx, dims), format, ty, size[0], size[1], size[2], data) {
+        Ok(img) => upload_chain(ctx, dims, target, internal, format, ty, img, level, base, max),
+        Err(e) => e,
+    }
 }
 
 /// `gluScaleImage`: reads `data_in` with the unpack modes, writes the
@@ -524,16 +558,24 @@ pub fn scale_image(ctx: &mut Context, format: u32, w_in: i32, h_in: i32, ty_in: 
     if ty_in == GL_BITMAP || ty_out == GL_BITMAP {
         return 0;
     }
-    let Some(img) = read_image(&ctx.pixel_store.unpack.planar(), format, ty_in, w_in as usize, h_in as usize, 1, data_in) else { return GLU_INVALID_VALUE };
-    let before = to_unit(&img, Elem::of(ty_in).expect("checked type"));
-    let after = scale_linear(&before, w_out as usize, h_out as usize);
-    let out = from_unit(&after, Elem::of(ty_out).expect("checked type"));
+    // The output's room first: nothing is computed for a buffer too short.
     let modes = ctx.pixel_store.pack.planar();
     let Ok(layout) = describe(Target::Any, &modes, format, ty_out, w_out as usize, h_out as usize, 1) else { return GLU_INVALID_VALUE };
     if data_out.len() < layout.needed() {
         return GLU_INVALID_VALUE;
     }
-    let bytes = write_image(&out, ty_out);
+    let scaled = || -> Result<Vec<u8>, i32> {
+        let img = read_image(&ctx.pixel_store.unpack.planar(), format, ty_in, w_in as usize, h_in as usize, 1, data_in)?;
+        let before = to_unit(&img, Elem::of(ty_in).expect("checked type"))?;
+        drop(img);
+        let after = scale_linear(&before, w_out as usize, h_out as usize)?;
+        drop(before);
+        write_image(&from_unit(&after, Elem::of(ty_out).expect("checked type"))?, ty_out)
+    };
+    let bytes = match scaled() {
+        Ok(b) => b,
+        Err(e) => return e,
+    };
     let row = w_out as usize * layout.pixel;
     for y in 0..h_out as usize {
         let dst = layout.row_offset(y, 0);
@@ -544,17 +586,15 @@ pub fn scale_image(ctx: &mut Context, format: u32, w_in: i32, h_in: i32, ty_in: 
 
 /// A non-power-of-two 1D image rescaled for the 1D calls: through
 /// gluScaleImage's filter (Mesa's results differ by one level in places).
-fn scale_1d(img: &Image, elem: Elem, nw: usize) -> Image {
-    from_unit(&scale_linear(&to_unit(img, elem), nw, 1), elem)
+fn scale_1d(img: &Image, elem: Elem, nw: usize) -> Result<Image, i32> {
+    from_unit(&scale_linear(&to_unit(img, elem)?, nw, 1)?, elem)
 }
 
 /// Component values as 16-bit fractions (0..=65535), how gluScaleImage
 /// works on every type.
-fn to_unit(img: &Image, elem: Elem) -> Image {
-    let v = img
-        .v
-        .iter()
-        .map(|&x| match elem {
+fn to_unit(img: &Image, elem: Elem) -> Result<Image, i32> {
+    let mut v = values(Some(img.v.len()))?;
+    v.extend(img.v.iter().map(|&x| match elem {
             Elem::U8 => x * 257.0,
             Elem::I8 => (x.max(0.0) * 2.0 + if x > 0.0 { 1.0 } else { 0.0 }) * 257.0,
             Elem::U16 => x,
@@ -562,17 +602,14 @@ fn to_unit(img: &Image, elem: Elem) -> Image {
             Elem::U32 => (x / 65537.0).floor(),
             Elem::I32 => (x.max(0.0) / 32768.0).floor(),
             Elem::F32 | Elem::Packed(..) => (x.clamp(0.0, 1.0) * 65535.0 + 0.5).floor(),
-        })
-        .collect();
-    Image { v, ..img.clone() }
+    }));
+    Ok(Image { v, ..*img })
 }
 
 /// 16-bit fractions back to the client type.
-fn from_unit(img: &Image, elem: Elem) -> Image {
-    let v = img
-        .v
-        .iter()
-        .map(|&u| match elem {
+fn from_unit(img: &Image, elem: Elem) -> Result<Image, i32> {
+    let mut v = values(Some(img.v.len()))?;
+    v.extend(img.v.iter().map(|&u| match elem {
             Elem::U8 => (u / 256.0).floor(),
             Elem::I8 => (u / 512.0).floor(),
             Elem::U16 => u,
@@ -580,15 +617,14 @@ fn from_unit(img: &Image, elem: Elem) -> Image {
             Elem::U32 => u * 65537.0,
             Elem::I32 => ((u * 65537.0) as u32 as i32) as f64,
             Elem::F32 | Elem::Packed(..) => u / 65535.0,
-        })
-        .collect();
-    Image { v, ..img.clone() }
+    }));
+    Ok(Image { v, ..*img })
 }
 
 /// gluScaleImage's filter on 16-bit fractions: downscaling averages the
 /// box an output pixel covers; upscaling averages a one-pixel box centred
 /// on the output pixel's centre (so, a linear interpolation).
-fn scale_linear(img: &Image, nw: usize, nh: usize) -> Image {
+fn scale_linear(img: &Image, nw: usize, nh: usize) -> Result<Image, i32> {
     if img.w == nw * 2 && img.h == nh * 2 {
         return halve(img, Elem::U16);
     }
@@ -610,7 +646,7 @@ fn scale_linear(img: &Image, nw: usize, nh: usize) -> Image {
         }
         s
     };
-    let mut v = Vec::with_capacity(nw * nh * img.n);
+    let mut v = values(room(nw, nh, 1, img.n))?;
     for i in 0..nh {
         let yc = cy * (i as f32 + 0.5);
         let wy = weights(yc - hy, yc + hy, img.h);
@@ -630,7 +666,7 @@ fn scale_linear(img: &Image, nw: usize, nh: usize) -> Image {
             }
         }
     }
-    Image { w: nw, h: nh, d: 1, n: img.n, v }
+    Ok(Image { w: nw, h: nh, d: 1, n: img.n, v })
 }
 
 /// Bytes a `w` x `h` client image of `format` / `ty` needs under the pack

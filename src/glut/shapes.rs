@@ -24,9 +24,40 @@ struct Mesh {
     norm: Vec<[f32; 3]>,
 }
 
+/// The most vertices one round shape builds (400 MiB of mesh and indices):
+/// beyond it, or when the memory is not there, the shape says so on stderr
+/// and draws nothing (freeglut's allocation would fail and exit the program).
+const MAX_VERTICES: usize = 1 << 24;
+
+/// Whether a shape of `n` vertices (`None`: the count overflows) may be
+/// built; prints why not.
+fn fits(what: &str, asked: std::fmt::Arguments, n: Option<usize>) -> bool {
+    if n.is_some_and(|n| n <= MAX_VERTICES) {
+        return true;
+    }
+    eprintln!("swgl: glut{what}: {asked} need more than {MAX_VERTICES} vertices; nothing drawn");
+    false
+}
+
+/// Room for `n` strip indices, or `None` (said on stderr).
+fn indices(what: &str, n: usize) -> Option<Vec<usize>> {
+    let mut v = Vec::new();
+    if v.try_reserve_exact(n).is_err() {
+        eprintln!("swgl: glut{what}: no memory for {n} indices; nothing drawn");
+        return None;
+    }
+    Some(v)
+}
+
 impl Mesh {
-    fn with_capacity(n: usize) -> Mesh {
-        Mesh { pos: Vec::with_capacity(n), norm: Vec::with_capacity(n) }
+    /// Room for `n` vertices, or `None` (said on stderr) when the memory is not there.
+    fn with_capacity(what: &str, n: usize) -> Option<Mesh> {
+        let mut m = Mesh { pos: Vec::new(), norm: Vec::new() };
+        if m.pos.try_reserve_exact(n).is_err() || m.norm.try_reserve_exact(n).is_err() {
+            eprintln!("swgl: glut{what}: no memory for {n} vertices; nothing drawn");
+            return None;
+        }
+        Some(m)
     }
 
     fn push(&mut self, p: [f32; 3], n: [f32; 3]) {
@@ -371,9 +402,14 @@ pub fn sphere(gl: &mut impl GlSink, radius: f64, slices: i32, stacks: i32, wire:
     }
     let radius = radius as f32;
     let (sl, st) = (slices as usize, stacks as usize);
+    let what = if wire { "WireSphere" } else { "SolidSphere" };
+    // The strip indices are the most: (slices + 1) * 2 * stacks.
+    if !fits(what, format_args!("{slices} x {stacks} subdivisions"), (sl + 1).checked_mul(2 * st)) {
+        return;
+    }
     let (sin1, cos1) = circle(-slices, false);
     let (sin2, cos2) = circle(stacks, true);
-    let mut m = Mesh::with_capacity(sl * (st - 1) + 2);
+    let Some(mut m) = Mesh::with_capacity(what, sl * (st - 1) + 2) else { return };
     m.push([0.0, 0.0, radius], [0.0, 0.0, 1.0]);
     for i in 1..st {
         for j in 0..sl {
@@ -393,7 +429,7 @@ pub fn sphere(gl: &mut impl GlSink, radius: f64, slices: i32, stacks: i32, wire:
         }
         return;
     }
-    let mut idx = Vec::with_capacity((sl + 1) * 2 * st);
+    let Some(mut idx) = indices(what, (sl + 1) * 2 * st) else { return };
     for j in 0..=sl {
         idx.extend([1 + j % sl, 0]);
     }
@@ -414,16 +450,21 @@ pub fn sphere(gl: &mut impl GlSink, radius: f64, slices: i32, stacks: i32, wire:
 /// facing −z, then `stacks + 1` rings with side normals `side(j)` stepping z
 /// by `height / stacks` and the radius by `−r_step`.
 fn axial_rings(
+    what: &str,
     r0: f32,
     height: f32,
     slices: usize,
     stacks: usize,
     r_step: f32,
     side: impl Fn(f32, f32) -> [f32; 3],
-) -> (Mesh, Vec<f32>, Vec<f32>, f32) {
+) -> Option<(Mesh, Vec<f32>, Vec<f32>, f32)> {
+    // The strip indices are the most: (slices + 1) * 2 * (stacks + 2).
+    if !fits(what, format_args!("{slices} x {stacks} subdivisions"), (slices + 1).checked_mul(2 * (stacks + 2))) {
+        return None;
+    }
     let (sin, cos) = circle(-(slices as i32), false);
     let z_step = height / stacks as f32;
-    let mut m = Mesh::with_capacity(slices * (stacks + 3) + 2);
+    let mut m = Mesh::with_capacity(what, slices * (stacks + 3) + 2)?;
     m.push([0.0, 0.0, 0.0], [0.0, 0.0, -1.0]);
     for j in 0..slices {
         m.push([cos[j] * r0, sin[j] * r0, 0.0], [0.0, 0.0, -1.0]);
@@ -436,12 +477,12 @@ fn axial_rings(
         z += z_step;
         r -= r_step;
     }
-    (m, sin, cos, z - z_step)
+    Some((m, sin, cos, z - z_step))
 }
 
 /// The side and bottom strips shared by the cone and the cylinder.
-fn axial_strips(slices: usize, stacks: usize) -> Vec<usize> {
-    let mut idx = Vec::new();
+fn axial_strips(what: &str, slices: usize, stacks: usize) -> Option<Vec<usize>> {
+    let mut idx = indices(what, (slices + 1) * 2 * (stacks + 2))?;
     for j in 0..=slices {
         idx.extend([0, 1 + j % slices]);
     }
@@ -451,7 +492,7 @@ fn axial_strips(slices: usize, stacks: usize) -> Vec<usize> {
             idx.extend([o + j % slices, o + j % slices + slices]);
         }
     }
-    idx
+    Some(idx)
 }
 
 /// The wire slices: one segment per slice from the first side ring to the last.
@@ -469,7 +510,8 @@ pub fn cone(gl: &mut impl GlSink, base: f64, height: f64, slices: i32, stacks: i
     let len = f64::from(h * h + b * b).sqrt();
     let cosn = (f64::from(h) / len) as f32;
     let sinn = (f64::from(b) / len) as f32;
-    let (m, ..) = axial_rings(b, h, sl, st, b / st as f32, |c, s| [c * cosn, s * cosn, sinn]);
+    let what = if wire { "WireCone" } else { "SolidCone" };
+    let Some((m, ..)) = axial_rings(what, b, h, sl, st, b / st as f32, |c, s| [c * cosn, s * cosn, sinn]) else { return };
     if wire {
         axial_slice_lines(&m, gl, sl, st);
         for i in 0..st {
@@ -477,7 +519,8 @@ pub fn cone(gl: &mut impl GlSink, base: f64, height: f64, slices: i32, stacks: i
         }
         return;
     }
-    strips(gl, &m, &axial_strips(sl, st), (sl + 1) * 2);
+    let Some(idx) = axial_strips(what, sl, st) else { return };
+    strips(gl, &m, &idx, (sl + 1) * 2);
 }
 
 /// glutSolidCylinder / glutWireCylinder: radius `radius` from z = 0 to z = `height`, capped.
@@ -487,7 +530,8 @@ pub fn cylinder(gl: &mut impl GlSink, radius: f64, height: f64, slices: i32, sta
     }
     let (r, h) = (radius as f32, height as f32);
     let (sl, st) = (slices as usize, stacks as usize);
-    let (mut m, sin, cos, z_top) = axial_rings(r, h, sl, st, 0.0, |c, s| [c, s, 0.0]);
+    let what = if wire { "WireCylinder" } else { "SolidCylinder" };
+    let Some((mut m, sin, cos, z_top)) = axial_rings(what, r, h, sl, st, 0.0, |c, s| [c, s, 0.0]) else { return };
     for j in 0..sl {
         m.push([cos[j] * r, sin[j] * r, z_top], [0.0, 0.0, 1.0]);
     }
@@ -500,7 +544,7 @@ pub fn cylinder(gl: &mut impl GlSink, radius: f64, height: f64, slices: i32, sta
         }
         return;
     }
-    let mut idx = axial_strips(sl, st);
+    let Some(mut idx) = axial_strips(what, sl, st) else { return };
     let o = 1 + (st + 2) * sl;
     for j in 0..=sl {
         idx.extend([o + j % sl, last]);
@@ -516,9 +560,14 @@ pub fn torus(gl: &mut impl GlSink, inner: f64, outer: f64, sides: i32, rings: i3
     }
     let (ir, or) = (inner as f32, outer as f32);
     let (ns, nr) = (sides as usize, rings as usize);
+    let what = if wire { "WireTorus" } else { "SolidTorus" };
+    // The strip indices are the most: (rings + 1) * 2 * sides.
+    if !fits(what, format_args!("{sides} x {rings} subdivisions"), (nr + 1).checked_mul(2 * ns)) {
+        return;
+    }
     let (spsi, cpsi) = circle(rings, false);
     let (sphi, cphi) = circle(-sides, false);
-    let mut m = Mesh::with_capacity(ns * nr);
+    let Some(mut m) = Mesh::with_capacity(what, ns * nr) else { return };
     for j in 0..nr {
         for i in 0..ns {
             let d = or + cphi[i] * ir;
@@ -534,7 +583,7 @@ pub fn torus(gl: &mut impl GlSink, inner: f64, outer: f64, sides: i32, rings: i3
         }
         return;
     }
-    let mut idx = Vec::with_capacity((nr + 1) * 2 * ns);
+    let Some(mut idx) = indices(what, (nr + 1) * 2 * ns) else { return };
     for i in 0..ns {
         let next = if i == ns - 1 { 0 } else { i + 1 };
         for j in 0..=nr {
@@ -543,6 +592,61 @@ pub fn torus(gl: &mut impl GlSink, inner: f64, outer: f64, sides: i32, rings: i3
         }
     }
     strips(gl, &m, &idx, (nr + 1) * 2);
+}
+
+/// glutSolidSierpinskiSponge / glutWireSierpinskiSponge: `levels` times, a
+/// tetrahedron is replaced by the four of half its size at its corners; at
+/// level 0 one tetrahedron of radius `scale` around `offset`, drawn as
+/// glutSolidTetrahedron / glutWireTetrahedron draw theirs. Solid: one
+/// GL_TRIANGLES batch of every face; wire: a GL_LINE_LOOP per face. The
+/// sub-tetrahedra come in corner order (freeglut's vertex order).
+pub fn sierpinski_sponge(gl: &mut impl GlSink, levels: i32, offset: [f64; 3], scale: f64, wire: bool) {
+    if levels < 0 {
+        return;
+    }
+    let what = if wire { "WireSierpinskiSponge" } else { "SolidSierpinskiSponge" };
+    // 12 vertices per tetrahedron, 4^levels tetrahedra.
+    let n = 4usize.checked_pow(levels.min(64) as u32).and_then(|t| t.checked_mul(12));
+    if !fits(what, format_args!("{levels} levels"), n) {
+        return;
+    }
+    fn visit(levels: i32, offset: [f64; 3], scale: f32, each: &mut impl FnMut([f64; 3], f32)) {
+        if levels == 0 {
+            each(offset, scale);
+            return;
+        }
+        let half = scale / 2.0;
+        for c in &TETRA_CORNERS {
+            let o = std::array::from_fn(|k| offset[k] + f64::from(half * c[k]));
+            visit(levels - 1, o, half, each);
+        }
+    }
+    let corner = |o: [f64; 3], s: f32, c: usize| -> [f32; 3] { std::array::from_fn(|k| o[k] as f32 + s * TETRA_CORNERS[c][k]) };
+    if wire {
+        visit(levels, offset, scale as f32, &mut |o, s| {
+            for (face, n) in TETRA_FACES.iter().zip(&TETRA_NORMALS) {
+                gl.begin(GL_LINE_LOOP);
+                for &c in face.iter() {
+                    let [x, y, z] = corner(o, s, c);
+                    gl.normal3f(n[0], n[1], n[2]);
+                    gl.vertex3f(x, y, z);
+                }
+                gl.end();
+            }
+        });
+        return;
+    }
+    gl.begin(GL_TRIANGLES);
+    visit(levels, offset, scale as f32, &mut |o, s| {
+        for (face, n) in TETRA_FACES.iter().zip(&TETRA_NORMALS) {
+            for &c in face.iter() {
+                let [x, y, z] = corner(o, s, c);
+                gl.normal3f(n[0], n[1], n[2]);
+                gl.vertex3f(x, y, z);
+            }
+        }
+    });
+    gl.end();
 }
 
 #[cfg(test)]
