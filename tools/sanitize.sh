@@ -16,7 +16,8 @@
 #
 # Usage: tools/sanitize.sh [asan|valgrind|all] [NAME...]
 #   NAME...  only these capi-tests programs (valgrind part).
-# Environment: SWGL_SANITIZE_OUT (default target/sanitize) for logs and
+# Environment: SWGL_ASAN_RELEASE=1 builds the ASan part in the release
+# profile (overflow checks on); SWGL_SANITIZE_OUT (default target/sanitize) for logs and
 # builds; SWGL_SANITIZE_GLUT=0 leaves out the GLUT programs (marker
 # "capi-test: glut"; headless GLUT in libswgl, run like the others);
 # SWGL_SANITIZE_TIMEOUT seconds per program under
@@ -62,10 +63,17 @@ run_asan() {
     local t0=$SECONDS
     # LeakSanitizer (on by default with ASan on Linux) reports unreachable
     # memory at exit as errors too.
-    if RUSTFLAGS="-Zsanitizer=address ${RUSTFLAGS:-}" RUSTDOCFLAGS="-Zsanitizer=address" \
+    # SWGL_ASAN_RELEASE=1: the release profile, with overflow checks kept on
+    # (about 3x faster to build and to run than the debug profile).
+    local profile=() extra=""
+    if [ "${SWGL_ASAN_RELEASE:-0}" = 1 ]; then
+        profile=(--release)
+        extra="-Coverflow-checks=on"
+    fi
+    if RUSTFLAGS="-Zsanitizer=address $extra ${RUSTFLAGS:-}" RUSTDOCFLAGS="-Zsanitizer=address" \
         ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:${ASAN_OPTIONS:-}" \
         CARGO_TARGET_DIR="$ROOT/target/asan" \
-        cargo +nightly test --target "$target" "${tests[@]}" >"$OUT/asan.log" 2>&1; then
+        cargo +nightly test "${profile[@]}" --target "$target" "${tests[@]}" >"$OUT/asan.log" 2>&1; then
         echo "asan: clean ($((SECONDS - t0)) s, log $OUT/asan.log)"
     else
         echo "asan: FAILED ($((SECONDS - t0)) s); first reports from $OUT/asan.log:"
