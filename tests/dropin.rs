@@ -18,36 +18,11 @@
 //! (libosmesa6-dev, libglu1-mesa-dev, libglut-dev), as `.ci/run` installs.
 //! Run with `cargo test --release --test dropin`.
 
+#[path = "support/cprog.rs"]
+mod cprog;
+use cprog::{root, run, swgl_lib};
 use std::path::{Path, PathBuf};
 use std::process::Command;
-
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
-
-/// `target/<profile>/`: this executable is `target/<profile>/deps/dropin-*`.
-fn profile_dir() -> PathBuf {
-    let exe = std::env::current_exe().unwrap();
-    let deps = exe.parent().unwrap();
-    if deps.file_name().is_some_and(|n| n == "deps") {
-        deps.parent().unwrap().to_path_buf()
-    } else {
-        deps.to_path_buf()
-    }
-}
-
-/// The libswgl.so of this build (deps/ first: see tests/capi.rs).
-fn swgl_lib() -> PathBuf {
-    let p = profile_dir();
-    [p.join("deps"), p.clone()].into_iter().map(|d| d.join("libswgl.so")).find(|f| f.is_file()).expect("libswgl.so of this build")
-}
-
-fn run(cmd: &mut Command, what: &str) -> String {
-    let out = cmd.output().unwrap_or_else(|e| panic!("{what}: {e}"));
-    let text = String::from_utf8_lossy(&out.stdout).into_owned();
-    assert!(out.status.success(), "{what} failed ({}):\n{text}\n{}", out.status, String::from_utf8_lossy(&out.stderr));
-    text
-}
 
 /// Makes the drop-in directory with tools/dropin.sh, for this build's library.
 fn dropin_dir(work: &Path) -> PathBuf {
@@ -60,10 +35,7 @@ fn dropin_dir(work: &Path) -> PathBuf {
 }
 
 fn work_dir(name: &str) -> PathBuf {
-    let d = profile_dir().join("dropin-test").join(name);
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    cprog::work_dir(&format!("dropin-test/{name}"))
 }
 
 /// Reads the P7 RGBA image the OSMesa program writes.
@@ -113,16 +85,7 @@ fn a_glut_program_built_against_freeglut_runs_on_swgl_as_if_built_against_it() {
         "cc against freeglut and Mesa (apt-get install libglut-dev libglu1-mesa-dev)",
     );
     let swgl_dir = swgl_lib().parent().unwrap().to_path_buf();
-    run(
-        Command::new("cc")
-            .arg(format!("-I{}", root().join("include").display()))
-            .arg(&src)
-            .arg("-o")
-            .arg(&built_swgl)
-            .arg(format!("-L{}", swgl_dir.display()))
-            .args(["-lswgl", "-lm"]),
-        "cc against swgl",
-    );
+    cprog::build_against_swgl("tests/dropin/glut_prog.c", &built_swgl);
     let a = run(Command::new(&built_mesa).env("LD_LIBRARY_PATH", &lib).env("SWGL_OUTPUT", work.join("mesa-built.png")), "the freeglut-built program on swgl");
     let b = run(Command::new(&built_swgl).env("LD_LIBRARY_PATH", &swgl_dir).env("SWGL_OUTPUT", work.join("swgl-built.png")), "the swgl-built program");
     assert!(a.contains("renderer: swgl"), "the drop-in run did not use swgl:\n{a}");
