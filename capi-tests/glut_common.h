@@ -68,4 +68,21 @@ static void write_window_image(int w, int h)
     free(px);
 }
 
+/* The main of a one-window test: glutInit (then the output directory from
+ * the remaining arguments), a window of w x h in `mode` titled `name`,
+ * `display` as its display callback, glutMainLoop. The display callback
+ * ends the program (exit(0)) after its checks. */
+static int glut_test_main(int argc, char **argv, const char *name, int w, int h, unsigned int mode,
+                          void (*display)(void))
+{
+    glutInit(&argc, argv);
+    glut_test_args(argc, argv);
+    glutInitDisplayMode(mode);
+    glutInitWindowSize(w, h);
+    glutCreateWindow(name);
+    glutDisplayFunc(display);
+    glutMainLoop();
+    return 0;
+}
+
 #endif

@@ -194,12 +194,5 @@ static void display(void)
 
 int main(int argc, char **argv)
 {
-    glutInit(&argc, argv);
-    glut_test_args(argc, argv);
-    glutInitDisplayMode(GLUT_RGB | GLUT_DOUBLE);
-    glutInitWindowSize(W, H);
-    glutCreateWindow("glut_fonts");
-    glutDisplayFunc(display);
-    glutMainLoop();
-    return 0;
+    return glut_test_main(argc, argv, "glut_fonts", W, H, GLUT_RGB | GLUT_DOUBLE, display);
 }

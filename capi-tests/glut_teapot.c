@@ -40,12 +40,5 @@ static void display(void)
 
 int main(int argc, char **argv)
 {
-    glutInit(&argc, argv);
-    glut_test_args(argc, argv);
-    glutInitDisplayMode(GLUT_RGB | GLUT_DOUBLE | GLUT_DEPTH);
-    glutInitWindowSize(W, H);
-    glutCreateWindow("glut_teapot");
-    glutDisplayFunc(display);
-    glutMainLoop();
-    return 0;
+    return glut_test_main(argc, argv, "glut_teapot", W, H, GLUT_RGB | GLUT_DOUBLE | GLUT_DEPTH, display);
 }
