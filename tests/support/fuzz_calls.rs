@@ -693,6 +693,48 @@ pub const NAMES: &[&str] = &[
     "gluSphere",
     "gluUnProject",
     "gluUnProject4",
+    "glutBitmapCharacter",
+    "glutBitmapHeight",
+    "glutBitmapLength",
+    "glutBitmapString",
+    "glutBitmapWidth",
+    "glutDeviceGet",
+    "glutExtensionSupported",
+    "glutGet",
+    "glutGetModifiers",
+    "glutGetProcAddress",
+    "glutLayerGet",
+    "glutSolidCone",
+    "glutSolidCube",
+    "glutSolidCylinder",
+    "glutSolidDodecahedron",
+    "glutSolidIcosahedron",
+    "glutSolidOctahedron",
+    "glutSolidRhombicDodecahedron",
+    "glutSolidSierpinskiSponge",
+    "glutSolidSphere",
+    "glutSolidTeapot",
+    "glutSolidTetrahedron",
+    "glutSolidTorus",
+    "glutStrokeCharacter",
+    "glutStrokeHeight",
+    "glutStrokeLength",
+    "glutStrokeLengthf",
+    "glutStrokeString",
+    "glutStrokeWidth",
+    "glutStrokeWidthf",
+    "glutWireCone",
+    "glutWireCube",
+    "glutWireCylinder",
+    "glutWireDodecahedron",
+    "glutWireIcosahedron",
+    "glutWireOctahedron",
+    "glutWireRhombicDodecahedron",
+    "glutWireSierpinskiSponge",
+    "glutWireSphere",
+    "glutWireTeapot",
+    "glutWireTetrahedron",
+    "glutWireTorus",
 ];
 
 /// Every distinct #define GL_* value of gl.h and glext.h.
@@ -1238,6 +1280,9 @@ pub const HINTS: &[&[u32]] = &[
     &[],
     &[],
     &[0x1900, 0x1901, 0x1902, 0x1903, 0x1904, 0x1905, 0x1906, 0x1907, 0x1908, 0x1909, 0x190A, 0x80E0, 0x80E1],
+    &[],
+    &[],
+    &[],
     &[],
     &[],
 ];
@@ -7390,6 +7435,349 @@ pub fn call(f: &mut Fuzz, id: usize) {
             // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::glu::gluUnProject4(a0 as _, a1 as _, a2 as _, a3 as _, a4 as _, a5 as _, a6 as _, a7 as _, a8 as _, a9 as _, a10 as _, a11 as _, a12 as _) };
             f.after(687);
+        }
+        688 => { // glutBitmapCharacter
+            let a0 = f.font();
+            let a1 = f.int_full();
+            if f.trace { f.log(format!("glutBitmapCharacter({}, {:?})", f.pn(a0 as *const u8), a1)); }
+            f.enter(688);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutBitmapCharacter(a0 as _, a1 as _) };
+            f.after(688);
+        }
+        689 => { // glutBitmapHeight
+            let a0 = f.font();
+            if f.trace { f.log(format!("glutBitmapHeight({})", f.pn(a0 as *const u8))); }
+            f.enter(689);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutBitmapHeight(a0 as _) };
+            f.after(689);
+        }
+        690 => { // glutBitmapLength
+            let a0 = f.font();
+            let a1 = f.glut_string();
+            if f.trace { f.log(format!("glutBitmapLength({}, {})", f.pn(a0 as *const u8), f.pn(a1 as *const u8))); }
+            f.enter(690);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutBitmapLength(a0 as _, a1 as _) };
+            f.after(690);
+        }
+        691 => { // glutBitmapString
+            let a0 = f.font();
+            let a1 = f.glut_string();
+            if f.trace { f.log(format!("glutBitmapString({}, {})", f.pn(a0 as *const u8), f.pn(a1 as *const u8))); }
+            f.enter(691);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutBitmapString(a0 as _, a1 as _) };
+            f.after(691);
+        }
+        692 => { // glutBitmapWidth
+            let a0 = f.font();
+            let a1 = f.int_full();
+            if f.trace { f.log(format!("glutBitmapWidth({}, {:?})", f.pn(a0 as *const u8), a1)); }
+            f.enter(692);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutBitmapWidth(a0 as _, a1 as _) };
+            f.after(692);
+        }
+        693 => { // glutDeviceGet
+            let a0 = f.enum_(450);
+            if f.trace { f.log(format!("glutDeviceGet({:#x})", a0)); }
+            f.enter(693);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutDeviceGet(a0 as _) };
+            if f.after(693) { f.learn(450, a0 as u32); }
+        }
+        694 => { // glutExtensionSupported
+            let a0 = f.glut_string();
+            if f.trace { f.log(format!("glutExtensionSupported({})", f.pn(a0 as *const u8))); }
+            f.enter(694);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutExtensionSupported(a0 as _) };
+            f.after(694);
+        }
+        695 => { // glutGet
+            let a0 = f.enum_(451);
+            if f.trace { f.log(format!("glutGet({:#x})", a0)); }
+            f.enter(695);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutGet(a0 as _) };
+            if f.after(695) { f.learn(451, a0 as u32); }
+        }
+        696 => { // glutGetModifiers
+            if f.trace { f.log(format!("glutGetModifiers()")); }
+            f.enter(696);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutGetModifiers() };
+            f.after(696);
+        }
+        697 => { // glutGetProcAddress
+            let a0 = f.glut_string();
+            if f.trace { f.log(format!("glutGetProcAddress({})", f.pn(a0 as *const u8))); }
+            f.enter(697);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutGetProcAddress(a0 as _) };
+            f.after(697);
+        }
+        698 => { // glutLayerGet
+            let a0 = f.enum_(452);
+            if f.trace { f.log(format!("glutLayerGet({:#x})", a0)); }
+            f.enter(698);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutLayerGet(a0 as _) };
+            if f.after(698) { f.learn(452, a0 as u32); }
+        }
+        699 => { // glutSolidCone
+            let a0 = f.int_full();
+            let a1 = f.dim();
+            let a2 = f.slices();
+            let a3 = f.slices();
+            if f.trace { f.log(format!("glutSolidCone({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
+            f.enter(699);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutSolidCone(a0 as _, a1 as _, a2 as _, a3 as _) };
+            f.after(699);
+        }
+        700 => { // glutSolidCube
+            let a0 = f.count();
+            if f.trace { f.log(format!("glutSolidCube({:?})", a0)); }
+            f.enter(700);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutSolidCube(a0 as _) };
+            f.after(700);
+        }
+        701 => { // glutSolidCylinder
+            let a0 = f.int_full();
+            let a1 = f.dim();
+            let a2 = f.slices();
+            let a3 = f.slices();
+            if f.trace { f.log(format!("glutSolidCylinder({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
+            f.enter(701);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutSolidCylinder(a0 as _, a1 as _, a2 as _, a3 as _) };
+            f.after(701);
+        }
+        702 => { // glutSolidDodecahedron
+            if f.trace { f.log(format!("glutSolidDodecahedron()")); }
+            f.enter(702);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutSolidDodecahedron() };
+            f.after(702);
+        }
+        703 => { // glutSolidIcosahedron
+            if f.trace { f.log(format!("glutSolidIcosahedron()")); }
+            f.enter(703);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutSolidIcosahedron() };
+            f.after(703);
+        }
+        704 => { // glutSolidOctahedron
+            if f.trace { f.log(format!("glutSolidOctahedron()")); }
+            f.enter(704);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutSolidOctahedron() };
+            f.after(704);
+        }
+        705 => { // glutSolidRhombicDodecahedron
+            if f.trace { f.log(format!("glutSolidRhombicDodecahedron()")); }
+            f.enter(705);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutSolidRhombicDodecahedron() };
+            f.after(705);
+        }
+        706 => f.custom_glutSolidSierpinskiSponge(706),
+        707 => { // glutSolidSphere
+            let a0 = f.int_full();
+            let a1 = f.slices();
+            let a2 = f.slices();
+            if f.trace { f.log(format!("glutSolidSphere({:?}, {:?}, {:?})", a0, a1, a2)); }
+            f.enter(707);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutSolidSphere(a0 as _, a1 as _, a2 as _) };
+            f.after(707);
+        }
+        708 => { // glutSolidTeapot
+            let a0 = f.count();
+            if f.trace { f.log(format!("glutSolidTeapot({:?})", a0)); }
+            f.enter(708);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutSolidTeapot(a0 as _) };
+            f.after(708);
+        }
+        709 => { // glutSolidTetrahedron
+            if f.trace { f.log(format!("glutSolidTetrahedron()")); }
+            f.enter(709);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutSolidTetrahedron() };
+            f.after(709);
+        }
+        710 => { // glutSolidTorus
+            let a0 = f.int_full();
+            let a1 = f.int_full();
+            let a2 = f.slices();
+            let a3 = f.slices();
+            if f.trace { f.log(format!("glutSolidTorus({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
+            f.enter(710);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutSolidTorus(a0 as _, a1 as _, a2 as _, a3 as _) };
+            f.after(710);
+        }
+        711 => { // glutStrokeCharacter
+            let a0 = f.font();
+            let a1 = f.int_full();
+            if f.trace { f.log(format!("glutStrokeCharacter({}, {:?})", f.pn(a0 as *const u8), a1)); }
+            f.enter(711);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutStrokeCharacter(a0 as _, a1 as _) };
+            f.after(711);
+        }
+        712 => { // glutStrokeHeight
+            let a0 = f.font();
+            if f.trace { f.log(format!("glutStrokeHeight({})", f.pn(a0 as *const u8))); }
+            f.enter(712);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutStrokeHeight(a0 as _) };
+            f.after(712);
+        }
+        713 => { // glutStrokeLength
+            let a0 = f.font();
+            let a1 = f.glut_string();
+            if f.trace { f.log(format!("glutStrokeLength({}, {})", f.pn(a0 as *const u8), f.pn(a1 as *const u8))); }
+            f.enter(713);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutStrokeLength(a0 as _, a1 as _) };
+            f.after(713);
+        }
+        714 => { // glutStrokeLengthf
+            let a0 = f.font();
+            let a1 = f.glut_string();
+            if f.trace { f.log(format!("glutStrokeLengthf({}, {})", f.pn(a0 as *const u8), f.pn(a1 as *const u8))); }
+            f.enter(714);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutStrokeLengthf(a0 as _, a1 as _) };
+            f.after(714);
+        }
+        715 => { // glutStrokeString
+            let a0 = f.font();
+            let a1 = f.glut_string();
+            if f.trace { f.log(format!("glutStrokeString({}, {})", f.pn(a0 as *const u8), f.pn(a1 as *const u8))); }
+            f.enter(715);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutStrokeString(a0 as _, a1 as _) };
+            f.after(715);
+        }
+        716 => { // glutStrokeWidth
+            let a0 = f.font();
+            let a1 = f.int_full();
+            if f.trace { f.log(format!("glutStrokeWidth({}, {:?})", f.pn(a0 as *const u8), a1)); }
+            f.enter(716);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutStrokeWidth(a0 as _, a1 as _) };
+            f.after(716);
+        }
+        717 => { // glutStrokeWidthf
+            let a0 = f.font();
+            let a1 = f.int_full();
+            if f.trace { f.log(format!("glutStrokeWidthf({}, {:?})", f.pn(a0 as *const u8), a1)); }
+            f.enter(717);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutStrokeWidthf(a0 as _, a1 as _) };
+            f.after(717);
+        }
+        718 => { // glutWireCone
+            let a0 = f.int_full();
+            let a1 = f.dim();
+            let a2 = f.slices();
+            let a3 = f.slices();
+            if f.trace { f.log(format!("glutWireCone({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
+            f.enter(718);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutWireCone(a0 as _, a1 as _, a2 as _, a3 as _) };
+            f.after(718);
+        }
+        719 => { // glutWireCube
+            let a0 = f.count();
+            if f.trace { f.log(format!("glutWireCube({:?})", a0)); }
+            f.enter(719);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutWireCube(a0 as _) };
+            f.after(719);
+        }
+        720 => { // glutWireCylinder
+            let a0 = f.int_full();
+            let a1 = f.dim();
+            let a2 = f.slices();
+            let a3 = f.slices();
+            if f.trace { f.log(format!("glutWireCylinder({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
+            f.enter(720);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutWireCylinder(a0 as _, a1 as _, a2 as _, a3 as _) };
+            f.after(720);
+        }
+        721 => { // glutWireDodecahedron
+            if f.trace { f.log(format!("glutWireDodecahedron()")); }
+            f.enter(721);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutWireDodecahedron() };
+            f.after(721);
+        }
+        722 => { // glutWireIcosahedron
+            if f.trace { f.log(format!("glutWireIcosahedron()")); }
+            f.enter(722);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutWireIcosahedron() };
+            f.after(722);
+        }
+        723 => { // glutWireOctahedron
+            if f.trace { f.log(format!("glutWireOctahedron()")); }
+            f.enter(723);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutWireOctahedron() };
+            f.after(723);
+        }
+        724 => { // glutWireRhombicDodecahedron
+            if f.trace { f.log(format!("glutWireRhombicDodecahedron()")); }
+            f.enter(724);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutWireRhombicDodecahedron() };
+            f.after(724);
+        }
+        725 => f.custom_glutWireSierpinskiSponge(725),
+        726 => { // glutWireSphere
+            let a0 = f.int_full();
+            let a1 = f.slices();
+            let a2 = f.slices();
+            if f.trace { f.log(format!("glutWireSphere({:?}, {:?}, {:?})", a0, a1, a2)); }
+            f.enter(726);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutWireSphere(a0 as _, a1 as _, a2 as _) };
+            f.after(726);
+        }
+        727 => { // glutWireTeapot
+            let a0 = f.count();
+            if f.trace { f.log(format!("glutWireTeapot({:?})", a0)); }
+            f.enter(727);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutWireTeapot(a0 as _) };
+            f.after(727);
+        }
+        728 => { // glutWireTetrahedron
+            if f.trace { f.log(format!("glutWireTetrahedron()")); }
+            f.enter(728);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutWireTetrahedron() };
+            f.after(728);
+        }
+        729 => { // glutWireTorus
+            let a0 = f.int_full();
+            let a1 = f.int_full();
+            let a2 = f.slices();
+            let a3 = f.slices();
+            if f.trace { f.log(format!("glutWireTorus({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
+            f.enter(729);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutWireTorus(a0 as _, a1 as _, a2 as _, a3 as _) };
+            f.after(729);
         }
         _ => {}
     }

@@ -499,9 +499,13 @@ impl Fuzz {
     /// the call raised no error outside Begin/End and list compilation.
     pub fn after(&mut self, id: usize) -> bool {
         self.calls += 1;
-        // A GLU shape draws its own glBegin/glEnd pairs: inside an open
-        // primitive its glEnd ends that primitive.
-        if matches!(NAMES[id], "gluSphere" | "gluCylinder" | "gluDisk" | "gluPartialDisk") && self.compiling.is_none() {
+        // A GLU or GLUT shape (and stroke text) draws its own glBegin/glEnd
+        // pairs: inside an open primitive its glEnd ends that primitive.
+        let name = NAMES[id];
+        let draws_primitives = matches!(name, "gluSphere" | "gluCylinder" | "gluDisk" | "gluPartialDisk" | "glutStrokeCharacter" | "glutStrokeString")
+            || name.starts_with("glutSolid")
+            || name.starts_with("glutWire");
+        if draws_primitives && self.compiling.is_none() {
             self.in_begin = false;
         }
         let e = gl::glGetError();
@@ -1031,6 +1035,61 @@ impl Fuzz {
         let which = self.pick(&[100103u32, 100103, 0, 100100]);
         let cb: glu::GLUfuncptr = if self.byte() < 128 { Some(on_error) } else { None };
         call!(self, id, glu::gluQuadricCallback(q, which, cb), "q, {}, cb", which);
+    }
+    /// A GLUT font handle: one of the nine, a small id (freeglut on Windows
+    /// passes those), or an address that is no font (never dereferenced).
+    pub fn font(&mut self) -> *mut u8 {
+        use swgl::capi::glut as g;
+        let fonts: [*const g::FontSymbol; 9] = [
+            &g::glutStrokeRoman,
+            &g::glutStrokeMonoRoman,
+            &g::glutBitmap9By15,
+            &g::glutBitmap8By13,
+            &g::glutBitmapTimesRoman10,
+            &g::glutBitmapTimesRoman24,
+            &g::glutBitmapHelvetica10,
+            &g::glutBitmapHelvetica12,
+            &g::glutBitmapHelvetica18,
+        ];
+        match self.byte() {
+            0..=199 => fonts[self.below(9) as usize] as *mut u8,
+            200..=229 => self.below(12) as usize as *mut u8,
+            // SAFETY: inside the scratch memory (and only compared, never read).
+            _ => unsafe { self.s.add(64) },
+        }
+    }
+    /// A NUL-terminated string for GLUT's text and name parameters, or NULL.
+    pub fn glut_string(&mut self) -> *const u8 {
+        const LONG: &[u8; 301] = &{
+            let mut b = [b'W'; 301];
+            b[150] = b'\n';
+            b[300] = 0;
+            b
+        };
+        let all: [&[u8]; 8] = [b"Hello, GLUT\0", b"\0", b"a\nb\n\nc\0", b"\x01\x7f\x80\xff \t\0", LONG, b"GL_ARB_multitexture\0", b"glutSolidTeapot\0", b"glBegin\0"];
+        if self.byte() < 12 {
+            return std::ptr::null();
+        }
+        all[self.below(all.len() as u32) as usize].as_ptr()
+    }
+    pub fn custom_glutSolidSierpinskiSponge(&mut self, id: usize) {
+        self.sponge(id, false)
+    }
+    pub fn custom_glutWireSierpinskiSponge(&mut self, id: usize) {
+        self.sponge(id, true)
+    }
+    fn sponge(&mut self, id: usize, wire: bool) {
+        use swgl::capi::glut as g;
+        // Levels up to 5 (1024 tetrahedra), the refused negative and huge ones.
+        let levels = self.pick(&[0, 1, 2, 3, 5, -1, i32::MIN, 40, i32::MAX]);
+        // The offset: NULL, or 3 doubles of the scratch memory (any bits).
+        let off = if self.byte() < 32 { std::ptr::null_mut() } else { self.args_area() as *mut f64 };
+        let scale = self.double();
+        if wire {
+            call!(self, id, g::glutWireSierpinskiSponge(levels, off, scale), "{}, off, {}", levels, scale);
+        } else {
+            call!(self, id, g::glutSolidSierpinskiSponge(levels, off, scale), "{}, off, {}", levels, scale);
+        }
     }
     pub fn custom_gluCheckExtension(&mut self, id: usize) {
         let a = self.pick(&[&b"GL_ARB_multitexture\0"[..], b"\0", b"GLU_EXT_nurbs_tessellator\0", b"GL_ARB\0"]);
