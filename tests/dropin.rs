@@ -14,13 +14,20 @@
 //!   same printed metrics: the font handles of a freeglut-built program
 //!   (copy-relocated data symbols) work.
 //!
-//! Needs a C compiler and Mesa's and freeglut's development packages
-//! (libosmesa6-dev, libglu1-mesa-dev, libglut-dev), as `.ci/run` installs.
+//! * PyOpenGL (in a virtual environment, from PyPI) with
+//!   `PYOPENGL_PLATFORM=osmesa` loads libOSMesa by name: on swgl it renders
+//!   what it renders on Mesa.
+//! * `tools/install.sh PREFIX` installs the library, the headers and
+//!   `swgl.pc`; a program built with swgl.pc's flags runs on swgl.
+//!
+//! Needs a C compiler, Mesa's and freeglut's development packages
+//! (libosmesa6-dev, libglu1-mesa-dev, libglut-dev), python3-venv and PyPI,
+//! as `.ci/run` provides.
 //! Run with `cargo test --release --test dropin`.
 
 #[path = "support/cprog.rs"]
 mod cprog;
-use cprog::{root, run, swgl_lib};
+use cprog::{profile_dir, root, run, swgl_lib};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -100,35 +107,83 @@ fn a_glut_program_built_against_freeglut_runs_on_swgl_as_if_built_against_it() {
     assert!(white > 20, "no bitmap text drawn ({white} white pixels)");
 }
 
+/// The flags `pkg-config --cflags --libs NAME...` gives, from the .pc files
+/// in `dir` (their variables expanded; pkg-config need not be installed).
+fn pkg_flags(dir: &Path, names: &[&str]) -> Vec<String> {
+    let mut flags = Vec::new();
+    for n in names {
+        let text = std::fs::read_to_string(dir.join(format!("{n}.pc"))).unwrap_or_else(|e| panic!("{n}.pc in {}: {e}", dir.display()));
+        let mut vars: Vec<(String, String)> = Vec::new();
+        let expand = |s: &str, vars: &[(String, String)]| vars.iter().fold(s.to_string(), |acc, (k, v)| acc.replace(&format!("${{{k}}}"), v));
+        for line in text.lines() {
+            if let Some((k, v)) = line.split_once('=').filter(|(k, _)| !k.contains(':') && !k.contains(' ')) {
+                let v = expand(v, &vars);
+                vars.push((k.to_string(), v));
+            }
+        }
+        for key in ["Cflags: ", "Libs: "] {
+            let line = text.lines().find_map(|l| l.strip_prefix(key)).unwrap_or_else(|| panic!("{n}.pc has no {key}"));
+            flags.extend(expand(line, &vars).split_whitespace().map(String::from));
+        }
+    }
+    flags
+}
+
 #[test]
 fn pkg_config_files_link_swgl() {
     let work = work_dir("pkgconfig");
     let lib = dropin_dir(&work);
-    let pc = lib.join("pkgconfig");
-    for name in ["swgl", "gl", "glu", "glut", "osmesa"] {
-        let text = std::fs::read_to_string(pc.join(format!("{name}.pc"))).unwrap();
-        assert!(text.contains(&format!("-I${{includedir}}")) && text.contains(&format!("libdir={}", lib.display())), "{name}.pc:\n{text}");
-    }
-    // Build the OSMesa program with the flags gl.pc, glu.pc and osmesa.pc
-    // give (as `pkg-config --cflags --libs osmesa glu gl` would): it then
-    // runs on swgl with no LD_LIBRARY_PATH (the rpath).
-    let flags: Vec<String> = ["osmesa", "glu", "gl"]
-        .iter()
-        .flat_map(|n| {
-            let text = std::fs::read_to_string(pc.join(format!("{n}.pc"))).unwrap();
-            let var = |k: &str| text.lines().find_map(|l| l.strip_prefix(&format!("{k}="))).unwrap().to_string();
-            let (prefix, libdir) = (var("prefix"), var("libdir"));
-            let expand = |s: &str| s.replace("${includedir}", &format!("{prefix}/include")).replace("${prefix}", &prefix).replace("${libdir}", &libdir);
-            let mut v = Vec::new();
-            for key in ["Cflags: ", "Libs: "] {
-                let line = text.lines().find_map(|l| l.strip_prefix(key)).unwrap();
-                v.extend(line.split_whitespace().map(|w| expand(w)));
-            }
-            v
-        })
-        .collect();
+    // Build the OSMesa program with the flags of the drop-in .pc files (as
+    // `pkg-config --cflags --libs osmesa glu gl` would give them): it runs on
+    // swgl with no LD_LIBRARY_PATH (their rpath).
+    let flags = pkg_flags(&lib.join("pkgconfig"), &["osmesa", "glu", "gl"]);
+    assert!(flags.iter().any(|f| f == &format!("-I{}", root().join("include").display())), "{flags:?}");
     let exe = work.join("osmesa_pc");
-    run(Command::new("cc").arg(root().join("tests/dropin/osmesa_prog.c")).arg("-o").arg(&exe).args(&flags).arg("-lm"), "cc with the pkg-config flags");
+    run(Command::new("cc").arg(root().join("tests/dropin/osmesa_prog.c")).arg("-o").arg(&exe).args(&flags).arg("-lm"), "cc with the drop-in pkg-config flags");
     let out = run(Command::new(&exe).arg(work.join("pc.pam")).env("LD_LIBRARY_PATH", ""), "the pkg-config-built program");
     assert!(out.contains("renderer: swgl"), "{out}");
+}
+
+#[test]
+fn install_under_a_prefix_and_build_with_swgl_pc() {
+    let work = work_dir("install");
+    let prefix = work.join("prefix");
+    run(Command::new(root().join("tools/install.sh")).arg(&prefix).arg(swgl_lib()), "tools/install.sh");
+    for f in ["lib/libswgl.so", "include/GL/gl.h", "include/GL/glut.h", "lib/pkgconfig/swgl.pc", "lib/swgl/libGL.so.1", "lib/swgl/libOSMesa.so.8"] {
+        assert!(prefix.join(f).exists(), "{f} not installed");
+    }
+    // `cc prog.c $(pkg-config --cflags --libs swgl)`: the installed headers and library.
+    let flags = pkg_flags(&prefix.join("lib/pkgconfig"), &["swgl"]);
+    assert!(flags.iter().any(|f| f == &format!("-I{}", prefix.join("include").display())), "{flags:?}");
+    let exe = work.join("osmesa_installed");
+    run(Command::new("cc").arg(root().join("tests/dropin/osmesa_prog.c")).arg("-o").arg(&exe).args(&flags), "cc with swgl.pc's flags");
+    let out = run(Command::new(&exe).arg(work.join("installed.pam")).env("LD_LIBRARY_PATH", ""), "the program built against the installed swgl");
+    assert!(out.contains("renderer: swgl"), "{out}");
+}
+
+/// A virtual environment with PyOpenGL (made once per target directory).
+fn pyopengl_venv() -> PathBuf {
+    let venv = profile_dir().join("dropin-pyvenv");
+    let python = venv.join("bin/python");
+    let ok = |p: &Path| Command::new(p).args(["-c", "import OpenGL"]).output().is_ok_and(|o| o.status.success());
+    if !ok(&python) {
+        let _ = std::fs::remove_dir_all(&venv);
+        run(Command::new("python3").args(["-m", "venv"]).arg(&venv), "python3 -m venv (apt-get install python3-venv)");
+        run(Command::new(venv.join("bin/pip")).args(["install", "-q", "PyOpenGL"]), "pip install PyOpenGL");
+    }
+    python
+}
+
+#[test]
+fn pyopengl_loads_swgl_as_libosmesa() {
+    let work = work_dir("pyopengl");
+    let lib = dropin_dir(&work);
+    let python = pyopengl_venv();
+    let script = root().join("tests/dropin/pyopengl_osmesa.py");
+    let mesa = run(Command::new(&python).arg(&script).env("PYOPENGL_PLATFORM", "osmesa").env("GALLIUM_DRIVER", "softpipe").env("LD_LIBRARY_PATH", ""), "PyOpenGL on Mesa");
+    let swgl = run(Command::new(&python).arg(&script).env("PYOPENGL_PLATFORM", "osmesa").env("LD_LIBRARY_PATH", &lib), "PyOpenGL on swgl");
+    assert!(swgl.contains("renderer: swgl"), "PyOpenGL did not load swgl:\n{swgl}");
+    assert!(!mesa.contains("renderer: swgl"), "{mesa}");
+    let tail = |s: &str| s.lines().skip(1).collect::<Vec<_>>().join("\n");
+    assert_eq!(tail(&swgl), tail(&mesa), "PyOpenGL's pixels on swgl and on Mesa differ");
 }

@@ -13,6 +13,8 @@
 #   DIR  where to put them (default target/release/dropin)
 #   LIB  the libswgl.so to link to (default target/release/libswgl.so,
 #        built with `cargo build --release` if missing)
+# Environment: SWGL_INCLUDEDIR, the headers' directory the .pc files name
+# (default the project's include/; tools/install.sh sets it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT=$(pwd)
@@ -29,11 +31,13 @@ for name in libGL.so libGL.so.1 libOpenGL.so libOpenGL.so.0 libGLU.so libGLU.so.
     libglut.so libglut.so.3 libglut.so.3.12 libOSMesa.so libOSMesa.so.8 libOSMesa.so.6; do
     ln -sfn "$LIB" "$DIR/$name"
 done
+INCLUDEDIR=${SWGL_INCLUDEDIR:-$ROOT/include}
+PREFIX=$(dirname "$INCLUDEDIR")
 VERSION=$(sed -n 's/^version *= *"\(.*\)"/\1/p' Cargo.toml | head -1)
 pc() { # name description version libs
     cat >"$DIR/pkgconfig/$1.pc" <<PC
-prefix=$ROOT
-includedir=\${prefix}/include
+prefix=$PREFIX
+includedir=$INCLUDEDIR
 libdir=$DIR
 
 Name: $1
