@@ -1,5 +1,6 @@
 /* capi-test: glut
- * glut_teapot_feedback: glutSolidTeapot and glutWireTeapot through feedback
+ * glut_teapot_feedback: glutSolidTeapot and glutWireTeapot (then the teacup
+ * and the teaspoon, solid and wire) through feedback
  * mode (GL_3D_COLOR, lit), at two sizes, the second solid one with back
  * faces culled: freeglut 3.4's triangles are clockwise seen from outside
  * (against their normals) and GL_FRONT_FACE stays GL_CCW, so the culled
@@ -130,6 +131,18 @@ static void display(void)
             log_printf("%s teapot %.1f%s: %d values, front face after: 0x%x\n", wire ? "wire" : "solid", sizes[i],
                        !wire && i == 1 ? " (back faces culled)" : "", n, ff);
             log_feedback(n, i == 0 ? (wire ? 4 * 20 * 9 : 4 * 98) : 0);
+        }
+    /* The teacup and the teaspoon (freeglut 3.4's teaset), solid and wire, sums only. */
+    for (wire = 0; wire < 2; wire++)
+        for (i = 0; i < 2; i++) {
+            glRenderMode(GL_FEEDBACK);
+            if (i == 0)
+                wire ? glutWireTeacup(1.2) : glutSolidTeacup(1.2);
+            else
+                wire ? glutWireTeaspoon(1.6) : glutSolidTeaspoon(1.6);
+            n = glRenderMode(GL_RENDER);
+            log_printf("%s %s: %d values\n", wire ? "wire" : "solid", i == 0 ? "teacup" : "teaspoon", n);
+            log_feedback(n, 0);
         }
     log_printf("error: 0x%x\n", glGetError());
     exit(0);

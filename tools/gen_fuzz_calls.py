@@ -60,6 +60,7 @@ GLUT_FUZZED = {
     "glutWireOctahedron", "glutSolidTetrahedron", "glutWireTetrahedron", "glutSolidIcosahedron",
     "glutWireIcosahedron", "glutSolidRhombicDodecahedron", "glutWireRhombicDodecahedron",
     "glutSolidSierpinskiSponge", "glutWireSierpinskiSponge",
+    "glutSolidTeacup", "glutWireTeacup", "glutSolidTeaspoon", "glutWireTeaspoon",
     "glutBitmapCharacter", "glutBitmapWidth", "glutBitmapLength", "glutBitmapString", "glutBitmapHeight",
     "glutStrokeCharacter", "glutStrokeWidth", "glutStrokeWidthf", "glutStrokeLength", "glutStrokeLengthf",
     "glutStrokeString", "glutStrokeHeight",

@@ -1549,6 +1549,26 @@ pub extern "C" fn glutSolidTeapot(size: c_double) {
 pub extern "C" fn glutWireTeapot(size: c_double) {
     shape(|c| core::teapot::teapot(c, size, true))
 }
+/// glutSolidTeacup.
+#[no_mangle]
+pub extern "C" fn glutSolidTeacup(size: c_double) {
+    shape(|c| core::teapot::teacup(c, size, false))
+}
+/// glutWireTeacup.
+#[no_mangle]
+pub extern "C" fn glutWireTeacup(size: c_double) {
+    shape(|c| core::teapot::teacup(c, size, true))
+}
+/// glutSolidTeaspoon.
+#[no_mangle]
+pub extern "C" fn glutSolidTeaspoon(size: c_double) {
+    shape(|c| core::teapot::teaspoon(c, size, false))
+}
+/// glutWireTeaspoon.
+#[no_mangle]
+pub extern "C" fn glutWireTeaspoon(size: c_double) {
+    shape(|c| core::teapot::teaspoon(c, size, true))
+}
 
 // ------------------------------------------------------------ font calls
 
@@ -1781,10 +1801,6 @@ missing! {
     glutPostWindowOverlayRedisplay(_w: c_int);
     glutShowOverlay();
     glutHideOverlay();
-    glutSolidTeacup(_size: c_double);
-    glutWireTeacup(_size: c_double);
-    glutSolidTeaspoon(_size: c_double);
-    glutWireTeaspoon(_size: c_double);
     glutGameModeString(_s: *const c_char);
     glutEnterGameMode() -> c_int = 0;
     glutLeaveGameMode();

@@ -10,6 +10,7 @@
 pub mod script;
 pub mod shapes;
 pub mod teapot;
+mod teaset_data;
 pub mod fonts;
 mod font_data;
 mod stroke_data;

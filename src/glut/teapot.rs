@@ -1,4 +1,5 @@
-//! glutSolidTeapot / glutWireTeapot: Newell's teapot as freeglut 3.4 draws it.
+//! glutSolidTeapot / glutWireTeapot (and the teacup and teaspoon of the same
+//! teaset, at the end): Newell's teapot as freeglut 3.4 draws it.
 //!
 //! The control points are Martin Newell's public-domain teapot data (32
 //! bicubic Bézier patches over 306 vertices). How freeglut 3.4 tessellates
@@ -27,10 +28,17 @@
 //!   has the texture coordinate (i/7, j/7). Wire: GL_LINE_STRIPs without
 //!   texture coordinates, first for every patch its n strips down the
 //!   columns (fixed j), then for every patch its n strips along the rows.
+//! - The teacup and teaspoon ([`teacup`], [`teaspoon`]) were measured the
+//!   same way (tools/glut_array_log.c): the same 8 × 8 / 10 × 10 grids,
+//!   triangles, strips, normals and texture coordinates, from Newell's data
+//!   placed, mirrored and ordered as their functions say; every logged
+//!   position is reproduced within 1.3e-6 and every normal within 1.4e-5
+//!   (4.4e-4 at the spoon's degenerate tip).
 //! - The triangles are clockwise seen from outside, against their normals
 //!   (old GLUT drew the teapot under glFrontFace(GL_CW); freeglut 3.4 leaves
 //!   glFrontFace alone, so culling GL_BACK keeps the inside): so are ours.
 
+use super::teaset_data::{TEACUP_PATCHES, TEACUP_VERTICES, TEASPOON_VERTICES};
 use crate::glu::GlSink;
 
 const GL_LINE_STRIP: u32 = 0x0003;
@@ -111,15 +119,19 @@ fn control_points(k: usize) -> [[[f64; 3]; 4]; 4] {
     cp
 }
 
+/// A patch's control points in the drawing frame (y up, for size 1).
+type Patch = [[[f64; 3]; 4]; 4];
+
+/// Teapot patch `k` in the drawing frame: (x, y, z) of the data at
+/// 1/2 · (x, z − 1.575, −y).
+fn teapot_patch(k: usize) -> Patch {
+    control_points(k).map(|row| row.map(|[x, y, z]| [x * 0.5, (z - 1.575) * 0.5, -y * 0.5]))
+}
+
 /// A patch evaluated on an `n` × `n` grid: (position, normal, texture
-/// coordinate) at index i·n + j, positions scaled by `size`.
-fn grid(k: usize, n: usize, size: f64) -> Vec<([f32; 3], [f32; 3], [f32; 2])> {
-    let cp = control_points(k);
-    let degenerate_top = match k {
-        12..=15 => Some([0.0, 1.0, 0.0]),
-        20..=23 => Some([0.0, -1.0, 0.0]),
-        _ => None,
-    };
+/// coordinate) at index i·n + j, positions scaled by `size`; `top`, the
+/// normal of a degenerate first row.
+fn grid(cp: &Patch, n: usize, size: f64, top: Option<[f64; 3]>) -> Vec<([f32; 3], [f32; 3], [f32; 2])> {
     let last = (n - 1) as f64;
     let mut out = Vec::with_capacity(n * n);
     for i in 0..n {
@@ -127,34 +139,30 @@ fn grid(k: usize, n: usize, size: f64) -> Vec<([f32; 3], [f32; 3], [f32; 2])> {
         for j in 0..n {
             let (bv, dv) = bernstein(j as f64 / last);
             let mut p = [0.0f64; 3];
-            let mut pu = [0.0f64; 3];
-            let mut pv = [0.0f64; 3];
+            let mut u = [0.0f64; 3];
+            let mut v = [0.0f64; 3];
             for r in 0..4 {
                 for c in 0..4 {
                     for a in 0..3 {
                         let q = cp[r][c][a];
                         p[a] += bu[r] * bv[c] * q;
-                        pu[a] += du[r] * bv[c] * q;
-                        pv[a] += bu[r] * dv[c] * q;
+                        u[a] += du[r] * bv[c] * q;
+                        v[a] += bu[r] * dv[c] * q;
                     }
                 }
             }
-            // y up: (x, y, z) -> (x, z, -y).
-            let pos = [p[0] * 0.5 * size, (p[2] - 1.575) * 0.5 * size, -p[1] * 0.5 * size];
-            let u = [pu[0], pu[2], -pu[1]];
-            let v = [pv[0], pv[2], -pv[1]];
             let mut nrm = [v[1] * u[2] - v[2] * u[1], v[2] * u[0] - v[0] * u[2], v[0] * u[1] - v[1] * u[0]];
             let len = (nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]).sqrt();
             if len > 0.0 {
                 nrm = nrm.map(|c| c / len);
             }
             if i == 0 {
-                if let Some(d) = degenerate_top {
+                if let Some(d) = top {
                     nrm = d;
                 }
             }
             let tex = [(i as f32) / (n - 1) as f32, (j as f32) / (n - 1) as f32];
-            out.push((pos.map(|c| c as f32), nrm.map(|c| c as f32), tex));
+            out.push((p.map(|c| (c * size) as f32), nrm.map(|c| c as f32), tex));
         }
     }
     out
@@ -162,9 +170,26 @@ fn grid(k: usize, n: usize, size: f64) -> Vec<([f32; 3], [f32; 3], [f32; 2])> {
 
 /// glutSolidTeapot / glutWireTeapot.
 pub fn teapot(gl: &mut impl GlSink, size: f64, wire: bool) {
+    let patches: Vec<(Patch, Option<[f64; 3]>)> = (0..32)
+        .map(|k| {
+            let top = match k {
+                12..=15 => Some([0.0, 1.0, 0.0]),
+                20..=23 => Some([0.0, -1.0, 0.0]),
+                _ => None,
+            };
+            (teapot_patch(k), top)
+        })
+        .collect();
+    draw_patches(gl, &patches, size, wire);
+}
+
+/// A teaset object as freeglut 3.4 draws it (the module documentation):
+/// solid, one GL_TRIANGLES batch of 8 × 8 grids; wire, 10 × 10 grids as
+/// line strips, first down the columns of every patch, then along the rows.
+fn draw_patches(gl: &mut impl GlSink, patches: &[(Patch, Option<[f64; 3]>)], size: f64, wire: bool) {
     if wire {
         const N: usize = 10;
-        let grids: Vec<_> = (0..32).map(|k| grid(k, N, size)).collect();
+        let grids: Vec<_> = patches.iter().map(|(cp, top)| grid(cp, N, size, *top)).collect();
         for g in &grids {
             for j in 0..N {
                 gl.begin(GL_LINE_STRIP);
@@ -191,8 +216,8 @@ pub fn teapot(gl: &mut impl GlSink, size: f64, wire: bool) {
     }
     const N: usize = 8;
     gl.begin(GL_TRIANGLES);
-    for k in 0..32 {
-        let g = grid(k, N, size);
+    for (cp, top) in patches {
+        let g = grid(cp, N, size, *top);
         for i in 0..N - 1 {
             for j in 0..N - 1 {
                 let a = i * N + j;
@@ -206,6 +231,70 @@ pub fn teapot(gl: &mut impl GlSink, size: f64, wire: bool) {
         }
     }
     gl.end();
+}
+
+/// The 4 × 4 control points of patch `k` of `data` (1-based vertex numbers).
+fn patch_of(vertices: &[[f64; 3]], patch: &[u16; 16]) -> [[[f64; 3]; 4]; 4] {
+    std::array::from_fn(|r| std::array::from_fn(|c| vertices[usize::from(patch[r * 4 + c]) - 1]))
+}
+
+/// glutSolidTeacup / glutWireTeacup: Newell's teacup (y up in the data) as
+/// freeglut 3.4 draws it (measured): the rim, the body's three rings, the
+/// foot and the bottom each as four quadrants — the data's quarter patch
+/// (+x, +z), mirrored in z with its columns reversed, mirrored in x and z,
+/// mirrored in x with its columns reversed — then the handle and its
+/// mirror in z with the rows reversed; a point (x, y, z) of the data at
+/// 0.705 · (x, y, −z) − (0, 0.30242, 0).
+pub fn teacup(gl: &mut impl GlSink, size: f64, wire: bool) {
+    let place = |p: [f64; 3]| [0.705 * p[0], 0.705 * p[1] - 0.30242, -0.705 * p[2]];
+    let mut patches = Vec::with_capacity(26);
+    for &g in &[0usize, 4, 8, 14, 18, 22] {
+        let base = patch_of(&TEACUP_VERTICES, &TEACUP_PATCHES[g]);
+        for (mx, mz, rev_cols) in [(1.0, 1.0, false), (1.0, -1.0, true), (-1.0, -1.0, false), (-1.0, 1.0, true)] {
+            let cp: Patch = std::array::from_fn(|r| {
+                std::array::from_fn(|c| {
+                    let [x, y, z] = base[r][if rev_cols { 3 - c } else { c }];
+                    place([mx * x, y, mz * z])
+                })
+            });
+            patches.push((cp, None));
+        }
+    }
+    let handle = patch_of(&TEACUP_VERTICES, &TEACUP_PATCHES[12]);
+    patches.push((handle.map(|row| row.map(place)), None));
+    patches.push((std::array::from_fn(|r| std::array::from_fn(|c| {
+        let [x, y, z] = handle[3 - r][c];
+        place([x, y, -z])
+    })), None));
+    draw_patches(gl, &patches, size, wire);
+}
+
+/// glutSolidTeaspoon / glutWireTeaspoon: Newell's teaspoon as freeglut 3.4
+/// draws it (measured): its 16 patches in the data's order but for the
+/// third and fourth (swapped), each with its rows reversed; a point (x, y,
+/// z) of the data at 0.705 · (x, z, −y) + (0, 0.0063, 0). The bowl's top
+/// points, 0.0001 off the axis in the data, are on it (x = 0), which
+/// closes the gap between the first four patches.
+pub fn teaspoon(gl: &mut impl GlSink, size: f64, wire: bool) {
+    let place = |p: [f64; 3]| [0.705 * p[0], 0.705 * p[2] + 0.0063, -0.705 * p[1]];
+    let patches: Vec<(Patch, Option<[f64; 3]>)> = [0usize, 1, 3, 2, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15]
+        .iter()
+        .map(|&k| {
+            let idx: [u16; 16] = std::array::from_fn(|i| (16 * k + i + 1) as u16);
+            let base = patch_of(&TEASPOON_VERTICES, &idx);
+            let cp: Patch = std::array::from_fn(|r| {
+                std::array::from_fn(|c| {
+                    let [mut x, y, z] = base[3 - r][c];
+                    if k < 4 && x.abs() < 2e-4 {
+                        x = 0.0;
+                    }
+                    place([x, y, z])
+                })
+            });
+            (cp, None)
+        })
+        .collect();
+    draw_patches(gl, &patches, size, wire);
 }
 
 /// The 32 bicubic patches of Newell's teapot: 16 indices into [`VERTICES`]
@@ -407,5 +496,47 @@ mod tests {
         assert!(close(s[9].0, [0.75, 0.412_500_024, 0.0]) && close(s[9].1, [0.902_860_403, 0.429_933_846, 0.0]));
         let s = &r.prims[320].1;
         assert!(close(s[0].0, [0.699_999_988, 0.412_500_024, 0.0]));
+    }
+
+    fn near(a: [f32; 3], b: [f32; 3]) -> bool {
+        // freeglut's log has 6 decimals.
+        a.iter().zip(b).all(|(x, y)| (x - y).abs() < 5e-6)
+    }
+
+    /// Normals: within 2e-5 (freeglut's data is rounded to 5 decimals).
+    fn near_n(a: [f32; 3], b: [f32; 3]) -> bool {
+        a.iter().zip(b).all(|(x, y)| (x - y).abs() < 2e-5)
+    }
+
+    #[test]
+    fn teacup_and_teaspoon_match_freeglut_measurements() {
+        let mut r = Rec::default();
+        teacup(&mut r, 1.0, false);
+        assert_eq!(r.prims.len(), 1);
+        let v = &r.prims[0].1;
+        assert_eq!(v.len(), 26 * 49 * 6);
+        // freeglut 3.4's vertices 0, 8 and 9 (the first triangle) and the
+        // first of the last patch (the handle's mirror), from its arrays.
+        assert!(near(v[0].0, [0.288410, 0.242352, 0.0]) && near_n(v[0].1, [-1.0, 0.0, 0.0]));
+        assert!(near(v[1].0, [0.290185, 0.271782, 0.0]) && near_n(v[1].1, [-0.990727, 0.135864, 0.0]));
+        assert!(near(v[2].0, [0.282639, 0.271782, 0.067242]) && near_n(v[2].1, [-0.965591, 0.136017, -0.221660]));
+        let last = 25 * 49 * 6;
+        assert!(near(v[last].0, [-0.288410, -0.046056, 0.0]) && near_n(v[last].1, [0.400818, 0.916158, 0.0]));
+        let mut r = Rec::default();
+        teacup(&mut r, 1.0, true);
+        assert_eq!(r.prims.len(), 26 * 20);
+        assert!(near(r.prims[0].1[0].0, [0.288410, 0.242352, 0.0]));
+
+        let mut r = Rec::default();
+        teaspoon(&mut r, 1.0, false);
+        let v = &r.prims[0].1;
+        assert_eq!(v.len(), 16 * 49 * 6);
+        assert!(near(v[0].0, [-0.075536, -0.006290, 0.0]) && near_n(v[0].1, [0.752573, 0.658509, 0.0]));
+        assert!(near(v[1].0, [-0.073334, -0.005593, -0.029162]) && near_n(v[1].1, [0.748375, 0.648551, 0.138982]));
+        assert!(near(v[2].0, [-0.053984, -0.023806, -0.028791]) && near_n(v[2].1, [0.594234, 0.795545, 0.118297]));
+        let mut r = Rec::default();
+        teaspoon(&mut r, 2.0, true);
+        assert_eq!(r.prims.len(), 16 * 20);
+        assert!(near(r.prims[0].1[0].0, [-0.151072, -0.012580, 0.0]));
     }
 }

@@ -713,7 +713,9 @@ pub const NAMES: &[&str] = &[
     "glutSolidRhombicDodecahedron",
     "glutSolidSierpinskiSponge",
     "glutSolidSphere",
+    "glutSolidTeacup",
     "glutSolidTeapot",
+    "glutSolidTeaspoon",
     "glutSolidTetrahedron",
     "glutSolidTorus",
     "glutStrokeCharacter",
@@ -732,7 +734,9 @@ pub const NAMES: &[&str] = &[
     "glutWireRhombicDodecahedron",
     "glutWireSierpinskiSponge",
     "glutWireSphere",
+    "glutWireTeacup",
     "glutWireTeapot",
+    "glutWireTeaspoon",
     "glutWireTetrahedron",
     "glutWireTorus",
 ];
@@ -7596,188 +7600,220 @@ pub fn call(f: &mut Fuzz, id: usize) {
             let _r = unsafe { swgl::capi::glut::glutSolidSphere(a0 as _, a1 as _, a2 as _) };
             f.after(707);
         }
-        708 => { // glutSolidTeapot
+        708 => { // glutSolidTeacup
             let a0 = f.count();
-            if f.trace { f.log(format!("glutSolidTeapot({:?})", a0)); }
+            if f.trace { f.log(format!("glutSolidTeacup({:?})", a0)); }
             f.enter(708);
             // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
-            let _r = unsafe { swgl::capi::glut::glutSolidTeapot(a0 as _) };
+            let _r = unsafe { swgl::capi::glut::glutSolidTeacup(a0 as _) };
             f.after(708);
         }
-        709 => { // glutSolidTetrahedron
-            if f.trace { f.log(format!("glutSolidTetrahedron()")); }
+        709 => { // glutSolidTeapot
+            let a0 = f.count();
+            if f.trace { f.log(format!("glutSolidTeapot({:?})", a0)); }
             f.enter(709);
             // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
-            let _r = unsafe { swgl::capi::glut::glutSolidTetrahedron() };
+            let _r = unsafe { swgl::capi::glut::glutSolidTeapot(a0 as _) };
             f.after(709);
         }
-        710 => { // glutSolidTorus
+        710 => { // glutSolidTeaspoon
+            let a0 = f.count();
+            if f.trace { f.log(format!("glutSolidTeaspoon({:?})", a0)); }
+            f.enter(710);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutSolidTeaspoon(a0 as _) };
+            f.after(710);
+        }
+        711 => { // glutSolidTetrahedron
+            if f.trace { f.log(format!("glutSolidTetrahedron()")); }
+            f.enter(711);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutSolidTetrahedron() };
+            f.after(711);
+        }
+        712 => { // glutSolidTorus
             let a0 = f.int_full();
             let a1 = f.int_full();
             let a2 = f.slices();
             let a3 = f.slices();
             if f.trace { f.log(format!("glutSolidTorus({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
-            f.enter(710);
+            f.enter(712);
             // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::glut::glutSolidTorus(a0 as _, a1 as _, a2 as _, a3 as _) };
-            f.after(710);
+            f.after(712);
         }
-        711 => { // glutStrokeCharacter
+        713 => { // glutStrokeCharacter
             let a0 = f.font();
             let a1 = f.int_full();
             if f.trace { f.log(format!("glutStrokeCharacter({}, {:?})", f.pn(a0 as *const u8), a1)); }
-            f.enter(711);
+            f.enter(713);
             // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::glut::glutStrokeCharacter(a0 as _, a1 as _) };
-            f.after(711);
+            f.after(713);
         }
-        712 => { // glutStrokeHeight
+        714 => { // glutStrokeHeight
             let a0 = f.font();
             if f.trace { f.log(format!("glutStrokeHeight({})", f.pn(a0 as *const u8))); }
-            f.enter(712);
+            f.enter(714);
             // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::glut::glutStrokeHeight(a0 as _) };
-            f.after(712);
+            f.after(714);
         }
-        713 => { // glutStrokeLength
+        715 => { // glutStrokeLength
             let a0 = f.font();
             let a1 = f.glut_string();
             if f.trace { f.log(format!("glutStrokeLength({}, {})", f.pn(a0 as *const u8), f.pn(a1 as *const u8))); }
-            f.enter(713);
+            f.enter(715);
             // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::glut::glutStrokeLength(a0 as _, a1 as _) };
-            f.after(713);
+            f.after(715);
         }
-        714 => { // glutStrokeLengthf
+        716 => { // glutStrokeLengthf
             let a0 = f.font();
             let a1 = f.glut_string();
             if f.trace { f.log(format!("glutStrokeLengthf({}, {})", f.pn(a0 as *const u8), f.pn(a1 as *const u8))); }
-            f.enter(714);
+            f.enter(716);
             // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::glut::glutStrokeLengthf(a0 as _, a1 as _) };
-            f.after(714);
+            f.after(716);
         }
-        715 => { // glutStrokeString
+        717 => { // glutStrokeString
             let a0 = f.font();
             let a1 = f.glut_string();
             if f.trace { f.log(format!("glutStrokeString({}, {})", f.pn(a0 as *const u8), f.pn(a1 as *const u8))); }
-            f.enter(715);
+            f.enter(717);
             // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::glut::glutStrokeString(a0 as _, a1 as _) };
-            f.after(715);
+            f.after(717);
         }
-        716 => { // glutStrokeWidth
+        718 => { // glutStrokeWidth
             let a0 = f.font();
             let a1 = f.int_full();
             if f.trace { f.log(format!("glutStrokeWidth({}, {:?})", f.pn(a0 as *const u8), a1)); }
-            f.enter(716);
+            f.enter(718);
             // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::glut::glutStrokeWidth(a0 as _, a1 as _) };
-            f.after(716);
+            f.after(718);
         }
-        717 => { // glutStrokeWidthf
+        719 => { // glutStrokeWidthf
             let a0 = f.font();
             let a1 = f.int_full();
             if f.trace { f.log(format!("glutStrokeWidthf({}, {:?})", f.pn(a0 as *const u8), a1)); }
-            f.enter(717);
+            f.enter(719);
             // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::glut::glutStrokeWidthf(a0 as _, a1 as _) };
-            f.after(717);
+            f.after(719);
         }
-        718 => { // glutWireCone
+        720 => { // glutWireCone
             let a0 = f.int_full();
             let a1 = f.dim();
             let a2 = f.slices();
             let a3 = f.slices();
             if f.trace { f.log(format!("glutWireCone({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
-            f.enter(718);
+            f.enter(720);
             // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::glut::glutWireCone(a0 as _, a1 as _, a2 as _, a3 as _) };
-            f.after(718);
+            f.after(720);
         }
-        719 => { // glutWireCube
+        721 => { // glutWireCube
             let a0 = f.count();
             if f.trace { f.log(format!("glutWireCube({:?})", a0)); }
-            f.enter(719);
+            f.enter(721);
             // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::glut::glutWireCube(a0 as _) };
-            f.after(719);
+            f.after(721);
         }
-        720 => { // glutWireCylinder
+        722 => { // glutWireCylinder
             let a0 = f.int_full();
             let a1 = f.dim();
             let a2 = f.slices();
             let a3 = f.slices();
             if f.trace { f.log(format!("glutWireCylinder({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
-            f.enter(720);
-            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
-            let _r = unsafe { swgl::capi::glut::glutWireCylinder(a0 as _, a1 as _, a2 as _, a3 as _) };
-            f.after(720);
-        }
-        721 => { // glutWireDodecahedron
-            if f.trace { f.log(format!("glutWireDodecahedron()")); }
-            f.enter(721);
-            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
-            let _r = unsafe { swgl::capi::glut::glutWireDodecahedron() };
-            f.after(721);
-        }
-        722 => { // glutWireIcosahedron
-            if f.trace { f.log(format!("glutWireIcosahedron()")); }
             f.enter(722);
             // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
-            let _r = unsafe { swgl::capi::glut::glutWireIcosahedron() };
+            let _r = unsafe { swgl::capi::glut::glutWireCylinder(a0 as _, a1 as _, a2 as _, a3 as _) };
             f.after(722);
         }
-        723 => { // glutWireOctahedron
-            if f.trace { f.log(format!("glutWireOctahedron()")); }
+        723 => { // glutWireDodecahedron
+            if f.trace { f.log(format!("glutWireDodecahedron()")); }
             f.enter(723);
             // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
-            let _r = unsafe { swgl::capi::glut::glutWireOctahedron() };
+            let _r = unsafe { swgl::capi::glut::glutWireDodecahedron() };
             f.after(723);
         }
-        724 => { // glutWireRhombicDodecahedron
-            if f.trace { f.log(format!("glutWireRhombicDodecahedron()")); }
+        724 => { // glutWireIcosahedron
+            if f.trace { f.log(format!("glutWireIcosahedron()")); }
             f.enter(724);
             // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
-            let _r = unsafe { swgl::capi::glut::glutWireRhombicDodecahedron() };
+            let _r = unsafe { swgl::capi::glut::glutWireIcosahedron() };
             f.after(724);
         }
-        725 => f.custom_glutWireSierpinskiSponge(725),
-        726 => { // glutWireSphere
+        725 => { // glutWireOctahedron
+            if f.trace { f.log(format!("glutWireOctahedron()")); }
+            f.enter(725);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutWireOctahedron() };
+            f.after(725);
+        }
+        726 => { // glutWireRhombicDodecahedron
+            if f.trace { f.log(format!("glutWireRhombicDodecahedron()")); }
+            f.enter(726);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutWireRhombicDodecahedron() };
+            f.after(726);
+        }
+        727 => f.custom_glutWireSierpinskiSponge(727),
+        728 => { // glutWireSphere
             let a0 = f.int_full();
             let a1 = f.slices();
             let a2 = f.slices();
             if f.trace { f.log(format!("glutWireSphere({:?}, {:?}, {:?})", a0, a1, a2)); }
-            f.enter(726);
-            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
-            let _r = unsafe { swgl::capi::glut::glutWireSphere(a0 as _, a1 as _, a2 as _) };
-            f.after(726);
-        }
-        727 => { // glutWireTeapot
-            let a0 = f.count();
-            if f.trace { f.log(format!("glutWireTeapot({:?})", a0)); }
-            f.enter(727);
-            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
-            let _r = unsafe { swgl::capi::glut::glutWireTeapot(a0 as _) };
-            f.after(727);
-        }
-        728 => { // glutWireTetrahedron
-            if f.trace { f.log(format!("glutWireTetrahedron()")); }
             f.enter(728);
             // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
-            let _r = unsafe { swgl::capi::glut::glutWireTetrahedron() };
+            let _r = unsafe { swgl::capi::glut::glutWireSphere(a0 as _, a1 as _, a2 as _) };
             f.after(728);
         }
-        729 => { // glutWireTorus
+        729 => { // glutWireTeacup
+            let a0 = f.count();
+            if f.trace { f.log(format!("glutWireTeacup({:?})", a0)); }
+            f.enter(729);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutWireTeacup(a0 as _) };
+            f.after(729);
+        }
+        730 => { // glutWireTeapot
+            let a0 = f.count();
+            if f.trace { f.log(format!("glutWireTeapot({:?})", a0)); }
+            f.enter(730);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutWireTeapot(a0 as _) };
+            f.after(730);
+        }
+        731 => { // glutWireTeaspoon
+            let a0 = f.count();
+            if f.trace { f.log(format!("glutWireTeaspoon({:?})", a0)); }
+            f.enter(731);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutWireTeaspoon(a0 as _) };
+            f.after(731);
+        }
+        732 => { // glutWireTetrahedron
+            if f.trace { f.log(format!("glutWireTetrahedron()")); }
+            f.enter(732);
+            // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
+            let _r = unsafe { swgl::capi::glut::glutWireTetrahedron() };
+            f.after(732);
+        }
+        733 => { // glutWireTorus
             let a0 = f.int_full();
             let a1 = f.int_full();
             let a2 = f.slices();
             let a3 = f.slices();
             if f.trace { f.log(format!("glutWireTorus({:?}, {:?}, {:?}, {:?})", a0, a1, a2, a3)); }
-            f.enter(729);
+            f.enter(733);
             // SAFETY: the decoders keep each pointer inside the harness's static memory, sized for the call.
             let _r = unsafe { swgl::capi::glut::glutWireTorus(a0 as _, a1 as _, a2 as _, a3 as _) };
-            f.after(729);
+            f.after(733);
         }
         _ => {}
     }
