@@ -62,7 +62,10 @@ run_asan() {
     echo "asan: cargo +nightly test --target $target ${tests[*]} (excluded: ${ASAN_EXCLUDE[*]})"
     local t0=$SECONDS
     # LeakSanitizer (on by default with ASan on Linux) reports unreachable
-    # memory at exit as errors too.
+    # memory at exit as errors too. allocator_may_return_null: an impossible
+    # allocation returns NULL as glibc's malloc does (ASan's default aborts),
+    # which the library's fallible allocations (try_reserve) turn into
+    # GL_OUT_OF_MEMORY, as the tests check.
     # SWGL_ASAN_RELEASE=1: the release profile, with overflow checks kept on
     # (about 3x faster to build and to run than the debug profile).
     local profile=() extra=""
@@ -71,9 +74,9 @@ run_asan() {
         extra="-Coverflow-checks=on"
     fi
     if RUSTFLAGS="-Zsanitizer=address $extra ${RUSTFLAGS:-}" RUSTDOCFLAGS="-Zsanitizer=address" \
-        ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:${ASAN_OPTIONS:-}" \
+        ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:allocator_may_return_null=1:${ASAN_OPTIONS:-}" \
         CARGO_TARGET_DIR="$ROOT/target/asan" \
-        cargo +nightly test "${profile[@]}" --target "$target" "${tests[@]}" >"$OUT/asan.log" 2>&1; then
+        cargo +nightly test --no-fail-fast "${profile[@]}" --target "$target" "${tests[@]}" >"$OUT/asan.log" 2>&1; then
         echo "asan: clean ($((SECONDS - t0)) s, log $OUT/asan.log)"
     else
         echo "asan: FAILED ($((SECONDS - t0)) s); first reports from $OUT/asan.log:"
