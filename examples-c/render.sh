@@ -2,6 +2,8 @@
 # Build libswgl, then compile and run every examples-c/*.c program against it.
 #
 #   examples-c/render.sh              all programs -> out/examples/NAME.png
+#                                     (GLUT programs, marked on their first
+#                                     line, run headless: their last frame)
 #   examples-c/render.sh NAME ...     only these (NAME or NAME.c)
 #   examples-c/render.sh --mesa ...   also build each program against the
 #                                     system Mesa (-lOSMesa -lGLU, softpipe)
@@ -59,14 +61,28 @@ for arg in "$@"; do
         status=1
         continue
     fi
-    if "$bin/$name" "$out/$name.png"; then
+    # A GLUT program says so on its first line, with the environment of its
+    # headless run: "/* render.sh: glut SWGL_FRAMES=N SWGL_KEYS=... */". Its
+    # last frame goes to SWGL_OUTPUT.
+    glut_env=$(head -n 1 "$src" | sed -n 's|^/\* render.sh: glut *||p')
+    is_glut=0
+    head -n 1 "$src" | grep -q 'render.sh: glut' && is_glut=1
+    if [ $is_glut -eq 1 ]; then
+        # shellcheck disable=SC2086  # the assignments split on spaces
+        run() { env $glut_env SWGL_OUTPUT="$out/$name.png" "$bin/$name"; }
+    else
+        run() { "$bin/$name" "$out/$name.png"; }
+    fi
+    if run; then
         echo "$out/$name.png"
     else
         echo "render.sh: $name failed" >&2
         status=1
         continue
     fi
-    if [ $mesa -eq 1 ]; then
+    if [ $mesa -eq 1 ] && [ $is_glut -eq 1 ]; then
+        echo "render.sh: $name is a GLUT program: no Mesa build (freeglut needs a display)" >&2
+    elif [ $mesa -eq 1 ]; then
         # -lOSMesa before -lGLU so that GLU's gl* calls bind to OSMesa's GL.
         if "$cc" -std=c99 -O2 -Wall -I"$here" "$src" -o "$bin/mesa/$name" -lOSMesa -lGLU -lm &&
                 GALLIUM_DRIVER=${MESA_DRIVER:-softpipe} "$bin/mesa/$name" "$out/mesa/$name.png"; then
