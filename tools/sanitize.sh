@@ -39,9 +39,11 @@ status=0
 #            the same build, which is ASan-instrumented; the C programs are
 #            not, and fail to link (undefined reference to `__asan_init' and
 #            the other ASan runtime symbols). The valgrind part covers them.
+#   dropin, glut_script: compile C programs against that libswgl.so too (the
+#            same link failure); their C side is the capi programs' (valgrind).
 #   abi:     reads the exported symbols of that libswgl.so with nm: works, but
 #            checks nothing about memory; kept (listed here for the record).
-ASAN_EXCLUDE=(capi)
+ASAN_EXCLUDE=(capi dropin glut_script)
 
 run_asan() {
     if ! rustup toolchain list 2>/dev/null | grep -q '^nightly'; then
