@@ -35,10 +35,12 @@ fn light_errors_and_queries() {
         let mut v = [7.0f32; 4];
         glGetLightfv(GL_LIGHT0, GL_SPOT_DIRECTION, v.as_mut_ptr());
         assert_eq!(v, [0.0, 0.0, -1.0, 7.0], "3 values");
-        let mut v = [7.0f32; 3];
+        // Room for GL_DIFFUSE's 4 values (an error writes all 4 as zeros:
+        // out-parameters are always written).
+        let mut v = [7.0f32; 5];
         glGetLightfv(GL_LIGHT0 + 8, GL_DIFFUSE, v.as_mut_ptr());
         error(GL_INVALID_ENUM, "GL_LIGHT0 + 8");
-        assert_eq!(v, [0.0, 0.0, 0.0], "zeros written on an error");
+        assert_eq!(v, [0.0, 0.0, 0.0, 0.0, 7.0], "zeros written on an error, 4 of them");
         glGetLightfv(GL_LIGHT0, 0x1234, v.as_mut_ptr());
         error(GL_INVALID_ENUM, "unknown pname");
         glGetLightfv(GL_LIGHT0, GL_DIFFUSE, null_mut());
